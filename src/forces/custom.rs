@@ -1,0 +1,43 @@
+//! User-defined forces from Rust closures.
+
+use std::fmt;
+
+use nalgebra::Vector3;
+
+use super::ForceModel;
+use crate::State;
+
+/// A non-conservative force from a closure `f(t, state) -> (X, Y, N)` in body
+/// axes (N, N, N m). Use it for controllers, thrust maps, rudder models, waves.
+///
+/// A closure that returns a non-finite value stops an integration with the
+/// `Unstable` status; it is never returned as a result.
+pub struct FnForce<F> {
+    f: F,
+}
+
+impl<F> FnForce<F>
+where
+    F: Fn(f64, &State) -> Vector3<f64> + Send + Sync,
+{
+    /// Wraps `f`.
+    pub fn new(f: F) -> Self {
+        Self { f }
+    }
+}
+
+impl<F> fmt::Debug for FnForce<F> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("FnForce(<closure>)")
+    }
+}
+
+impl<F> ForceModel for FnForce<F>
+where
+    F: Fn(f64, &State) -> Vector3<f64> + Send + Sync,
+{
+    #[inline]
+    fn force(&self, t: f64, state: &State) -> Vector3<f64> {
+        (self.f)(t, state)
+    }
+}

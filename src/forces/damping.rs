@@ -1,0 +1,127 @@
+//! Hydrodynamic damping: linear `-D nu` and quadratic per axis.
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::ForceModel;
+use crate::error::{finite, non_negative, Result};
+use crate::State;
+
+/// Linear damping `tau = -D nu` with a full 3x3 matrix `D` (body axes; kg/s,
+/// kg m/s, kg m^2/s). `D` need not be symmetric (manoeuvring derivatives
+/// rarely are).
+///
+/// # Example
+/// ```
+/// use hydrobody::forces::{ForceModel, LinearDamping};
+/// let d = LinearDamping::diagonal(10.0, 20.0, 30.0)?;
+/// let tau = d.force(0.0, &hydrobody::State::from([0.0, 0.0, 0.0, 1.0, 0.5, 0.1]));
+/// assert_eq!(tau, nalgebra::Vector3::new(-10.0, -10.0, -3.0));
+/// # Ok::<(), hydrobody::Error>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearDamping {
+    d: Matrix3<f64>,
+}
+
+impl LinearDamping {
+    /// From the full matrix `D`.
+    ///
+    /// # Errors
+    /// An entry is not finite; the error names it as `D[i][j]`.
+    pub fn new(d: Matrix3<f64>) -> Result<Self> {
+        for i in 0..3 {
+            for j in 0..3 {
+                finite(&format!("D[{i}][{j}]"), d[(i, j)])?;
+            }
+        }
+        Ok(Self { d })
+    }
+
+    /// A diagonal `D = diag(d11, d22, d33)`.
+    ///
+    /// # Errors
+    /// An entry is not finite.
+    pub fn diagonal(d11: f64, d22: f64, d33: f64) -> Result<Self> {
+        Self::new(Matrix3::from_diagonal(&Vector3::new(d11, d22, d33)))
+    }
+
+    /// The matrix `D`.
+    #[must_use]
+    pub fn matrix(&self) -> Matrix3<f64> {
+        self.d
+    }
+}
+
+impl ForceModel for LinearDamping {
+    #[inline]
+    fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
+        let nu = state.fixed_rows::<3>(3);
+        -(self.d * nu)
+    }
+}
+
+/// Quadratic damping per axis: `tau_i = -d_i |nu_i| nu_i` (coefficients in
+/// kg/m, kg/m, kg m^2 for surge, sway, yaw).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuadraticDamping {
+    d: Vector3<f64>,
+}
+
+impl QuadraticDamping {
+    /// Coefficients `(d_u, d_v, d_r)`, each finite and >= 0.
+    ///
+    /// # Errors
+    /// A coefficient is negative or not finite; the error names it.
+    pub fn new(d_u: f64, d_v: f64, d_r: f64) -> Result<Self> {
+        Ok(Self {
+            d: Vector3::new(
+                non_negative("d_u", d_u)?,
+                non_negative("d_v", d_v)?,
+                non_negative("d_r", d_r)?,
+            ),
+        })
+    }
+
+    /// The coefficients `(d_u, d_v, d_r)`.
+    #[must_use]
+    pub fn coefficients(&self) -> Vector3<f64> {
+        self.d
+    }
+}
+
+impl ForceModel for QuadraticDamping {
+    #[inline]
+    fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
+        let (u, v, r) = (state[3], state[4], state[5]);
+        Vector3::new(
+            -self.d.x * u.abs() * u,
+            -self.d.y * v.abs() * v,
+            -self.d.z * r.abs() * r,
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn damping_opposes_motion() {
+        let q = QuadraticDamping::new(2.0, 3.0, 4.0).unwrap();
+        let s = State::from([0.0, 0.0, 0.0, -2.0, 1.0, 0.5]);
+        assert_eq!(q.force(0.0, &s), Vector3::new(8.0, -3.0, -1.0));
+        let l =
+            LinearDamping::new(Matrix3::new(1.0, 0.0, 0.0, 0.0, 2.0, 3.0, 0.0, 3.0, 4.0)).unwrap();
+        assert_eq!(l.force(0.0, &s), Vector3::new(2.0, -3.5, -5.0));
+    }
+
+    #[test]
+    fn rejects_bad_coefficients() {
+        let e = QuadraticDamping::new(1.0, -1.0, 0.0).unwrap_err();
+        assert!(e.to_string().starts_with("d_v = -1"), "{e}");
+        let mut m = Matrix3::identity();
+        m[(1, 2)] = f64::NAN;
+        let e = LinearDamping::new(m).unwrap_err();
+        assert!(e.to_string().starts_with("D[1][2] = NaN"), "{e}");
+    }
+}

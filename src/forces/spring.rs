@@ -1,0 +1,157 @@
+//! A linear spring (mooring line) from a body point to a fixed anchor.
+
+use nalgebra::Vector3;
+
+use super::{point_load, ForceModel};
+use crate::error::{finite, non_negative, Result};
+use crate::frame::{body_to_inertial, inertial_to_body};
+use crate::State;
+
+/// A linear spring from the body point `(x_p, y_p)` (m, body axes) to a fixed
+/// anchor `(x_a, y_a)` (m, inertial axes), with stiffness `k` (N/m) and rest
+/// length `l0` (m). Conservative, with potential
+/// `V = 1/2 k (l - l0)^2`, `l` the distance from the point to the anchor.
+///
+/// The force on the body, in inertial axes, is `-k (l - l0) d / l` with `d`
+/// from the anchor to the point; it acts at the point, so its moment about A
+/// is `x_p F_y - y_p F_x` in body axes. With `tension_only` (a slack line) the
+/// spring pulls only: `V = 1/2 k max(l - l0, 0)^2`. Where `l = 0` the
+/// direction is undefined and the force is taken as 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spring {
+    x_p: f64,
+    y_p: f64,
+    x_a: f64,
+    y_a: f64,
+    k: f64,
+    l0: f64,
+    tension_only: bool,
+}
+
+impl Spring {
+    /// A spring pulling and pushing (`tension_only = false`).
+    ///
+    /// # Errors
+    /// A coordinate is not finite, `stiffness` or `rest_length` is negative or not finite.
+    pub fn new(
+        point: (f64, f64),
+        anchor: (f64, f64),
+        stiffness: f64,
+        rest_length: f64,
+    ) -> Result<Self> {
+        Ok(Self {
+            x_p: finite("x_p", point.0)?,
+            y_p: finite("y_p", point.1)?,
+            x_a: finite("x_a", anchor.0)?,
+            y_a: finite("y_a", anchor.1)?,
+            k: non_negative("stiffness", stiffness)?,
+            l0: non_negative("rest_length", rest_length)?,
+            tension_only: false,
+        })
+    }
+
+    /// The same spring as a line that goes slack when shorter than its rest length.
+    #[must_use]
+    pub fn tension_only(mut self, yes: bool) -> Self {
+        self.tension_only = yes;
+        self
+    }
+
+    /// The body point `(x_p, y_p)` (m).
+    #[must_use]
+    pub fn point(&self) -> (f64, f64) {
+        (self.x_p, self.y_p)
+    }
+    /// The anchor `(x_a, y_a)` (m, inertial).
+    #[must_use]
+    pub fn anchor(&self) -> (f64, f64) {
+        (self.x_a, self.y_a)
+    }
+    /// Stiffness `k` (N/m).
+    #[must_use]
+    pub fn stiffness(&self) -> f64 {
+        self.k
+    }
+    /// Rest length `l0` (m).
+    #[must_use]
+    pub fn rest_length(&self) -> f64 {
+        self.l0
+    }
+    /// Whether the line goes slack under compression.
+    #[must_use]
+    pub fn is_tension_only(&self) -> bool {
+        self.tension_only
+    }
+
+    /// The vector `d` from the anchor to the attachment point (inertial, m).
+    fn offset(&self, state: &State) -> Vector3<f64> {
+        let p = body_to_inertial(state[2], &Vector3::new(self.x_p, self.y_p, 0.0));
+        Vector3::new(state[0] + p.x - self.x_a, state[1] + p.y - self.y_a, 0.0)
+    }
+
+    /// The stretch `l - l0` that carries load (0 when slack).
+    fn stretch(&self, l: f64) -> f64 {
+        let s = l - self.l0;
+        if self.tension_only && s < 0.0 {
+            0.0
+        } else {
+            s
+        }
+    }
+}
+
+impl ForceModel for Spring {
+    fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
+        let d = self.offset(state);
+        let l = d.norm();
+        let f_inertial = if self.l0 == 0.0 {
+            -self.k * d
+        } else if l > 0.0 {
+            d * (-self.k * self.stretch(l) / l)
+        } else {
+            Vector3::zeros()
+        };
+        let fb = inertial_to_body(state[2], &f_inertial);
+        point_load(self.x_p, self.y_p, fb.x, fb.y)
+    }
+
+    fn potential(&self, state: &State) -> Option<f64> {
+        let s = self.stretch(self.offset(state).norm());
+        Some(0.5 * self.k * s * s)
+    }
+
+    fn is_conservative(&self) -> bool {
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn pulls_towards_the_anchor_when_stretched() {
+        let s = Spring::new((0.0, 0.0), (0.0, 0.0), 10.0, 1.0).unwrap();
+        let st = State::from([3.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_relative_eq!(s.force(0.0, &st), Vector3::new(-20.0, 0.0, 0.0));
+        assert_relative_eq!(s.potential(&st).unwrap(), 20.0);
+        let slack = s.tension_only(true);
+        let near = State::from([0.5, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        assert_eq!(slack.force(0.0, &near), Vector3::zeros());
+        assert_eq!(slack.potential(&near), Some(0.0));
+        assert_relative_eq!(s.force(0.0, &near), Vector3::new(5.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn rejects_negative_stiffness_and_rest_length() {
+        let e = Spring::new((0.0, 0.0), (0.0, 0.0), -1.0, 0.0).unwrap_err();
+        assert!(e.to_string().starts_with("stiffness = -1"), "{e}");
+        let e = Spring::new((0.0, 0.0), (0.0, 0.0), 1.0, f64::NAN).unwrap_err();
+        assert!(e.to_string().starts_with("rest_length = NaN"), "{e}");
+        let e = Spring::new((0.0, f64::NAN), (0.0, 0.0), 1.0, 0.0).unwrap_err();
+        assert!(e.to_string().starts_with("y_p"), "{e}");
+        let e = Spring::new((0.0, 0.0), (f64::INFINITY, 0.0), 1.0, 0.0).unwrap_err();
+        assert!(e.to_string().starts_with("x_a"), "{e}");
+    }
+}

@@ -1,0 +1,70 @@
+//! # hydrobody
+//!
+//! Planar motion (surge, sway, yaw) of a rigid body in a fluid whose inertia
+//! matters: ships, boats, underwater vehicles. The body's mass, its centre of
+//! gravity off the reference point and its yaw inertia; the added-mass matrix;
+//! the equations of motion in body axes (Kirchhoff/Fossen, Munk moment
+//! included) and in inertial coordinates (Lagrange); conservative and
+//! non-conservative force models; and RK4 and adaptive Dormand-Prince
+//! integrators with dense output and events.
+//!
+//! ## Conventions
+//! * Inertial frame O-XY, Z out of the plane; heading `phi` (rad) positive
+//!   counter-clockwise about Z, not wrapped. NED users (X north, Y east, Z
+//!   down, heading clockwise from above) use the same equations: only the
+//!   picture is mirrored.
+//! * Body frame A-xy fixed to the body at a reference point A; `nu = (u, v, r)`
+//!   surge, sway, yaw rate (SNAME).
+//! * The state is `(x, y, phi, u, v, r)`: inertial position of A, heading,
+//!   body velocities. SI units throughout.
+//! * Generalized forces `tau = (X, Y, N)` in body axes, `N` about A.
+//! * Added mass `M_A` symmetric positive semi-definite, body axes, about A; in
+//!   hydrodynamic derivatives `M_A = -[[X_udot, ..], ..]` (derivatives of a
+//!   physical body are negative on the diagonal).
+//!
+//! ## Equations
+//! With `M = M_RB + M_A` and `p = M nu`, body axes:
+//! `M nudot + C(nu) nu = tau`, `C(nu) nu = (-r p_y, r p_x, u p_y - v p_x)`,
+//! and `qdot = B(phi) nu` with `B` the rotation by `phi`. The third entry of
+//! the added-mass part of `C(nu) nu`, `(m22 - m11) u v + m23 u r`, is the Munk
+//! moment: it destabilises a slender body moving lengthwise. See [`vessel`]
+//! for the inertial (Lagrange) form and [`Vessel`] for the `C_A` switch.
+//!
+//! ## Example
+//! ```
+//! use approx::assert_relative_eq;
+//! use hydrobody::{AddedMass, RigidBody, State, Vessel};
+//! use hydrobody::forces::Spring;
+//!
+//! // A 2 m x 1 m elliptic cylinder, 1 m deep, moored at its centre.
+//! let body = RigidBody::new(1600.0, 0.0, 0.0, 330.0)?;
+//! let added = AddedMass::ellipse(1.0, 0.5, 1025.0, 1.0)?;
+//! let vessel = Vessel::new(body, added)?
+//!     .with_force(Spring::new((0.0, 0.0), (0.0, 0.0), 5.0e3, 0.0)?);
+//! let s = State::from([0.1, 0.0, 0.0, 0.0, 0.0, 0.0]);
+//! // The spring pulls it back: xddot = -k x / (m + m11).
+//! let d = vessel.derivative(0.0, &s);
+//! assert_relative_eq!(d[3], -5.0e3 * 0.1 / (1600.0 + added.m11()));
+//! // Body and inertial forms agree.
+//! let qdd = vessel.inertial_acceleration(0.0, &s);
+//! assert_relative_eq!(qdd[0], d[3], max_relative = 1e-12);
+//! # Ok::<(), hydrobody::Error>(())
+//! ```
+#![warn(missing_docs)]
+
+pub mod added_mass;
+pub mod body;
+pub mod error;
+pub mod forces;
+pub mod frame;
+pub mod vessel;
+
+pub use added_mass::{AddedMass, HydroDerivatives, SpheroidFactors};
+pub use body::RigidBody;
+pub use error::{Error, Result};
+pub use forces::{Force, ForceModel};
+pub use vessel::Vessel;
+
+/// The state `(x, y, phi, u, v, r)`: position of A (m), heading (rad), body
+/// velocities (m/s, m/s, rad/s).
+pub type State = nalgebra::SVector<f64, 6>;

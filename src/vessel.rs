@@ -1,0 +1,388 @@
+//! The vessel: a rigid body, its added mass and the forces on it, with the
+//! equations of motion in body axes and in inertial coordinates, and the
+//! invariants that hold them to account.
+//!
+//! Body axes (Kirchhoff; Fossen's form), physics.md "Equations of motion":
+//!
+//! ```text
+//! M nudot + C(nu) nu = tau,   M = M_RB + M_A,   p = M nu = (p_x, p_y, h)
+//! C(nu) nu = (-r p_y,  r p_x,  u p_y - v p_x)
+//! ```
+//!
+//! Inertial coordinates (Lagrange, with `T = 1/2 qdot^T M_q(phi) qdot`):
+//!
+//! ```text
+//! M_q qddot + G(phi, qdot) = Q,   M_q = B M B^T,   Q = B tau
+//! G = phidot (dM_q/dphi) qdot - 1/2 (qdot^T (dM_q/dphi) qdot) e_phi
+//! ```
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::added_mass::{min_eigenvalue, AddedMass};
+use crate::body::RigidBody;
+use crate::error::{all_finite, Error, Result};
+use crate::forces::{Force, ForceModel};
+use crate::frame::{body_to_inertial, inertial_to_body, kinematics, rotation};
+use crate::State;
+
+/// A rigid body with added mass and force models: the system the integrators
+/// advance.
+///
+/// The total mass matrix `M = M_RB + M_A` is formed once and factored once
+/// (Cholesky) when the vessel is built; the right-hand side then costs a
+/// matrix-vector product, with no solve and no allocation.
+///
+/// By default the added-mass Coriolis and centripetal terms `C_A(nu) nu` (the
+/// Munk moment among them) are in the equations. Users whose hydrodynamic
+/// derivatives already hold them (the MMG convention) switch them off with
+/// [`Vessel::with_added_mass_coriolis`]`(false)`: `C(nu) nu` is then formed
+/// from `M_RB` alone, while `M_A` stays in the inertia.
+///
+/// # Example
+/// ```
+/// use approx::assert_relative_eq;
+/// use hydrobody::{AddedMass, RigidBody, State, Vessel};
+/// use hydrobody::forces::LinearDamping;
+/// let vessel = Vessel::new(
+///     RigidBody::new(1000.0, 0.0, 0.0, 500.0)?,
+///     AddedMass::symmetric_body(100.0, 800.0, 0.0, 200.0)?,
+/// )?
+/// .with_force(LinearDamping::diagonal(50.0, 400.0, 100.0)?);
+/// // Pure surge: the damping decelerates it at D11 u / (m + m11).
+/// let d = vessel.derivative(0.0, &State::from([0.0, 0.0, 0.0, 2.0, 0.0, 0.0]));
+/// assert_relative_eq!(d[3], -50.0 * 2.0 / 1100.0);
+/// # Ok::<(), hydrobody::Error>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vessel {
+    body: RigidBody,
+    added_mass: AddedMass,
+    forces: Vec<Force>,
+    added_mass_coriolis: bool,
+    /// `M = M_RB + M_A`.
+    m: Matrix3<f64>,
+    /// `M^-1`, from the Cholesky factor.
+    m_inv: Matrix3<f64>,
+    /// The matrix whose momentum enters `C(nu) nu`: `M`, or `M_RB` without `C_A`.
+    m_coriolis: Matrix3<f64>,
+}
+
+impl Vessel {
+    /// A vessel with no forces, `C_A` included.
+    ///
+    /// # Errors
+    /// [`Error::NotPositiveDefinite`] when `M = M_RB + M_A` has no Cholesky factor.
+    pub fn new(body: RigidBody, added_mass: AddedMass) -> Result<Self> {
+        let m = body.mass_matrix() + added_mass.matrix();
+        let m_inv = m
+            .cholesky()
+            .ok_or(Error::NotPositiveDefinite {
+                matrix: "total mass matrix M = M_RB + M_A",
+                rule: "positive definite",
+                min_eigenvalue: min_eigenvalue(&m),
+            })?
+            .inverse();
+        Ok(Self {
+            body,
+            added_mass,
+            forces: Vec::new(),
+            added_mass_coriolis: true,
+            m,
+            m_inv,
+            m_coriolis: m,
+        })
+    }
+
+    /// Adds a force model.
+    #[must_use]
+    pub fn with_force(mut self, force: impl Into<Force>) -> Self {
+        self.forces.push(force.into());
+        self
+    }
+
+    /// Adds several force models.
+    #[must_use]
+    pub fn with_forces(mut self, forces: impl IntoIterator<Item = Force>) -> Self {
+        self.forces.extend(forces);
+        self
+    }
+
+    /// Includes (`true`, the default) or leaves out (`false`, the MMG
+    /// convention) the added-mass terms `C_A(nu) nu` of the equations.
+    #[must_use]
+    pub fn with_added_mass_coriolis(mut self, include: bool) -> Self {
+        self.added_mass_coriolis = include;
+        self.m_coriolis = if include {
+            self.m
+        } else {
+            self.body.mass_matrix()
+        };
+        self
+    }
+
+    /// The rigid body.
+    #[must_use]
+    pub fn body(&self) -> &RigidBody {
+        &self.body
+    }
+    /// The added mass.
+    #[must_use]
+    pub fn added_mass(&self) -> &AddedMass {
+        &self.added_mass
+    }
+    /// The force models, in the order they were added.
+    #[must_use]
+    pub fn forces(&self) -> &[Force] {
+        &self.forces
+    }
+    /// Whether `C_A(nu) nu` is in the equations.
+    #[must_use]
+    pub fn has_added_mass_coriolis(&self) -> bool {
+        self.added_mass_coriolis
+    }
+
+    /// The total mass matrix in body axes, `M = M_RB + M_A` (kg, kg m, kg m^2).
+    #[must_use]
+    pub fn mass_matrix(&self) -> Matrix3<f64> {
+        self.m
+    }
+
+    /// The mass matrix in inertial coordinates, `M_q(phi) = B M B^T`.
+    #[must_use]
+    pub fn inertial_mass_matrix(&self, phi: f64) -> Matrix3<f64> {
+        crate::frame::matrix_to_inertial(phi, &self.m)
+    }
+
+    /// The Coriolis and centripetal term `C(nu) nu = (-r p_y, r p_x, u p_y - v p_x)`
+    /// with `p = M nu` (or `p = M_RB nu` without `C_A`) (N, N, N m).
+    #[inline]
+    #[must_use]
+    pub fn coriolis(&self, nu: &Vector3<f64>) -> Vector3<f64> {
+        momentum_cross(&self.m_coriolis, nu)
+    }
+
+    /// The sum of the generalized forces `tau = (X, Y, N)` of all models, body axes.
+    #[inline]
+    #[must_use]
+    pub fn generalized_force(&self, t: f64, state: &State) -> Vector3<f64> {
+        let mut tau = Vector3::zeros();
+        for f in &self.forces {
+            tau += f.force(t, state);
+        }
+        tau
+    }
+
+    /// The body accelerations `nudot = M^-1 (tau - C(nu) nu)` (m/s^2, rad/s^2).
+    #[inline]
+    #[must_use]
+    pub fn body_acceleration(&self, t: f64, state: &State) -> Vector3<f64> {
+        let nu = Vector3::new(state[3], state[4], state[5]);
+        self.m_inv * (self.generalized_force(t, state) - self.coriolis(&nu))
+    }
+
+    /// The time derivative of the state `(x, y, phi, u, v, r)`, body form:
+    /// `(B(phi) nu, M^-1 (tau - C(nu) nu))`. Allocation-free.
+    #[inline]
+    #[must_use]
+    pub fn derivative(&self, t: f64, state: &State) -> State {
+        let nu = Vector3::new(state[3], state[4], state[5]);
+        let qdot = kinematics(state[2], &nu);
+        let nudot = self.body_acceleration(t, state);
+        State::from([qdot.x, qdot.y, qdot.z, nudot.x, nudot.y, nudot.z])
+    }
+
+    /// The inertial accelerations `qddot = (xddot, yddot, phiddot)` from
+    /// Lagrange's equations in inertial coordinates, given the state in body
+    /// form `(x, y, phi, u, v, r)`.
+    ///
+    /// Written independently of the body form: `M_q(phi) qddot = B tau - G` with
+    /// `G = phidot M_q' qdot - 1/2 (qdot^T M_q' qdot) e_phi`, where
+    /// `M_q' = dM_q/dphi = B' M B^T + B M B'^T`, solved by a Cholesky factor of
+    /// `M_q`. Without `C_A` the removed term is taken out explicitly:
+    /// `G -= B C_A(nu) nu`. Meant for verification and for users who want
+    /// inertial quantities; the integrators use [`Vessel::derivative`].
+    #[must_use]
+    pub fn inertial_acceleration(&self, t: f64, state: &State) -> Vector3<f64> {
+        let phi = state[2];
+        let nu = Vector3::new(state[3], state[4], state[5]);
+        let qdot = body_to_inertial(phi, &nu);
+        let b = rotation(phi);
+        let (s, c) = phi.sin_cos();
+        let db = Matrix3::new(-s, -c, 0.0, c, -s, 0.0, 0.0, 0.0, 0.0);
+        let mq = b * self.m * b.transpose();
+        let dmq = db * self.m * b.transpose() + b * self.m * db.transpose();
+        let mut g = dmq * qdot * qdot.z;
+        g.z -= 0.5 * qdot.dot(&(dmq * qdot));
+        if !self.added_mass_coriolis {
+            g -= b * momentum_cross(&self.added_mass.matrix(), &nu);
+        }
+        let q = b * self.generalized_force(t, state);
+        match mq.cholesky() {
+            Some(ch) => ch.solve(&(q - g)),
+            None => Vector3::repeat(f64::NAN),
+        }
+    }
+
+    /// Kinetic energy of body and fluid, `T = 1/2 nu^T M nu` (J).
+    #[must_use]
+    pub fn kinetic_energy(&self, state: &State) -> f64 {
+        let nu = Vector3::new(state[3], state[4], state[5]);
+        0.5 * nu.dot(&(self.m * nu))
+    }
+
+    /// Potential energy `V(q)`: the sum over the conservative models (J).
+    #[must_use]
+    pub fn potential_energy(&self, state: &State) -> f64 {
+        self.forces.iter().filter_map(|f| f.potential(state)).sum()
+    }
+
+    /// Total energy `E = 1/2 nu^T M nu + V(q)` (J).
+    #[must_use]
+    pub fn energy(&self, state: &State) -> f64 {
+        self.kinetic_energy(state) + self.potential_energy(state)
+    }
+
+    /// Power of the non-conservative forces, `nu^T tau^nc` (W): with the state
+    /// derivative, `dE/dt` equals it (physics.md, "Invariants").
+    #[must_use]
+    pub fn power(&self, t: f64, state: &State) -> f64 {
+        let nu = Vector3::new(state[3], state[4], state[5]);
+        self.forces
+            .iter()
+            .filter(|f| !f.is_conservative())
+            .map(|f| nu.dot(&f.force(t, state)))
+            .sum()
+    }
+
+    /// The inertial linear impulse `(P_X, P_Y)`: the first two entries of `B p`,
+    /// `p = M nu` (kg m/s). Constant with no forces (and `C_A` in).
+    #[must_use]
+    pub fn linear_impulse(&self, state: &State) -> (f64, f64) {
+        let p = self.m * Vector3::new(state[3], state[4], state[5]);
+        let pi = body_to_inertial(state[2], &p);
+        (pi.x, pi.y)
+    }
+
+    /// The angular impulse about O, `H_O = h + x P_Y - y P_X` (kg m^2/s).
+    /// Constant with no forces (and `C_A` in).
+    #[must_use]
+    pub fn angular_impulse(&self, state: &State) -> f64 {
+        let h = (self.m * Vector3::new(state[3], state[4], state[5])).z;
+        let (px, py) = self.linear_impulse(state);
+        h + state[0] * py - state[1] * px
+    }
+
+    /// Inertial velocities `qdot = B(phi) nu` of a state (m/s, m/s, rad/s).
+    #[must_use]
+    pub fn inertial_velocity(state: &State) -> Vector3<f64> {
+        kinematics(state[2], &Vector3::new(state[3], state[4], state[5]))
+    }
+
+    /// The generalized force in inertial coordinates, `Q = B(phi) tau`.
+    #[must_use]
+    pub fn inertial_generalized_force(&self, t: f64, state: &State) -> Vector3<f64> {
+        body_to_inertial(state[2], &self.generalized_force(t, state))
+    }
+
+    /// Body velocities of a state given with inertial velocities: `nu = B^T qdot`.
+    #[must_use]
+    pub fn body_velocity(phi: f64, qdot: &Vector3<f64>) -> Vector3<f64> {
+        inertial_to_body(phi, qdot)
+    }
+
+    /// Checks that a state has six finite components, naming the first that is not.
+    ///
+    /// # Errors
+    /// [`Error::InvalidParameter`] naming `state[i]`.
+    pub fn check_state(state: &State) -> Result<()> {
+        all_finite("state", state.as_slice())
+    }
+}
+
+/// `(-r p_y, r p_x, u p_y - v p_x)` with `p = K nu`: the Coriolis term of the
+/// kinetic energy `1/2 nu^T K nu` in body axes.
+#[inline]
+fn momentum_cross(k: &Matrix3<f64>, nu: &Vector3<f64>) -> Vector3<f64> {
+    let p = k * nu;
+    Vector3::new(-nu.z * p.y, nu.z * p.x, nu.x * p.y - nu.y * p.x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn v1_like() -> Vessel {
+        Vessel::new(
+            RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).unwrap(),
+            AddedMass::symmetric_body(3.0e5, 4.8e6, 9.12e6, 1.386e9).unwrap(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn added_mass_coriolis_matches_the_closed_form_of_physics_md() {
+        // physics.md: the added-mass part of C(nu) nu for the symmetric M_A is
+        // (-(m22 v + m23 r) r, m11 u r, (m22 - m11) u v + m23 u r).
+        let v = v1_like();
+        let nu = Vector3::new(2.0, -0.3, 0.02);
+        let (m11, m22, m23) = (3.0e5, 4.8e6, 9.12e6);
+        let expected_a = Vector3::new(
+            -(m22 * nu.y + m23 * nu.z) * nu.z,
+            m11 * nu.x * nu.z,
+            (m22 - m11) * nu.x * nu.y + m23 * nu.x * nu.z,
+        );
+        let rb = v.clone().with_added_mass_coriolis(false).coriolis(&nu);
+        assert_relative_eq!(v.coriolis(&nu) - rb, expected_a, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn rigid_part_matches_seed_eq_76_corrected() {
+        // physics.md: with a_x = udot - v r, a_y = vdot + u r,
+        //   m a_x - m y_G rdot - m x_G r^2 = X
+        //   m a_y + m x_G rdot - m y_G r^2 = Y
+        //   J_A rdot + m x_G a_y - m y_G a_x = N
+        let body = RigidBody::new(5.0, 0.7, -0.3, 2.0).unwrap();
+        let v = Vessel::new(body, AddedMass::zero())
+            .unwrap()
+            .with_force(crate::forces::BodyForce::new(1.0, -2.0, 0.5).unwrap());
+        let s = State::from([0.0, 0.0, 0.3, 1.2, -0.4, 0.9]);
+        let d = v.derivative(0.0, &s);
+        let (u, vv, r) = (s[3], s[4], s[5]);
+        let (ud, vd, rd) = (d[3], d[4], d[5]);
+        let (m, xg, yg, ja) = (5.0, 0.7, -0.3, body.j_a());
+        let (ax, ay) = (ud - vv * r, vd + u * r);
+        assert_relative_eq!(m * ax - m * yg * rd - m * xg * r * r, 1.0, epsilon = 1e-12);
+        assert_relative_eq!(m * ay + m * xg * rd - m * yg * r * r, -2.0, epsilon = 1e-12);
+        assert_relative_eq!(ja * rd + m * xg * ay - m * yg * ax, 0.5, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn rigid_inertial_g_matches_seed_eq_63() {
+        // physics.md: for the rigid body alone G = -m r^2 (x_G c - y_G s, x_G s + y_G c, 0);
+        // with no forces M_q qddot = -G.
+        let (m, xg, yg) = (5.0, 0.7, -0.3);
+        let v = Vessel::new(RigidBody::new(m, xg, yg, 2.0).unwrap(), AddedMass::zero()).unwrap();
+        let s = State::from([1.0, 2.0, 0.4, 1.2, -0.4, 0.9]);
+        let qdd = v.inertial_acceleration(0.0, &s);
+        let (sn, c) = s[2].sin_cos();
+        let r = s[5];
+        let g = Vector3::new(
+            -m * r * r * (xg * c - yg * sn),
+            -m * r * r * (xg * sn + yg * c),
+            0.0,
+        );
+        assert_relative_eq!(v.inertial_mass_matrix(s[2]) * qdd, -g, epsilon = 1e-12);
+    }
+
+    #[test]
+    fn total_mass_matrix_must_be_positive_definite() {
+        // An added mass whose negative eigenvalue passes as rounding relative to
+        // its huge scale, on a light body: M = M_RB + M_A is not positive definite.
+        let ma = AddedMass::symmetric_body(1e20, 1e20, 0.0, -1e5).unwrap();
+        let body = RigidBody::new(1.0, 0.0, 0.0, 1.0).unwrap();
+        let e = Vessel::new(body, ma).unwrap_err();
+        assert!(matches!(e, Error::NotPositiveDefinite { .. }));
+        assert!(e.to_string().starts_with("total mass matrix"), "{e}");
+    }
+}

@@ -51,6 +51,8 @@
 //! # Ok::<(), hydrobody::Error>(())
 //! ```
 #![warn(missing_docs)]
+// `!(x > 0.0)` is how this crate rejects NaN along with the values a rule excludes.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod added_mass;
 pub mod body;

@@ -59,12 +59,14 @@ pub mod body;
 pub mod error;
 pub mod forces;
 pub mod frame;
+pub mod integrate;
 pub mod vessel;
 
 pub use added_mass::{AddedMass, HydroDerivatives, SpheroidFactors};
 pub use body::RigidBody;
 pub use error::{Error, Result};
 pub use forces::{Force, ForceModel};
+pub use integrate::{integrate, Options, Solution, Status};
 pub use vessel::Vessel;
 
 /// The state `(x, y, phi, u, v, r)`: position of A (m), heading (rad), body

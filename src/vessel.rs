@@ -299,6 +299,13 @@ impl Vessel {
     }
 }
 
+impl crate::integrate::OdeSystem<6> for Vessel {
+    #[inline]
+    fn rhs(&self, t: f64, y: &State) -> State {
+        self.derivative(t, y)
+    }
+}
+
 /// `(-r p_y, r p_x, u p_y - v p_x)` with `p = K nu`: the Coriolis term of the
 /// kinetic energy `1/2 nu^T K nu` in body axes.
 #[inline]

@@ -1,0 +1,287 @@
+//! Adaptive Dormand-Prince 5(4) with the step control of Hairer's `DOPRI5`.
+//!
+//! The controller follows `DOPRI5` (Hairer, Norsett, Wanner, *Solving ODEs I*,
+//! sec. II.4 and the code's `DOPCOR`) rule for rule, so that step counts match
+//! the Fortran code:
+//!
+//! * error norm `err = sqrt(1/N sum (e_i / sk_i)^2)`, `sk_i = atol_i + rtol max(|y_i|, |y1_i|)`;
+//! * `fac = err^(0.2 - 0.75 beta) / err_old^beta / safety`, clipped to
+//!   `[1/10, 1/0.2]` (step ratio within `[0.2, 10]`), `h_new = h / fac`;
+//!   `beta = 0.04` (Lund stabilisation, a PI controller), safety 0.9;
+//! * accepted when `err <= 1`; then `err_old = max(err, 1e-4)`, and right after
+//!   a rejection the step may not grow;
+//! * rejected: `h_new = h / min(1/0.2, err^(0.2 - 0.75 beta) / safety)`;
+//! * the last step is stretched to `t_end` when `t + 1.01 h` would pass it;
+//! * initial step by `HINIT` (Hairer's algorithm, also scipy's
+//!   `select_initial_step`, there with RMS norms);
+//! * stiffness detection `h lambda > 3.25` on 15 checks.
+//!
+//! Beyond `DOPRI5`: a non-finite error estimate or state rejects the step
+//! (`h *= 0.2`), and a run whose steps keep failing that way stops as
+//! [`Status::Unstable`], naming the time and the component.
+
+use nalgebra::SVector;
+
+use super::events::Event;
+use super::options::{Checked, Options};
+use super::output::{Outcome, Recorder};
+use super::solution::{Counts, Segment, Status};
+use super::tableau::dopri5 as tb;
+use super::{first_non_finite, Finished, OdeSystem};
+
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 10.0;
+const BETA: f64 = 0.04;
+const ORDER: i32 = 5;
+
+/// `HINIT` of `DOPRI5`: `h0 = 0.01 |y|/|f|` (1e-6 if either is tiny), one
+/// explicit Euler step to estimate the second derivative, and
+/// `h = min(100 h0, (0.01 / max(|f'|, |f|))^(1/5), h_max)`, with the norms
+/// `sqrt(sum (v_i/sk_i)^2)`, `sk_i = atol_i + rtol |y_i|`.
+fn initial_step<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    f0: &SVector<f64, N>,
+    c: &Checked<N>,
+    h_max: f64,
+) -> f64 {
+    let sk = |i: usize| c.atol[i] + c.rtol * y[i].abs();
+    let (mut dnf, mut dny) = (0.0, 0.0);
+    for i in 0..N {
+        dnf += (f0[i] / sk(i)).powi(2);
+        dny += (y[i] / sk(i)).powi(2);
+    }
+    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+        1e-6
+    } else {
+        (dny / dnf).sqrt() * 0.01
+    };
+    h = h.min(h_max) * c.direction;
+    let f1 = sys.rhs(t + h, &(y + f0 * h));
+    let mut der2 = 0.0;
+    for i in 0..N {
+        der2 += ((f1[i] - f0[i]) / sk(i)).powi(2);
+    }
+    let der2 = der2.sqrt() / h;
+    let der12 = der2.abs().max(dnf.sqrt());
+    let h1 = if der12 <= 1e-15 {
+        (h.abs() * 1e-3).max(1e-6)
+    } else {
+        (0.01 / der12).powf(1.0 / f64::from(ORDER))
+    };
+    (100.0 * h.abs()).min(h1).min(h_max) * c.direction
+}
+
+/// Integrates with Dormand-Prince 5(4).
+pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    c: &Checked<N>,
+    y0: SVector<f64, N>,
+    options: &Options,
+    events: &[Event<'_, N>],
+) -> Finished<N> {
+    let stiffness_interval = options.stiffness_check_interval;
+    let stop_on_stiffness = options.stop_on_stiffness;
+    let d = c.direction;
+    let span = (c.t_end - c.t0).abs();
+    let h_max = c.max_step.min(span);
+    let mut counts = Counts::default();
+    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, 256) {
+        Ok(r) => r,
+        Err(msg) => return Finished::early(c, y0, Status::EventFailed, msg),
+    };
+    let interpolate = rec.needs_interpolant();
+    let (mut t, mut y) = (c.t0, y0);
+    let mut k = [SVector::<f64, N>::zeros(); 7];
+    k[0] = sys.rhs(t, &y);
+    counts.rhs_evaluations += 1;
+    let mut h = match c.first_step {
+        Some(h) => h * d,
+        None => {
+            counts.rhs_evaluations += 1;
+            initial_step(sys, t, &y, &k[0], c, h_max)
+        }
+    };
+    if !(h.abs() > 0.0) {
+        // A NaN derivative at t0 gives a NaN guess: start from the span and let
+        // the error test shrink it.
+        h = h_max * d;
+    }
+    let expo1 = 0.2 - BETA * 0.75;
+    let mut fac_old: f64 = 1e-4;
+    let mut reject = false;
+    let mut last = false;
+    // Consecutive rejections for a non-finite result, and where.
+    let mut non_finite: Option<(f64, usize)> = None;
+    let (mut iasti, mut nonsti) = (0usize, 0usize);
+    let mut stiffness_detected_at = None;
+    let mut status = Status::Success;
+    let mut message = String::from("reached the end of the span");
+    if span == 0.0 {
+        return Finished {
+            parts: rec.finish(),
+            status,
+            message,
+            counts,
+            stiffness_detected_at,
+        };
+    }
+    loop {
+        if counts.steps >= c.max_steps {
+            status = Status::MaxSteps;
+            message = format!(
+                "more than max_steps = {} steps needed; stopped at t = {t}",
+                c.max_steps
+            );
+            break;
+        }
+        if 0.1 * h.abs() <= t.abs() * f64::EPSILON {
+            (status, message) = match non_finite {
+                Some((t_bad, i)) => (
+                    Status::Unstable,
+                    format!(
+                        "state component {i} is non-finite in every step beyond t = {t_bad}; \
+                         the step size fell to {h:e}"
+                    ),
+                ),
+                None => (
+                    Status::StepTooSmall,
+                    format!("step size {h:e} too small at t = {t}"),
+                ),
+            };
+            break;
+        }
+        if (t + 1.01 * h - c.t_end) * d > 0.0 {
+            h = c.t_end - t;
+            last = true;
+        }
+        counts.steps += 1;
+        let y1 = stage(&y, h, &k, &[tb::A21], 1);
+        k[1] = sys.rhs(t + tb::C2 * h, &y1);
+        let y1 = stage(&y, h, &k, &tb::A3, 2);
+        k[2] = sys.rhs(t + tb::C3 * h, &y1);
+        let y1 = stage(&y, h, &k, &tb::A4, 3);
+        k[3] = sys.rhs(t + tb::C4 * h, &y1);
+        let y1 = stage(&y, h, &k, &tb::A5, 4);
+        k[4] = sys.rhs(t + tb::C5 * h, &y1);
+        let ysti = stage(&y, h, &k, &tb::A6, 5);
+        let t_ph = if last { c.t_end } else { t + h };
+        k[5] = sys.rhs(t_ph, &ysti);
+        let a7 = tb::A7;
+        let y1 = y + (k[0] * a7[0] + k[2] * a7[1] + k[3] * a7[2] + k[4] * a7[3] + k[5] * a7[4]) * h;
+        k[6] = sys.rhs(t_ph, &y1);
+        counts.rhs_evaluations += 6;
+        let e = tb::E;
+        let err_vec =
+            (k[0] * e[0] + k[2] * e[1] + k[3] * e[2] + k[4] * e[3] + k[5] * e[4] + k[6] * e[5]) * h;
+        let mut err = 0.0;
+        for i in 0..N {
+            let sk = c.atol[i] + c.rtol * y[i].abs().max(y1[i].abs());
+            err += (err_vec[i] / sk).powi(2);
+        }
+        let err = (err / N as f64).sqrt();
+        let bad = first_non_finite(&y1).or_else(|| first_non_finite(&k[6]));
+        if !err.is_finite() || bad.is_some() {
+            // Reject and shrink as far as one step may.
+            let i = bad.or_else(|| first_non_finite(&err_vec)).unwrap_or(0);
+            non_finite = Some((t, i));
+            counts.rejected += 1;
+            reject = true;
+            last = false;
+            h *= FAC_MIN;
+            continue;
+        }
+        let fac11 = err.powf(expo1);
+        let fac = (fac11 / fac_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+        let mut h_new = h / fac;
+        if err <= 1.0 {
+            non_finite = None;
+            fac_old = err.max(1e-4);
+            counts.accepted += 1;
+            if counts.accepted % stiffness_interval == 0 || iasti > 0 {
+                let stnum = (k[6] - k[5]).norm_squared();
+                let stden = (y1 - ysti).norm_squared();
+                let hlamb = if stden > 0.0 {
+                    h * (stnum / stden).sqrt()
+                } else {
+                    0.0
+                };
+                if hlamb.abs() > 3.25 {
+                    nonsti = 0;
+                    iasti += 1;
+                    if iasti == 15 && stiffness_detected_at.is_none() {
+                        stiffness_detected_at = Some(t);
+                        if stop_on_stiffness {
+                            status = Status::Stiff;
+                            message = format!("the problem seems to become stiff at t = {t}");
+                        }
+                    }
+                } else {
+                    nonsti += 1;
+                    if nonsti == 6 {
+                        iasti = 0;
+                    }
+                }
+            }
+            let seg = interpolate.then(|| Segment::dormand_prince(t, h, &y, &y1, &k));
+            let outcome = rec.step(t_ph, &y1, seg);
+            k[0] = k[6];
+            y = y1;
+            t = t_ph;
+            match outcome {
+                Outcome::Continue => {}
+                Outcome::Terminal => {
+                    status = Status::Event;
+                    message = "a terminal event occurred".into();
+                    break;
+                }
+                Outcome::EventFailed(msg) => {
+                    status = Status::EventFailed;
+                    message = msg;
+                    break;
+                }
+            }
+            if status == Status::Stiff || last {
+                break;
+            }
+            if h_new.abs() > h_max {
+                h_new = h_max * d;
+            }
+            if reject {
+                h_new = d * h_new.abs().min(h.abs());
+            }
+            reject = false;
+        } else {
+            h_new = h / (1.0 / FAC_MIN).min(fac11 / SAFETY);
+            reject = true;
+            counts.rejected += 1;
+            last = false;
+        }
+        h = h_new;
+    }
+    Finished {
+        parts: rec.finish(),
+        status,
+        message,
+        counts,
+        stiffness_detected_at,
+    }
+}
+
+/// `y + h sum_j a_j k_j` over the first `n` stages.
+#[inline(always)]
+fn stage<const N: usize>(
+    y: &SVector<f64, N>,
+    h: f64,
+    k: &[SVector<f64, N>; 7],
+    a: &[f64],
+    n: usize,
+) -> SVector<f64, N> {
+    let mut acc = k[0] * a[0];
+    for j in 1..n {
+        acc += k[j] * a[j];
+    }
+    y + acc * h
+}

@@ -1,0 +1,126 @@
+//! Integrators for any system `y' = f(t, y)` over a fixed-size state
+//! `SVector<f64, N>`: fixed-step RK4 and adaptive Dormand-Prince 5(4) with
+//! error control, dense output and events.
+//!
+//! The steppers know nothing of ships: they integrate any [`OdeSystem`]
+//! (a [`Vessel`](crate::Vessel) is one; so is any closure
+//! `Fn(f64, &SVector<f64, N>) -> SVector<f64, N>`).
+//!
+//! # Example
+//! ```
+//! use approx::assert_relative_eq;
+//! use hydrobody::integrate::{integrate, Options};
+//! use nalgebra::SVector;
+//! // y' = -y, y(0) = 1.
+//! let f = |_t: f64, y: &SVector<f64, 1>| -y;
+//! let sol = integrate(&f, (0.0, 2.0), SVector::<f64, 1>::new(1.0), &Options::rk45(1e-10, 1e-12), &[])?;
+//! assert_relative_eq!(sol.last().unwrap()[0], (-2.0f64).exp(), max_relative = 1e-9);
+//! # Ok::<(), hydrobody::Error>(())
+//! ```
+
+mod dopri;
+mod events;
+mod options;
+mod output;
+mod rk4;
+mod solution;
+pub mod tableau;
+
+use nalgebra::SVector;
+
+pub use events::{Direction, Event, EventFn};
+pub use options::{Atol, Method, Options};
+pub use solution::{Counts, DenseOutput, EventRecord, Solution, Status};
+
+use crate::error::Result;
+use options::Checked;
+use output::Parts;
+
+/// A system of ordinary differential equations `y' = f(t, y)`.
+pub trait OdeSystem<const N: usize> {
+    /// The derivative `f(t, y)`.
+    fn rhs(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
+}
+
+impl<F, const N: usize> OdeSystem<N> for F
+where
+    F: Fn(f64, &SVector<f64, N>) -> SVector<f64, N>,
+{
+    #[inline]
+    fn rhs(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
+        self(t, y)
+    }
+}
+
+/// Integrates `sys` from `y0` over `t_span = (t0, t_end)` (backward when
+/// `t_end < t0`) with the method and settings of `options`, locating the
+/// roots of `events`.
+///
+/// A run that fails (too many steps, a step too small, a state that stays
+/// non-finite) still returns `Ok`: its [`Solution::status`] says why, and its
+/// trajectory holds what was computed before, never a non-finite state.
+///
+/// # Errors
+/// Invalid options or a non-finite `y0`: [`Error`](crate::Error) naming the
+/// argument, its value and the rule.
+pub fn integrate<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t_span: (f64, f64),
+    y0: SVector<f64, N>,
+    options: &Options,
+    events: &[Event<'_, N>],
+) -> Result<Solution<N>> {
+    let c: Checked<N> = options::check(options, t_span, y0.as_slice())?;
+    let finished = match options.method {
+        Method::Rk4 => rk4::run(sys, &c, y0, options, events),
+        Method::Rk45 => dopri::run(sys, &c, y0, options, events),
+    };
+    Ok(finished.into_solution(c.warnings))
+}
+
+/// What a stepper hands back.
+pub(crate) struct Finished<const N: usize> {
+    pub parts: Parts<N>,
+    pub status: Status,
+    pub message: String,
+    pub counts: Counts,
+    pub stiffness_detected_at: Option<f64>,
+}
+
+impl<const N: usize> Finished<N> {
+    /// A run that stopped before its first step.
+    pub fn early(c: &Checked<N>, y0: SVector<f64, N>, status: Status, message: String) -> Self {
+        Self {
+            parts: Parts {
+                t: vec![c.t0],
+                y: vec![y0],
+                events: Vec::new(),
+                dense: None,
+            },
+            status,
+            message,
+            counts: Counts::default(),
+            stiffness_detected_at: None,
+        }
+    }
+
+    fn into_solution(self, warnings: Vec<String>) -> Solution<N> {
+        Solution {
+            t: self.parts.t,
+            y: self.parts.y,
+            status: self.status,
+            message: self.message,
+            counts: self.counts,
+            events: self.parts.events,
+            dense: self.parts.dense,
+            stiffness_detected_at: self.stiffness_detected_at,
+            warnings,
+        }
+    }
+}
+
+/// The index of the first non-finite component, if any.
+#[inline]
+pub(crate) fn first_non_finite<const N: usize>(v: &SVector<f64, N>) -> Option<usize> {
+    v.iter().position(|x| !x.is_finite())
+}

@@ -1,0 +1,273 @@
+//! Integrator options and their validation.
+
+use crate::error::{Error, Result};
+
+/// The integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Classic fixed-step 4th-order Runge-Kutta with step [`Options::dt`].
+    Rk4,
+    /// Adaptive Dormand-Prince 5(4) with error control ([`Options::rtol`], [`Options::atol`]).
+    #[default]
+    Rk45,
+}
+
+/// The absolute tolerance: one value for every component, or one per component.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Atol {
+    /// The same absolute tolerance for every component.
+    Scalar(f64),
+    /// One absolute tolerance per component (its length must equal the state's).
+    PerComponent(Vec<f64>),
+}
+
+impl Default for Atol {
+    fn default() -> Self {
+        Self::Scalar(1e-9)
+    }
+}
+
+/// Options of [`integrate`](super::integrate). `Options::default()` is RK45 at
+/// `rtol = 1e-6`, `atol = 1e-9`.
+///
+/// Defaults differ from `scipy.integrate.solve_ivp` (`rtol = 1e-3`,
+/// `atol = 1e-6`) on purpose: a ship's position is hundreds of metres, and
+/// scipy's defaults leave errors of metres over a manoeuvre.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// The method (default RK45).
+    pub method: Method,
+    /// RK4 step (s in time units); required for RK4, ignored by RK45.
+    pub dt: Option<f64>,
+    /// Relative tolerance (RK45), default 1e-6. Below `100 eps` it is raised to
+    /// `100 eps` with a warning in [`Solution::warnings`](super::Solution::warnings), as scipy does.
+    pub rtol: f64,
+    /// Absolute tolerance (RK45), default 1e-9, `>= 0`.
+    pub atol: Atol,
+    /// Largest step (RK45), default unbounded (the span), `> 0`.
+    pub max_step: f64,
+    /// First step (RK45); default chosen automatically (Hairer's algorithm). In `(0, |span|]`.
+    pub first_step: Option<f64>,
+    /// Largest number of steps, rejected ones included. Default 100000 for RK45,
+    /// unlimited for RK4 (whose count is known in advance).
+    pub max_steps: Option<usize>,
+    /// Output times, sorted in the direction of integration and inside the span.
+    /// `None`: every step is output. RK45 interpolates them on the dense
+    /// output (they never shorten a step); RK4 shortens the step that would
+    /// pass one, so each lands exactly.
+    pub t_eval: Option<Vec<f64>>,
+    /// Keep the dense output of every step, for [`Solution::sol`](super::Solution::sol).
+    pub dense_output: bool,
+    /// Stiffness detection (RK45), as in Hairer's DOPRI5: every
+    /// `stiffness_check_interval` accepted steps (default 1000), and on each of
+    /// the following steps while it keeps firing, the estimate `h lambda` is
+    /// compared with 3.25; 15 positive checks declare the problem stiff.
+    pub stiffness_check_interval: usize,
+    /// Stop with [`Status::Stiff`](super::Status::Stiff) when stiffness is
+    /// detected (default `false`: it is only reported).
+    pub stop_on_stiffness: bool,
+    /// Subintervals of each step on which event functions are sampled, so that
+    /// two roots inside one step are both found (default 4).
+    pub event_samples: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            method: Method::Rk45,
+            dt: None,
+            rtol: 1e-6,
+            atol: Atol::default(),
+            max_step: f64::INFINITY,
+            first_step: None,
+            max_steps: None,
+            t_eval: None,
+            dense_output: false,
+            stiffness_check_interval: 1000,
+            stop_on_stiffness: false,
+            event_samples: 4,
+        }
+    }
+}
+
+impl Options {
+    /// RK45 with the given tolerances.
+    #[must_use]
+    pub fn rk45(rtol: f64, atol: f64) -> Self {
+        Self {
+            rtol,
+            atol: Atol::Scalar(atol),
+            ..Self::default()
+        }
+    }
+
+    /// RK4 with step `dt`.
+    #[must_use]
+    pub fn rk4(dt: f64) -> Self {
+        Self {
+            method: Method::Rk4,
+            dt: Some(dt),
+            ..Self::default()
+        }
+    }
+
+    /// Output at these times (see [`Options::t_eval`]).
+    #[must_use]
+    pub fn with_t_eval(mut self, t_eval: Vec<f64>) -> Self {
+        self.t_eval = Some(t_eval);
+        self
+    }
+
+    /// Keep the dense output.
+    #[must_use]
+    pub fn with_dense_output(mut self) -> Self {
+        self.dense_output = true;
+        self
+    }
+}
+
+/// Options checked against the span and the state size, ready for a stepper.
+#[derive(Debug, Clone)]
+pub(crate) struct Checked<const N: usize> {
+    pub t0: f64,
+    pub t_end: f64,
+    /// `+1` forward, `-1` backward.
+    pub direction: f64,
+    pub rtol: f64,
+    pub atol: [f64; N],
+    pub max_step: f64,
+    pub first_step: Option<f64>,
+    pub max_steps: usize,
+    pub dt: f64,
+    pub warnings: Vec<String>,
+}
+
+fn invalid(field: &str, value: f64, rule: &'static str) -> Error {
+    Error::InvalidParameter {
+        field: field.into(),
+        value,
+        rule,
+    }
+}
+
+pub(crate) fn check<const N: usize>(
+    options: &Options,
+    t_span: (f64, f64),
+    y0: &[f64],
+) -> Result<Checked<N>> {
+    let (t0, t_end) = t_span;
+    if !t0.is_finite() {
+        return Err(invalid("t_span[0]", t0, "must be finite"));
+    }
+    if !t_end.is_finite() {
+        return Err(invalid("t_span[1]", t_end, "must be finite"));
+    }
+    crate::error::all_finite("state0", y0)?;
+    let direction = if t_end >= t0 { 1.0 } else { -1.0 };
+    let span = (t_end - t0).abs();
+    let mut warnings = Vec::new();
+
+    let mut rtol = options.rtol;
+    if !(rtol.is_finite() && rtol >= 0.0) {
+        return Err(invalid("rtol", rtol, "must be finite and >= 0"));
+    }
+    let floor = 100.0 * f64::EPSILON;
+    if options.method == Method::Rk45 && rtol < floor {
+        warnings.push(format!(
+            "rtol = {rtol} is below 100 eps; raised to {floor:e} (as scipy does)"
+        ));
+        rtol = floor;
+    }
+    let atol: [f64; N] = match &options.atol {
+        Atol::Scalar(a) => {
+            if !(a.is_finite() && *a >= 0.0) {
+                return Err(invalid("atol", *a, "must be finite and >= 0"));
+            }
+            [*a; N]
+        }
+        Atol::PerComponent(v) => {
+            if v.len() != N {
+                return Err(Error::WrongLength {
+                    field: "atol".into(),
+                    expected: format!("one value or {N} (one per component)"),
+                    got: v.len(),
+                });
+            }
+            let mut a = [0.0; N];
+            for (i, &x) in v.iter().enumerate() {
+                if !(x.is_finite() && x >= 0.0) {
+                    return Err(invalid(&format!("atol[{i}]"), x, "must be finite and >= 0"));
+                }
+                a[i] = x;
+            }
+            a
+        }
+    };
+    if !(options.max_step > 0.0) {
+        return Err(invalid("max_step", options.max_step, "must be > 0"));
+    }
+    if let Some(h) = options.first_step {
+        if !(h > 0.0 && h <= span) {
+            return Err(invalid(
+                "first_step",
+                h,
+                "must be in (0, |t_span[1] - t_span[0]|]",
+            ));
+        }
+    }
+    let dt = match (options.method, options.dt) {
+        (Method::Rk4, None) => {
+            return Err(Error::InvalidArgument {
+                field: "dt".into(),
+                reason: "required for method rk4".into(),
+            })
+        }
+        (Method::Rk4, Some(dt)) if !(dt.is_finite() && dt > 0.0) => {
+            return Err(invalid("dt", dt, "must be finite and > 0"))
+        }
+        (_, dt) => dt.unwrap_or(f64::NAN),
+    };
+    if let Some(te) = &options.t_eval {
+        for (i, &t) in te.iter().enumerate() {
+            if !t.is_finite() {
+                return Err(invalid(&format!("t_eval[{i}]"), t, "must be finite"));
+            }
+            if (t - t0) * direction < 0.0 || (t - t_end) * direction > 0.0 {
+                return Err(invalid(
+                    &format!("t_eval[{i}]"),
+                    t,
+                    "must lie within t_span",
+                ));
+            }
+            if i > 0 && (t - te[i - 1]) * direction <= 0.0 {
+                return Err(invalid(
+                    &format!("t_eval[{i}]"),
+                    t,
+                    "t_eval must be strictly sorted in the direction of integration",
+                ));
+            }
+        }
+    }
+    if options.event_samples == 0 {
+        return Err(invalid("event_samples", 0.0, "must be >= 1"));
+    }
+    if options.stiffness_check_interval == 0 {
+        return Err(invalid("stiffness_check_interval", 0.0, "must be >= 1"));
+    }
+    let max_steps = options.max_steps.unwrap_or(match options.method {
+        Method::Rk45 => 100_000,
+        Method::Rk4 => usize::MAX,
+    });
+    Ok(Checked {
+        t0,
+        t_end,
+        direction,
+        rtol,
+        atol,
+        max_step: options.max_step,
+        first_step: options.first_step,
+        max_steps,
+        dt,
+        warnings,
+    })
+}

@@ -1,0 +1,135 @@
+//! Fixed-step classic Runge-Kutta.
+
+use nalgebra::SVector;
+
+use super::events::Event;
+use super::options::{Checked, Options};
+use super::output::{Outcome, Recorder};
+use super::solution::{Counts, Segment, Status};
+use super::tableau::rk4::B;
+use super::{first_non_finite, Finished, OdeSystem};
+
+/// Steps closer than this fraction of `dt` to an output time land on it
+/// instead of leaving a sliver step.
+const LANDING: f64 = 1e-9;
+
+/// Integrates with RK4 on the grid `t0 + k dt` (in the direction of
+/// integration), landing exactly on every output time and on `t_end`.
+pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    c: &Checked<N>,
+    y0: SVector<f64, N>,
+    options: &Options,
+    events: &[Event<'_, N>],
+) -> Finished<N> {
+    let t_eval = options.t_eval.as_deref();
+    let d = c.direction;
+    let dt = c.dt;
+    let n_grid = ((c.t_end - c.t0).abs() / dt).ceil() as usize;
+    let mut counts = Counts::default();
+    let mut rec = match Recorder::new(
+        c.t0,
+        &y0,
+        d,
+        options,
+        events,
+        n_grid.saturating_add(1).min(1 << 24),
+    ) {
+        Ok(r) => r,
+        Err(msg) => return Finished::early(c, y0, Status::EventFailed, msg),
+    };
+    let interpolate = rec.needs_interpolant();
+    let (mut t, mut y) = (c.t0, y0);
+    let mut f = sys.rhs(t, &y);
+    counts.rhs_evaluations += 1;
+    // Index of the last grid point reached, and of the next output time.
+    let mut k: u64 = 0;
+    let mut next_out = t_eval.map_or(0, |te| {
+        te.iter().take_while(|&&x| (x - t) * d <= 0.0).count()
+    });
+    let mut status = Status::Success;
+    let mut message = String::from("reached the end of the span");
+    while (c.t_end - t) * d > 0.0 {
+        if counts.steps >= c.max_steps {
+            status = Status::MaxSteps;
+            message = format!(
+                "more than max_steps = {} steps needed; stopped at t = {t}",
+                c.max_steps
+            );
+            break;
+        }
+        let target = match t_eval {
+            Some(te) if next_out < te.len() => te[next_out],
+            _ => c.t_end,
+        };
+        let grid_next = c.t0 + (k + 1) as f64 * dt * d;
+        let gap = (target - grid_next) * d;
+        let t_new = if gap <= LANDING * dt {
+            if gap.abs() <= LANDING * dt {
+                k += 1;
+            }
+            target
+        } else {
+            k += 1;
+            grid_next
+        };
+        if (t_new - target) * d >= 0.0 && target != c.t_end {
+            next_out += 1;
+        }
+        let h = t_new - t;
+        let k1 = f;
+        let k2 = sys.rhs(t + 0.5 * h, &(y + k1 * (0.5 * h)));
+        let k3 = sys.rhs(t + 0.5 * h, &(y + k2 * (0.5 * h)));
+        let k4 = sys.rhs(t_new, &(y + k3 * h));
+        counts.rhs_evaluations += 3;
+        counts.steps += 1;
+        let y_new = y + (k1 * B[0] + k2 * B[1] + k3 * B[2] + k4 * B[3]) * h;
+        if let Some(i) = first_non_finite(&y_new) {
+            counts.rejected += 1;
+            status = Status::Unstable;
+            message = format!(
+                "state component {i} became {} in the step from t = {t} to t = {t_new}; \
+                 the run stops at t = {t}",
+                y_new[i]
+            );
+            break;
+        }
+        counts.accepted += 1;
+        let is_last = (c.t_end - t_new) * d <= 0.0;
+        let f_new = if interpolate || !is_last {
+            counts.rhs_evaluations += 1;
+            sys.rhs(t_new, &y_new)
+        } else {
+            f
+        };
+        let seg = interpolate.then_some(Segment::Hermite {
+            t_old: t,
+            h,
+            y0: y,
+            y1: y_new,
+            f0: f,
+            f1: f_new,
+        });
+        match rec.step(t_new, &y_new, seg) {
+            Outcome::Continue => {}
+            Outcome::Terminal => {
+                status = Status::Event;
+                message = "a terminal event occurred".into();
+                break;
+            }
+            Outcome::EventFailed(msg) => {
+                status = Status::EventFailed;
+                message = msg;
+                break;
+            }
+        }
+        (t, y, f) = (t_new, y_new, f_new);
+    }
+    Finished {
+        parts: rec.finish(),
+        status,
+        message,
+        counts,
+        stiffness_detected_at: None,
+    }
+}

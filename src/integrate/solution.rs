@@ -1,0 +1,236 @@
+//! What an integration returns: times, states, status, counts, events, and
+//! the dense output.
+
+use nalgebra::SVector;
+
+use super::tableau;
+
+/// How an integration ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Status {
+    /// Reached the end of the span.
+    Success,
+    /// Stopped by a terminal event.
+    Event,
+    /// Needed more than `max_steps` steps (rejected ones counted).
+    MaxSteps,
+    /// The step fell below the resolution of the time (`0.1 |h| <= |t| eps`).
+    StepTooSmall,
+    /// The state or its derivative stayed non-finite: the model blew up or a
+    /// force returned NaN. The message names the time and the component.
+    Unstable,
+    /// Stiffness was detected and the options asked to stop.
+    Stiff,
+    /// An event function returned a non-finite value.
+    EventFailed,
+}
+
+impl Status {
+    /// Whether the run reached its end (the span, or a terminal event).
+    #[must_use]
+    pub fn is_success(self) -> bool {
+        matches!(self, Self::Success | Self::Event)
+    }
+
+    /// A short lower-case name (`"success"`, `"event"`, `"max_steps"`, ...).
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Success => "success",
+            Self::Event => "event",
+            Self::MaxSteps => "max_steps",
+            Self::StepTooSmall => "step_too_small",
+            Self::Unstable => "unstable",
+            Self::Stiff => "stiff",
+            Self::EventFailed => "event_failed",
+        }
+    }
+}
+
+/// Work counters of a run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Counts {
+    /// Evaluations of the right-hand side.
+    pub rhs_evaluations: usize,
+    /// Steps attempted (accepted + rejected).
+    pub steps: usize,
+    /// Steps accepted.
+    pub accepted: usize,
+    /// Steps rejected by the error test, or for a non-finite result.
+    pub rejected: usize,
+}
+
+/// The record of one event function over a run.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct EventRecord<const N: usize> {
+    /// Times of the roots found (in the order of integration).
+    pub t: Vec<f64>,
+    /// States at those times.
+    pub y: Vec<SVector<f64, N>>,
+}
+
+/// One step's continuous extension.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) enum Segment<const N: usize> {
+    /// Dormand-Prince (Shampine 1986), 4th order: with `theta = (t - t_old)/h`,
+    /// `y = r1 + theta (r2 + (1-theta) (r3 + theta (r4 + (1-theta) r5)))`.
+    DormandPrince {
+        t_old: f64,
+        h: f64,
+        r: [SVector<f64, N>; 5],
+    },
+    /// Cubic Hermite from the states and derivatives at both ends (for RK4).
+    Hermite {
+        t_old: f64,
+        h: f64,
+        y0: SVector<f64, N>,
+        y1: SVector<f64, N>,
+        f0: SVector<f64, N>,
+        f1: SVector<f64, N>,
+    },
+}
+
+impl<const N: usize> Segment<N> {
+    /// Dormand-Prince coefficients of a step from `(t, y)` with stages `k[0..7]`
+    /// (`k[6]` the FSAL stage at the new point) to `y1`.
+    pub(crate) fn dormand_prince(
+        t_old: f64,
+        h: f64,
+        y: &SVector<f64, N>,
+        y1: &SVector<f64, N>,
+        k: &[SVector<f64, N>; 7],
+    ) -> Self {
+        let d = tableau::dopri5::D;
+        let ydiff = y1 - y;
+        let bspl = k[0] * h - ydiff;
+        let r4 = ydiff - k[6] * h - bspl;
+        let r5 =
+            (k[0] * d[0] + k[2] * d[1] + k[3] * d[2] + k[4] * d[3] + k[5] * d[4] + k[6] * d[5]) * h;
+        Self::DormandPrince {
+            t_old,
+            h,
+            r: [*y, ydiff, bspl, r4, r5],
+        }
+    }
+
+    pub(crate) fn t_old(&self) -> f64 {
+        match self {
+            Self::DormandPrince { t_old, .. } | Self::Hermite { t_old, .. } => *t_old,
+        }
+    }
+
+    pub(crate) fn t_new(&self) -> f64 {
+        match self {
+            Self::DormandPrince { t_old, h, .. } | Self::Hermite { t_old, h, .. } => t_old + h,
+        }
+    }
+
+    /// The interpolated state at `t`.
+    pub(crate) fn eval(&self, t: f64) -> SVector<f64, N> {
+        match self {
+            Self::DormandPrince { t_old, h, r } => {
+                let th = (t - t_old) / h;
+                let th1 = 1.0 - th;
+                r[0] + (r[1] + (r[2] + (r[3] + r[4] * th1) * th) * th1) * th
+            }
+            Self::Hermite {
+                t_old,
+                h,
+                y0,
+                y1,
+                f0,
+                f1,
+            } => {
+                let s = (t - t_old) / h;
+                let s2 = s * s;
+                let s3 = s2 * s;
+                let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+                let h10 = s3 - 2.0 * s2 + s;
+                let h01 = -2.0 * s3 + 3.0 * s2;
+                let h11 = s3 - s2;
+                y0 * h00 + f0 * (h10 * h) + y1 * h01 + f1 * (h11 * h)
+            }
+        }
+    }
+}
+
+/// The continuous solution over a whole run: evaluate it anywhere in the span.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DenseOutput<const N: usize> {
+    pub(crate) segments: Vec<Segment<N>>,
+    pub(crate) direction: f64,
+}
+
+impl<const N: usize> DenseOutput<N> {
+    /// The span covered, `(t_start, t_stop)`.
+    #[must_use]
+    pub fn span(&self) -> Option<(f64, f64)> {
+        Some((
+            self.segments.first()?.t_old(),
+            self.segments.last()?.t_new(),
+        ))
+    }
+
+    /// The state at `t`, or `None` outside the span covered. Interpolation is
+    /// 4th order for RK45 (Dormand-Prince's continuous extension) and 3rd order
+    /// (cubic Hermite) for RK4.
+    #[must_use]
+    pub fn eval(&self, t: f64) -> Option<SVector<f64, N>> {
+        let (a, b) = self.span()?;
+        let d = self.direction;
+        if !((t - a) * d >= 0.0 && (t - b) * d <= 0.0) {
+            return None;
+        }
+        // First segment whose end is at or past t.
+        let i = self
+            .segments
+            .partition_point(|s| (s.t_new() - t) * d < 0.0)
+            .min(self.segments.len() - 1);
+        Some(self.segments[i].eval(t))
+    }
+}
+
+/// The result of an integration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution<const N: usize> {
+    /// Output times.
+    pub t: Vec<f64>,
+    /// States at the output times.
+    pub y: Vec<SVector<f64, N>>,
+    /// How the run ended.
+    pub status: Status,
+    /// A readable account of the end; names the time and the component when
+    /// the run failed.
+    pub message: String,
+    /// Work counters.
+    pub counts: Counts,
+    /// One record per event function, in the order given.
+    pub events: Vec<EventRecord<N>>,
+    /// The dense output, when asked for.
+    pub dense: Option<DenseOutput<N>>,
+    /// The time at which stiffness was detected, if it was.
+    pub stiffness_detected_at: Option<f64>,
+    /// Warnings (for example a tolerance raised to its floor).
+    pub warnings: Vec<String>,
+}
+
+impl<const N: usize> Solution<N> {
+    /// Whether the run reached its end (the span or a terminal event).
+    #[must_use]
+    pub fn success(&self) -> bool {
+        self.status.is_success()
+    }
+
+    /// The dense output at `t` (`None` if it was not asked for or `t` is outside).
+    #[must_use]
+    pub fn sol(&self, t: f64) -> Option<SVector<f64, N>> {
+        self.dense.as_ref()?.eval(t)
+    }
+
+    /// The last output state.
+    #[must_use]
+    pub fn last(&self) -> Option<&SVector<f64, N>> {
+        self.y.last()
+    }
+}

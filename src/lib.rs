@@ -60,6 +60,8 @@ pub mod error;
 pub mod forces;
 pub mod frame;
 pub mod integrate;
+pub mod reference;
+pub mod simulate;
 pub mod vessel;
 
 pub use added_mass::{AddedMass, HydroDerivatives, SpheroidFactors};
@@ -67,6 +69,7 @@ pub use body::RigidBody;
 pub use error::{Error, Result};
 pub use forces::{Force, ForceModel};
 pub use integrate::{integrate, Options, Solution, Status};
+pub use simulate::{simulate, Trajectory};
 pub use vessel::Vessel;
 
 /// The state `(x, y, phi, u, v, r)`: position of A (m), heading (rad), body

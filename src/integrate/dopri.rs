@@ -142,7 +142,8 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
                 Some((t_bad, i)) => (
                     Status::Unstable,
                     format!(
-                        "state component {i} is non-finite in every step beyond t = {t_bad}; \
+                        "component {i} of the state or its derivative is non-finite in every step \
+                         beyond t = {t_bad}; \
                          the step size fell to {h:e}"
                     ),
                 ),
@@ -182,10 +183,16 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             err += (err_vec[i] / sk).powi(2);
         }
         let err = (err / N as f64).sqrt();
-        let bad = first_non_finite(&y1).or_else(|| first_non_finite(&k[6]));
+        // Diagnose by the first stage whose derivative is non-finite (that is
+        // where the model failed), else by the state.
+        let bad = k[1..]
+            .iter()
+            .find_map(first_non_finite)
+            .or_else(|| first_non_finite(&y1));
         if !err.is_finite() || bad.is_some() {
             // Reject and shrink as far as one step may.
             let i = bad.or_else(|| first_non_finite(&err_vec)).unwrap_or(0);
+            // (Unreachable without a NaN somewhere; index 0 is a placeholder.)
             non_finite = Some((t, i));
             counts.rejected += 1;
             reject = true;

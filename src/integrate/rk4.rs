@@ -84,13 +84,17 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         counts.rhs_evaluations += 3;
         counts.steps += 1;
         let y_new = y + (k1 * B[0] + k2 * B[1] + k3 * B[2] + k4 * B[3]) * h;
-        if let Some(i) = first_non_finite(&y_new) {
+        let bad = [k2, k3, k4]
+            .iter()
+            .find_map(first_non_finite)
+            .or_else(|| first_non_finite(&y_new));
+        if let Some(i) = bad {
             counts.rejected += 1;
             status = Status::Unstable;
             message = format!(
-                "state component {i} became {} in the step from t = {t} to t = {t_new}; \
-                 the run stops at t = {t}",
-                y_new[i]
+                "component {i} of the state or its derivative turned non-finite in the step \
+                 from t = {t} to t = {t_new}; \
+                 the run stops at t = {t}"
             );
             break;
         }

@@ -1,0 +1,53 @@
+//! Reference cases, shared by the examples, the benchmarks and the tests, so
+//! that figures can be set side by side.
+
+use nalgebra::Matrix3;
+
+use crate::forces::{BodyForce, LinearDamping, QuadraticDamping};
+use crate::{AddedMass, RigidBody, State, Vessel};
+
+/// The reference vessel "V1": a supply vessel about 76 m long.
+///
+/// | quantity | value |
+/// | --- | --- |
+/// | `m` | 6.0e6 kg |
+/// | `x_G, y_G` | 1.5 m, 0.2 m |
+/// | `J_G` | 2.166e9 kg m^2 |
+/// | `m11, m22, m23, m33` (`m12 = m13 = 0`) | 3.0e5 kg, 4.8e6 kg, 9.12e6 kg m, 1.386e9 kg m^2 |
+/// | linear damping `D` | `[[6.3e4, 0, 0], [0, 5.4e5, 1.0e6], [0, 1.0e6, 1.78e8]]` |
+/// | quadratic surge damping | `X = -2.0e4 |u| u` |
+/// | constant body force `(X, Y, N)` | (3.0e5 N, 2.0e4 N, 3.0e6 N m) |
+///
+/// With the constant force it settles into a steady turn.
+#[must_use]
+pub fn v1() -> Vessel {
+    v1_with_thrust(3.0e5, 3.0e6)
+}
+
+/// V1 with its constant surge force `X` (N) and yaw moment `N` (N m) replaced
+/// (the sway force stays 2.0e4 N): the parameters the batch workload W2 varies.
+///
+/// # Panics
+/// Never for finite `x` and `n`; a non-finite one panics, since this is a
+/// reference case and not an input path (use [`BodyForce::new`] for those).
+#[must_use]
+pub fn v1_with_thrust(x: f64, n: f64) -> Vessel {
+    let body = RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).expect("V1 body is valid");
+    let added = AddedMass::symmetric_body(3.0e5, 4.8e6, 9.12e6, 1.386e9).expect("V1 added mass");
+    let d = Matrix3::new(6.3e4, 0.0, 0.0, 0.0, 5.4e5, 1.0e6, 0.0, 1.0e6, 1.78e8);
+    Vessel::new(body, added)
+        .expect("V1 mass matrix is positive definite")
+        .with_force(LinearDamping::new(d).expect("finite"))
+        .with_force(QuadraticDamping::new(2.0e4, 0.0, 0.0).expect("valid"))
+        .with_force(BodyForce::new(x, 2.0e4, n).expect("finite force"))
+}
+
+/// The initial state of workload W1: at rest at the origin, heading 0,
+/// surging at 2 m/s.
+#[must_use]
+pub fn w1_initial_state() -> State {
+    State::from([0.0, 0.0, 0.0, 2.0, 0.0, 0.0])
+}
+
+/// The span of workload W1 (s).
+pub const W1_SPAN: (f64, f64) = (0.0, 600.0);

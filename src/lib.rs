@@ -64,6 +64,9 @@ pub mod reference;
 pub mod simulate;
 pub mod vessel;
 
+#[cfg(feature = "python")]
+mod python;
+
 pub use added_mass::{AddedMass, HydroDerivatives, SpheroidFactors};
 pub use body::RigidBody;
 pub use error::{Error, Result};

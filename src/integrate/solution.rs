@@ -33,6 +33,23 @@ impl Status {
         matches!(self, Self::Success | Self::Event)
     }
 
+    /// Every status, in order.
+    pub const ALL: [Status; 7] = [
+        Self::Success,
+        Self::Event,
+        Self::MaxSteps,
+        Self::StepTooSmall,
+        Self::Unstable,
+        Self::Stiff,
+        Self::EventFailed,
+    ];
+
+    /// The status of a [`Status::name`].
+    #[must_use]
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|s| s.name() == name)
+    }
+
     /// A short lower-case name (`"success"`, `"event"`, `"max_steps"`, ...).
     #[must_use]
     pub fn name(self) -> &'static str {
@@ -172,6 +189,76 @@ impl<const N: usize> DenseOutput<N> {
         ))
     }
 
+    /// The dense output as flat numbers, for serialisation: per step a tag
+    /// (0: Dormand-Prince, 1: Hermite), `t_old`, `h`, then the coefficients
+    /// (`5 N` numbers for Dormand-Prince; `y0, y1, f0, f1` for Hermite).
+    #[must_use]
+    pub fn to_flat(&self) -> Vec<f64> {
+        let mut out = vec![self.direction];
+        for s in &self.segments {
+            match s {
+                Segment::DormandPrince { t_old, h, r } => {
+                    out.extend([0.0, *t_old, *h]);
+                    r.iter().for_each(|v| out.extend(v.iter()));
+                }
+                Segment::Hermite {
+                    t_old,
+                    h,
+                    y0,
+                    y1,
+                    f0,
+                    f1,
+                } => {
+                    out.extend([1.0, *t_old, *h]);
+                    [y0, y1, f0, f1].iter().for_each(|v| out.extend(v.iter()));
+                }
+            }
+        }
+        out
+    }
+
+    /// The inverse of [`DenseOutput::to_flat`]; `None` if `flat` is not such a record.
+    #[must_use]
+    pub fn from_flat(flat: &[f64]) -> Option<Self> {
+        let (&direction, mut rest) = flat.split_first()?;
+        let mut segments = Vec::new();
+        let take = |rest: &mut &[f64]| -> Option<SVector<f64, N>> {
+            if rest.len() < N {
+                return None;
+            }
+            let (a, b) = rest.split_at(N);
+            *rest = b;
+            Some(SVector::from_column_slice(a))
+        };
+        while !rest.is_empty() {
+            let [tag, t_old, h] = *rest.get(..3)? else {
+                return None;
+            };
+            rest = &rest[3..];
+            let seg = if tag == 0.0 {
+                let mut r = [SVector::zeros(); 5];
+                for v in &mut r {
+                    *v = take(&mut rest)?;
+                }
+                Segment::DormandPrince { t_old, h, r }
+            } else {
+                Segment::Hermite {
+                    t_old,
+                    h,
+                    y0: take(&mut rest)?,
+                    y1: take(&mut rest)?,
+                    f0: take(&mut rest)?,
+                    f1: take(&mut rest)?,
+                }
+            };
+            segments.push(seg);
+        }
+        Some(Self {
+            segments,
+            direction,
+        })
+    }
+
     /// The state at `t`, or `None` outside the span covered. Interpolation is
     /// 4th order for RK45 (Dormand-Prince's continuous extension) and 3rd order
     /// (cubic Hermite) for RK4.
@@ -232,5 +319,43 @@ impl<const N: usize> Solution<N> {
     #[must_use]
     pub fn last(&self) -> Option<&SVector<f64, N>> {
         self.y.last()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn status_names_round_trip() {
+        for s in Status::ALL {
+            assert_eq!(Status::from_name(s.name()), Some(s));
+        }
+        assert_eq!(Status::from_name("nope"), None);
+    }
+
+    #[test]
+    fn dense_output_round_trips_through_flat_numbers() {
+        let v = |a: f64| SVector::<f64, 2>::new(a, -a);
+        let d = DenseOutput {
+            segments: vec![
+                Segment::DormandPrince {
+                    t_old: 0.0,
+                    h: 0.5,
+                    r: [v(1.0), v(2.0), v(3.0), v(4.0), v(5.0)],
+                },
+                Segment::Hermite {
+                    t_old: 0.5,
+                    h: 0.25,
+                    y0: v(1.0),
+                    y1: v(2.0),
+                    f0: v(3.0),
+                    f1: v(4.0),
+                },
+            ],
+            direction: 1.0,
+        };
+        assert_eq!(DenseOutput::from_flat(&d.to_flat()), Some(d.clone()));
+        assert_eq!(DenseOutput::<2>::from_flat(&d.to_flat()[..7]), None);
     }
 }

@@ -1,0 +1,52 @@
+"""hydrobody: planar motion of a rigid body in a fluid whose inertia matters.
+
+Surge, sway and yaw of ships, boats and underwater vehicles, with added mass,
+the Munk moment, force models and fast validated integrators, computed by a
+compiled Rust kernel.
+
+Conventions: the state is ``(x, y, phi, u, v, r)``: position of the
+reference point A in the inertial frame (m), heading (rad, counter-clockwise,
+not wrapped), surge and sway (m/s, body axes) and yaw rate (rad/s). Forces
+``(X, Y, N)`` are in body axes, ``N`` about A. SI units throughout.
+
+Example::
+
+    import hydrobody as hb
+    vessel = hb.reference_v1()
+    run = hb.simulate(vessel, [0, 0, 0, 2.0, 0, 0], (0.0, 600.0), rtol=1e-8, atol=1e-8)
+    run.x[-1], run.y[-1]
+"""
+
+from hydrobody._hydrobody import (
+    AddedMass,
+    BodyForce,
+    InertialForce,
+    LinearDamping,
+    QuadraticDamping,
+    RigidBody,
+    Spring,
+    Trajectory,
+    Vessel,
+    body_to_inertial,
+    inertial_to_body,
+    reference_v1,
+    rotation,
+    simulate,
+)
+
+__all__ = [
+    "AddedMass",
+    "BodyForce",
+    "InertialForce",
+    "LinearDamping",
+    "QuadraticDamping",
+    "RigidBody",
+    "Spring",
+    "Trajectory",
+    "Vessel",
+    "body_to_inertial",
+    "inertial_to_body",
+    "reference_v1",
+    "rotation",
+    "simulate",
+]

@@ -1,0 +1,147 @@
+//! Conversions between Python objects and kernel types, and the mapping of
+//! kernel errors to Python exceptions. No physics here.
+
+use nalgebra::{Matrix3, SVector, Vector3};
+use numpy::ndarray::Array2;
+use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLikeDyn, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+
+use crate::Error;
+
+impl From<Error> for PyErr {
+    /// Every kernel error is a `ValueError`: the input had the right type but
+    /// broke a rule. The message names the field, the value and the rule.
+    fn from(e: Error) -> Self {
+        PyValueError::new_err(e.to_string())
+    }
+}
+
+/// `obj` as a float64 array: its values (C order) and shape.
+/// A `TypeError` naming `name` when it is not numeric.
+pub fn array(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<f64>, Vec<usize>)> {
+    let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = obj.extract().map_err(|_| {
+        PyTypeError::new_err(format!(
+            "{name}: expected an array of numbers, got {}",
+            type_name(obj)
+        ))
+    })?;
+    let shape = arr.shape().to_vec();
+    let values = arr.as_array().iter().copied().collect();
+    Ok((values, shape))
+}
+
+fn type_name(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .name()
+        .map_or_else(|_| "an object".into(), |n| n.to_string())
+}
+
+fn shape_str(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        _ => format!(
+            "({})",
+            shape
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// A vector of exactly `N` finite numbers.
+pub fn vector<const N: usize>(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<SVector<f64, N>> {
+    let (v, shape) = array(obj, name)?;
+    if shape != [N] {
+        return Err(PyValueError::new_err(format!(
+            "{name}: expected shape ({N},), got {}",
+            shape_str(&shape)
+        )));
+    }
+    crate::error::all_finite(name, &v)?;
+    Ok(SVector::from_column_slice(&v))
+}
+
+/// A 3x3 matrix of finite numbers (rows first, as numpy writes it).
+pub fn matrix3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Matrix3<f64>> {
+    let (v, shape) = array(obj, name)?;
+    if shape != [3, 3] {
+        return Err(PyValueError::new_err(format!(
+            "{name}: expected shape (3, 3), got {}",
+            shape_str(&shape)
+        )));
+    }
+    for (k, x) in v.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(Error::InvalidParameter {
+                field: format!("{name}[{}][{}]", k / 3, k % 3),
+                value: *x,
+                rule: "must be finite",
+            }
+            .into());
+        }
+    }
+    Ok(Matrix3::from_row_slice(&v))
+}
+
+/// A 1-D array of finite numbers (any length).
+pub fn floats(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    let (v, shape) = array(obj, name)?;
+    if shape.len() > 1 {
+        return Err(PyValueError::new_err(format!(
+            "{name}: expected a 1-D array, got shape {}",
+            shape_str(&shape)
+        )));
+    }
+    crate::error::all_finite(name, &v)?;
+    Ok(v)
+}
+
+/// A 1-D numpy array.
+pub fn vec_to_py<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, v)
+}
+
+/// A 3-vector as a `(3,)` numpy array.
+pub fn vector3_to_py<'py>(py: Python<'py>, v: &Vector3<f64>) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, v.as_slice())
+}
+
+/// A 3x3 matrix as a C-ordered `(3, 3)` numpy array.
+pub fn matrix3_to_py<'py>(py: Python<'py>, m: &Matrix3<f64>) -> Bound<'py, PyArray2<f64>> {
+    let a = Array2::from_shape_fn((3, 3), |(i, j)| m[(i, j)]);
+    PyArray2::from_owned_array(py, a)
+}
+
+/// Rows of `N` numbers as a C-ordered `(n, N)` numpy array.
+pub fn rows_to_py<'py, const N: usize>(
+    py: Python<'py>,
+    rows: &[SVector<f64, N>],
+) -> Bound<'py, PyArray2<f64>> {
+    let a = Array2::from_shape_fn((rows.len(), N), |(i, j)| rows[i][j]);
+    PyArray2::from_owned_array(py, a)
+}
+
+/// A numpy array made read-only (so that views handed out cannot change it).
+pub fn read_only<'py, T>(arr: Bound<'py, T>) -> PyResult<Bound<'py, T>> {
+    arr.as_any().call_method1("setflags", (false,))?;
+    Ok(arr)
+}
+
+/// What `__getnewargs_ex__` returns: positional and keyword arguments of `__new__`.
+pub type NewArgs<'py> = (Bound<'py, PyTuple>, Bound<'py, PyDict>);
+
+/// `__getnewargs_ex__` for a constructor of keyword-only arguments.
+pub fn new_args<'py, V: IntoPyObject<'py> + Copy>(
+    py: Python<'py>,
+    kwargs: &[(&str, V)],
+) -> PyResult<NewArgs<'py>> {
+    let d = PyDict::new(py);
+    for (k, v) in kwargs {
+        d.set_item(k, *v)?;
+    }
+    Ok((PyTuple::empty(py), d))
+}

@@ -1,0 +1,106 @@
+//! The Python module `hydrobody._hydrobody`: a thin layer that converts
+//! arguments, calls the kernel and maps its errors. No formula lives here.
+
+mod body;
+mod convert;
+mod forces;
+mod simulate;
+mod vessel;
+
+use pyo3::prelude::*;
+
+/// hydrobody's compiled core. Use the curated API of the `hydrobody` package.
+#[pymodule]
+mod _hydrobody {
+    use numpy::{PyArray1, PyArray2};
+    use pyo3::prelude::*;
+
+    use super::convert::{matrix3_to_py, vector, vector3_to_py};
+
+    #[pymodule_export]
+    use super::body::{PyAddedMass, PyRigidBody};
+    #[pymodule_export]
+    use super::forces::{
+        PyBodyForce, PyInertialForce, PyLinearDamping, PyQuadraticDamping, PySpring,
+    };
+    #[pymodule_export]
+    use super::simulate::{_trajectory_from_parts, simulate, PyTrajectory};
+    #[pymodule_export]
+    use super::vessel::PyVessel;
+
+    /// The rotation B(phi) = [[c, -s, 0], [s, c, 0], [0, 0, 1]] (phi in rad), shape (3, 3).
+    #[pyfunction]
+    fn rotation(py: Python<'_>, phi: f64) -> Bound<'_, PyArray2<f64>> {
+        matrix3_to_py(py, &crate::frame::rotation(phi))
+    }
+
+    /// Body components to inertial components: B(phi) v, shape (3,).
+    #[pyfunction]
+    fn body_to_inertial<'py>(
+        py: Python<'py>,
+        phi: f64,
+        v: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        Ok(vector3_to_py(
+            py,
+            &crate::frame::body_to_inertial(phi, &vector(v, "v")?),
+        ))
+    }
+
+    /// Inertial components to body components: B(phi)^T v, shape (3,).
+    #[pyfunction]
+    fn inertial_to_body<'py>(
+        py: Python<'py>,
+        phi: f64,
+        v: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        Ok(vector3_to_py(
+            py,
+            &crate::frame::inertial_to_body(phi, &vector(v, "v")?),
+        ))
+    }
+
+    /// The reference vessel V1 (a 76 m supply vessel, with its damping and
+    /// constant thrust; see the README), optionally with another surge force
+    /// ``x`` (N) and yaw moment ``n`` (N m).
+    #[pyfunction]
+    #[pyo3(signature = (*, x = 3.0e5, n = 3.0e6))]
+    fn reference_v1(py: Python<'_>, x: f64, n: f64) -> PyResult<super::vessel::PyVessel> {
+        super::reference::v1(py, x, n)
+    }
+}
+
+mod reference {
+    use pyo3::prelude::*;
+    use pyo3::types::PyList;
+
+    use super::body::{PyAddedMass, PyRigidBody};
+    use super::forces::{PyBodyForce, PyLinearDamping, PyQuadraticDamping};
+    use super::vessel::PyVessel;
+    use crate::forces::Force;
+
+    /// V1 as Python objects, from the kernel's reference vessel.
+    pub fn v1(py: Python<'_>, x: f64, n: f64) -> PyResult<PyVessel> {
+        crate::error::finite("x", x)?;
+        crate::error::finite("n", n)?;
+        let v = crate::reference::v1_with_thrust(x, n);
+        let forces = PyList::empty(py);
+        for f in v.forces() {
+            match f {
+                Force::LinearDamping(d) => forces.append(Bound::new(py, PyLinearDamping(*d))?)?,
+                Force::QuadraticDamping(d) => {
+                    forces.append(Bound::new(py, PyQuadraticDamping(*d))?)?
+                }
+                Force::Body(b) => forces.append(Bound::new(py, PyBodyForce(*b))?)?,
+                _ => unreachable!("V1 has damping and a body force only"),
+            }
+        }
+        PyVessel::build(
+            py,
+            Bound::new(py, PyRigidBody(*v.body()))?,
+            Some(Bound::new(py, PyAddedMass(*v.added_mass()))?),
+            forces.as_any(),
+            true,
+        )
+    }
+}

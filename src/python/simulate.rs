@@ -1,0 +1,529 @@
+//! `simulate` and the `Trajectory` it returns.
+
+use std::cell::RefCell;
+
+use numpy::{PyArray1, PyArray2};
+use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyList, PySlice, PyTuple};
+
+use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
+use super::vessel::PyVessel;
+use crate::integrate::{Atol, Direction, Event, EventRecord, Method, Options, Solution, Status};
+use crate::simulate::{energy_along, work_of_forces};
+use crate::{State, Vessel};
+
+/// A Python event callable `g(t, state) -> float`, with the solve_ivp
+/// attributes `terminal` (bool, or the number of occurrences after which to
+/// stop) and `direction` (> 0 rising, < 0 falling, 0 both).
+struct PyEvent {
+    func: Py<PyAny>,
+    terminal: usize,
+    direction: Direction,
+    error: RefCell<Option<PyErr>>,
+}
+
+impl PyEvent {
+    fn new(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Self> {
+        if !obj.is_callable() {
+            return Err(PyTypeError::new_err(format!(
+                "events[{index}]: expected a callable g(t, state) -> float"
+            )));
+        }
+        let terminal = match obj.getattr_opt("terminal")? {
+            None => 0,
+            Some(t) => {
+                if let Ok(b) = t.cast::<pyo3::types::PyBool>() {
+                    usize::from(b.is_true())
+                } else {
+                    t.extract::<usize>().map_err(|_| {
+                        PyValueError::new_err(format!(
+                            "events[{index}].terminal: expected a bool or a count >= 0, got {}",
+                            t.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+                        ))
+                    })?
+                }
+            }
+        };
+        let direction = match obj.getattr_opt("direction")? {
+            None => Direction::Either,
+            Some(d) => {
+                let d: f64 = d.extract().map_err(|_| {
+                    PyTypeError::new_err(format!("events[{index}].direction: expected a number"))
+                })?;
+                if d > 0.0 {
+                    Direction::Rising
+                } else if d < 0.0 {
+                    Direction::Falling
+                } else {
+                    Direction::Either
+                }
+            }
+        };
+        Ok(Self {
+            func: obj.clone().unbind(),
+            terminal,
+            direction,
+            error: RefCell::new(None),
+        })
+    }
+
+    fn value(&self, t: f64, y: &State) -> f64 {
+        if self.error.borrow().is_some() {
+            return f64::NAN;
+        }
+        Python::attach(|py| {
+            let arr = PyArray1::from_slice(py, y.as_slice());
+            let r = self.func.bind(py).call1((t, arr)).and_then(|v| {
+                v.extract::<f64>().map_err(|_| {
+                    PyTypeError::new_err(format!(
+                        "event {} must return a number, got {}",
+                        self.func
+                            .bind(py)
+                            .repr()
+                            .map_or_else(|_| "?".into(), |r| r.to_string()),
+                        v.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+                    ))
+                })
+            });
+            r.unwrap_or_else(|e| {
+                self.error.borrow_mut().get_or_insert(e);
+                f64::NAN
+            })
+        })
+    }
+}
+
+fn method_from(name: &str) -> PyResult<Method> {
+    match name.to_ascii_lowercase().as_str() {
+        "rk45" | "dopri5" => Ok(Method::Rk45),
+        "rk4" => Ok(Method::Rk4),
+        _ => Err(PyValueError::new_err(format!(
+            "method = {name:?}: expected \"rk45\" or \"rk4\""
+        ))),
+    }
+}
+
+fn atol_from(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Atol> {
+    let Some(obj) = obj else {
+        return Ok(Atol::default());
+    };
+    if let Ok(a) = obj.extract::<f64>() {
+        return Ok(Atol::Scalar(a));
+    }
+    Ok(Atol::PerComponent(super::convert::array(obj, "atol")?.0))
+}
+
+fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
+    let v = floats(obj, name)?;
+    match v[..] {
+        [a, b] => Ok((a, b)),
+        _ => Err(PyValueError::new_err(format!(
+            "{name}: expected two numbers (t0, t_end), got {}",
+            v.len()
+        ))),
+    }
+}
+
+/// Integrates a vessel from ``state0`` over ``t_span = (t0, t_end)`` (s).
+///
+/// In the spirit of ``scipy.integrate.solve_ivp``: the same names, meanings
+/// and conventions (``t_eval``, ``events`` with ``terminal`` and
+/// ``direction`` attributes, ``dense_output``, ``rtol``, ``atol``,
+/// ``max_step``, ``first_step``). Differences from scipy:
+///
+/// * ``rtol`` defaults to 1e-6 and ``atol`` to 1e-9 (scipy: 1e-3, 1e-6): a
+///   ship's position is hundreds of metres, and scipy's defaults leave errors
+///   of metres over a manoeuvre.
+/// * ``method`` is ``"rk45"`` (Dormand-Prince 5(4) with the step control of
+///   Hairer's DOPRI5) or ``"rk4"`` (classic fixed step ``dt``, required).
+///   With RK4, ``t_eval`` times are real step ends (the step that would pass
+///   one is shortened).
+/// * ``max_steps`` (default 100000 for rk45, none for rk4) bounds the work;
+///   the run then ends with ``status == "max_steps"`` and its partial
+///   trajectory.
+/// * A state that turns non-finite ends the run with ``status ==
+///   "unstable"``, and the message names the time and the component; no NaN
+///   is ever returned as a result.
+/// * A terminal event may stop after N occurrences: ``terminal = N``.
+///
+/// The interpreter is released while the vessel integrates when all its
+/// forces are built-in models and there are no events.
+///
+/// Returns:
+///     Trajectory: times ``t`` (n,), states ``state`` (n, 6), status, counts,
+///     events, and ``sol(t)`` when ``dense_output=True``.
+///
+/// Raises:
+///     ValueError: an argument breaks its rule (the message names it).
+///     TypeError: an argument has the wrong type.
+///     Exception: whatever a force callable or event raised, unchanged.
+#[pyfunction]
+#[pyo3(signature = (vessel, state0, t_span, *, method = "rk45", t_eval = None, dt = None,
+                    rtol = 1e-6, atol = None, max_step = f64::INFINITY, first_step = None,
+                    max_steps = None, events = None, dense_output = false))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate(
+    py: Python<'_>,
+    vessel: Bound<'_, PyVessel>,
+    state0: &Bound<'_, PyAny>,
+    t_span: &Bound<'_, PyAny>,
+    method: &str,
+    t_eval: Option<&Bound<'_, PyAny>>,
+    dt: Option<f64>,
+    rtol: f64,
+    atol: Option<&Bound<'_, PyAny>>,
+    max_step: f64,
+    first_step: Option<f64>,
+    max_steps: Option<usize>,
+    events: Option<&Bound<'_, PyAny>>,
+    dense_output: bool,
+) -> PyResult<PyTrajectory> {
+    let state0: State = vector(state0, "state0")?;
+    let t_span = pair(t_span, "t_span")?;
+    let options = Options {
+        method: method_from(method)?,
+        dt,
+        rtol,
+        atol: atol_from(atol)?,
+        max_step,
+        first_step,
+        max_steps,
+        t_eval: t_eval.map(|t| floats(t, "t_eval")).transpose()?,
+        dense_output,
+        ..Options::default()
+    };
+    let py_events: Vec<PyEvent> = match events {
+        None => Vec::new(),
+        Some(e) if e.is_callable() => vec![PyEvent::new(e, 0)?],
+        Some(e) => e
+            .try_iter()?
+            .enumerate()
+            .map(|(i, ev)| PyEvent::new(&ev?, i))
+            .collect::<PyResult<_>>()?,
+    };
+    let events: Vec<Event<'_, 6>> = py_events
+        .iter()
+        .map(|e| {
+            Event::new(move |t, y: &State| e.value(t, y))
+                .direction(e.direction)
+                .terminal(e.terminal)
+        })
+        .collect();
+    let v = vessel.get();
+    v.clear_errors();
+    let sol = if v.has_callables() || !events.is_empty() {
+        crate::simulate(&v.vessel, state0, t_span, &options, &events)?
+    } else {
+        let model: &Vessel = &v.vessel;
+        py.detach(|| crate::simulate(model, state0, t_span, &options, &[]))?
+    };
+    if let Some(e) = v.take_error() {
+        return Err(e);
+    }
+    for e in &py_events {
+        if let Some(err) = e.error.borrow_mut().take() {
+            return Err(err);
+        }
+    }
+    for w in &sol.warnings {
+        PyErr::warn(
+            py,
+            &py.get_type::<PyUserWarning>(),
+            &std::ffi::CString::new(w.as_str())?,
+            1,
+        )?;
+    }
+    PyTrajectory::new(py, sol, vessel.unbind())
+}
+
+/// The result of ``simulate``.
+///
+/// Attributes:
+///     t: output times (s), shape (n,).
+///     state: states (x, y, phi, u, v, r), shape (n, 6), C-ordered float64,
+///         read-only; ``x, y, heading, u, v, r`` are views of its columns.
+///     status: ``"success"``, ``"event"`` (a terminal event), ``"max_steps"``,
+///         ``"step_too_small"``, ``"unstable"``, ``"stiff"``, ``"event_failed"``.
+///     success: True for ``"success"`` and ``"event"``.
+///     message: a readable account of the end.
+///     nfev, nsteps, naccepted, nrejected: work counters.
+///     t_events, state_events: per event, the times (k,) and states (k, 6).
+#[pyclass(frozen, module = "hydrobody._hydrobody", name = "Trajectory")]
+pub struct PyTrajectory {
+    sol: Solution<6>,
+    vessel: Py<PyVessel>,
+    t: Py<PyArray1<f64>>,
+    state: Py<PyArray2<f64>>,
+}
+
+impl PyTrajectory {
+    fn new(py: Python<'_>, sol: Solution<6>, vessel: Py<PyVessel>) -> PyResult<Self> {
+        let t = read_only(vec_to_py(py, &sol.t))?.unbind();
+        let state = read_only(rows_to_py(py, &sol.y))?.unbind();
+        Ok(Self {
+            sol,
+            vessel,
+            t,
+            state,
+        })
+    }
+
+    fn column<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyAny>> {
+        self.state
+            .bind(py)
+            .as_any()
+            .get_item((PySlice::full(py), i))
+    }
+}
+
+#[pymethods]
+impl PyTrajectory {
+    /// Output times (s), shape (n,).
+    #[getter]
+    fn t(&self, py: Python<'_>) -> Py<PyArray1<f64>> {
+        self.t.clone_ref(py)
+    }
+    /// States (x, y, phi, u, v, r), shape (n, 6).
+    #[getter]
+    fn state(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
+        self.state.clone_ref(py)
+    }
+    /// x (m): inertial position of A, view of state[:, 0].
+    #[getter]
+    fn x<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.column(py, 0)
+    }
+    /// y (m), view of state[:, 1].
+    #[getter]
+    fn y<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.column(py, 1)
+    }
+    /// Heading phi (rad, counter-clockwise, not wrapped), view of state[:, 2].
+    #[getter]
+    fn heading<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.column(py, 2)
+    }
+    /// Surge u (m/s), view of state[:, 3].
+    #[getter]
+    fn u<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.column(py, 3)
+    }
+    /// Sway v (m/s), view of state[:, 4].
+    #[getter]
+    fn v<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.column(py, 4)
+    }
+    /// Yaw rate r (rad/s), view of state[:, 5].
+    #[getter]
+    fn r<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.column(py, 5)
+    }
+    /// How the run ended (see the class docstring).
+    #[getter]
+    fn status(&self) -> &'static str {
+        self.sol.status.name()
+    }
+    /// True when the run reached its end or a terminal event.
+    #[getter]
+    fn success(&self) -> bool {
+        self.sol.success()
+    }
+    /// A readable account of the end.
+    #[getter]
+    fn message(&self) -> &str {
+        &self.sol.message
+    }
+    /// Right-hand-side evaluations.
+    #[getter]
+    fn nfev(&self) -> usize {
+        self.sol.counts.rhs_evaluations
+    }
+    /// Steps attempted.
+    #[getter]
+    fn nsteps(&self) -> usize {
+        self.sol.counts.steps
+    }
+    /// Steps accepted.
+    #[getter]
+    fn naccepted(&self) -> usize {
+        self.sol.counts.accepted
+    }
+    /// Steps rejected.
+    #[getter]
+    fn nrejected(&self) -> usize {
+        self.sol.counts.rejected
+    }
+    /// Time at which stiffness was detected (rk45), or None.
+    #[getter]
+    fn stiffness_detected_at(&self) -> Option<f64> {
+        self.sol.stiffness_detected_at
+    }
+    /// Per event: the times of its roots, shape (k,).
+    #[getter]
+    fn t_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        PyList::new(py, self.sol.events.iter().map(|e| vec_to_py(py, &e.t)))
+    }
+    /// Per event: the states at its roots, shape (k, 6).
+    #[getter]
+    fn state_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        PyList::new(py, self.sol.events.iter().map(|e| rows_to_py(py, &e.y)))
+    }
+    /// The vessel simulated.
+    #[getter]
+    fn vessel(&self, py: Python<'_>) -> Py<PyVessel> {
+        self.vessel.clone_ref(py)
+    }
+
+    /// The dense output: the state at time ``t`` (shape (6,)) or at each of an
+    /// array of times (shape (n, 6)). Needs ``dense_output=True``.
+    fn sol<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let dense = self.sol.dense.as_ref().ok_or_else(|| {
+            PyValueError::new_err("sol: the run was made without dense_output=True")
+        })?;
+        let at = |t: f64| {
+            dense.eval(t).ok_or_else(|| {
+                let (a, b) = dense.span().unwrap_or((f64::NAN, f64::NAN));
+                PyValueError::new_err(format!("sol: t = {t} is outside the run [{a}, {b}]"))
+            })
+        };
+        if let Ok(t) = t.extract::<f64>() {
+            return Ok(vec_to_py(py, at(t)?.as_slice()).into_any());
+        }
+        let times = floats(t, "t")?;
+        let rows = times.iter().map(|&t| at(t)).collect::<PyResult<Vec<_>>>()?;
+        Ok(rows_to_py(py, &rows).into_any())
+    }
+
+    /// The total energy E = 1/2 nu^T M nu + V(q) (J) at each output time, shape (n,).
+    fn energy<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_to_py(py, &energy_along(&self.vessel.get().vessel, &self.sol))
+    }
+
+    /// The inertial velocities (xdot, ydot, phidot) = B(phi) nu at each output
+    /// time, shape (n, 3).
+    fn inertial_velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let rows: Vec<nalgebra::Vector3<f64>> =
+            self.sol.y.iter().map(Vessel::inertial_velocity).collect();
+        rows_to_py(py, &rows)
+    }
+
+    /// The work (J) of the non-conservative forces over the run, the integral
+    /// of their power nu^T tau^nc by Gauss-Legendre quadrature on the dense
+    /// output. ``energy()[-1] - energy()[0] - work()`` is the energy-balance
+    /// residual. Needs ``dense_output=True``.
+    fn work(&self) -> PyResult<f64> {
+        let dense = self.sol.dense.as_ref().ok_or_else(|| {
+            PyValueError::new_err("work: the run was made without dense_output=True")
+        })?;
+        let v = self.vessel.get();
+        let w = work_of_forces(&v.vessel, dense);
+        match v.take_error() {
+            Some(e) => Err(e),
+            None => Ok(w),
+        }
+    }
+
+    fn __len__(&self) -> usize {
+        self.sol.t.len()
+    }
+
+    fn __eq__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<bool> {
+        Ok(self.sol == other.sol && self.vessel.bind(py).eq(other.vessel.bind(py))?)
+    }
+
+    fn __repr__(&self) -> String {
+        let (a, b) = (
+            self.sol.t.first().copied().unwrap_or(f64::NAN),
+            self.sol.t.last().copied().unwrap_or(f64::NAN),
+        );
+        format!(
+            "<Trajectory status={:?} n={} t=[{a}, {b}] nfev={}>",
+            self.sol.status.name(),
+            self.sol.t.len(),
+            self.sol.counts.rhs_evaluations
+        )
+    }
+
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let this = slf.get();
+        let s = &this.sol;
+        let flat = |rows: &[State]| {
+            rows.iter()
+                .flat_map(|r| r.iter().copied())
+                .collect::<Vec<f64>>()
+        };
+        let events: Vec<(Vec<f64>, Vec<f64>)> =
+            s.events.iter().map(|e| (e.t.clone(), flat(&e.y))).collect();
+        let c = s.counts;
+        let args = (
+            this.vessel.clone_ref(py),
+            s.t.clone(),
+            flat(&s.y),
+            s.status.name(),
+            s.message.clone(),
+            (c.rhs_evaluations, c.steps, c.accepted, c.rejected),
+            events,
+            s.dense.as_ref().map(crate::integrate::DenseOutput::to_flat),
+            s.stiffness_detected_at,
+            s.warnings.clone(),
+        );
+        let ctor = py
+            .import("hydrobody._hydrobody")?
+            .getattr("_trajectory_from_parts")?;
+        Ok((ctor, args.into_pyobject(py)?))
+    }
+}
+
+/// Rebuilds a Trajectory from the parts `__reduce__` gave (pickling only).
+#[pyfunction]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+pub fn _trajectory_from_parts(
+    py: Python<'_>,
+    vessel: Py<PyVessel>,
+    t: Vec<f64>,
+    y: Vec<f64>,
+    status: &str,
+    message: String,
+    counts: (usize, usize, usize, usize),
+    events: Vec<(Vec<f64>, Vec<f64>)>,
+    dense: Option<Vec<f64>>,
+    stiffness_detected_at: Option<f64>,
+    warnings: Vec<String>,
+) -> PyResult<PyTrajectory> {
+    let bad = || PyValueError::new_err("not a pickled hydrobody Trajectory");
+    let rows = |v: &[f64]| {
+        v.chunks_exact(6)
+            .map(State::from_column_slice)
+            .collect::<Vec<_>>()
+    };
+    let sol = Solution {
+        t,
+        y: rows(&y),
+        status: Status::from_name(status).ok_or_else(bad)?,
+        message,
+        counts: crate::integrate::Counts {
+            rhs_evaluations: counts.0,
+            steps: counts.1,
+            accepted: counts.2,
+            rejected: counts.3,
+        },
+        events: events
+            .iter()
+            .map(|(t, y)| EventRecord {
+                t: t.clone(),
+                y: rows(y),
+            })
+            .collect(),
+        dense: match dense {
+            None => None,
+            Some(d) => Some(crate::integrate::DenseOutput::from_flat(&d).ok_or_else(bad)?),
+        },
+        stiffness_detected_at,
+        warnings,
+    };
+    PyTrajectory::new(py, sol, vessel)
+}

@@ -1,0 +1,240 @@
+//! The Python `Vessel`: a rigid body, its added mass and its forces.
+
+use std::sync::Arc;
+
+use numpy::{PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList, PyTuple};
+
+use super::body::{PyAddedMass, PyRigidBody};
+use super::convert::{matrix3_to_py, vec_to_py, vector, vector3_to_py, NewArgs};
+use super::forces::{force_from_py, PyForce, PyForceFn};
+use crate::{AddedMass, State, Vessel};
+
+/// A rigid body with added mass and force models: the system hydrobody
+/// integrates.
+///
+/// Args:
+///     body: the RigidBody.
+///     added_mass: the AddedMass (default: none).
+///     forces: built-in force models and/or callables ``f(t, state) -> (X, Y, N)``
+///         in body axes (N, N, N m), summed. A callable's exception stops a
+///         simulation and is raised to the caller.
+///     added_mass_coriolis: include the added-mass Coriolis and centripetal
+///         terms C_A(nu) nu, the Munk moment among them (default True). Set
+///         False when your hydrodynamic derivatives already hold them (MMG).
+///
+/// The state is (x, y, phi, u, v, r): position of the reference point A (m),
+/// heading (rad, counter-clockwise), surge, sway (m/s) and yaw rate (rad/s).
+#[pyclass(frozen, module = "hydrobody._hydrobody", name = "Vessel")]
+pub struct PyVessel {
+    pub vessel: Vessel,
+    body: Py<PyRigidBody>,
+    added_mass: Py<PyAddedMass>,
+    forces: Py<PyTuple>,
+    callables: Vec<Arc<PyForceFn>>,
+}
+
+impl PyVessel {
+    /// Whether any force is a Python callable (the integration then needs the interpreter).
+    pub fn has_callables(&self) -> bool {
+        !self.callables.is_empty()
+    }
+
+    /// Clears the errors kept by the callables (before a run).
+    pub fn clear_errors(&self) {
+        for c in &self.callables {
+            let _ = c.take_error();
+        }
+    }
+
+    /// The first error a callable raised since the last check, if any.
+    pub fn take_error(&self) -> Option<PyErr> {
+        self.callables.iter().find_map(|c| c.take_error())
+    }
+
+    fn checked<T>(&self, value: T) -> PyResult<T> {
+        match self.take_error() {
+            Some(e) => Err(e),
+            None => Ok(value),
+        }
+    }
+
+    pub fn build(
+        py: Python<'_>,
+        body: Bound<'_, PyRigidBody>,
+        added_mass: Option<Bound<'_, PyAddedMass>>,
+        forces: &Bound<'_, PyAny>,
+        added_mass_coriolis: bool,
+    ) -> PyResult<Self> {
+        let added_mass = match added_mass {
+            Some(a) => a,
+            None => Bound::new(py, PyAddedMass(AddedMass::zero()))?,
+        };
+        let forces = PyTuple::new(py, forces.try_iter()?.collect::<PyResult<Vec<_>>>()?)?;
+        let mut vessel = Vessel::new(body.get().0, added_mass.get().0)?
+            .with_added_mass_coriolis(added_mass_coriolis);
+        let mut callables = Vec::new();
+        for (i, f) in forces.iter().enumerate() {
+            match force_from_py(&f, i)? {
+                PyForce::BuiltIn(f) => vessel = vessel.with_force(f),
+                PyForce::Callable(c) => {
+                    callables.push(Arc::clone(&c));
+                    vessel = vessel.with_force(crate::Force::Custom(c));
+                }
+            }
+        }
+        Ok(Self {
+            vessel,
+            body: body.unbind(),
+            added_mass: added_mass.unbind(),
+            forces: forces.unbind(),
+            callables,
+        })
+    }
+}
+
+#[pymethods]
+impl PyVessel {
+    #[new]
+    #[pyo3(signature = (*, body, added_mass = None, forces = None, added_mass_coriolis = true))]
+    fn new(
+        py: Python<'_>,
+        body: Bound<'_, PyRigidBody>,
+        added_mass: Option<Bound<'_, PyAddedMass>>,
+        forces: Option<Bound<'_, PyAny>>,
+        added_mass_coriolis: bool,
+    ) -> PyResult<Self> {
+        let forces = forces.unwrap_or_else(|| PyTuple::empty(py).into_any());
+        Self::build(py, body, added_mass, &forces, added_mass_coriolis)
+    }
+
+    /// The rigid body.
+    #[getter]
+    fn body(&self, py: Python<'_>) -> Py<PyRigidBody> {
+        self.body.clone_ref(py)
+    }
+    /// The added mass.
+    #[getter]
+    fn added_mass(&self, py: Python<'_>) -> Py<PyAddedMass> {
+        self.added_mass.clone_ref(py)
+    }
+    /// The force models, as given.
+    #[getter]
+    fn forces(&self, py: Python<'_>) -> Py<PyTuple> {
+        self.forces.clone_ref(py)
+    }
+    /// Whether C_A(nu) nu is in the equations.
+    #[getter]
+    fn added_mass_coriolis(&self) -> bool {
+        self.vessel.has_added_mass_coriolis()
+    }
+    /// The total mass matrix M = M_RB + M_A in body axes, shape (3, 3).
+    #[getter]
+    fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        matrix3_to_py(py, &self.vessel.mass_matrix())
+    }
+
+    /// The mass matrix in inertial coordinates, M_q(phi) = B M B^T, shape (3, 3).
+    fn inertial_mass_matrix<'py>(&self, py: Python<'py>, phi: f64) -> Bound<'py, PyArray2<f64>> {
+        matrix3_to_py(py, &self.vessel.inertial_mass_matrix(phi))
+    }
+
+    /// The time derivative of the state, body form: (B(phi) nu, M^-1 (tau - C(nu) nu)), shape (6,).
+    fn derivative<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        state: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let s: State = vector(state, "state")?;
+        let d = self.vessel.derivative(t, &s);
+        self.checked(vec_to_py(py, d.as_slice()))
+    }
+
+    /// The inertial accelerations (xddot, yddot, phiddot) from Lagrange's
+    /// equations in inertial coordinates, M_q qddot + G = B tau, shape (3,).
+    fn inertial_acceleration<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        state: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let s: State = vector(state, "state")?;
+        let a = self.vessel.inertial_acceleration(t, &s);
+        self.checked(vector3_to_py(py, &a))
+    }
+
+    /// The sum of the generalized forces tau = (X, Y, N) in body axes, shape (3,).
+    fn generalized_force<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        state: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let s: State = vector(state, "state")?;
+        let f = self.vessel.generalized_force(t, &s);
+        self.checked(vector3_to_py(py, &f))
+    }
+
+    /// Total energy E = 1/2 nu^T M nu + V(q) (J).
+    fn energy(&self, state: &Bound<'_, PyAny>) -> PyResult<f64> {
+        Ok(self.vessel.energy(&vector(state, "state")?))
+    }
+    /// Kinetic energy of body and fluid, 1/2 nu^T M nu (J).
+    fn kinetic_energy(&self, state: &Bound<'_, PyAny>) -> PyResult<f64> {
+        Ok(self.vessel.kinetic_energy(&vector(state, "state")?))
+    }
+    /// Potential energy V(q) of the conservative forces (J).
+    fn potential_energy(&self, state: &Bound<'_, PyAny>) -> PyResult<f64> {
+        Ok(self.vessel.potential_energy(&vector(state, "state")?))
+    }
+    /// Power of the non-conservative forces, nu^T tau^nc (W): dE/dt.
+    fn power(&self, t: f64, state: &Bound<'_, PyAny>) -> PyResult<f64> {
+        let p = self.vessel.power(t, &vector(state, "state")?);
+        self.checked(p)
+    }
+    /// Inertial linear impulse (P_X, P_Y) (kg m/s), shape (2,).
+    fn linear_impulse<'py>(
+        &self,
+        py: Python<'py>,
+        state: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (px, py_) = self.vessel.linear_impulse(&vector(state, "state")?);
+        Ok(vec_to_py(py, &[px, py_]))
+    }
+    /// Angular impulse about O, H_O = h + x P_Y - y P_X (kg m^2/s).
+    fn angular_impulse(&self, state: &Bound<'_, PyAny>) -> PyResult<f64> {
+        Ok(self.vessel.angular_impulse(&vector(state, "state")?))
+    }
+
+    fn __eq__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<bool> {
+        Ok(self.body.get() == other.body.get()
+            && self.added_mass.get() == other.added_mass.get()
+            && self.added_mass_coriolis() == other.added_mass_coriolis()
+            && self.forces.bind(py).eq(other.forces.bind(py))?)
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        Ok(format!(
+            "Vessel(body={}, added_mass={}, forces={}, added_mass_coriolis={})",
+            self.body.bind(py).repr()?,
+            self.added_mass.bind(py).repr()?,
+            PyList::new(py, self.forces.bind(py).iter())?.repr()?,
+            if self.added_mass_coriolis() {
+                "True"
+            } else {
+                "False"
+            }
+        ))
+    }
+
+    fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<NewArgs<'py>> {
+        let d = PyDict::new(py);
+        d.set_item("body", self.body.clone_ref(py))?;
+        d.set_item("added_mass", self.added_mass.clone_ref(py))?;
+        d.set_item("forces", PyList::new(py, self.forces.bind(py).iter())?)?;
+        d.set_item("added_mass_coriolis", self.added_mass_coriolis())?;
+        Ok((PyTuple::empty(py), d))
+    }
+}

@@ -61,6 +61,7 @@ pub mod forces;
 pub mod frame;
 pub mod integrate;
 pub mod reference;
+pub mod scenario;
 pub mod simulate;
 pub mod vessel;
 
@@ -72,6 +73,7 @@ pub use body::RigidBody;
 pub use error::{Error, Result};
 pub use forces::{Force, ForceModel};
 pub use integrate::{integrate, Options, Solution, Status};
+pub use scenario::Scenario;
 pub use simulate::{simulate, Trajectory};
 pub use vessel::Vessel;
 

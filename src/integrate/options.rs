@@ -124,6 +124,15 @@ impl Options {
         self.dense_output = true;
         self
     }
+
+    /// Checks these options against a span and a state size `N`, as an
+    /// integration would before its first step.
+    ///
+    /// # Errors
+    /// The error the integration would return.
+    pub fn validate<const N: usize>(&self, t_span: (f64, f64)) -> Result<()> {
+        check::<N>(self, t_span, &[0.0; N]).map(|_| ())
+    }
 }
 
 /// Options checked against the span and the state size, ready for a stepper.

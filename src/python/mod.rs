@@ -4,6 +4,7 @@
 mod body;
 mod convert;
 mod forces;
+mod scenario;
 mod simulate;
 mod vessel;
 
@@ -23,6 +24,8 @@ mod _hydrobody {
     use super::forces::{
         PyBodyForce, PyInertialForce, PyLinearDamping, PyQuadraticDamping, PySpring,
     };
+    #[pymodule_export]
+    use super::scenario::PyScenario;
     #[pymodule_export]
     use super::simulate::{_trajectory_from_parts, simulate, PyTrajectory};
     #[pymodule_export]
@@ -66,41 +69,8 @@ mod _hydrobody {
     #[pyfunction]
     #[pyo3(signature = (*, x = 3.0e5, n = 3.0e6))]
     fn reference_v1(py: Python<'_>, x: f64, n: f64) -> PyResult<super::vessel::PyVessel> {
-        super::reference::v1(py, x, n)
-    }
-}
-
-mod reference {
-    use pyo3::prelude::*;
-    use pyo3::types::PyList;
-
-    use super::body::{PyAddedMass, PyRigidBody};
-    use super::forces::{PyBodyForce, PyLinearDamping, PyQuadraticDamping};
-    use super::vessel::PyVessel;
-    use crate::forces::Force;
-
-    /// V1 as Python objects, from the kernel's reference vessel.
-    pub fn v1(py: Python<'_>, x: f64, n: f64) -> PyResult<PyVessel> {
         crate::error::finite("x", x)?;
         crate::error::finite("n", n)?;
-        let v = crate::reference::v1_with_thrust(x, n);
-        let forces = PyList::empty(py);
-        for f in v.forces() {
-            match f {
-                Force::LinearDamping(d) => forces.append(Bound::new(py, PyLinearDamping(*d))?)?,
-                Force::QuadraticDamping(d) => {
-                    forces.append(Bound::new(py, PyQuadraticDamping(*d))?)?
-                }
-                Force::Body(b) => forces.append(Bound::new(py, PyBodyForce(*b))?)?,
-                _ => unreachable!("V1 has damping and a body force only"),
-            }
-        }
-        PyVessel::build(
-            py,
-            Bound::new(py, PyRigidBody(*v.body()))?,
-            Some(Bound::new(py, PyAddedMass(*v.added_mass()))?),
-            forces.as_any(),
-            true,
-        )
+        super::scenario::vessel_to_py(py, &crate::reference::v1_with_thrust(x, n))
     }
 }

@@ -258,6 +258,16 @@ pub struct PyTrajectory {
 }
 
 impl PyTrajectory {
+    /// Wraps a kernel solution of `vessel`.
+    pub fn from_solution(py: Python<'_>, sol: Solution<6>, vessel: Py<PyVessel>) -> PyResult<Self> {
+        Self::new(py, sol, vessel)
+    }
+
+    /// The kernel solution.
+    pub fn solution(&self) -> &Solution<6> {
+        &self.sol
+    }
+
     fn new(py: Python<'_>, sol: Solution<6>, vessel: Py<PyVessel>) -> PyResult<Self> {
         let t = read_only(vec_to_py(py, &sol.t))?.unbind();
         let state = read_only(rows_to_py(py, &sol.y))?.unbind();

@@ -1,0 +1,625 @@
+//! Scenario files: a vessel, its forces, the initial state, the time span,
+//! the integrator and the outputs, in TOML (SI units; angles in rad, or in
+//! degrees through `*_deg` keys). Unknown keys are rejected, and every error
+//! names the key path.
+//!
+//! ```toml
+//! [body]
+//! mass = 6.0e6          # kg
+//! x_g = 1.5             # m, CG ahead of the reference point
+//! y_g = 0.2             # m
+//! j_g = 2.166e9         # kg m^2, about the CG
+//!
+//! [added_mass]          # entries, or derivatives = { x_udot = ..., ... },
+//! m11 = 3.0e5           # or shape = { kind = "ellipse", a = .., b = .., rho = .., span = .. }
+//! m22 = 4.8e6
+//! m23 = 9.12e6
+//! m33 = 1.386e9
+//!
+//! [[forces]]
+//! type = "linear_damping"
+//! d = [[6.3e4, 0, 0], [0, 5.4e5, 1.0e6], [0, 1.0e6, 1.78e8]]
+//!
+//! [[forces]]
+//! type = "body_force"
+//! x = 3.0e5
+//!
+//! [initial]
+//! u = 2.0               # m/s; also x, y, heading | heading_deg, v, r | r_deg
+//!
+//! [time]
+//! end = 600.0           # s; start = 0 by default
+//!
+//! [integrator]
+//! method = "rk45"       # or "rk4" with dt
+//! rtol = 1e-8
+//! atol = 1e-8
+//!
+//! [output]
+//! interval = 1.0        # s between output samples; every step if absent
+//! ```
+
+use serde::Deserialize;
+
+use crate::error::{Error, Result};
+use crate::forces::{BodyForce, Force, InertialForce, LinearDamping, QuadraticDamping, Spring};
+use crate::integrate::{Atol, Method, Options, Status};
+use crate::simulate::{simulate, work_of_forces, Trajectory};
+use crate::{AddedMass, HydroDerivatives, RigidBody, State, Vessel};
+
+/// A scenario as read from TOML, before validation.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    #[serde(default)]
+    name: Option<String>,
+    body: BodySpec,
+    #[serde(default)]
+    added_mass: Option<AddedMassSpec>,
+    #[serde(default = "yes")]
+    added_mass_coriolis: bool,
+    #[serde(default)]
+    forces: Vec<ForceSpec>,
+    #[serde(default)]
+    initial: InitialSpec,
+    time: TimeSpec,
+    #[serde(default)]
+    integrator: IntegratorSpec,
+    #[serde(default)]
+    output: OutputSpec,
+}
+
+fn yes() -> bool {
+    true
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct BodySpec {
+    mass: f64,
+    #[serde(default)]
+    x_g: f64,
+    #[serde(default)]
+    y_g: f64,
+    j_g: f64,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AddedMassSpec {
+    #[serde(default)]
+    m11: Option<f64>,
+    #[serde(default)]
+    m12: Option<f64>,
+    #[serde(default)]
+    m13: Option<f64>,
+    #[serde(default)]
+    m22: Option<f64>,
+    #[serde(default)]
+    m23: Option<f64>,
+    #[serde(default)]
+    m33: Option<f64>,
+    #[serde(default)]
+    derivatives: Option<HydroDerivatives>,
+    #[serde(default)]
+    shape: Option<ShapeSpec>,
+    /// Body coordinates (m) of the point the matrix is given about; it is
+    /// moved to the reference point A.
+    #[serde(default)]
+    about: Option<[f64; 2]>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+enum ShapeSpec {
+    Ellipse {
+        a: f64,
+        b: f64,
+        rho: f64,
+        #[serde(default = "one")]
+        span: f64,
+    },
+    Circle {
+        radius: f64,
+        rho: f64,
+        #[serde(default = "one")]
+        span: f64,
+    },
+    FlatPlate {
+        half_chord: f64,
+        rho: f64,
+        #[serde(default = "one")]
+        span: f64,
+    },
+    ProlateSpheroid {
+        a: f64,
+        b: f64,
+        rho: f64,
+    },
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+enum ForceSpec {
+    LinearDamping {
+        d: [[f64; 3]; 3],
+    },
+    QuadraticDamping {
+        #[serde(default)]
+        d_u: f64,
+        #[serde(default)]
+        d_v: f64,
+        #[serde(default)]
+        d_r: f64,
+    },
+    BodyForce {
+        #[serde(default)]
+        x: f64,
+        #[serde(default)]
+        y: f64,
+        #[serde(default)]
+        n: f64,
+    },
+    InertialForce {
+        #[serde(default)]
+        f_x: f64,
+        #[serde(default)]
+        f_y: f64,
+        #[serde(default)]
+        x_p: f64,
+        #[serde(default)]
+        y_p: f64,
+    },
+    Spring {
+        point: [f64; 2],
+        anchor: [f64; 2],
+        stiffness: f64,
+        #[serde(default)]
+        rest_length: f64,
+        #[serde(default)]
+        tension_only: bool,
+    },
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct InitialSpec {
+    #[serde(default)]
+    x: f64,
+    #[serde(default)]
+    y: f64,
+    heading: Option<f64>,
+    heading_deg: Option<f64>,
+    #[serde(default)]
+    u: f64,
+    #[serde(default)]
+    v: f64,
+    r: Option<f64>,
+    r_deg: Option<f64>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TimeSpec {
+    #[serde(default)]
+    start: f64,
+    end: f64,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct IntegratorSpec {
+    #[serde(default = "rk45")]
+    method: String,
+    dt: Option<f64>,
+    rtol: Option<f64>,
+    atol: Option<f64>,
+    max_step: Option<f64>,
+    first_step: Option<f64>,
+    max_steps: Option<usize>,
+}
+
+fn rk45() -> String {
+    "rk45".into()
+}
+
+impl Default for IntegratorSpec {
+    fn default() -> Self {
+        Self {
+            method: rk45(),
+            dt: None,
+            rtol: None,
+            atol: None,
+            max_step: None,
+            first_step: None,
+            max_steps: None,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct OutputSpec {
+    interval: Option<f64>,
+    /// Hull length and beam (m) for drawings of the track.
+    hull_length: Option<f64>,
+    hull_beam: Option<f64>,
+}
+
+/// The default scenario, vessel V1 in workload W1 (a 600 s turn), as TOML.
+pub const DEFAULT_SCENARIO: &str = include_str!("scenarios/v1_w1.toml");
+
+/// A validated scenario: a vessel, an initial state, a span and integrator
+/// options, ready to run.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// A name for reports (the file's `name`, if any).
+    pub name: Option<String>,
+    /// The vessel.
+    pub vessel: Vessel,
+    /// The initial state `(x, y, phi, u, v, r)`.
+    pub state0: State,
+    /// The time span (s).
+    pub t_span: (f64, f64),
+    /// Integrator options (with `t_eval` from the output interval).
+    pub options: Options,
+    /// Hull length and beam (m) for drawings, if given.
+    pub hull: Option<(f64, f64)>,
+}
+
+fn at(path: &str, e: Error) -> Error {
+    Error::Scenario(format!("{path}: {e}"))
+}
+
+fn both(path: &str, a: &str, b: &str) -> Error {
+    Error::Scenario(format!("{path}: give either {a} or {b}, not both"))
+}
+
+impl Scenario {
+    /// Parses and validates a scenario from TOML text.
+    ///
+    /// # Errors
+    /// [`Error::Scenario`] naming the key path: a syntax error, an unknown key,
+    /// a value of the wrong type, or a value that breaks its rule.
+    pub fn from_toml(text: &str) -> Result<Self> {
+        let de = toml::Deserializer::parse(text).map_err(|e| Error::Scenario(e.to_string()))?;
+        let file: File = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            Error::Scenario(format!("{path}: {}", e.into_inner().message()))
+        })?;
+        Self::from_file(file)
+    }
+
+    fn from_file(f: File) -> Result<Self> {
+        let b = &f.body;
+        let body = RigidBody::new(b.mass, b.x_g, b.y_g, b.j_g).map_err(|e| at("body", e))?;
+        let added = match &f.added_mass {
+            None => AddedMass::zero(),
+            Some(a) => added_mass(a)?,
+        };
+        let mut vessel = Vessel::new(body, added)
+            .map_err(|e| at("added_mass", e))?
+            .with_added_mass_coriolis(f.added_mass_coriolis);
+        for (i, spec) in f.forces.iter().enumerate() {
+            vessel = vessel.with_force(force(spec).map_err(|e| at(&format!("forces[{i}]"), e))?);
+        }
+        let s = &f.initial;
+        let heading = match (s.heading, s.heading_deg) {
+            (Some(_), Some(_)) => return Err(both("initial", "heading", "heading_deg")),
+            (h, d) => h.or(d.map(f64::to_radians)).unwrap_or(0.0),
+        };
+        let r = match (s.r, s.r_deg) {
+            (Some(_), Some(_)) => return Err(both("initial", "r", "r_deg")),
+            (r, d) => r.or(d.map(f64::to_radians)).unwrap_or(0.0),
+        };
+        let state0 = State::from([s.x, s.y, heading, s.u, s.v, r]);
+        Vessel::check_state(&state0).map_err(|e| at("initial", e))?;
+        let t_span = (f.time.start, f.time.end);
+        let options = options(&f.integrator, &f.output, t_span)?;
+        options
+            .validate::<6>(t_span)
+            .map_err(|e| at("integrator", e))?;
+        let hull = match (f.output.hull_length, f.output.hull_beam) {
+            (Some(l), Some(w)) => Some((
+                crate::error::positive("hull_length", l).map_err(|e| at("output", e))?,
+                crate::error::positive("hull_beam", w).map_err(|e| at("output", e))?,
+            )),
+            (None, None) => None,
+            _ => {
+                return Err(Error::Scenario(
+                    "output: give hull_length and hull_beam together".into(),
+                ))
+            }
+        };
+        Ok(Self {
+            name: f.name,
+            vessel,
+            state0,
+            t_span,
+            options,
+            hull,
+        })
+    }
+
+    /// The default scenario, [`DEFAULT_SCENARIO`].
+    ///
+    /// # Panics
+    /// Never: the file shipped is valid (a test holds it to that).
+    #[must_use]
+    pub fn default_scenario() -> Self {
+        Self::from_toml(DEFAULT_SCENARIO).expect("the default scenario is valid")
+    }
+
+    /// Runs the scenario (with dense output, for the energy balance).
+    ///
+    /// # Errors
+    /// As [`simulate`].
+    pub fn run(&self) -> Result<Trajectory> {
+        let mut o = self.options.clone();
+        o.dense_output = true;
+        simulate(&self.vessel, self.state0, self.t_span, &o, &[])
+    }
+}
+
+fn added_mass(a: &AddedMassSpec) -> Result<AddedMass> {
+    let entries = [a.m11, a.m12, a.m13, a.m22, a.m23, a.m33];
+    let given = usize::from(entries.iter().any(Option::is_some))
+        + usize::from(a.derivatives.is_some())
+        + usize::from(a.shape.is_some());
+    if given > 1 {
+        return Err(Error::Scenario(
+            "added_mass: give its entries (m11 ...), derivatives or a shape, only one of them"
+                .into(),
+        ));
+    }
+    let m = if let Some(d) = &a.derivatives {
+        AddedMass::from_derivatives(d).map_err(|e| at("added_mass.derivatives", e))?
+    } else if let Some(s) = &a.shape {
+        match *s {
+            ShapeSpec::Ellipse { a, b, rho, span } => AddedMass::ellipse(a, b, rho, span),
+            ShapeSpec::Circle { radius, rho, span } => AddedMass::circle(radius, rho, span),
+            ShapeSpec::FlatPlate {
+                half_chord,
+                rho,
+                span,
+            } => AddedMass::flat_plate(half_chord, rho, span),
+            ShapeSpec::ProlateSpheroid { a, b, rho } => AddedMass::prolate_spheroid(a, b, rho),
+        }
+        .map_err(|e| at("added_mass.shape", e))?
+    } else {
+        let [m11, m12, m13, m22, m23, m33] = entries.map(|v| v.unwrap_or(0.0));
+        AddedMass::new(m11, m12, m13, m22, m23, m33).map_err(|e| at("added_mass", e))?
+    };
+    match a.about {
+        None => Ok(m),
+        Some([x, y]) => m.shifted(x, y).map_err(|e| at("added_mass.about", e)),
+    }
+}
+
+fn force(s: &ForceSpec) -> Result<Force> {
+    Ok(match *s {
+        ForceSpec::LinearDamping { d } => {
+            LinearDamping::new(nalgebra::Matrix3::from_fn(|i, j| d[i][j]))?.into()
+        }
+        ForceSpec::QuadraticDamping { d_u, d_v, d_r } => {
+            QuadraticDamping::new(d_u, d_v, d_r)?.into()
+        }
+        ForceSpec::BodyForce { x, y, n } => BodyForce::new(x, y, n)?.into(),
+        ForceSpec::InertialForce { f_x, f_y, x_p, y_p } => {
+            InertialForce::new(f_x, f_y, x_p, y_p)?.into()
+        }
+        ForceSpec::Spring {
+            point,
+            anchor,
+            stiffness,
+            rest_length,
+            tension_only,
+        } => Spring::new(
+            (point[0], point[1]),
+            (anchor[0], anchor[1]),
+            stiffness,
+            rest_length,
+        )?
+        .tension_only(tension_only)
+        .into(),
+    })
+}
+
+fn options(i: &IntegratorSpec, o: &OutputSpec, t_span: (f64, f64)) -> Result<Options> {
+    let method = match i.method.as_str() {
+        "rk45" => Method::Rk45,
+        "rk4" => Method::Rk4,
+        other => {
+            return Err(Error::Scenario(format!(
+                "integrator.method: {other:?} is not \"rk45\" or \"rk4\""
+            )))
+        }
+    };
+    let d = Options::default();
+    let t_eval = match o.interval {
+        None => None,
+        Some(dt) => {
+            crate::error::positive("interval", dt).map_err(|e| at("output", e))?;
+            Some(output_times(t_span, dt))
+        }
+    };
+    Ok(Options {
+        method,
+        dt: i.dt,
+        rtol: i.rtol.unwrap_or(d.rtol),
+        atol: i.atol.map_or(d.atol, Atol::Scalar),
+        max_step: i.max_step.unwrap_or(d.max_step),
+        first_step: i.first_step,
+        max_steps: i.max_steps,
+        t_eval,
+        ..d
+    })
+}
+
+/// `t0, t0 + dt, ...` up to and including `t_end` (which is always included).
+fn output_times((t0, t_end): (f64, f64), dt: f64) -> Vec<f64> {
+    let span = t_end - t0;
+    let n = (span.abs() / dt * (1.0 + 1e-12)).floor() as usize;
+    let step = dt * span.signum();
+    let mut t: Vec<f64> = (0..=n).map(|k| t0 + k as f64 * step).collect();
+    if t.last().is_some_and(|&l| (l - t_end).abs() > 1e-9 * dt) {
+        t.push(t_end);
+    } else if let Some(l) = t.last_mut() {
+        *l = t_end;
+    }
+    t
+}
+
+/// What a run of a scenario comes to, for a report.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    /// How the run ended.
+    pub status: Status,
+    /// The integrator's account.
+    pub message: String,
+    /// The last time reached (s).
+    pub t_final: f64,
+    /// The last state.
+    pub final_state: State,
+    /// Speed over ground `sqrt(u^2 + v^2)` at the end (m/s).
+    pub speed: f64,
+    /// Yaw rate at the end (rad/s).
+    pub turning_rate: f64,
+    /// Diameter of the steady turn `2 U / |r|` (m), when the last tenth of the
+    /// run holds `U` and `r` within 0.1 % (`None` otherwise).
+    pub turning_diameter: Option<f64>,
+    /// Steps attempted, accepted, rejected; right-hand-side evaluations.
+    pub counts: crate::integrate::Counts,
+    /// Energy at the start and at the end (J).
+    pub energy: (f64, f64),
+    /// Work of the non-conservative forces over the run (J).
+    pub work: f64,
+    /// `E(end) - E(start) - W` (J): zero up to the integration error.
+    pub energy_residual: f64,
+}
+
+/// Summarises a run of `vessel` (made with dense output).
+#[must_use]
+pub fn summarise(vessel: &Vessel, run: &Trajectory) -> Summary {
+    let last = *run.last().expect("a run has its initial point");
+    let speed = last[3].hypot(last[4]);
+    let t0 = run.t[0];
+    let t_final = *run.t.last().expect("non-empty");
+    let tail_start = t_final - 0.1 * (t_final - t0);
+    let tail: Vec<&State> = run
+        .t
+        .iter()
+        .zip(&run.y)
+        .filter(|(t, _)| (**t - tail_start) * (t_final - t0).signum() >= 0.0)
+        .map(|(_, s)| s)
+        .collect();
+    let steady = tail.len() >= 3
+        && last[5] != 0.0
+        && tail.iter().all(|s| {
+            ((s[5] - last[5]) / last[5]).abs() < 1e-3
+                && (s[3].hypot(s[4]) - speed).abs() < 1e-3 * speed.max(f64::MIN_POSITIVE)
+        });
+    let e0 = vessel.energy(&run.y[0]);
+    let e1 = vessel.energy(&last);
+    let work = run
+        .dense
+        .as_ref()
+        .map_or(f64::NAN, |d| work_of_forces(vessel, d));
+    Summary {
+        status: run.status,
+        message: run.message.clone(),
+        t_final,
+        final_state: last,
+        speed,
+        turning_rate: last[5],
+        turning_diameter: steady.then(|| 2.0 * speed / last[5].abs()),
+        counts: run.counts,
+        energy: (e0, e1),
+        work,
+        energy_residual: e1 - e0 - work,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MINIMAL: &str = "
+        [body]
+        mass = 1000.0
+        j_g = 500.0
+        [time]
+        end = 10.0
+    ";
+
+    #[test]
+    fn minimal_scenario_has_defaults() {
+        let s = Scenario::from_toml(MINIMAL).unwrap();
+        assert_eq!(s.t_span, (0.0, 10.0));
+        assert_eq!(s.state0, State::zeros());
+        assert_eq!(s.options.method, Method::Rk45);
+        assert!(s.vessel.forces().is_empty());
+    }
+
+    #[test]
+    fn unknown_keys_are_rejected_with_their_path() {
+        let e = Scenario::from_toml(&MINIMAL.replace("j_g", "jg")).unwrap_err();
+        assert!(e.to_string().contains("body"), "{e}");
+        assert!(e.to_string().contains("jg"), "{e}");
+        let text = format!("{MINIMAL}\n[[forces]]\ntype = \"body_force\"\nx = 1.0\nz = 2.0\n");
+        let e = Scenario::from_toml(&text).unwrap_err();
+        assert!(
+            e.to_string().contains("forces[0]") || e.to_string().contains("forces"),
+            "{e}"
+        );
+        assert!(e.to_string().contains('z'), "{e}");
+        let text = format!("{MINIMAL}\n[initial]\nheading = 1.0\nheading_deg = 20.0\n");
+        let e = Scenario::from_toml(&text).unwrap_err();
+        assert!(e.to_string().contains("initial"), "{e}");
+    }
+
+    #[test]
+    fn bad_values_name_their_key_path() {
+        let e = Scenario::from_toml(&MINIMAL.replace("1000.0", "-1.0")).unwrap_err();
+        assert!(
+            e.to_string().starts_with("scenario: body: mass = -1"),
+            "{e}"
+        );
+        let text = format!("{MINIMAL}\n[[forces]]\ntype = \"spring\"\npoint = [0, 0]\nanchor = [1, 1]\nstiffness = -5.0\n");
+        let e = Scenario::from_toml(&text).unwrap_err();
+        assert!(e.to_string().contains("forces[0]: stiffness = -5"), "{e}");
+        let text = format!("{MINIMAL}\n[integrator]\nmethod = \"rk4\"\n");
+        let e = Scenario::from_toml(&text).unwrap_err();
+        assert!(e.to_string().contains("integrator: dt"), "{e}");
+    }
+
+    #[test]
+    fn default_scenario_is_v1_in_w1() {
+        let s = Scenario::default_scenario();
+        assert_eq!(s.vessel, crate::reference::v1());
+        assert_eq!(s.state0, crate::reference::w1_initial_state());
+        assert_eq!(s.t_span, crate::reference::W1_SPAN);
+        assert_eq!(s.options.t_eval.as_ref().map(Vec::len), Some(601));
+    }
+
+    #[test]
+    fn degrees_are_converted() {
+        let text = format!("{MINIMAL}\n[initial]\nheading_deg = 90.0\nr_deg = 1.0\n");
+        let s = Scenario::from_toml(&text).unwrap();
+        assert!((s.state0[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+        assert!((s.state0[5] - 1f64.to_radians()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn output_times_include_both_ends() {
+        assert_eq!(output_times((0.0, 1.0), 0.5), vec![0.0, 0.5, 1.0]);
+        assert_eq!(output_times((0.0, 1.2), 0.5), vec![0.0, 0.5, 1.0, 1.2]);
+        let t = output_times((0.0, 600.0), 1.0);
+        assert_eq!(t.len(), 601);
+        assert_eq!(output_times((1.0, 0.0), 0.5), vec![1.0, 0.5, 0.0]);
+    }
+}

@@ -1,8 +1,8 @@
 """The ``hydrobody`` command line: run a scenario and report on it.
 
-    hydrobody run                      # the built-in default: vessel V1, workload W1
-    hydrobody run my_case.toml --out track.csv --plot track.png
-    hydrobody default-scenario > my_case.toml
+hydrobody run                      # the built-in default: vessel V1, workload W1
+hydrobody run my_case.toml --out track.csv --plot track.png
+hydrobody default-scenario > my_case.toml
 """
 
 from __future__ import annotations
@@ -111,9 +111,7 @@ def format_summary(scenario: Scenario, run: Trajectory) -> str:
         f"({math.degrees(phi) % 360.0:.2f} deg wrapped)   at t = {s['t_final']:g} s"
     )
     lines.append(f"  final speed       U = {s['speed']:.4f} m/s   (u = {u:.4f}, v = {v:.4f} m/s)")
-    lines.append(
-        f"  turning rate      r = {math.degrees(r):.5f} deg/s   ({r:.6e} rad/s)"
-    )
+    lines.append(f"  turning rate      r = {math.degrees(r):.5f} deg/s   ({r:.6e} rad/s)")
     d = s["turning_diameter"]
     if d is None:
         lines.append("  turning diameter  not steady over the last tenth of the run")

@@ -48,8 +48,9 @@ pub struct Options {
     pub max_step: f64,
     /// First step (RK45); default chosen automatically (Hairer's algorithm). In `(0, |span|]`.
     pub first_step: Option<f64>,
-    /// Largest number of steps, rejected ones included. Default 100000 for RK45,
-    /// unlimited for RK4 (whose count is known in advance).
+    /// Largest number of steps, rejected ones included. Default 100000 for
+    /// RK45 and 10 million for RK4 (a bound against runaway runs: a `dt` far
+    /// too small would otherwise run for hours).
     pub max_steps: Option<usize>,
     /// Output times, sorted in the direction of integration and inside the span.
     /// `None`: every step is output. RK45 interpolates them on the dense
@@ -263,9 +264,12 @@ pub(crate) fn check<const N: usize>(
     if options.stiffness_check_interval == 0 {
         return Err(invalid("stiffness_check_interval", 0.0, "must be >= 1"));
     }
+    if options.max_steps == Some(0) {
+        return Err(invalid("max_steps", 0.0, "must be >= 1"));
+    }
     let max_steps = options.max_steps.unwrap_or(match options.method {
         Method::Rk45 => 100_000,
-        Method::Rk4 => usize::MAX,
+        Method::Rk4 => 10_000_000,
     });
     Ok(Checked {
         t0,

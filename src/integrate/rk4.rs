@@ -33,7 +33,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         d,
         options,
         events,
-        n_grid.saturating_add(1).min(1 << 24),
+        n_grid.saturating_add(1).min(c.max_steps).min(1 << 20),
     ) {
         Ok(r) => r,
         Err(msg) => return Finished::early(c, y0, Status::EventFailed, msg),

@@ -139,7 +139,7 @@ fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
 ///   Hairer's DOPRI5) or ``"rk4"`` (classic fixed step ``dt``, required).
 ///   With RK4, ``t_eval`` times are real step ends (the step that would pass
 ///   one is shortened).
-/// * ``max_steps`` (default 100000 for rk45, none for rk4) bounds the work;
+/// * ``max_steps`` (default 100000 for rk45, 10 million for rk4) bounds the work;
 ///   the run then ends with ``status == "max_steps"`` and its partial
 ///   trajectory.
 /// * A state that turns non-finite ends the run with ``status ==
@@ -175,12 +175,21 @@ pub fn simulate(
     atol: Option<&Bound<'_, PyAny>>,
     max_step: f64,
     first_step: Option<f64>,
-    max_steps: Option<usize>,
+    max_steps: Option<i64>,
     events: Option<&Bound<'_, PyAny>>,
     dense_output: bool,
 ) -> PyResult<PyTrajectory> {
     let state0: State = vector(state0, "state0")?;
     let t_span = pair(t_span, "t_span")?;
+    let max_steps = max_steps
+        .map(|n| {
+            usize::try_from(n).map_err(|_| crate::Error::InvalidParameter {
+                field: "max_steps".into(),
+                value: n as f64,
+                rule: "must be >= 1",
+            })
+        })
+        .transpose()?;
     let options = Options {
         method: method_from(method)?,
         dt,

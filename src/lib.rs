@@ -80,3 +80,8 @@ pub use vessel::Vessel;
 /// The state `(x, y, phi, u, v, r)`: position of A (m), heading (rad), body
 /// velocities (m/s, m/s, rad/s).
 pub type State = nalgebra::SVector<f64, 6>;
+
+/// The README's Rust example, compiled and run as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -1,0 +1,136 @@
+"""The command line: `hydrobody run` with the built-in default and with a
+scenario file, its outputs, and its errors."""
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import hydrobody as hb
+
+# Pure surge with linear damping: u = u0 exp(-t/tau), tau = (m + m11)/D11,
+# x = u0 tau (1 - exp(-T/tau)).
+SURGE = """
+name = "surge decay"
+[body]
+mass = 1000.0
+j_g = 500.0
+[added_mass]
+m11 = 100.0
+m22 = 800.0
+m33 = 200.0
+[[forces]]
+type = "linear_damping"
+d = [[110.0, 0.0, 0.0], [0.0, 400.0, 0.0], [0.0, 0.0, 100.0]]
+[initial]
+u = 2.0
+heading_deg = 30.0
+[time]
+end = 25.0
+[integrator]
+method = "rk4"
+dt = 0.01
+[output]
+interval = 0.5
+"""
+
+
+def hydrobody(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "hydrobody", *args], capture_output=True, text=True, timeout=120
+    )
+
+
+def test_run_with_no_file_runs_the_default_v1_w1():
+    out = hydrobody("run")
+    assert out.returncode == 0, out.stderr
+    assert "V1 / W1" in out.stdout
+    assert "status            success" in out.stdout
+    assert "turning diameter  D = 2 U / |r|" in out.stdout
+    assert "energy balance" in out.stdout
+    # The printed figures are the kernel's.
+    sc = hb.Scenario.default()
+    s = sc.summary(sc.run())
+    assert f"{s['turning_diameter']:.2f} m" in out.stdout
+    assert abs(s["energy_residual"]) < 1e-6 * abs(s["work"])
+
+
+def test_run_with_a_scenario_file_matches_the_analytic_answer(tmp_path: Path):
+    path = tmp_path / "surge.toml"
+    path.write_text(SURGE)
+    csv = tmp_path / "track.csv"
+    npz = tmp_path / "track.npz"
+    out = hydrobody("run", str(path), "--out", str(csv))
+    assert out.returncode == 0, out.stderr
+    assert "surge decay" in out.stdout
+    tau = 1100.0 / 110.0
+    travelled = 2.0 * tau * (1.0 - math.exp(-25.0 / tau))
+    x_end = travelled * math.cos(math.radians(30.0))
+    assert f"x = {x_end:.3f} m" in out.stdout
+    table = np.loadtxt(csv, delimiter=",", skiprows=1)
+    assert table.shape == (51, 7)
+    np.testing.assert_allclose(table[:, 4], 2.0 * np.exp(-table[:, 0] / tau), rtol=1e-9)
+    assert csv.read_text().splitlines()[0] == "t,x,y,heading,u,v,r"
+    out = hydrobody("run", str(path), "--out", str(npz))
+    assert out.returncode == 0, out.stderr
+    with np.load(npz) as data:
+        np.testing.assert_allclose(data["state"], table[:, 1:], rtol=1e-15)
+
+
+def test_plot_writes_a_png(tmp_path: Path):
+    pytest.importorskip("matplotlib")
+    png = tmp_path / "w1.png"
+    out = hydrobody("run", "--plot", str(png))
+    assert out.returncode == 0, out.stderr
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_unknown_key_fails_with_exit_code_2_naming_it(tmp_path: Path):
+    path = tmp_path / "typo.toml"
+    path.write_text(SURGE.replace("j_g = 500.0", "j_g = 500.0\nyaw_inertia = 3.0"))
+    out = hydrobody("run", str(path))
+    assert out.returncode == 2
+    assert "body" in out.stderr and "yaw_inertia" in out.stderr
+    path.write_text(SURGE.replace('type = "linear_damping"', 'type = "linear_damping"\nk = 1'))
+    out = hydrobody("run", str(path))
+    assert out.returncode == 2 and "forces" in out.stderr and "k" in out.stderr
+
+
+@pytest.mark.parametrize(
+    ("change", "named"),
+    [
+        (("mass = 1000.0", "mass = -1000.0"), "body: mass = -1000"),
+        (("dt = 0.01", "dt = 0.0"), "integrator: dt = 0"),
+        (("end = 25.0", 'end = "soon"'), "time.end"),
+        (("m11 = 100.0", "m11 = 100.0\nderivatives = { x_udot = -1.0 }"), "added_mass"),
+    ],
+)
+def test_bad_values_fail_with_exit_code_2_naming_the_key(tmp_path: Path, change, named):
+    path = tmp_path / "bad.toml"
+    path.write_text(SURGE.replace(*change))
+    out = hydrobody("run", str(path))
+    assert out.returncode == 2
+    assert named in out.stderr, out.stderr
+
+
+def test_missing_file_fails_with_exit_code_2(tmp_path: Path):
+    out = hydrobody("run", str(tmp_path / "nowhere.toml"))
+    assert out.returncode == 2 and "nowhere.toml" in out.stderr
+
+
+def test_default_scenario_prints_the_file_it_runs():
+    out = hydrobody("default-scenario")
+    assert out.returncode == 0
+    assert hb.Scenario.from_toml(out.stdout) == hb.Scenario.default()
+    assert hb.Scenario.from_toml(out.stdout).vessel == hb.reference_v1()
+
+
+def test_help_explains_the_command():
+    out = hydrobody("--help")
+    assert out.returncode == 0
+    assert "run" in out.stdout and "default-scenario" in out.stdout
+    out = hydrobody("run", "--help")
+    assert "--out" in out.stdout and "--plot" in out.stdout and "[[forces]]" in out.stdout

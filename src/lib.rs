@@ -55,6 +55,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod added_mass;
+pub mod batch;
 pub mod body;
 pub mod error;
 pub mod forces;

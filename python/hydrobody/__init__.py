@@ -19,6 +19,7 @@ Example::
 
 from hydrobody._hydrobody import (
     AddedMass,
+    BatchResult,
     BodyForce,
     InertialForce,
     LinearDamping,
@@ -33,10 +34,12 @@ from hydrobody._hydrobody import (
     reference_v1,
     rotation,
     simulate,
+    simulate_batch,
 )
 
 __all__ = [
     "AddedMass",
+    "BatchResult",
     "BodyForce",
     "InertialForce",
     "LinearDamping",
@@ -51,4 +54,5 @@ __all__ = [
     "reference_v1",
     "rotation",
     "simulate",
+    "simulate_batch",
 ]

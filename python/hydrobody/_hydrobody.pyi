@@ -8,6 +8,7 @@ import numpy.typing as npt
 
 __all__ = [
     "AddedMass",
+    "BatchResult",
     "BodyForce",
     "InertialForce",
     "LinearDamping",
@@ -23,6 +24,7 @@ __all__ = [
     "reference_v1",
     "rotation",
     "simulate",
+    "simulate_batch",
 ]
 
 _Array = npt.NDArray[np.float64]
@@ -291,3 +293,45 @@ def rotation(phi: float) -> _Array: ...
 def body_to_inertial(phi: float, v: _ArrayLike) -> _Array: ...
 def inertial_to_body(phi: float, v: _ArrayLike) -> _Array: ...
 def reference_v1(*, x: float = 300000.0, n: float = 3000000.0) -> Vessel: ...
+
+@final
+class BatchResult:
+    @property
+    def t(self) -> _Array: ...
+    @property
+    def state(self) -> _Array: ...
+    @property
+    def t_final(self) -> _Array: ...
+    @property
+    def status(self) -> npt.NDArray[np.str_]: ...
+    @property
+    def success(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def message(self) -> list[str]: ...
+    @property
+    def nfev(self) -> npt.NDArray[np.uint64]: ...
+    @property
+    def nsteps(self) -> npt.NDArray[np.uint64]: ...
+    @property
+    def naccepted(self) -> npt.NDArray[np.uint64]: ...
+    @property
+    def nrejected(self) -> npt.NDArray[np.uint64]: ...
+    def __len__(self) -> int: ...
+
+def simulate_batch(
+    vessels: Vessel | Sequence[Vessel],
+    states0: _ArrayLike,
+    t_span: _ArrayLike,
+    *,
+    keep: str = "final",
+    threads: int | None = None,
+    progress: bool = False,
+    method: str = "rk45",
+    t_eval: _ArrayLike | None = None,
+    dt: float | None = None,
+    rtol: float = 1e-6,
+    atol: float | _ArrayLike | None = None,
+    max_step: float = ...,
+    first_step: float | None = None,
+    max_steps: int | None = None,
+) -> BatchResult: ...

@@ -24,6 +24,10 @@ pub enum Status {
     Stiff,
     /// An event function returned a non-finite value.
     EventFailed,
+    /// A user force panicked (batch runs catch it; the other trajectories go on).
+    Panicked,
+    /// The batch was cancelled before this trajectory ran to its end.
+    Cancelled,
 }
 
 impl Status {
@@ -34,7 +38,7 @@ impl Status {
     }
 
     /// Every status, in order.
-    pub const ALL: [Status; 7] = [
+    pub const ALL: [Status; 9] = [
         Self::Success,
         Self::Event,
         Self::MaxSteps,
@@ -42,6 +46,8 @@ impl Status {
         Self::Unstable,
         Self::Stiff,
         Self::EventFailed,
+        Self::Panicked,
+        Self::Cancelled,
     ];
 
     /// The status of a [`Status::name`].
@@ -61,6 +67,8 @@ impl Status {
             Self::Unstable => "unstable",
             Self::Stiff => "stiff",
             Self::EventFailed => "event_failed",
+            Self::Panicked => "panicked",
+            Self::Cancelled => "cancelled",
         }
     }
 }

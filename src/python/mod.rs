@@ -1,6 +1,7 @@
 //! The Python module `hydrobody._hydrobody`: a thin layer that converts
 //! arguments, calls the kernel and maps its errors. No formula lives here.
 
+mod batch;
 mod body;
 mod convert;
 mod forces;
@@ -18,6 +19,8 @@ mod _hydrobody {
 
     use super::convert::{matrix3_to_py, vector, vector3_to_py};
 
+    #[pymodule_export]
+    use super::batch::{simulate_batch, PyBatchResult};
     #[pymodule_export]
     use super::body::{PyAddedMass, PyRigidBody};
     #[pymodule_export]

@@ -125,6 +125,45 @@ fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
     }
 }
 
+/// The integrator options shared by `simulate` and `simulate_batch`, and the span.
+#[allow(clippy::too_many_arguments)]
+pub fn options_from(
+    t_span: &Bound<'_, PyAny>,
+    method: &str,
+    t_eval: Option<&Bound<'_, PyAny>>,
+    dt: Option<f64>,
+    rtol: f64,
+    atol: Option<&Bound<'_, PyAny>>,
+    max_step: f64,
+    first_step: Option<f64>,
+    max_steps: Option<i64>,
+    dense_output: bool,
+) -> PyResult<(Options, (f64, f64))> {
+    let t_span = pair(t_span, "t_span")?;
+    let max_steps = max_steps
+        .map(|n| {
+            usize::try_from(n).map_err(|_| crate::Error::InvalidParameter {
+                field: "max_steps".into(),
+                value: n as f64,
+                rule: "must be >= 1",
+            })
+        })
+        .transpose()?;
+    let options = Options {
+        method: method_from(method)?,
+        dt,
+        rtol,
+        atol: atol_from(atol)?,
+        max_step,
+        first_step,
+        max_steps,
+        t_eval: t_eval.map(|t| floats(t, "t_eval")).transpose()?,
+        dense_output,
+        ..Options::default()
+    };
+    Ok((options, t_span))
+}
+
 /// Integrates a vessel from ``state0`` over ``t_span = (t0, t_end)`` (s).
 ///
 /// In the spirit of ``scipy.integrate.solve_ivp``: the same names, meanings
@@ -180,28 +219,18 @@ pub fn simulate(
     dense_output: bool,
 ) -> PyResult<PyTrajectory> {
     let state0: State = vector(state0, "state0")?;
-    let t_span = pair(t_span, "t_span")?;
-    let max_steps = max_steps
-        .map(|n| {
-            usize::try_from(n).map_err(|_| crate::Error::InvalidParameter {
-                field: "max_steps".into(),
-                value: n as f64,
-                rule: "must be >= 1",
-            })
-        })
-        .transpose()?;
-    let options = Options {
-        method: method_from(method)?,
+    let (options, t_span) = options_from(
+        t_span,
+        method,
+        t_eval,
         dt,
         rtol,
-        atol: atol_from(atol)?,
+        atol,
         max_step,
         first_step,
         max_steps,
-        t_eval: t_eval.map(|t| floats(t, "t_eval")).transpose()?,
         dense_output,
-        ..Options::default()
-    };
+    )?;
     let py_events: Vec<PyEvent> = match events {
         None => Vec::new(),
         Some(e) if e.is_callable() => vec![PyEvent::new(e, 0)?],

@@ -1,0 +1,255 @@
+//! Many independent trajectories in parallel (rayon).
+//!
+//! Each trajectory has its own vessel (parameters and forces) and initial
+//! state; the span and the integrator options are shared or one per
+//! trajectory. Every trajectory is computed exactly as a single
+//! [`simulate`] would compute it, so the result does not depend on the
+//! number of threads, bit for bit. One trajectory that fails (unstable, too
+//! many steps, a panic inside a user force) gets its own status; the others
+//! finish untouched.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use rayon::prelude::*;
+
+use crate::error::{Error, Result};
+use crate::integrate::{Counts, Options, Status};
+use crate::simulate::simulate;
+use crate::{State, Vessel};
+
+/// One value shared by every trajectory, or one per trajectory.
+#[derive(Debug)]
+pub enum PerTrajectory<'a, T> {
+    /// The same for all.
+    Shared(&'a T),
+    /// One per trajectory (its length must equal the number of trajectories).
+    Each(&'a [T]),
+}
+
+impl<T> Clone for PerTrajectory<'_, T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T> Copy for PerTrajectory<'_, T> {}
+
+impl<'a, T> PerTrajectory<'a, T> {
+    fn get(&self, i: usize) -> &'a T {
+        match *self {
+            Self::Shared(v) => v,
+            Self::Each(v) => &v[i],
+        }
+    }
+
+    fn check_len(&self, field: &str, n: usize) -> Result<()> {
+        match self {
+            Self::Each(v) if v.len() != n => Err(Error::WrongLength {
+                field: field.into(),
+                expected: format!("{n} (one per initial state)"),
+                got: v.len(),
+            }),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// What a batch keeps of each trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Keep {
+    /// Only the final state (`n_traj x 6`).
+    #[default]
+    Final,
+    /// The whole trajectory on a shared time grid (`n_traj x n_times x 6`);
+    /// needs the same output times for every trajectory: a shared `t_eval`,
+    /// or RK4 with a shared span and `dt`.
+    Full,
+}
+
+/// A batch of trajectories to run.
+#[derive(Debug, Clone, Copy)]
+pub struct Batch<'a> {
+    /// The vessels.
+    pub vessels: PerTrajectory<'a, Vessel>,
+    /// The initial states, one per trajectory; their number is the batch's size.
+    pub states0: &'a [State],
+    /// The time spans (s).
+    pub t_span: PerTrajectory<'a, (f64, f64)>,
+    /// The integrator options.
+    pub options: PerTrajectory<'a, Options>,
+    /// What to keep.
+    pub keep: Keep,
+}
+
+/// The outcome of a batch.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BatchResult {
+    /// The shared output times, with [`Keep::Full`] (empty otherwise).
+    pub t: Vec<f64>,
+    /// With [`Keep::Full`]: `n_traj * n_times` states, trajectory-major; the
+    /// rows past the end of a failed trajectory are NaN (its status says why).
+    /// With [`Keep::Final`]: `n_traj` states, the last one each reached.
+    pub states: Vec<State>,
+    /// The time each trajectory reached (s).
+    pub t_final: Vec<f64>,
+    /// How each trajectory ended.
+    pub status: Vec<Status>,
+    /// Each trajectory's message.
+    pub message: Vec<String>,
+    /// Each trajectory's work counters.
+    pub counts: Vec<Counts>,
+}
+
+/// Controls of a running batch: its thread count, a counter of finished
+/// trajectories (for progress displays) and a cancellation flag.
+#[derive(Debug, Default)]
+pub struct Control {
+    /// Threads to use; `None` for all cores (rayon's default).
+    pub threads: Option<usize>,
+    /// Incremented each time a trajectory finishes.
+    pub finished: AtomicUsize,
+    /// Set to stop the batch: trajectories not yet started are marked
+    /// [`Status::Cancelled`].
+    pub cancel: AtomicBool,
+}
+
+impl Batch<'_> {
+    /// Checks every input before any work: lengths, finite initial states,
+    /// options against their spans, and a shared grid for [`Keep::Full`].
+    ///
+    /// # Errors
+    /// The first problem found, naming the input and the trajectory.
+    pub fn validate(&self) -> Result<Option<Vec<f64>>> {
+        let n = self.states0.len();
+        self.vessels.check_len("vessels", n)?;
+        self.t_span.check_len("t_span", n)?;
+        self.options.check_len("options", n)?;
+        for (i, s) in self.states0.iter().enumerate() {
+            crate::error::all_finite(&format!("states0[{i}]"), s.as_slice())?;
+        }
+        let each = matches!(self.options, PerTrajectory::Each(_))
+            || matches!(self.t_span, PerTrajectory::Each(_));
+        for i in 0..if each { n } else { n.min(1) } {
+            self.options
+                .get(i)
+                .validate::<6>(*self.t_span.get(i))
+                .map_err(|e| Error::InvalidArgument {
+                    field: format!("trajectory {i}"),
+                    reason: e.to_string(),
+                })?;
+        }
+        if self.keep == Keep::Final || n == 0 {
+            return Ok(None);
+        }
+        let grid_error = || Error::InvalidArgument {
+            field: "keep".into(),
+            reason: "full trajectories need the same output times for all: a shared t_eval, \
+                     or RK4 with a shared span and dt"
+                .into(),
+        };
+        let (PerTrajectory::Shared(opts), PerTrajectory::Shared(span)) =
+            (self.options, self.t_span)
+        else {
+            return Err(grid_error());
+        };
+        if let Some(te) = &opts.t_eval {
+            return Ok(Some(te.clone()));
+        }
+        if opts.method != crate::integrate::Method::Rk4 {
+            return Err(grid_error());
+        }
+        // The RK4 grid: a run of a trivial system gives exactly its times.
+        let zero = |_t: f64, _y: &nalgebra::SVector<f64, 1>| nalgebra::SVector::<f64, 1>::zeros();
+        let grid =
+            crate::integrate::integrate(&zero, *span, nalgebra::SVector::zeros(), opts, &[])?;
+        Ok(Some(grid.t))
+    }
+}
+
+/// Runs a batch.
+///
+/// # Errors
+/// Invalid input (see [`Batch::validate`]); nothing runs then.
+pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResult> {
+    let grid = batch.validate()?;
+    let n = batch.states0.len();
+    let run_one = |i: usize| -> (Vec<State>, f64, Status, String, Counts) {
+        let y0 = batch.states0[i];
+        if control.cancel.load(Ordering::Relaxed) {
+            return (
+                vec![y0],
+                f64::NAN,
+                Status::Cancelled,
+                "cancelled".into(),
+                Counts::default(),
+            );
+        }
+        let span = *batch.t_span.get(i);
+        let outcome = catch_unwind(AssertUnwindSafe(|| {
+            simulate(batch.vessels.get(i), y0, span, batch.options.get(i), &[])
+        }));
+        control.finished.fetch_add(1, Ordering::Relaxed);
+        match outcome {
+            Ok(Ok(sol)) => {
+                let t_final = sol.t.last().copied().unwrap_or(span.0);
+                let states = match batch.keep {
+                    Keep::Full => sol.y,
+                    Keep::Final => sol.y.last().copied().into_iter().collect(),
+                };
+                (states, t_final, sol.status, sol.message, sol.counts)
+            }
+            Ok(Err(e)) => (
+                vec![y0],
+                span.0,
+                Status::Unstable,
+                e.to_string(),
+                Counts::default(),
+            ),
+            Err(panic) => {
+                let what = panic
+                    .downcast_ref::<&str>()
+                    .map(ToString::to_string)
+                    .or_else(|| panic.downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "a panic".into());
+                (
+                    vec![y0],
+                    span.0,
+                    Status::Panicked,
+                    format!("a force panicked: {what}"),
+                    Counts::default(),
+                )
+            }
+        }
+    };
+    let parts: Vec<_> = match control.threads {
+        Some(k) => rayon::ThreadPoolBuilder::new()
+            .num_threads(k)
+            .build()
+            .map_err(|e| Error::InvalidArgument {
+                field: "threads".into(),
+                reason: e.to_string(),
+            })?
+            .install(|| (0..n).into_par_iter().map(run_one).collect()),
+        None => (0..n).into_par_iter().map(run_one).collect(),
+    };
+    let n_times = grid.as_ref().map_or(1, Vec::len);
+    let mut out = BatchResult {
+        t: grid.unwrap_or_default(),
+        states: Vec::with_capacity(n * n_times),
+        t_final: Vec::with_capacity(n),
+        status: Vec::with_capacity(n),
+        message: Vec::with_capacity(n),
+        counts: Vec::with_capacity(n),
+    };
+    for (mut states, t_final, status, message, counts) in parts {
+        if batch.keep == Keep::Full {
+            states.resize(n_times, State::repeat(f64::NAN));
+        }
+        out.states.extend(states);
+        out.t_final.push(t_final);
+        out.status.push(status);
+        out.message.push(message);
+        out.counts.push(counts);
+    }
+    Ok(out)
+}

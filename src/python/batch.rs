@@ -1,0 +1,284 @@
+//! `simulate_batch`: many trajectories in parallel, from Python.
+
+use std::time::{Duration, Instant};
+
+use numpy::ndarray::{Array1, Array2, Array3};
+use numpy::{PyArray1, ToPyArray};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyList;
+
+use super::convert::array;
+use super::simulate::options_from;
+use super::vessel::PyVessel;
+use crate::batch::{simulate_batch as run_batch, Batch, BatchResult, Control, Keep, PerTrajectory};
+use crate::{State, Vessel};
+
+/// The result of ``simulate_batch``.
+///
+/// Attributes:
+///     t: the shared output times (s), shape (n_times,), with ``keep="full"``;
+///         empty with ``keep="final"``.
+///     state: ``keep="full"``: shape (n_traj, n_times, 6), rows past the end of a
+///         failed trajectory NaN; ``keep="final"``: shape (n_traj, 6), the last
+///         state each trajectory reached.
+///     t_final: the time each trajectory reached (s), shape (n_traj,).
+///     status: each trajectory's status, shape (n_traj,) (strings, as ``Trajectory.status``).
+///     success: shape (n_traj,), bool.
+///     message: list of each trajectory's message.
+///     nfev, nsteps, naccepted, nrejected: work counters, shape (n_traj,).
+#[pyclass(frozen, module = "hydrobody._hydrobody", name = "BatchResult")]
+pub struct PyBatchResult {
+    #[pyo3(get)]
+    t: Py<PyArray1<f64>>,
+    #[pyo3(get)]
+    state: Py<PyAny>,
+    #[pyo3(get)]
+    t_final: Py<PyArray1<f64>>,
+    #[pyo3(get)]
+    status: Py<PyAny>,
+    #[pyo3(get)]
+    success: Py<PyArray1<bool>>,
+    #[pyo3(get)]
+    message: Py<PyList>,
+    #[pyo3(get)]
+    nfev: Py<PyArray1<u64>>,
+    #[pyo3(get)]
+    nsteps: Py<PyArray1<u64>>,
+    #[pyo3(get)]
+    naccepted: Py<PyArray1<u64>>,
+    #[pyo3(get)]
+    nrejected: Py<PyArray1<u64>>,
+}
+
+#[pymethods]
+impl PyBatchResult {
+    fn __len__(&self, py: Python<'_>) -> usize {
+        self.t_final.bind(py).len().unwrap_or(0)
+    }
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let n = self.__len__(py);
+        let ok: usize = self.success.bind(py).call_method0("sum")?.extract()?;
+        Ok(format!("<BatchResult n={n} succeeded={ok}>"))
+    }
+}
+
+impl PyBatchResult {
+    fn new(py: Python<'_>, r: BatchResult, keep: Keep) -> PyResult<Self> {
+        let n = r.status.len();
+        let flat: Vec<f64> = r.states.iter().flat_map(|s| s.iter().copied()).collect();
+        let state = match keep {
+            Keep::Full => {
+                let n_times = r.t.len();
+                Array3::from_shape_vec((n, n_times, 6), flat)
+                    .map_err(|e| PyRuntimeError::new_err(e.to_string()))?
+                    .to_pyarray(py)
+                    .into_any()
+            }
+            Keep::Final => Array2::from_shape_vec((n, 6), flat)
+                .map_err(|e| PyRuntimeError::new_err(e.to_string()))?
+                .to_pyarray(py)
+                .into_any(),
+        };
+        let counts = |f: fn(&crate::integrate::Counts) -> usize| {
+            PyArray1::from_vec(py, r.counts.iter().map(|c| f(c) as u64).collect()).unbind()
+        };
+        let names: Vec<&str> = r.status.iter().map(|s| s.name()).collect();
+        let status = py.import("numpy")?.call_method1("asarray", (names,))?;
+        Ok(Self {
+            t: PyArray1::from_vec(py, r.t).unbind(),
+            state: state.unbind(),
+            t_final: PyArray1::from_vec(py, r.t_final).unbind(),
+            status: status.unbind(),
+            success: PyArray1::from_owned_array(
+                py,
+                Array1::from_iter(r.status.iter().map(|s| s.is_success())),
+            )
+            .unbind(),
+            message: PyList::new(py, &r.message)?.unbind(),
+            nfev: counts(|c| c.rhs_evaluations),
+            nsteps: counts(|c| c.steps),
+            naccepted: counts(|c| c.accepted),
+            nrejected: counts(|c| c.rejected),
+        })
+    }
+}
+
+fn parse_states(obj: &Bound<'_, PyAny>) -> PyResult<Vec<State>> {
+    let (v, shape) = array(obj, "states0")?;
+    if shape.len() != 2 || shape[1] != 6 {
+        return Err(PyValueError::new_err(format!(
+            "states0: expected shape (n, 6), got {shape:?}"
+        )));
+    }
+    Ok(v.chunks_exact(6).map(State::from_column_slice).collect())
+}
+
+/// Runs many independent trajectories in parallel.
+///
+/// Args:
+///     vessels: one Vessel for all, or a sequence of Vessels, one per trajectory.
+///     states0: initial states, shape (n_traj, 6).
+///     t_span: the shared span (t0, t_end) (s).
+///     keep: ``"final"`` (default): the final states, shape (n_traj, 6);
+///         ``"full"``: whole trajectories, shape (n_traj, n_times, 6), on a
+///         shared grid (give ``t_eval``, or use ``method="rk4"``).
+///     threads: worker threads (default: all cores).
+///     progress: show a tqdm progress bar if tqdm is installed (updated as
+///         trajectories finish, at most 20 times a second).
+///     method, t_eval, dt, rtol, atol, max_step, first_step, max_steps: as
+///         in ``simulate``, shared by every trajectory.
+///
+/// Every trajectory is computed exactly as ``simulate`` computes it: the
+/// result is the same, bit for bit, whatever the number of threads. A
+/// trajectory that fails gets its own status; the others are untouched. All
+/// input is checked before any work starts. The interpreter is released
+/// while the batch runs; with Python force functions it still works, their
+/// calls serialised on the interpreter, and an exception one raises is raised
+/// here. Ctrl-C stops the batch promptly with ``KeyboardInterrupt``.
+#[pyfunction]
+#[pyo3(signature = (vessels, states0, t_span, *, keep = "final", threads = None, progress = false,
+                    method = "rk45", t_eval = None, dt = None, rtol = 1e-6, atol = None,
+                    max_step = f64::INFINITY, first_step = None, max_steps = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_batch(
+    py: Python<'_>,
+    vessels: &Bound<'_, PyAny>,
+    states0: &Bound<'_, PyAny>,
+    t_span: &Bound<'_, PyAny>,
+    keep: &str,
+    threads: Option<i64>,
+    progress: bool,
+    method: &str,
+    t_eval: Option<&Bound<'_, PyAny>>,
+    dt: Option<f64>,
+    rtol: f64,
+    atol: Option<&Bound<'_, PyAny>>,
+    max_step: f64,
+    first_step: Option<f64>,
+    max_steps: Option<i64>,
+) -> PyResult<PyBatchResult> {
+    let states = parse_states(states0)?;
+    let (options, span) = options_from(
+        t_span, method, t_eval, dt, rtol, atol, max_step, first_step, max_steps, false,
+    )?;
+    let keep = match keep {
+        "final" => Keep::Final,
+        "full" => Keep::Full,
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "keep = {other:?}: expected \"final\" or \"full\""
+            )))
+        }
+    };
+    let threads = match threads {
+        None => None,
+        Some(k) if k >= 1 => Some(k as usize),
+        Some(k) => {
+            return Err(crate::Error::InvalidParameter {
+                field: "threads".into(),
+                value: k as f64,
+                rule: "must be >= 1",
+            }
+            .into())
+        }
+    };
+    // The vessels: one shared, or one per trajectory.
+    let py_vessels: Vec<Bound<'_, PyVessel>> = if let Ok(v) = vessels.cast::<PyVessel>() {
+        vec![v.clone()]
+    } else {
+        vessels
+            .try_iter()
+            .map_err(|_| {
+                PyTypeError::new_err("vessels: expected a Vessel or a sequence of Vessels")
+            })?
+            .enumerate()
+            .map(|(i, v)| {
+                v?.cast_into::<PyVessel>().map_err(|e| {
+                    PyTypeError::new_err(format!(
+                        "vessels[{i}]: expected a Vessel, got {}",
+                        e.into_inner().get_type()
+                    ))
+                })
+            })
+            .collect::<PyResult<_>>()?
+    };
+    let shared = vessels.cast::<PyVessel>().is_ok();
+    let models: Vec<Vessel> = py_vessels.iter().map(|v| v.get().vessel.clone()).collect();
+    for v in &py_vessels {
+        v.get().clear_errors();
+    }
+    let batch = Batch {
+        vessels: if shared {
+            PerTrajectory::Shared(&models[0])
+        } else {
+            PerTrajectory::Each(&models)
+        },
+        states0: &states,
+        t_span: PerTrajectory::Shared(&span),
+        options: PerTrajectory::Shared(&options),
+        keep,
+    };
+    batch.validate()?;
+    let bar = if progress {
+        match py.import("tqdm.auto") {
+            Ok(m) => Some(
+                m.getattr("tqdm")?
+                    .call((), Some(&[("total", states.len())].into_py_dict(py)?))?,
+            ),
+            Err(_) => None,
+        }
+    } else {
+        None
+    };
+    let control = Control {
+        threads,
+        ..Control::default()
+    };
+    let result = std::thread::scope(|s| -> PyResult<BatchResult> {
+        let handle = s.spawn(|| run_batch(&batch, &control));
+        let mut shown = 0usize;
+        loop {
+            let finished = py.detach(|| {
+                let start = Instant::now();
+                while !handle.is_finished() && start.elapsed() < Duration::from_millis(50) {
+                    std::thread::sleep(Duration::from_millis(1));
+                }
+                handle.is_finished()
+            });
+            if let Some(bar) = &bar {
+                let done = control.finished.load(std::sync::atomic::Ordering::Relaxed);
+                if done > shown {
+                    bar.call_method1("update", (done - shown,))?;
+                    shown = done;
+                }
+            }
+            if let Err(e) = py.check_signals() {
+                control
+                    .cancel
+                    .store(true, std::sync::atomic::Ordering::Relaxed);
+                let _ = handle.join();
+                return Err(e);
+            }
+            if finished {
+                break;
+            }
+        }
+        handle
+            .join()
+            .map_err(|_| PyRuntimeError::new_err("the batch thread panicked"))?
+            .map_err(PyErr::from)
+    });
+    if let Some(bar) = &bar {
+        bar.call_method0("close")?;
+    }
+    let result = result?;
+    for v in &py_vessels {
+        if let Some(e) = v.get().take_error() {
+            return Err(e);
+        }
+    }
+    PyBatchResult::new(py, result, keep)
+}
+
+use pyo3::types::IntoPyDict;

@@ -1,0 +1,234 @@
+//! Batches: parallel equals serial bit for bit, failures stay with their
+//! trajectory, and bad input is refused before any work.
+
+use std::sync::atomic::Ordering;
+
+use hydrobody::batch::{simulate_batch, Batch, Control, Keep, PerTrajectory};
+use hydrobody::integrate::{Options, Status};
+use hydrobody::{reference, simulate, Force, State, Vessel};
+use nalgebra::Vector3;
+
+fn w2_like(n: usize) -> (Vec<Vessel>, Vec<State>) {
+    // A deterministic spread of thrust, yaw moment and initial surge.
+    let vessels = (0..n)
+        .map(|i| {
+            let f = i as f64 / n as f64;
+            reference::v1_with_thrust(1e5 + 4e5 * f, -5e6 + 1e7 * (1.0 - f) * f * 4.0 - 1e6)
+        })
+        .collect();
+    let states = (0..n)
+        .map(|i| State::from([0.0, 0.0, 0.0, 3.0 * (i as f64 * 0.37).fract(), 0.0, 0.0]))
+        .collect();
+    (vessels, states)
+}
+
+fn run(batch: &Batch<'_>, threads: usize) -> hydrobody::batch::BatchResult {
+    let control = Control {
+        threads: Some(threads),
+        ..Control::default()
+    };
+    simulate_batch(batch, &control).unwrap()
+}
+
+#[test]
+fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
+    let (vessels, states) = w2_like(24);
+    for (opts, keep) in [
+        (Options::rk4(0.05), Keep::Final),
+        (Options::rk4(0.05), Keep::Full),
+        (Options::rk45(1e-8, 1e-8), Keep::Final),
+        (
+            Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 10.0, 55.5, 100.0]),
+            Keep::Full,
+        ),
+    ] {
+        let batch = Batch {
+            vessels: PerTrajectory::Each(&vessels),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 100.0)),
+            options: PerTrajectory::Shared(&opts),
+            keep,
+        };
+        let one = run(&batch, 1);
+        let two = run(&batch, 2);
+        let three = run(&batch, 3);
+        assert_eq!(one, two);
+        assert_eq!(one, three);
+        let per = one.states.len() / states.len();
+        for i in [0, 17, 23] {
+            let solo = simulate(&vessels[i], states[i], (0.0, 100.0), &opts, &[]).unwrap();
+            match keep {
+                Keep::Final => assert_eq!(one.states[i], *solo.last().unwrap()),
+                Keep::Full => assert_eq!(&one.states[i * per..(i + 1) * per], &solo.y[..]),
+            }
+            assert_eq!(one.counts[i], solo.counts);
+            assert_eq!(one.status[i], Status::Success);
+        }
+        if keep == Keep::Full {
+            assert_eq!(one.t.len(), per);
+        }
+    }
+}
+
+#[test]
+fn a_failing_trajectory_leaves_the_others_untouched() {
+    let (mut vessels, states) = w2_like(9);
+    let reference_run = run(
+        &Batch {
+            vessels: PerTrajectory::Each(&vessels),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 100.0)),
+            options: PerTrajectory::Shared(&Options::rk4(0.05)),
+            keep: Keep::Full,
+        },
+        2,
+    );
+    vessels[3] = reference::v1().with_force(Force::from_fn(|t, _| {
+        if t > 40.0 {
+            Vector3::repeat(f64::NAN)
+        } else {
+            Vector3::zeros()
+        }
+    }));
+    vessels[5] = reference::v1().with_force(Force::from_fn(|t, _| {
+        assert!(t < 20.0, "thruster model out of its table at t = {t}");
+        Vector3::zeros()
+    }));
+    let opts = Options::rk4(0.05);
+    let batch = Batch {
+        vessels: PerTrajectory::Each(&vessels),
+        states0: &states,
+        t_span: PerTrajectory::Shared(&(0.0, 100.0)),
+        options: PerTrajectory::Shared(&opts),
+        keep: Keep::Full,
+    };
+    let res = run(&batch, 2);
+    assert_eq!(res.status[3], Status::Unstable);
+    assert_eq!(res.status[5], Status::Panicked);
+    assert!(
+        res.message[5].contains("out of its table"),
+        "{}",
+        res.message[5]
+    );
+    assert!(res.t_final[3] <= 40.0 + 1e-9 && res.t_final[3] > 39.9);
+    let per = res.t.len();
+    // Rows past the failure are NaN; those before are finite.
+    let failed = &res.states[3 * per..4 * per];
+    assert!(failed[..700]
+        .iter()
+        .all(|s| s.iter().all(|v| v.is_finite())));
+    assert!(failed[900..].iter().all(|s| s.iter().all(|v| v.is_nan())));
+    for i in [0, 1, 2, 4, 6, 7, 8] {
+        assert_eq!(res.status[i], Status::Success);
+        assert_eq!(
+            &res.states[i * per..(i + 1) * per],
+            &reference_run.states[i * per..(i + 1) * per]
+        );
+    }
+}
+
+#[test]
+fn bad_input_is_refused_before_any_work() {
+    let (vessels, mut states) = w2_like(4);
+    let opts = Options::rk4(0.05);
+    let control = Control::default();
+    let short = &vessels[..3];
+    let e = simulate_batch(
+        &Batch {
+            vessels: PerTrajectory::Each(short),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 1.0)),
+            options: PerTrajectory::Shared(&opts),
+            keep: Keep::Final,
+        },
+        &control,
+    )
+    .unwrap_err();
+    assert!(e.to_string().starts_with("vessels: expected 4"), "{e}");
+    states[2][4] = f64::NAN;
+    let e = simulate_batch(
+        &Batch {
+            vessels: PerTrajectory::Each(&vessels),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 1.0)),
+            options: PerTrajectory::Shared(&opts),
+            keep: Keep::Final,
+        },
+        &control,
+    )
+    .unwrap_err();
+    assert!(e.to_string().starts_with("states0[2][4] = NaN"), "{e}");
+    states[2][4] = 0.0;
+    let bad = Options::rk4(-1.0);
+    let e = simulate_batch(
+        &Batch {
+            vessels: PerTrajectory::Each(&vessels),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 1.0)),
+            options: PerTrajectory::Shared(&bad),
+            keep: Keep::Final,
+        },
+        &control,
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("dt = -1"), "{e}");
+    let rk45 = Options::default();
+    let e = simulate_batch(
+        &Batch {
+            vessels: PerTrajectory::Each(&vessels),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 1.0)),
+            options: PerTrajectory::Shared(&rk45),
+            keep: Keep::Full,
+        },
+        &control,
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("t_eval"), "{e}");
+    assert_eq!(control.finished.load(Ordering::Relaxed), 0);
+}
+
+#[test]
+fn per_trajectory_spans_and_options() {
+    let (vessels, states) = w2_like(3);
+    let spans = [(0.0, 10.0), (0.0, 20.0), (5.0, 0.0)];
+    let opts = [
+        Options::rk4(0.1),
+        Options::rk45(1e-9, 1e-9),
+        Options::rk4(0.05),
+    ];
+    let res = run(
+        &Batch {
+            vessels: PerTrajectory::Each(&vessels),
+            states0: &states,
+            t_span: PerTrajectory::Each(&spans),
+            options: PerTrajectory::Each(&opts),
+            keep: Keep::Final,
+        },
+        2,
+    );
+    assert_eq!(res.t_final, vec![10.0, 20.0, 0.0]);
+    for i in 0..3 {
+        let solo = simulate(&vessels[i], states[i], spans[i], &opts[i], &[]).unwrap();
+        assert_eq!(res.states[i], *solo.last().unwrap());
+    }
+}
+
+#[test]
+fn a_cancelled_batch_marks_what_did_not_run() {
+    let (vessels, states) = w2_like(5);
+    let control = Control::default();
+    control.cancel.store(true, Ordering::Relaxed);
+    let res = simulate_batch(
+        &Batch {
+            vessels: PerTrajectory::Each(&vessels),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 10.0)),
+            options: PerTrajectory::Shared(&Options::rk4(0.1)),
+            keep: Keep::Final,
+        },
+        &control,
+    )
+    .unwrap();
+    assert!(res.status.iter().all(|s| *s == Status::Cancelled));
+}

@@ -186,7 +186,16 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
         }
         let span = *batch.t_span.get(i);
         let outcome = catch_unwind(AssertUnwindSafe(|| {
-            simulate(batch.vessels.get(i), y0, span, batch.options.get(i), &[])
+            let opts = batch.options.get(i);
+            if batch.keep == Keep::Final && opts.t_eval.is_none() && opts.keep_steps {
+                let last_only = Options {
+                    keep_steps: false,
+                    ..opts.clone()
+                };
+                simulate(batch.vessels.get(i), y0, span, &last_only, &[])
+            } else {
+                simulate(batch.vessels.get(i), y0, span, opts, &[])
+            }
         }));
         control.finished.fetch_add(1, Ordering::Relaxed);
         match outcome {

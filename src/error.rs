@@ -118,10 +118,10 @@ pub(crate) fn finite(field: &str, value: f64) -> Result<f64> {
 
 /// Checks every entry of a slice with [`finite`], naming the entry as `field[i]`.
 pub(crate) fn all_finite(field: &str, values: &[f64]) -> Result<()> {
-    for (i, &v) in values.iter().enumerate() {
-        finite(&format!("{field}[{i}]"), v)?;
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(i) => finite(&format!("{field}[{i}]"), values[i]).map(|_| ()),
     }
-    Ok(())
 }
 
 #[cfg(test)]

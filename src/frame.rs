@@ -13,6 +13,14 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::State;
 
+/// `(sin phi, cos phi)` with one shared argument reduction (fdlibm's
+/// algorithm, within 1 ulp): the right-hand side's one transcendental.
+#[inline(always)]
+#[must_use]
+pub fn sin_cos(phi: f64) -> (f64, f64) {
+    crate::trig::sin_cos(phi)
+}
+
 /// The rotation `B(phi) = [[c, -s, 0], [s, c, 0], [0, 0, 1]]` with `c = cos phi`,
 /// `s = sin phi` (physics.md; seed eq. 68). It maps body components to inertial
 /// components: `v_inertial = B(phi) v_body`. `phi` in rad.
@@ -27,22 +35,24 @@ use crate::State;
 /// ```
 #[must_use]
 pub fn rotation(phi: f64) -> Matrix3<f64> {
-    let (s, c) = phi.sin_cos();
+    let (s, c) = sin_cos(phi);
     Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
 /// Body components to inertial components: `B(phi) v` (velocities in m/s and
 /// rad/s, forces in N and N m). The third component (yaw) is unchanged.
+#[inline(always)]
 #[must_use]
 pub fn body_to_inertial(phi: f64, v: &Vector3<f64>) -> Vector3<f64> {
-    let (s, c) = phi.sin_cos();
+    let (s, c) = sin_cos(phi);
     Vector3::new(c * v.x - s * v.y, s * v.x + c * v.y, v.z)
 }
 
 /// Inertial components to body components: `B(phi)^T v`.
+#[inline]
 #[must_use]
 pub fn inertial_to_body(phi: f64, v: &Vector3<f64>) -> Vector3<f64> {
-    let (s, c) = phi.sin_cos();
+    let (s, c) = sin_cos(phi);
     Vector3::new(c * v.x + s * v.y, -s * v.x + c * v.y, v.z)
 }
 
@@ -63,6 +73,7 @@ pub fn matrix_to_body(phi: f64, m: &Matrix3<f64>) -> Matrix3<f64> {
 
 /// The kinematics `qdot = B(phi) nu`: `xdot = u c - v s`, `ydot = u s + v c`,
 /// `phidot = r` (m/s, m/s, rad/s).
+#[inline(always)]
 #[must_use]
 pub fn kinematics(phi: f64, nu: &Vector3<f64>) -> Vector3<f64> {
     body_to_inertial(phi, nu)
@@ -150,7 +161,7 @@ mod tests {
         let (m11, m22, m23, m33) = (2.0, 5.0, 0.7, 3.0);
         let m = Matrix3::new(m11, 0.0, 0.0, 0.0, m22, m23, 0.0, m23, m33);
         let phi: f64 = 0.6;
-        let (s, c) = phi.sin_cos();
+        let (s, c) = sin_cos(phi);
         let expected = Matrix3::new(
             m11 * c * c + m22 * s * s,
             (m11 - m22) * s * c,

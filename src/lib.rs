@@ -64,6 +64,7 @@ pub mod integrate;
 pub mod reference;
 pub mod scenario;
 pub mod simulate;
+mod trig;
 pub mod vessel;
 
 #[cfg(feature = "python")]

@@ -65,6 +65,13 @@ pub struct Vessel {
     m_inv: Matrix3<f64>,
     /// The matrix whose momentum enters `C(nu) nu`: `M`, or `M_RB` without `C_A`.
     m_coriolis: Matrix3<f64>,
+    /// The built-in forces folded for evaluation: the sum of the linear
+    /// damping matrices, of the constant body forces, of the quadratic
+    /// coefficients; the other models are evaluated one by one.
+    damping: Matrix3<f64>,
+    tau_const: Vector3<f64>,
+    quadratic: Vector3<f64>,
+    others: Vec<Force>,
 }
 
 impl Vessel {
@@ -90,21 +97,31 @@ impl Vessel {
             m,
             m_inv,
             m_coriolis: m,
+            damping: Matrix3::zeros(),
+            tau_const: Vector3::zeros(),
+            quadratic: Vector3::zeros(),
+            others: Vec::new(),
         })
     }
 
     /// Adds a force model.
     #[must_use]
     pub fn with_force(mut self, force: impl Into<Force>) -> Self {
-        self.forces.push(force.into());
+        let force = force.into();
+        match &force {
+            Force::LinearDamping(d) => self.damping += d.matrix(),
+            Force::QuadraticDamping(q) => self.quadratic += q.coefficients(),
+            Force::Body(b) => self.tau_const += b.tau(),
+            other => self.others.push(other.clone()),
+        }
+        self.forces.push(force);
         self
     }
 
     /// Adds several force models.
     #[must_use]
-    pub fn with_forces(mut self, forces: impl IntoIterator<Item = Force>) -> Self {
-        self.forces.extend(forces);
-        self
+    pub fn with_forces(self, forces: impl IntoIterator<Item = Force>) -> Self {
+        forces.into_iter().fold(self, Self::with_force)
     }
 
     /// Includes (`true`, the default) or leaves out (`false`, the MMG
@@ -155,34 +172,58 @@ impl Vessel {
 
     /// The Coriolis and centripetal term `C(nu) nu = (-r p_y, r p_x, u p_y - v p_x)`
     /// with `p = M nu` (or `p = M_RB nu` without `C_A`) (N, N, N m).
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn coriolis(&self, nu: &Vector3<f64>) -> Vector3<f64> {
         momentum_cross(&self.m_coriolis, nu)
     }
 
-    /// The sum of the generalized forces `tau = (X, Y, N)` of all models, body axes.
-    #[inline]
+    /// The sum of the generalized forces `tau = (X, Y, N)` of all models, body
+    /// axes. The linear and quadratic damping and the constant body forces
+    /// are evaluated folded: `tau_0 - D nu - d o |nu| o nu`, plus each other model.
+    #[inline(always)]
     #[must_use]
     pub fn generalized_force(&self, t: f64, state: &State) -> Vector3<f64> {
-        let mut tau = Vector3::zeros();
-        for f in &self.forces {
-            tau += f.force(t, state);
+        // Written out in scalars: this is the hot path.
+        let (u, v, r) = (state[3], state[4], state[5]);
+        let (d, q, c) = (&self.damping, &self.quadratic, &self.tau_const);
+        let tau = Vector3::new(
+            c.x - (d[(0, 0)] * u + d[(0, 1)] * v + d[(0, 2)] * r) - q.x * u.abs() * u,
+            c.y - (d[(1, 0)] * u + d[(1, 1)] * v + d[(1, 2)] * r) - q.y * v.abs() * v,
+            c.z - (d[(2, 0)] * u + d[(2, 1)] * v + d[(2, 2)] * r) - q.z * r.abs() * r,
+        );
+        if self.others.is_empty() {
+            tau
+        } else {
+            tau + self.other_forces(t, state)
         }
-        tau
+    }
+
+    /// The forces other than the folded built-ins, one by one.
+    #[inline(never)]
+    fn other_forces(&self, t: f64, state: &State) -> Vector3<f64> {
+        self.others
+            .iter()
+            .fold(Vector3::zeros(), |acc, f| acc + f.force(t, state))
     }
 
     /// The body accelerations `nudot = M^-1 (tau - C(nu) nu)` (m/s^2, rad/s^2).
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn body_acceleration(&self, t: f64, state: &State) -> Vector3<f64> {
         let nu = Vector3::new(state[3], state[4], state[5]);
-        self.m_inv * (self.generalized_force(t, state) - self.coriolis(&nu))
+        let g = self.generalized_force(t, state) - self.coriolis(&nu);
+        let m = &self.m_inv;
+        Vector3::new(
+            m[(0, 0)] * g.x + m[(0, 1)] * g.y + m[(0, 2)] * g.z,
+            m[(1, 0)] * g.x + m[(1, 1)] * g.y + m[(1, 2)] * g.z,
+            m[(2, 0)] * g.x + m[(2, 1)] * g.y + m[(2, 2)] * g.z,
+        )
     }
 
     /// The time derivative of the state `(x, y, phi, u, v, r)`, body form:
     /// `(B(phi) nu, M^-1 (tau - C(nu) nu))`. Allocation-free.
-    #[inline]
+    #[inline(always)]
     #[must_use]
     pub fn derivative(&self, t: f64, state: &State) -> State {
         let nu = Vector3::new(state[3], state[4], state[5]);
@@ -207,7 +248,7 @@ impl Vessel {
         let nu = Vector3::new(state[3], state[4], state[5]);
         let qdot = body_to_inertial(phi, &nu);
         let b = rotation(phi);
-        let (s, c) = phi.sin_cos();
+        let (s, c) = crate::frame::sin_cos(phi);
         let db = Matrix3::new(-s, -c, 0.0, c, -s, 0.0, 0.0, 0.0, 0.0);
         let mq = b * self.m * b.transpose();
         let dmq = db * self.m * b.transpose() + b * self.m * db.transpose();
@@ -300,7 +341,7 @@ impl Vessel {
 }
 
 impl crate::integrate::OdeSystem<6> for Vessel {
-    #[inline]
+    #[inline(always)]
     fn rhs(&self, t: f64, y: &State) -> State {
         self.derivative(t, y)
     }
@@ -308,10 +349,12 @@ impl crate::integrate::OdeSystem<6> for Vessel {
 
 /// `(-r p_y, r p_x, u p_y - v p_x)` with `p = K nu`: the Coriolis term of the
 /// kinetic energy `1/2 nu^T K nu` in body axes.
-#[inline]
+#[inline(always)]
 fn momentum_cross(k: &Matrix3<f64>, nu: &Vector3<f64>) -> Vector3<f64> {
-    let p = k * nu;
-    Vector3::new(-nu.z * p.y, nu.z * p.x, nu.x * p.y - nu.y * p.x)
+    // Only p_x and p_y enter.
+    let px = k[(0, 0)] * nu.x + k[(0, 1)] * nu.y + k[(0, 2)] * nu.z;
+    let py = k[(1, 0)] * nu.x + k[(1, 1)] * nu.y + k[(1, 2)] * nu.z;
+    Vector3::new(-nu.z * py, nu.z * px, nu.x * py - nu.y * px)
 }
 
 #[cfg(test)]

@@ -27,7 +27,7 @@ use super::options::{Checked, Options};
 use super::output::{Outcome, Recorder};
 use super::solution::{Counts, Segment, Status};
 use super::tableau::dopri5 as tb;
-use super::{first_non_finite, Finished, OdeSystem};
+use super::{all_finite, first_non_finite, Finished, OdeSystem};
 
 const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
@@ -75,6 +75,7 @@ fn initial_step<S: OdeSystem<N>, const N: usize>(
 }
 
 /// Integrates with Dormand-Prince 5(4).
+#[inline(always)]
 pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     sys: &S,
     c: &Checked<N>,
@@ -88,7 +89,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     let span = (c.t_end - c.t0).abs();
     let h_max = c.max_step.min(span);
     let mut counts = Counts::default();
-    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, 256) {
+    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, true) {
         Ok(r) => r,
         Err(msg) => return Finished::early(c, y0, Status::EventFailed, msg),
     };
@@ -111,6 +112,8 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     }
     let expo1 = 0.2 - BETA * 0.75;
     let mut fac_old: f64 = 1e-4;
+    // err_old^beta, computed once per accepted step rather than once per step.
+    let mut fac_old_beta = fac_old.powf(BETA);
     let mut reject = false;
     let mut last = false;
     // Consecutive rejections for a non-finite result, and where.
@@ -185,10 +188,14 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         let err = (err / N as f64).sqrt();
         // Diagnose by the first stage whose derivative is non-finite (that is
         // where the model failed), else by the state.
-        let bad = k[1..]
-            .iter()
-            .find_map(first_non_finite)
-            .or_else(|| first_non_finite(&y1));
+        let bad = if all_finite(&y1) && all_finite(&k[6]) {
+            None
+        } else {
+            k[1..]
+                .iter()
+                .find_map(first_non_finite)
+                .or_else(|| first_non_finite(&y1))
+        };
         if !err.is_finite() || bad.is_some() {
             // Reject and shrink as far as one step may.
             let i = bad.or_else(|| first_non_finite(&err_vec)).unwrap_or(0);
@@ -201,11 +208,12 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             continue;
         }
         let fac11 = err.powf(expo1);
-        let fac = (fac11 / fac_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+        let fac = (fac11 / fac_old_beta / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
         let mut h_new = h / fac;
         if err <= 1.0 {
             non_finite = None;
             fac_old = err.max(1e-4);
+            fac_old_beta = fac_old.powf(BETA);
             counts.accepted += 1;
             if counts.accepted % stiffness_interval == 0 || iasti > 0 {
                 let stnum = (k[6] - k[5]).norm_squared();
@@ -233,7 +241,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
                 }
             }
             let seg = interpolate.then(|| Segment::dormand_prince(t, h, &y, &y1, &k));
-            let outcome = rec.step(t_ph, &y1, seg);
+            let outcome = rec.step(t_ph, &y1, seg.as_ref());
             k[0] = k[6];
             y = y1;
             t = t_ph;
@@ -275,6 +283,59 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         counts,
         stiffness_detected_at,
     }
+}
+
+/// The six new stages of a Dormand-Prince step from `(t, y)` of size `h`
+/// ending at `t_end` (`t + h`, or the span's end exactly), with `k[0] = f(t, y)`
+/// given: fills `k[1..7]` (`k[6]` is the FSAL stage at the new point) and
+/// returns the 5th-order solution, the 6th stage's state (for stiffness
+/// detection) and the error estimate `h sum e_i k_i`.
+#[inline(always)]
+fn stages<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    h: f64,
+    t_end: f64,
+    k: &mut [SVector<f64, N>; 7],
+) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
+    let y1 = stage(y, h, k, &[tb::A21], 1);
+    k[1] = sys.rhs(t + tb::C2 * h, &y1);
+    let y1 = stage(y, h, k, &tb::A3, 2);
+    k[2] = sys.rhs(t + tb::C3 * h, &y1);
+    let y1 = stage(y, h, k, &tb::A4, 3);
+    k[3] = sys.rhs(t + tb::C4 * h, &y1);
+    let y1 = stage(y, h, k, &tb::A5, 4);
+    k[4] = sys.rhs(t + tb::C5 * h, &y1);
+    let ysti = stage(y, h, k, &tb::A6, 5);
+    k[5] = sys.rhs(t_end, &ysti);
+    let a7 = tb::A7;
+    let y1 = y + (k[0] * a7[0] + k[2] * a7[1] + k[3] * a7[2] + k[4] * a7[3] + k[5] * a7[4]) * h;
+    k[6] = sys.rhs(t_end, &y1);
+    let e = tb::E;
+    let err =
+        (k[0] * e[0] + k[2] * e[1] + k[3] * e[2] + k[4] * e[3] + k[5] * e[4] + k[6] * e[5]) * h;
+    (y1, ysti, err)
+}
+
+/// One Dormand-Prince 5(4) step of size `h` from `(t, y)`, given
+/// `f0 = f(t, y)`: the 5th-order solution, the derivative there (the next
+/// step's first stage, FSAL) and the local error estimate `y5 - y4`. Six
+/// evaluations of `sys`. The building block of
+/// [`integrate`](super::integrate), exposed for benchmarks and custom loops;
+/// it does no error control.
+#[inline]
+pub fn dopri5_step<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    f0: &SVector<f64, N>,
+    h: f64,
+) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
+    let mut k = [SVector::<f64, N>::zeros(); 7];
+    k[0] = *f0;
+    let (y1, _, err) = stages(sys, t, y, h, t + h, &mut k);
+    (y1, k[6], err)
 }
 
 /// `y + h sum_j a_j k_j` over the first `n` stages.

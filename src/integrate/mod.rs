@@ -28,8 +28,10 @@ pub mod tableau;
 
 use nalgebra::SVector;
 
+pub use dopri::dopri5_step;
 pub use events::{Direction, Event, EventFn};
 pub use options::{Atol, Method, Options};
+pub use rk4::rk4_step;
 pub use solution::{Counts, DenseOutput, EventRecord, Solution, Status};
 
 use crate::error::Result;
@@ -71,11 +73,20 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
     events: &[Event<'_, N>],
 ) -> Result<Solution<N>> {
     let c: Checked<N> = options::check(options, t_span, y0.as_slice())?;
-    let finished = match options.method {
-        Method::Rk4 => rk4::run(sys, &c, y0, options, events),
-        Method::Rk45 => dopri::run(sys, &c, y0, options, events),
-    };
-    Ok(finished.into_solution(c.warnings))
+    Ok(run(sys, &c, y0, options, events).into_solution(c.warnings))
+}
+
+fn run<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    c: &Checked<N>,
+    y0: SVector<f64, N>,
+    options: &Options,
+    events: &[Event<'_, N>],
+) -> Finished<N> {
+    match options.method {
+        Method::Rk4 => rk4::run(sys, c, y0, options, events),
+        Method::Rk45 => dopri::run(sys, c, y0, options, events),
+    }
 }
 
 /// What a stepper hands back.
@@ -122,5 +133,15 @@ impl<const N: usize> Finished<N> {
 /// The index of the first non-finite component, if any.
 #[inline]
 pub(crate) fn first_non_finite<const N: usize>(v: &SVector<f64, N>) -> Option<usize> {
+    if all_finite(v) {
+        return None;
+    }
     v.iter().position(|x| !x.is_finite())
+}
+
+/// Whether every component is finite, without a branch per component:
+/// `0 x` is 0 for a finite `x` and NaN for an infinite or NaN one.
+#[inline(always)]
+pub(crate) fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
+    v.iter().fold(0.0, |acc, &x| acc + 0.0 * x) == 0.0
 }

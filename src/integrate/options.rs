@@ -59,6 +59,10 @@ pub struct Options {
     pub t_eval: Option<Vec<f64>>,
     /// Keep the dense output of every step, for [`Solution::sol`](super::Solution::sol).
     pub dense_output: bool,
+    /// With `t_eval = None`: output every step (`true`, the default), or only
+    /// the initial and the last state reached (`false`, what a batch that keeps
+    /// final states uses; it saves the memory of the steps).
+    pub keep_steps: bool,
     /// Stiffness detection (RK45), as in Hairer's DOPRI5: every
     /// `stiffness_check_interval` accepted steps (default 1000), and on each of
     /// the following steps while it keeps firing, the estimate `h lambda` is
@@ -84,6 +88,7 @@ impl Default for Options {
             max_steps: None,
             t_eval: None,
             dense_output: false,
+            keep_steps: true,
             stiffness_check_interval: 1000,
             stop_on_stiffness: false,
             event_samples: 4,

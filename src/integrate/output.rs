@@ -17,33 +17,42 @@ pub(crate) enum Outcome {
 pub(crate) struct Recorder<'a, 'e, const N: usize> {
     direction: f64,
     t_eval: Option<&'a [f64]>,
+    /// Whether `t_eval` times fall inside steps (RK45) rather than on their
+    /// ends (RK4, which lands on them).
+    t_eval_inside_steps: bool,
+    keep_steps: bool,
     next: usize,
     pub t: Vec<f64>,
     pub y: Vec<SVector<f64, N>>,
+    /// The last point reached, when steps are not kept.
+    last: Option<(f64, SVector<f64, N>)>,
     segments: Option<Vec<Segment<N>>>,
     tracker: Tracker<'a, 'e, N>,
 }
 
 impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
+    /// `t_eval_inside_steps`: whether output times need the interpolant.
     pub fn new(
         t0: f64,
         y0: &SVector<f64, N>,
         direction: f64,
         options: &'a Options,
         events: &'a [Event<'e, N>],
-        capacity: usize,
+        t_eval_inside_steps: bool,
     ) -> Result<Self, String> {
         let tracker = Tracker::new(events, t0, y0, options.event_samples, direction)?;
         let t_eval = options.t_eval.as_deref();
-        let dense = options.dense_output;
-        let cap = t_eval.map_or(capacity, <[f64]>::len);
+        let cap = t_eval.map_or(if options.keep_steps { 256 } else { 2 }, <[f64]>::len);
         let mut r = Self {
             direction,
             t_eval,
+            t_eval_inside_steps,
+            keep_steps: options.keep_steps,
             next: 0,
             t: Vec::with_capacity(cap),
             y: Vec::with_capacity(cap),
-            segments: dense.then(Vec::new),
+            last: None,
+            segments: options.dense_output.then(Vec::new),
             tracker,
         };
         match t_eval {
@@ -58,9 +67,12 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
         Ok(r)
     }
 
-    /// Whether steps need a continuous extension (dense output, `t_eval`, events).
+    /// Whether steps need a continuous extension (dense output, events, or
+    /// output times inside steps).
     pub fn needs_interpolant(&self) -> bool {
-        self.segments.is_some() || self.t_eval.is_some() || !self.tracker.is_empty()
+        self.segments.is_some()
+            || !self.tracker.is_empty()
+            || (self.t_eval.is_some() && self.t_eval_inside_steps)
     }
 
     fn push(&mut self, t: f64, y: SVector<f64, N>) {
@@ -68,24 +80,66 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
         self.y.push(y);
     }
 
+    /// Records a step's end when every step is output (or keeps it as the
+    /// last point when steps are not kept).
+    fn step_end(&mut self, t: f64, y: SVector<f64, N>) {
+        if self.keep_steps {
+            self.push(t, y);
+        } else {
+            self.last = Some((t, y));
+        }
+    }
+
     /// Records an accepted step ending at `(t_new, y_new)`. `seg` is its
     /// continuous extension, present when [`Recorder::needs_interpolant`].
+    #[inline(always)]
     pub fn step(
         &mut self,
         t_new: f64,
         y_new: &SVector<f64, N>,
-        seg: Option<Segment<N>>,
+        seg: Option<&Segment<N>>,
     ) -> Outcome {
-        let Some(seg) = seg else {
-            self.push(t_new, *y_new);
-            return Outcome::Continue;
-        };
-        let (stop_t, terminal) = match self.tracker.scan(&seg, y_new) {
+        match seg {
+            None => {
+                self.step_end_only(t_new, y_new);
+                Outcome::Continue
+            }
+            Some(seg) => self.step_with_segment(t_new, y_new, seg),
+        }
+    }
+
+    /// A step with no continuous extension: output times, if any, are step
+    /// ends here (RK4 lands on them).
+    #[inline(always)]
+    fn step_end_only(&mut self, t_new: f64, y_new: &SVector<f64, N>) {
+        let d = self.direction;
+        match self.t_eval {
+            Some(te) => {
+                while self.next < te.len() && (te[self.next] - t_new) * d <= 0.0 {
+                    let t = te[self.next];
+                    self.push(t, *y_new);
+                    self.next += 1;
+                }
+            }
+            None => self.step_end(t_new, *y_new),
+        }
+    }
+
+    /// A step with its continuous extension: events, output times inside
+    /// the step, the dense output.
+    #[inline(never)]
+    fn step_with_segment(
+        &mut self,
+        t_new: f64,
+        y_new: &SVector<f64, N>,
+        seg: &Segment<N>,
+    ) -> Outcome {
+        let d = self.direction;
+        let (stop_t, terminal) = match self.tracker.scan(seg, y_new) {
             Scan::Continue => (t_new, None),
             Scan::Terminal(t, y) => (t, Some(y)),
             Scan::Failed(msg) => return Outcome::EventFailed(msg),
         };
-        let d = self.direction;
         match self.t_eval {
             Some(te) => {
                 while self.next < te.len() && (te[self.next] - stop_t) * d <= 0.0 {
@@ -96,12 +150,12 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
                 }
             }
             None => match terminal {
-                Some(y) => self.push(stop_t, y),
-                None => self.push(t_new, *y_new),
+                Some(y) => self.step_end(stop_t, y),
+                None => self.step_end(t_new, *y_new),
             },
         }
         if let Some(s) = &mut self.segments {
-            s.push(seg);
+            s.push(seg.clone());
         }
         if terminal.is_some() {
             Outcome::Terminal
@@ -110,7 +164,10 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
         }
     }
 
-    pub fn finish(self) -> Parts<N> {
+    pub fn finish(mut self) -> Parts<N> {
+        if let Some((t, y)) = self.last.take() {
+            self.push(t, y);
+        }
         Parts {
             t: self.t,
             y: self.y,

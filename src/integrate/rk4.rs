@@ -7,7 +7,7 @@ use super::options::{Checked, Options};
 use super::output::{Outcome, Recorder};
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
-use super::{first_non_finite, Finished, OdeSystem};
+use super::{all_finite, first_non_finite, Finished, OdeSystem};
 
 /// Steps closer than this fraction of `dt` to an output time land on it
 /// instead of leaving a sliver step.
@@ -15,6 +15,7 @@ const LANDING: f64 = 1e-9;
 
 /// Integrates with RK4 on the grid `t0 + k dt` (in the direction of
 /// integration), landing exactly on every output time and on `t_end`.
+#[inline(always)]
 pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     sys: &S,
     c: &Checked<N>,
@@ -25,16 +26,8 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     let t_eval = options.t_eval.as_deref();
     let d = c.direction;
     let dt = c.dt;
-    let n_grid = ((c.t_end - c.t0).abs() / dt).ceil() as usize;
     let mut counts = Counts::default();
-    let mut rec = match Recorder::new(
-        c.t0,
-        &y0,
-        d,
-        options,
-        events,
-        n_grid.saturating_add(1).min(c.max_steps).min(1 << 20),
-    ) {
+    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, false) {
         Ok(r) => r,
         Err(msg) => return Finished::early(c, y0, Status::EventFailed, msg),
     };
@@ -77,17 +70,17 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             next_out += 1;
         }
         let h = t_new - t;
-        let k1 = f;
-        let k2 = sys.rhs(t + 0.5 * h, &(y + k1 * (0.5 * h)));
-        let k3 = sys.rhs(t + 0.5 * h, &(y + k2 * (0.5 * h)));
-        let k4 = sys.rhs(t_new, &(y + k3 * h));
+        let (y_new, [_, k2, k3, k4]) = stages(sys, t, &y, &f, h, t_new);
         counts.rhs_evaluations += 3;
         counts.steps += 1;
-        let y_new = y + (k1 * B[0] + k2 * B[1] + k3 * B[2] + k4 * B[3]) * h;
-        let bad = [k2, k3, k4]
-            .iter()
-            .find_map(first_non_finite)
-            .or_else(|| first_non_finite(&y_new));
+        // A non-finite stage propagates into y_new; name the culprit only then.
+        let bad = (!all_finite(&y_new)).then(|| {
+            [k2, k3, k4]
+                .iter()
+                .find_map(first_non_finite)
+                .or_else(|| first_non_finite(&y_new))
+                .unwrap_or(0)
+        });
         if let Some(i) = bad {
             counts.rejected += 1;
             status = Status::Unstable;
@@ -106,15 +99,20 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         } else {
             f
         };
-        let seg = interpolate.then_some(Segment::Hermite {
-            t_old: t,
-            h,
-            y0: y,
-            y1: y_new,
-            f0: f,
-            f1: f_new,
-        });
-        match rec.step(t_new, &y_new, seg) {
+        let outcome = if interpolate {
+            let seg = Segment::Hermite {
+                t_old: t,
+                h,
+                y0: y,
+                y1: y_new,
+                f0: f,
+                f1: f_new,
+            };
+            rec.step(t_new, &y_new, Some(&seg))
+        } else {
+            rec.step(t_new, &y_new, None)
+        };
+        match outcome {
             Outcome::Continue => {}
             Outcome::Terminal => {
                 status = Status::Event;
@@ -136,4 +134,40 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         counts,
         stiffness_detected_at: None,
     }
+}
+
+/// One classic RK4 step from `(t, y)` with `f = f(t, y)` already known, to
+/// `t_end = t + h`: the new state and the four stages.
+#[inline(always)]
+fn stages<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    f: &SVector<f64, N>,
+    h: f64,
+    t_end: f64,
+) -> (SVector<f64, N>, [SVector<f64, N>; 4]) {
+    let k1 = *f;
+    let half = 0.5 * h;
+    let k2 = sys.rhs(t + half, &(y + k1 * half));
+    let k3 = sys.rhs(t + half, &(y + k2 * half));
+    let k4 = sys.rhs(t_end, &(y + k3 * h));
+    let y_new = y + (k1 * B[0] + k2 * B[1] + k3 * B[2] + k4 * B[3]) * h;
+    (y_new, [k1, k2, k3, k4])
+}
+
+/// One classic RK4 step of size `h` from `(t, y)`, given `f = f(t, y)`: the
+/// new state `y + h (k1 + 2 k2 + 2 k3 + k4) / 6`. Three evaluations of `sys`.
+/// The building block of [`integrate`](super::integrate) with
+/// [`Method::Rk4`](super::Method::Rk4), exposed for benchmarks and for users
+/// who drive their own loop (a controller in the loop, say).
+#[inline]
+pub fn rk4_step<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    f: &SVector<f64, N>,
+    h: f64,
+) -> SVector<f64, N> {
+    stages(sys, t, y, f, h, t + h).0
 }

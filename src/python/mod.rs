@@ -66,6 +66,36 @@ mod _hydrobody {
         ))
     }
 
+    /// For the benchmarks: the median wall time (s) of `repeats` runs of a
+    /// standard workload in the kernel alone, with no Python in the loop, to
+    /// set the Python API's cost against. `workload`: ``"w1_rk4"`` or ``"w1_rk45"``.
+    #[pyfunction]
+    fn _kernel_median_seconds(py: Python<'_>, workload: &str, repeats: usize) -> PyResult<f64> {
+        use crate::reference::{v1, w1_initial_state, W1_SPAN};
+        let t_eval: Vec<f64> = (0..=600).map(f64::from).collect();
+        let options = match workload {
+            "w1_rk4" => crate::Options::rk4(0.05).with_t_eval(t_eval),
+            "w1_rk45" => crate::Options::rk45(1e-8, 1e-8).with_t_eval(t_eval),
+            other => {
+                return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                    "workload = {other:?}: expected \"w1_rk4\" or \"w1_rk45\""
+                )))
+            }
+        };
+        let vessel = v1();
+        py.detach(|| {
+            let mut times: Vec<f64> = (0..repeats.max(1))
+                .map(|_| {
+                    let start = std::time::Instant::now();
+                    let run = crate::simulate(&vessel, w1_initial_state(), W1_SPAN, &options, &[]);
+                    std::hint::black_box(run).map(|_| start.elapsed().as_secs_f64())
+                })
+                .collect::<crate::Result<_>>()?;
+            times.sort_by(f64::total_cmp);
+            Ok(times[times.len() / 2])
+        })
+    }
+
     /// The reference vessel V1 (a 76 m supply vessel, with its damping and
     /// constant thrust; see the README), optionally with another surge force
     /// ``x`` (N) and yaw moment ``n`` (N m).

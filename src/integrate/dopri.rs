@@ -124,7 +124,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     let mut message = String::from("reached the end of the span");
     if span == 0.0 {
         return Finished {
-            parts: rec.finish(),
+            parts: rec.finish(t, &y),
             status,
             message,
             counts,
@@ -277,7 +277,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         h = h_new;
     }
     Finished {
-        parts: rec.finish(),
+        parts: rec.finish(t, &y),
         status,
         message,
         counts,

@@ -82,11 +82,12 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
 
     /// Records a step's end when every step is output (or keeps it as the
     /// last point when steps are not kept).
+    /// (When steps are not kept, the stepper hands its last state to
+    /// [`Recorder::finish`] instead.)
+    #[inline(always)]
     fn step_end(&mut self, t: f64, y: SVector<f64, N>) {
         if self.keep_steps {
             self.push(t, y);
-        } else {
-            self.last = Some((t, y));
         }
     }
 
@@ -150,7 +151,8 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
                 }
             }
             None => match terminal {
-                Some(y) => self.step_end(stop_t, y),
+                Some(y) if self.keep_steps => self.push(stop_t, y),
+                Some(y) => self.last = Some((stop_t, y)),
                 None => self.step_end(t_new, *y_new),
             },
         }
@@ -164,9 +166,15 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
         }
     }
 
-    pub fn finish(mut self) -> Parts<N> {
-        if let Some((t, y)) = self.last.take() {
-            self.push(t, y);
+    /// The record, given the stepper's last state `(t, y)` (output when steps
+    /// are not kept, unless a terminal event ended the run earlier).
+    pub fn finish(mut self, t: f64, y: &SVector<f64, N>) -> Parts<N> {
+        if !self.keep_steps && self.t_eval.is_none() {
+            match self.last.take() {
+                Some((te, ye)) => self.push(te, ye),
+                None if self.t.last() != Some(&t) => self.push(t, *y),
+                None => {}
+            }
         }
         Parts {
             t: self.t,

@@ -70,18 +70,19 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             next_out += 1;
         }
         let h = t_new - t;
-        let (y_new, [_, k2, k3, k4]) = stages(sys, t, &y, &f, h, t_new);
+        let y_new = stages(sys, t, &y, &f, h, t_new).0;
         counts.rhs_evaluations += 3;
         counts.steps += 1;
-        // A non-finite stage propagates into y_new; name the culprit only then.
-        let bad = (!all_finite(&y_new)).then(|| {
-            [k2, k3, k4]
+        // A non-finite stage propagates into y_new; only then are the stages
+        // evaluated again, to name the culprit (this keeps them out of the
+        // loop's registers).
+        if !all_finite(&y_new) {
+            let (y_bad, [_, k2, k3, k4]) = stages(sys, t, &y, &f, h, t_new);
+            let i = [k2, k3, k4]
                 .iter()
                 .find_map(first_non_finite)
-                .or_else(|| first_non_finite(&y_new))
-                .unwrap_or(0)
-        });
-        if let Some(i) = bad {
+                .or_else(|| first_non_finite(&y_bad))
+                .unwrap_or(0);
             counts.rejected += 1;
             status = Status::Unstable;
             message = format!(
@@ -128,7 +129,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         (t, y, f) = (t_new, y_new, f_new);
     }
     Finished {
-        parts: rec.finish(),
+        parts: rec.finish(t, &y),
         status,
         message,
         counts,

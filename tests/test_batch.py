@@ -130,13 +130,6 @@ def test_progress_bar_and_ctrl_c(capsys):
     timer.join()
 
 
-def run_chunk(vessels_blob: bytes, states0: np.ndarray) -> np.ndarray:
-    """What a Dask worker runs: unpickle the vessels, run their batch."""
-    vessels = pickle.loads(vessels_blob)
-    res = hb.simulate_batch(vessels, states0, (0.0, 100.0), method="rk4", dt=0.05, threads=1)
-    return res.state
-
-
 def test_w2_on_a_dask_cluster_gives_the_local_results_bit_for_bit():
     distributed = pytest.importorskip("dask.distributed")
     vessels, states0 = w2(2000)
@@ -147,10 +140,28 @@ def test_w2_on_a_dask_cluster_gives_the_local_results_bit_for_bit():
         ) as cluster,
         distributed.Client(cluster) as client,
     ):
+        # The README's recipe: chunks of the batch, each on a worker.
         chunks = np.array_split(np.arange(len(vessels)), 4)
         futures = [
-            client.submit(run_chunk, pickle.dumps([vessels[i] for i in idx]), states0[idx])
+            client.submit(
+                hb.simulate_batch,
+                [vessels[i] for i in idx],
+                states0[idx],
+                (0.0, 100.0),
+                method="rk4",
+                dt=0.05,
+                threads=1,
+            )
             for idx in chunks
         ]
-        remote = np.concatenate(client.gather(futures))
+        remote = np.concatenate([r.state for r in client.gather(futures)])
     np.testing.assert_array_equal(remote, local.state)
+
+
+def test_batch_results_pickle():
+    vessels, states0 = w2(6)
+    res = hb.simulate_batch(vessels, states0, (0.0, 10.0), method="rk4", dt=0.05)
+    back = pickle.loads(pickle.dumps(res))
+    assert back == res
+    np.testing.assert_array_equal(back.state, res.state)
+    assert list(back.status) == list(res.status)

@@ -18,6 +18,7 @@ __all__ = [
     "Spring",
     "Trajectory",
     "Vessel",
+    "_batch_result_from_parts",
     "_kernel_median_seconds",
     "_trajectory_from_parts",
     "body_to_inertial",
@@ -319,7 +320,20 @@ class BatchResult:
     @property
     def nrejected(self) -> npt.NDArray[np.uint64]: ...
     def __len__(self) -> int: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
 
+def _batch_result_from_parts(
+    t: _Array,
+    state: _Array,
+    t_final: _Array,
+    status: npt.NDArray[np.str_],
+    success: npt.NDArray[np.bool_],
+    message: list[str],
+    nfev: npt.NDArray[np.uint64],
+    nsteps: npt.NDArray[np.uint64],
+    naccepted: npt.NDArray[np.uint64],
+    nrejected: npt.NDArray[np.uint64],
+) -> BatchResult: ...
 def simulate_batch(
     vessels: Vessel | Sequence[Vessel],
     states0: _ArrayLike,

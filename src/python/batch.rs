@@ -6,7 +6,7 @@ use numpy::ndarray::{Array1, Array2, Array3};
 use numpy::{PyArray1, ToPyArray};
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyList;
+use pyo3::types::{PyList, PyTuple};
 
 use super::convert::array;
 use super::simulate::options_from;
@@ -53,6 +53,58 @@ pub struct PyBatchResult {
 
 #[pymethods]
 impl PyBatchResult {
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let b = slf.get();
+        let parts = (
+            b.t.clone_ref(py),
+            b.state.clone_ref(py),
+            b.t_final.clone_ref(py),
+            b.status.clone_ref(py),
+            b.success.clone_ref(py),
+            b.message.clone_ref(py),
+            b.nfev.clone_ref(py),
+            b.nsteps.clone_ref(py),
+            b.naccepted.clone_ref(py),
+            b.nrejected.clone_ref(py),
+        );
+        let ctor = py
+            .import("hydrobody._hydrobody")?
+            .getattr("_batch_result_from_parts")?;
+        Ok((ctor, parts.into_pyobject(py)?))
+    }
+
+    fn __eq__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<bool> {
+        let np = py.import("numpy")?;
+        // NaN rows (past a failure) compare equal to NaN rows.
+        let same = |a: &Py<PyAny>, b: &Py<PyAny>| -> PyResult<bool> {
+            np.call_method1("array_equal", (a, b, true))?.extract()
+        };
+        let same_exact = |a: &Py<PyAny>, b: &Py<PyAny>| -> PyResult<bool> {
+            np.call_method1("array_equal", (a, b))?.extract()
+        };
+        Ok(same(
+            &self.t.clone_ref(py).into_any(),
+            &other.t.clone_ref(py).into_any(),
+        )? && same(&self.state, &other.state)?
+            && same(
+                &self.t_final.clone_ref(py).into_any(),
+                &other.t_final.clone_ref(py).into_any(),
+            )?
+            && same_exact(&self.status, &other.status)?
+            && self.message.bind(py).eq(other.message.bind(py))?
+            && same_exact(
+                &self.nfev.clone_ref(py).into_any(),
+                &other.nfev.clone_ref(py).into_any(),
+            )?
+            && same_exact(
+                &self.nsteps.clone_ref(py).into_any(),
+                &other.nsteps.clone_ref(py).into_any(),
+            )?)
+    }
+
     fn __len__(&self, py: Python<'_>) -> usize {
         self.t_final.bind(py).len().unwrap_or(0)
     }
@@ -60,6 +112,35 @@ impl PyBatchResult {
         let n = self.__len__(py);
         let ok: usize = self.success.bind(py).call_method0("sum")?.extract()?;
         Ok(format!("<BatchResult n={n} succeeded={ok}>"))
+    }
+}
+
+/// Rebuilds a BatchResult from the parts `__reduce__` gave (pickling only).
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+pub fn _batch_result_from_parts(
+    t: Py<PyArray1<f64>>,
+    state: Py<PyAny>,
+    t_final: Py<PyArray1<f64>>,
+    status: Py<PyAny>,
+    success: Py<PyArray1<bool>>,
+    message: Py<PyList>,
+    nfev: Py<PyArray1<u64>>,
+    nsteps: Py<PyArray1<u64>>,
+    naccepted: Py<PyArray1<u64>>,
+    nrejected: Py<PyArray1<u64>>,
+) -> PyBatchResult {
+    PyBatchResult {
+        t,
+        state,
+        t_final,
+        status,
+        success,
+        message,
+        nfev,
+        nsteps,
+        naccepted,
+        nrejected,
     }
 }
 

@@ -20,7 +20,7 @@ mod _hydrobody {
     use super::convert::{matrix3_to_py, vector, vector3_to_py};
 
     #[pymodule_export]
-    use super::batch::{simulate_batch, PyBatchResult};
+    use super::batch::{_batch_result_from_parts, simulate_batch, PyBatchResult};
     #[pymodule_export]
     use super::body::{PyAddedMass, PyRigidBody};
     #[pymodule_export]

@@ -89,7 +89,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     let span = (c.t_end - c.t0).abs();
     let h_max = c.max_step.min(span);
     let mut counts = Counts::default();
-    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, true) {
+    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, true, 256) {
         Ok(r) => r,
         Err(msg) => return Finished::early(c, y0, Status::EventFailed, msg),
     };

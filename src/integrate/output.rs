@@ -31,7 +31,9 @@ pub(crate) struct Recorder<'a, 'e, const N: usize> {
 }
 
 impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
-    /// `t_eval_inside_steps`: whether output times need the interpolant.
+    /// `t_eval_inside_steps`: whether output times need the interpolant;
+    /// `steps_hint`: the number of steps expected (RK4 knows it), so that
+    /// the output buffers are sized once.
     pub fn new(
         t0: f64,
         y0: &SVector<f64, N>,
@@ -39,10 +41,15 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
         options: &'a Options,
         events: &'a [Event<'e, N>],
         t_eval_inside_steps: bool,
+        steps_hint: usize,
     ) -> Result<Self, String> {
         let tracker = Tracker::new(events, t0, y0, options.event_samples, direction)?;
         let t_eval = options.t_eval.as_deref();
-        let cap = t_eval.map_or(if options.keep_steps { 256 } else { 2 }, <[f64]>::len);
+        let cap = match t_eval {
+            Some(te) => te.len(),
+            None if options.keep_steps => steps_hint.saturating_add(1),
+            None => 2,
+        };
         let mut r = Self {
             direction,
             t_eval,

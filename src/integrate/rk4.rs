@@ -27,7 +27,9 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     let d = c.direction;
     let dt = c.dt;
     let mut counts = Counts::default();
-    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, false) {
+    // The grid's length, for sizing the output once (bounded, in case dt is tiny).
+    let n_steps = ((c.t_end - c.t0).abs() / dt).ceil().min(c.max_steps as f64) as usize;
+    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, false, n_steps.min(1 << 22)) {
         Ok(r) => r,
         Err(msg) => return Finished::early(c, y0, Status::EventFailed, msg),
     };

@@ -1,0 +1,70 @@
+//! The right-hand side and the step loops allocate nothing: the number of
+//! heap allocations of a run does not grow with its number of steps.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use hydrobody::reference::{v1, w1_initial_state};
+use hydrobody::{simulate, Options, State};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: forwards to the system allocator, only counting.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_of(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    f();
+    ALLOCATIONS.load(Ordering::Relaxed) - before
+}
+
+#[test]
+fn runs_allocate_the_same_whatever_their_length() {
+    let vessel = v1();
+    let t_eval: Vec<f64> = (0..=100).map(|k| f64::from(k) * 6.0).collect();
+    let mut derivative_allocs = 0;
+    let s = State::from([1.0, 2.0, 0.3, 2.0, 0.1, 0.01]);
+    derivative_allocs += allocations_of(|| {
+        for _ in 0..1000 {
+            std::hint::black_box(vessel.derivative(0.0, &s));
+        }
+    });
+    assert_eq!(derivative_allocs, 0);
+    for (coarse, fine) in [
+        (Options::rk4(0.1), Options::rk4(0.025)),
+        (Options::rk45(1e-6, 1e-6), Options::rk45(1e-11, 1e-11)),
+    ] {
+        let run = |o: &Options| {
+            let o = o.clone().with_t_eval(t_eval.clone());
+            allocations_of(|| {
+                std::hint::black_box(
+                    simulate(&vessel, w1_initial_state(), (0.0, 600.0), &o, &[]).unwrap(),
+                );
+            })
+        };
+        // The clones of t_eval are made before counting starts.
+        let (a, b) = (run(&coarse), run(&fine));
+        assert_eq!(
+            a, b,
+            "{:?}: {a} allocations at the coarse setting, {b} at the fine one",
+            coarse.method
+        );
+    }
+}

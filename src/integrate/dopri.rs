@@ -84,6 +84,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     events: &[Event<'_, N>],
 ) -> Finished<N> {
     let stiffness_interval = options.stiffness_check_interval;
+    let mut until_stiffness_check = stiffness_interval;
     let stop_on_stiffness = options.stop_on_stiffness;
     let d = c.direction;
     let span = (c.t_end - c.t0).abs();
@@ -215,7 +216,13 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             fac_old = err.max(1e-4);
             fac_old_beta = fac_old.powf(BETA);
             counts.accepted += 1;
-            if counts.accepted % stiffness_interval == 0 || iasti > 0 {
+            // `accepted % interval == 0`, counted down rather than divided.
+            until_stiffness_check -= 1;
+            let periodic = until_stiffness_check == 0;
+            if periodic {
+                until_stiffness_check = stiffness_interval;
+            }
+            if periodic || iasti > 0 {
                 let stnum = (k[6] - k[5]).norm_squared();
                 let stden = (y1 - ysti).norm_squared();
                 let hlamb = if stden > 0.0 {

@@ -38,7 +38,9 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     let mut f = sys.rhs(t, &y);
     counts.rhs_evaluations += 1;
     // Index of the last grid point reached, and of the next output time.
-    let mut k: u64 = 0;
+    // Kept as a float (exact below 2^53): converting an integer each step costs.
+    let mut k: f64 = 0.0;
+    let step = dt * d;
     let mut next_out = t_eval.map_or(0, |te| {
         te.iter().take_while(|&&x| (x - t) * d <= 0.0).count()
     });
@@ -57,15 +59,15 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             Some(te) if next_out < te.len() => te[next_out],
             _ => c.t_end,
         };
-        let grid_next = c.t0 + (k + 1) as f64 * dt * d;
+        let grid_next = c.t0 + (k + 1.0) * step;
         let gap = (target - grid_next) * d;
         let t_new = if gap <= LANDING * dt {
             if gap.abs() <= LANDING * dt {
-                k += 1;
+                k += 1.0;
             }
             target
         } else {
-            k += 1;
+            k += 1.0;
             grid_next
         };
         if (t_new - target) * d >= 0.0 && target != c.t_end {

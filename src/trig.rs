@@ -47,12 +47,9 @@ fn sin_cos_large(x: f64) -> (f64, f64) {
     libm::sincos(x)
 }
 
-/// `(sin x, cos x)`.
+/// `x = n pi/2 + y0 + y1` with `|y0 + y1| <= pi/4` (fdlibm's medium case).
 #[inline(always)]
-pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < MEDIUM) {
-        return sin_cos_large(x);
-    }
+fn reduce(x: f64) -> (u32, f64, f64) {
     let shifted = x * INV_PIO2 + TO_INT;
     let f_n = shifted - TO_INT;
     // The quadrant sits in the low bits of the shifted value's mantissa.
@@ -76,6 +73,21 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
         }
     }
     let y1 = (r - y0) - w;
+    (n, y0, y1)
+}
+
+/// `(sin x, cos x)`.
+#[inline(always)]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    if !(x.abs() < MEDIUM) {
+        return sin_cos_large(x);
+    }
+    let (n, y0, y1) = if x.abs() <= std::f64::consts::FRAC_PI_4 {
+        // Already reduced (fdlibm's first case).
+        (0, x, 0.0)
+    } else {
+        reduce(x)
+    };
     // Kernels on the reduced argument y0 + y1, |y0 + y1| <= pi/4.
     let z = y0 * y0;
     let zz = z * z;

@@ -23,6 +23,7 @@ import platform
 import statistics
 import sys
 import time
+from importlib.metadata import version
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -90,20 +91,31 @@ def make_rhs_float(tau_x=TAU[0], tau_n=TAU[2]):
     return rhs
 
 
-def median_time(fn, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
+def calls_per_batch(fn, target: float) -> int:
+    """How many calls of `fn` take about `target` seconds (after a warm-up)."""
+    for _ in range(3):
         fn()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
-
-def repeats_for(fn, budget: float = 1.0, most: int = 2000) -> int:
     start = time.perf_counter()
     fn()
     once = max(time.perf_counter() - start, 1e-7)
-    return int(min(most, max(5, budget / once)))
+    return max(1, int(target / once))
+
+
+def race(fns: list, rounds: int, target: float = 0.02, pause: float = 0.0) -> list[float]:
+    """Median time per call of each function, timed in interleaved rounds so
+    that a slow spell of the machine hits every implementation alike. A
+    `pause` between implementations lets the worker threads of the last one
+    (numba's and rayon's spin before they sleep) settle first."""
+    sizes = [calls_per_batch(f, target) for f in fns]
+    samples: list[list[float]] = [[] for _ in fns]
+    for _ in range(rounds):
+        for f, k, out in zip(fns, sizes, samples, strict=True):
+            time.sleep(pause)
+            start = time.perf_counter()
+            for _ in range(k):
+                f()
+            out.append((time.perf_counter() - start) / k)
+    return [statistics.median(x) for x in samples]
 
 
 # --- numba peers --------------------------------------------------------------
@@ -281,14 +293,23 @@ def rk4_python(rhs, y0, t_span, dt, every):
 
 
 class Table:
-    def __init__(self, title: str):
+    def __init__(self, title: str, rounds: int, pause: float = 0.0):
         self.title = title
+        self.rounds = rounds
+        self.pause = pause
+        self.entries: list[tuple[str, object, str]] = []
         self.rows: list[tuple[str, float, str]] = []
 
-    def add(self, name: str, seconds: float, note: str) -> None:
-        self.rows.append((name, seconds, note))
+    def add(self, name: str, fn, note: str) -> None:
+        """`fn`: a callable to time, or a time in seconds measured elsewhere."""
+        self.entries.append((name, fn, note))
 
     def show(self, base: str) -> None:
+        callables = [fn for _, fn, _ in self.entries if callable(fn)]
+        times = iter(race(callables, self.rounds, pause=self.pause))
+        self.rows = [
+            (name, next(times) if callable(fn) else fn, note) for name, fn, note in self.entries
+        ]
         ref = dict((n, s) for n, s, _ in self.rows)[base]
         print(f"\n{self.title}")
         print(f"  {'implementation':<44} {'median':>12} {'/ hydrobody':>12}  check")
@@ -315,24 +336,35 @@ def final_error(state, ref) -> float:
     return float(np.abs(np.asarray(state)[-1, :2] - ref[:2]).max())
 
 
+def cpu_name() -> str:
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
 def main() -> None:
     print(
-        f"hydrobody {_hydrobody.__name__}; python {platform.python_version()}; "
+        f"hydrobody {version('hydrobody')}; python {platform.python_version()}; "
         f"numpy {np.__version__}; numba {numba.__version__ if numba else 'not installed'}"
     )
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.processor() or '?'}")
+    print(f"machine: {cpu_name()}, {platform.machine()}, {os.cpu_count()} cores")
     ref = solve_ivp(rhs_numpy, W1_SPAN, W1_STATE, method="DOP853", rtol=1e-13, atol=1e-13).y[:, -1]
     vessel = hb.reference_v1()
     rhs_float = make_rhs_float()
 
     # --- W1, RK45 ---
-    w1 = Table("W1 RK45 (Dormand-Prince), rtol = atol = 1e-8, 601 outputs")
+    w1 = Table("W1 RK45 (Dormand-Prince), rtol = atol = 1e-8, 601 outputs", rounds=15)
     run = lambda: hb.simulate(vessel, W1_STATE, W1_SPAN, rtol=TOL, atol=TOL, t_eval=W1_T_EVAL)  # noqa: E731
     res = run()
     note = check("hydrobody rk45", final_error(res.state, ref), 1e-4)
     w1.add(
         "hydrobody (Python API, arrays included)",
-        median_time(run, repeats_for(run)),
+        run,
         f"{note}, {res.naccepted} steps, {res.nfev} evaluations",
     )
     for label, f in [("numpy", rhs_numpy), ("pure-float", rhs_float)]:
@@ -341,7 +373,7 @@ def main() -> None:
         note = check(f"solve_ivp {label}", final_error(s.y.T, ref), 1e-4)
         w1.add(
             f"scipy solve_ivp RK45, {label} rhs",
-            median_time(sol, repeats_for(sol, most=30)),
+            sol,
             f"{note}, {s.t.size} outputs, {s.nfev} evaluations",
         )
     if numba is not None:
@@ -350,32 +382,36 @@ def main() -> None:
         note = check("numba dopri", final_error(out, ref), 1e-4)
         w1.add(
             "numba Dormand-Prince loop",
-            median_time(nb, repeats_for(nb)),
+            nb,
             f"{note}, {nfev} evaluations",
         )
     w1.show("hydrobody (Python API, arrays included)")
 
     # --- W1, RK4 ---
-    w1r = Table("W1 RK4, dt = 0.05 s (12,000 steps), 601 outputs")
+    w1r = Table("W1 RK4, dt = 0.05 s (12,000 steps), 601 outputs", rounds=9)
     run4 = lambda: hb.simulate(vessel, W1_STATE, W1_SPAN, method="rk4", dt=0.05, t_eval=W1_T_EVAL)  # noqa: E731
     res = run4()
     note = check("hydrobody rk4", final_error(res.state, ref), 1e-3)
-    py_time = median_time(run4, repeats_for(run4))
-    w1r.add("hydrobody (Python API, arrays included)", py_time, note)
-    rust_time = _hydrobody._kernel_median_seconds("w1_rk4", 200)
+    w1r.add("hydrobody (Python API, arrays included)", run4, note)
     w1r.add(
         "hydrobody kernel alone (timed in Rust)",
-        rust_time,
-        f"Python API costs {py_time / rust_time:.3f}x the kernel",
+        lambda: _hydrobody._kernel_median_seconds("w1_rk4", 1),
+        "the same run, no Python in the loop",
     )
     if numba is not None:
         nb4 = lambda: nb_rk4(W1_STATE, 0.0, 600.0, 0.05, 20, TAU[0], TAU[1], TAU[2])  # noqa: E731
         note = check("numba rk4", final_error(nb4(), ref), 1e-3)
-        w1r.add("numba RK4 loop", median_time(nb4, repeats_for(nb4)), note)
+        w1r.add("numba RK4 loop", nb4, note)
     pyr = lambda: rk4_python(rhs_float, W1_STATE, W1_SPAN, 0.05, 20)  # noqa: E731
     note = check("python rk4", final_error(pyr(), ref), 1e-3)
-    w1r.add("plain Python RK4 loop, pure-float rhs", median_time(pyr, 3), note)
+    w1r.add("plain Python RK4 loop, pure-float rhs", pyr, note)
     w1r.show("hydrobody (Python API, arrays included)")
+    times = {name: t for name, t, _ in w1r.rows}
+    ratio = (
+        times["hydrobody (Python API, arrays included)"]
+        / times["hydrobody kernel alone (timed in Rust)"]
+    )
+    print(f"  the Python API costs {ratio:.3f}x the kernel alone")
 
     # --- W2 ---
     rng = np.random.default_rng(42)
@@ -387,7 +423,9 @@ def main() -> None:
     vessels = [hb.reference_v1(x=x, n=m) for x, m in zip(thrust, moment, strict=True)]
     build = time.perf_counter() - start
     w2 = Table(
-        f"W2: 10,000 trajectories x 2,000 RK4 steps (building the 10,000 vessels: {fmt(build)})"
+        f"W2: 10,000 trajectories x 2,000 RK4 steps (building the 10,000 vessels: {fmt(build)})",
+        rounds=5,
+        pause=0.5,
     )
     base = None
     for threads in (1, 2):
@@ -399,7 +437,7 @@ def main() -> None:
         if base is None:
             base = out.state
         note = check(f"hydrobody {threads}", float(np.abs(out.state - base).max()), 0.0)
-        w2.add(f"hydrobody simulate_batch, {threads} thread(s)", median_time(batch, 3), note)
+        w2.add(f"hydrobody simulate_batch, {threads} thread(s)", batch, note)
     one = solve_ivp(
         make_rhs_float(thrust[0], moment[0]),
         (0.0, 100.0),
@@ -411,14 +449,17 @@ def main() -> None:
     print(f"\n  W2 trajectory 0 against DOP853: {np.abs(base[0, :2] - one[:2]).max():.1e} m")
     if numba is not None:
         for threads in (1, 2):
-            numba.set_num_threads(threads)
-            nbb = lambda: nb_rk4_batch(states0, thrust, moment, 100.0, 0.05)  # noqa: E731
+
+            def nbb(k=threads):
+                numba.set_num_threads(k)
+                return nb_rk4_batch(states0, thrust, moment, 100.0, 0.05)
+
             out = nbb()
             err = float(np.abs(out - base).max() / np.abs(base).max())
             note = check(f"numba batch {threads}", err, 1e-12)
             w2.add(
                 f"numba prange RK4, {threads} thread(s)",
-                median_time(nbb, 3),
+                nbb,
                 f"matches hydrobody to {err:.0e} relative",
             )
     w2.show("hydrobody simulate_batch, 2 thread(s)")

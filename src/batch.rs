@@ -231,6 +231,10 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
         }
     };
     let parts: Vec<_> = match control.threads {
+        // The global pool when it has the size asked for: no threads to spawn.
+        Some(k) if k == rayon::current_num_threads() => {
+            (0..n).into_par_iter().map(run_one).collect()
+        }
         Some(k) => rayon::ThreadPoolBuilder::new()
             .num_threads(k)
             .build()

@@ -1,6 +1,6 @@
 //! `simulate_batch`: many trajectories in parallel, from Python.
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use numpy::ndarray::{Array1, Array2, Array3};
 use numpy::{PyArray1, ToPyArray};
@@ -316,16 +316,26 @@ pub fn simulate_batch(
         threads,
         ..Control::default()
     };
+    let done = (std::sync::Mutex::new(false), std::sync::Condvar::new());
     let result = std::thread::scope(|s| -> PyResult<BatchResult> {
-        let handle = s.spawn(|| run_batch(&batch, &control));
+        let handle = s.spawn(|| {
+            let r = run_batch(&batch, &control);
+            if let Ok(mut d) = done.0.lock() {
+                *d = true;
+            }
+            done.1.notify_all();
+            r
+        });
         let mut shown = 0usize;
         loop {
-            let finished = py.detach(|| {
-                let start = Instant::now();
-                while !handle.is_finished() && start.elapsed() < Duration::from_millis(50) {
-                    std::thread::sleep(Duration::from_millis(1));
-                }
-                handle.is_finished()
+            // Sleep until the batch ends, waking every 50 ms (at most) for the
+            // progress bar and for Ctrl-C.
+            let finished = py.detach(|| match done.0.lock() {
+                Ok(guard) => done
+                    .1
+                    .wait_timeout_while(guard, Duration::from_millis(50), |d| !*d)
+                    .map_or(true, |(d, _)| *d),
+                Err(_) => true,
             });
             if let Some(bar) = &bar {
                 let done = control.finished.load(std::sync::atomic::Ordering::Relaxed);

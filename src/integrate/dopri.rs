@@ -24,7 +24,7 @@ use nalgebra::SVector;
 
 use super::events::Event;
 use super::options::{Checked, Options};
-use super::output::{Outcome, Recorder};
+use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::dopri5 as tb;
 use super::{all_finite, first_non_finite, Finished, OdeSystem};
@@ -252,18 +252,9 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             k[0] = k[6];
             y = y1;
             t = t_ph;
-            match outcome {
-                Outcome::Continue => {}
-                Outcome::Terminal => {
-                    status = Status::Event;
-                    message = "a terminal event occurred".into();
-                    break;
-                }
-                Outcome::EventFailed(msg) => {
-                    status = Status::EventFailed;
-                    message = msg;
-                    break;
-                }
+            if let Some(end) = outcome.end() {
+                (status, message) = end;
+                break;
             }
             if status == Status::Stiff || last {
                 break;

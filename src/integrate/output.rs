@@ -5,13 +5,24 @@ use nalgebra::SVector;
 
 use super::events::{Event, Scan, Tracker};
 use super::options::Options;
-use super::solution::{DenseOutput, EventRecord, Segment};
+use super::solution::{DenseOutput, EventRecord, Segment, Status};
 
 /// What a step's record concluded.
 pub(crate) enum Outcome {
     Continue,
     Terminal,
     EventFailed(String),
+}
+
+impl Outcome {
+    /// How the run ends, if this step ends it.
+    pub fn end(self) -> Option<(Status, String)> {
+        match self {
+            Self::Continue => None,
+            Self::Terminal => Some((Status::Event, "a terminal event occurred".into())),
+            Self::EventFailed(msg) => Some((Status::EventFailed, msg)),
+        }
+    }
 }
 
 pub(crate) struct Recorder<'a, 'e, const N: usize> {

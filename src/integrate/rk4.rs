@@ -4,7 +4,7 @@ use nalgebra::SVector;
 
 use super::events::Event;
 use super::options::{Checked, Options};
-use super::output::{Outcome, Recorder};
+use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
 use super::{all_finite, first_non_finite, Finished, OdeSystem};
@@ -117,18 +117,9 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         } else {
             rec.step(t_new, &y_new, None)
         };
-        match outcome {
-            Outcome::Continue => {}
-            Outcome::Terminal => {
-                status = Status::Event;
-                message = "a terminal event occurred".into();
-                break;
-            }
-            Outcome::EventFailed(msg) => {
-                status = Status::EventFailed;
-                message = msg;
-                break;
-            }
+        if let Some(end) = outcome.end() {
+            (status, message) = end;
+            break;
         }
         (t, y, f) = (t_new, y_new, f_new);
     }

@@ -252,18 +252,7 @@ pub fn simulate_batch(
             )))
         }
     };
-    let threads = match threads {
-        None => None,
-        Some(k) if k >= 1 => Some(k as usize),
-        Some(k) => {
-            return Err(crate::Error::InvalidParameter {
-                field: "threads".into(),
-                value: k as f64,
-                rule: "must be >= 1",
-            }
-            .into())
-        }
-    };
+    let threads = super::convert::count("threads", threads)?;
     // The vessels: one shared, or one per trajectory.
     let py_vessels: Vec<Bound<'_, PyVessel>> = if let Ok(v) = vessels.cast::<PyVessel>() {
         vec![v.clone()]

@@ -145,3 +145,18 @@ pub fn new_args<'py, V: IntoPyObject<'py> + Copy>(
     }
     Ok((PyTuple::empty(py), d))
 }
+
+/// An optional count from Python: `None`, or an integer `>= 1` (0 and
+/// negative values are errors naming `name`).
+pub fn count(name: &str, value: Option<i64>) -> PyResult<Option<usize>> {
+    match value {
+        None => Ok(None),
+        Some(n) if n >= 1 => Ok(Some(usize::try_from(n).unwrap_or(usize::MAX))),
+        Some(n) => Err(Error::InvalidParameter {
+            field: name.into(),
+            value: n as f64,
+            rule: "must be >= 1",
+        }
+        .into()),
+    }
+}

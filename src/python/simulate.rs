@@ -140,15 +140,7 @@ pub fn options_from(
     dense_output: bool,
 ) -> PyResult<(Options, (f64, f64))> {
     let t_span = pair(t_span, "t_span")?;
-    let max_steps = max_steps
-        .map(|n| {
-            usize::try_from(n).map_err(|_| crate::Error::InvalidParameter {
-                field: "max_steps".into(),
-                value: n as f64,
-                rule: "must be >= 1",
-            })
-        })
-        .transpose()?;
+    let max_steps = super::convert::count("max_steps", max_steps)?;
     let options = Options {
         method: method_from(method)?,
         dt,

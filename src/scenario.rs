@@ -42,7 +42,9 @@
 use serde::Deserialize;
 
 use crate::error::{Error, Result};
-use crate::forces::{BodyForce, Force, InertialForce, LinearDamping, QuadraticDamping, Spring};
+use crate::forces::{
+    BodyForce, Force, InertialForce, LinearDamping, QuadraticDamping, Rudder, Spring,
+};
 use crate::integrate::{Atol, Method, Options, Status};
 use crate::simulate::{simulate, work_of_forces, Trajectory};
 use crate::{AddedMass, HydroDerivatives, RigidBody, State, Vessel};
@@ -182,6 +184,15 @@ enum ForceSpec {
         rest_length: f64,
         #[serde(default)]
         tension_only: bool,
+    },
+    Rudder {
+        point: [f64; 2],
+        area: f64,
+        rho: f64,
+        lift_slope: f64,
+        angle: Option<f64>,
+        angle_deg: Option<f64>,
+        stall_angle_deg: Option<f64>,
     },
 }
 
@@ -426,6 +437,31 @@ fn force(s: &ForceSpec) -> Result<Force> {
         )?
         .tension_only(tension_only)
         .into(),
+        ForceSpec::Rudder {
+            point,
+            area,
+            rho,
+            lift_slope,
+            angle,
+            angle_deg,
+            stall_angle_deg,
+        } => {
+            let angle = match (angle, angle_deg) {
+                (Some(_), Some(_)) => {
+                    return Err(Error::InvalidArgument {
+                        field: "angle".into(),
+                        reason: "give either angle or angle_deg, not both".into(),
+                    })
+                }
+                (a, d) => a.or(d.map(f64::to_radians)).unwrap_or(0.0),
+            };
+            let r = Rudder::new((point[0], point[1]), area, rho, lift_slope, angle)?;
+            match stall_angle_deg {
+                Some(s) => r.with_stall_angle(s.to_radians())?,
+                None => r,
+            }
+            .into()
+        }
     })
 }
 
@@ -604,6 +640,21 @@ mod tests {
         assert_eq!(s.state0, crate::reference::w1_initial_state());
         assert_eq!(s.t_span, crate::reference::W1_SPAN);
         assert_eq!(s.options.t_eval.as_ref().map(Vec::len), Some(601));
+    }
+
+    #[test]
+    fn rudders_read_their_angle_in_degrees() {
+        let text = format!(
+            "{MINIMAL}\n[[forces]]\ntype = \"rudder\"\npoint = [-30.0, 0.0]\narea = 10.0\n\
+             rho = 1025.0\nlift_slope = 3.0\nangle_deg = 10.0\n"
+        );
+        let s = Scenario::from_toml(&text).unwrap();
+        match &s.vessel.forces()[0] {
+            Force::Rudder(r) => assert!((r.angle() - 10f64.to_radians()).abs() < 1e-15),
+            other => panic!("{other:?}"),
+        }
+        let e = Scenario::from_toml(&text.replace("area = 10.0", "area = 0.0")).unwrap_err();
+        assert!(e.to_string().contains("forces[0]: area = 0"), "{e}");
     }
 
     #[test]

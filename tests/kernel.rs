@@ -7,7 +7,9 @@
 use nalgebra::{Matrix3, Vector2, Vector3};
 use proptest::prelude::*;
 
-use hydrobody::forces::{BodyForce, InertialForce, LinearDamping, QuadraticDamping, Spring};
+use hydrobody::forces::{
+    BodyForce, InertialForce, LinearDamping, QuadraticDamping, Rudder, Spring,
+};
 use hydrobody::{AddedMass, Force, ForceModel, RigidBody, State, Vessel};
 
 /// dB/dphi.
@@ -66,8 +68,9 @@ fn forces_strategy() -> impl Strategy<Value = Vec<Force>> {
             0.0f64..5.0,
             prop::array::uniform4(-10.0f64..10.0),
         ),
+        (-10.0f64..10.0, -1.0f64..1.0),
     )
-        .prop_map(|(d, q, b, f, (k, l0, sp))| {
+        .prop_map(|(d, q, b, f, (k, l0, sp), (x_r, delta))| {
             vec![
                 LinearDamping::new(Matrix3::from_row_slice(&d) * 100.0)
                     .unwrap()
@@ -78,6 +81,9 @@ fn forces_strategy() -> impl Strategy<Value = Vec<Force>> {
                     .unwrap()
                     .into(),
                 Spring::new((sp[0], sp[1]), (sp[2], sp[3]), k, l0)
+                    .unwrap()
+                    .into(),
+                Rudder::new((x_r, 0.3), 0.5, 1000.0, 3.0, delta)
                     .unwrap()
                     .into(),
             ]

@@ -183,6 +183,7 @@ def test_pickle_round_trips_give_equal_objects_and_identical_runs(coupled_vessel
         coupled_vessel.added_mass,
         *coupled_vessel.forces,
         hb.Spring(point=(1, 2), anchor=(3, 4), stiffness=5, rest_length=6, tension_only=True),
+        hb.Rudder(point=(-30.0, 0.0), area=10.0, rho=1025.0, lift_slope=3.0, angle_deg=10.0),
         hb.reference_v1(),
         hb.Scenario.default(),
     ]
@@ -279,6 +280,16 @@ BAD_INPUTS = [
         "rest_length",
     ),
     (lambda: hb.Vessel(body=hb.RigidBody(mass=1, j_g=1), forces=[42]), TypeError, r"forces\[0\]"),
+    (
+        lambda: hb.Rudder(point=(0, 0), area=-1.0, rho=1.0, lift_slope=1.0),
+        ValueError,
+        "area = -1",
+    ),
+    (
+        lambda: hb.Rudder(point=(0, 0), area=1.0, rho=1.0, lift_slope=1.0, angle=0.1, angle_deg=5),
+        ValueError,
+        "angle",
+    ),
     (lambda: hb.Vessel(body="hull"), TypeError, "body"),
     (lambda: hb.reference_v1(x=math.nan), ValueError, "x = NaN"),
     (lambda: hb.body_to_inertial(0.0, [1, 2]), ValueError, r"v: expected shape \(3,\)"),
@@ -330,3 +341,18 @@ def test_bad_event_attributes_are_named():
     g.terminal = "yes"
     with pytest.raises(ValueError, match=r"events\[0\]\.terminal"):
         hb.simulate(V, W1_STATE, (0.0, 1.0), events=[g])
+
+
+def test_a_stern_rudder_turns_the_vessel_and_does_no_work():
+    """A stern rudder at +10 deg pushes the stern to +y: the bow turns clockwise."""
+    base = hb.reference_v1(x=3.0e5, n=0.0)
+    rudder = hb.Rudder(point=(-36.0, 0.0), area=12.0, rho=1025.0, lift_slope=3.0, angle_deg=10.0)
+    v = hb.Vessel(body=base.body, added_mass=base.added_mass, forces=[*base.forces, rudder])
+    run = hb.simulate(v, [0, 0, 0, 4.0, 0, 0], (0.0, 120.0), dense_output=True, rtol=1e-10)
+    straight = hb.simulate(base, [0, 0, 0, 4.0, 0, 0], (0.0, 120.0), rtol=1e-10)
+    assert run.heading[-1] < straight.heading[-1] - 0.3
+    # The rudder's lift is normal to the velocity of its point: its power is 0.
+    for s in run.state[::10]:
+        tau = rudder.force(0.0, s)
+        u, vv, r = s[3:]
+        assert abs(tau @ [u, vv, r]) <= 1e-9 * np.linalg.norm(tau) * 10.0

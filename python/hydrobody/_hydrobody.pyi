@@ -14,6 +14,7 @@ __all__ = [
     "LinearDamping",
     "QuadraticDamping",
     "RigidBody",
+    "Rudder",
     "Scenario",
     "Spring",
     "Trajectory",
@@ -158,7 +159,25 @@ class Spring:
     def potential(self, state: _ArrayLike) -> float: ...
     def __getnewargs_ex__(self) -> tuple[tuple[()], dict[str, Any]]: ...
 
-_Force = LinearDamping | QuadraticDamping | BodyForce | InertialForce | Spring | _ForceFn
+@final
+class Rudder:
+    def __new__(
+        cls,
+        *,
+        point: tuple[float, float],
+        area: float,
+        rho: float,
+        lift_slope: float,
+        angle: float | None = None,
+        angle_deg: float | None = None,
+        stall_angle: float | None = None,
+    ) -> Rudder: ...
+    @property
+    def angle(self) -> float: ...
+    def force(self, t: float, state: _ArrayLike) -> _Array: ...
+    def __getnewargs_ex__(self) -> tuple[tuple[()], dict[str, Any]]: ...
+
+_Force = LinearDamping | QuadraticDamping | BodyForce | InertialForce | Spring | Rudder | _ForceFn
 
 @final
 class Vessel:

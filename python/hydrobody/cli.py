@@ -45,7 +45,9 @@ Scenario keys (SI units; angles in rad, or degrees through *_deg keys):
   added_mass_coriolis         true (default) | false (MMG: derivatives hold C_A)
   [[forces]] type = ...       linear_damping (d), quadratic_damping (d_u d_v d_r),
                               body_force (x y n), inertial_force (f_x f_y x_p y_p),
-                              spring (point anchor stiffness rest_length tension_only)
+                              spring (point anchor stiffness rest_length tension_only),
+                              rudder (point area rho lift_slope angle|angle_deg
+                              stall_angle_deg)
   [initial]                   x y heading|heading_deg u v r|r_deg
   [time]                      start end
   [integrator]                method = "rk45"|"rk4", dt, rtol, atol, max_step,

@@ -10,6 +10,7 @@
 mod constant;
 mod custom;
 mod damping;
+mod rudder;
 mod spring;
 
 use std::fmt;
@@ -20,6 +21,7 @@ use nalgebra::Vector3;
 pub use constant::{BodyForce, InertialForce};
 pub use custom::FnForce;
 pub use damping::{LinearDamping, QuadraticDamping};
+pub use rudder::Rudder;
 pub use spring::Spring;
 
 use crate::State;
@@ -58,6 +60,8 @@ pub enum Force {
     Inertial(InertialForce),
     /// A linear spring (mooring line) from a body point to a fixed anchor.
     Spring(Spring),
+    /// A rudder (lifting fin) at a fixed angle.
+    Rudder(Rudder),
     /// A user model (a Rust closure through [`FnForce`], or any type).
     Custom(Arc<dyn ForceModel>),
 }
@@ -78,6 +82,7 @@ impl Force {
             Self::Body(m) => m,
             Self::Inertial(m) => m,
             Self::Spring(m) => m,
+            Self::Rudder(m) => m,
             Self::Custom(m) => m.as_ref(),
         }
     }
@@ -93,6 +98,7 @@ impl ForceModel for Force {
             Self::Body(m) => m.force(t, state),
             Self::Inertial(m) => m.force(t, state),
             Self::Spring(m) => m.force(t, state),
+            Self::Rudder(m) => m.force(t, state),
             Self::Custom(m) => m.force(t, state),
         }
     }
@@ -114,6 +120,7 @@ impl PartialEq for Force {
             (Self::Body(a), Self::Body(b)) => a == b,
             (Self::Inertial(a), Self::Inertial(b)) => a == b,
             (Self::Spring(a), Self::Spring(b)) => a == b,
+            (Self::Rudder(a), Self::Rudder(b)) => a == b,
             (Self::Custom(a), Self::Custom(b)) => Arc::ptr_eq(a, b),
             _ => false,
         }
@@ -130,7 +137,7 @@ macro_rules! impl_from {
     )*};
 }
 impl_from!(LinearDamping => LinearDamping, QuadraticDamping => QuadraticDamping,
-           BodyForce => Body, InertialForce => Inertial, Spring => Spring);
+           BodyForce => Body, InertialForce => Inertial, Spring => Spring, Rudder => Rudder);
 
 /// A force `f_body = (F_x, F_y)` (N, body axes) acting at the body point
 /// `(x_p, y_p)` (m) as a generalized force about A:

@@ -11,7 +11,7 @@ use pyo3::types::{PyDict, PyTuple};
 
 use super::convert::{matrix3, matrix3_to_py, new_args, vector, vector3_to_py, NewArgs};
 use crate::forces::{
-    BodyForce, Force, ForceModel, InertialForce, LinearDamping, QuadraticDamping, Spring,
+    BodyForce, Force, ForceModel, InertialForce, LinearDamping, QuadraticDamping, Rudder, Spring,
 };
 use crate::State;
 
@@ -243,6 +243,84 @@ impl PySpring {
     }
 }
 
+/// A rudder (lifting fin) at the body point ``point = (x_r, y_r)`` (m), with
+/// ``area`` (m^2), fluid density ``rho`` (kg/m^3), lift-curve slope
+/// ``lift_slope`` (1/rad) and rudder ``angle`` (rad; or ``angle_deg``), and
+/// ``stall_angle`` (rad, default 35 degrees). Quasi-steady lift normal to the
+/// rudder's velocity, ``1/2 rho area lift_slope alpha V^2``, no drag. A
+/// positive angle turns the leading edge towards +y. For a rudder commanded
+/// over time, write its force as a callable.
+#[pyclass(frozen, eq, module = "hydrobody._hydrobody", name = "Rudder")]
+#[derive(PartialEq)]
+pub struct PyRudder(pub Rudder);
+
+#[pymethods]
+impl PyRudder {
+    #[new]
+    #[pyo3(signature = (*, point, area, rho, lift_slope, angle = None, angle_deg = None,
+                        stall_angle = None))]
+    fn new(
+        point: (f64, f64),
+        area: f64,
+        rho: f64,
+        lift_slope: f64,
+        angle: Option<f64>,
+        angle_deg: Option<f64>,
+        stall_angle: Option<f64>,
+    ) -> PyResult<Self> {
+        let angle = match (angle, angle_deg) {
+            (Some(_), Some(_)) => {
+                return Err(pyo3::exceptions::PyValueError::new_err(
+                    "angle, angle_deg: give one of them, not both",
+                ))
+            }
+            (a, d) => a.or(d.map(f64::to_radians)).unwrap_or(0.0),
+        };
+        let r = Rudder::new(point, area, rho, lift_slope, angle)?;
+        Ok(Self(match stall_angle {
+            Some(s) => r.with_stall_angle(s)?,
+            None => r,
+        }))
+    }
+    /// Rudder angle (rad).
+    #[getter]
+    fn angle(&self) -> f64 {
+        self.0.angle()
+    }
+    /// tau in body axes at (t, state), shape (3,).
+    fn force<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        state: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        force_at(py, &self.0, t, state)
+    }
+    fn __repr__(&self) -> String {
+        let r = &self.0;
+        format!(
+            "Rudder(point={:?}, area={:?}, rho={:?}, lift_slope={:?}, angle={:?}, stall_angle={:?})",
+            r.point(),
+            r.area(),
+            r.rho(),
+            r.lift_slope(),
+            r.angle(),
+            r.stall_angle()
+        )
+    }
+    fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<NewArgs<'py>> {
+        let r = &self.0;
+        let d = PyDict::new(py);
+        d.set_item("point", r.point())?;
+        d.set_item("area", r.area())?;
+        d.set_item("rho", r.rho())?;
+        d.set_item("lift_slope", r.lift_slope())?;
+        d.set_item("angle", r.angle())?;
+        d.set_item("stall_angle", r.stall_angle())?;
+        Ok((PyTuple::empty(py), d))
+    }
+}
+
 /// A Python callable `f(t, state) -> (X, Y, N)` as a force model.
 ///
 /// The callable runs with the interpreter attached. An exception it raises,
@@ -339,12 +417,15 @@ pub fn force_from_py(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<PyForce> 
     if let Ok(f) = obj.cast::<PySpring>() {
         return Ok(PyForce::BuiltIn(f.get().0.into()));
     }
+    if let Ok(f) = obj.cast::<PyRudder>() {
+        return Ok(PyForce::BuiltIn(f.get().0.into()));
+    }
     if obj.is_callable() {
         return Ok(PyForce::Callable(Arc::new(PyForceFn::new(obj))));
     }
     Err(PyTypeError::new_err(format!(
         "forces[{index}]: expected a force model (LinearDamping, QuadraticDamping, BodyForce, \
-         InertialForce, Spring) or a callable f(t, state) -> (X, Y, N), got {}",
+         InertialForce, Spring, Rudder) or a callable f(t, state) -> (X, Y, N), got {}",
         obj.get_type()
             .name()
             .map_or_else(|_| "?".into(), |n| n.to_string())

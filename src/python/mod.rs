@@ -25,7 +25,7 @@ mod _hydrobody {
     use super::body::{PyAddedMass, PyRigidBody};
     #[pymodule_export]
     use super::forces::{
-        PyBodyForce, PyInertialForce, PyLinearDamping, PyQuadraticDamping, PySpring,
+        PyBodyForce, PyInertialForce, PyLinearDamping, PyQuadraticDamping, PyRudder, PySpring,
     };
     #[pymodule_export]
     use super::scenario::PyScenario;

@@ -5,7 +5,9 @@ use pyo3::types::{PyDict, PyList};
 
 use super::body::{PyAddedMass, PyRigidBody};
 use super::convert::vec_to_py;
-use super::forces::{PyBodyForce, PyInertialForce, PyLinearDamping, PyQuadraticDamping, PySpring};
+use super::forces::{
+    PyBodyForce, PyInertialForce, PyLinearDamping, PyQuadraticDamping, PyRudder, PySpring,
+};
 use super::simulate::PyTrajectory;
 use super::vessel::PyVessel;
 use crate::forces::Force;
@@ -21,6 +23,7 @@ pub fn vessel_to_py(py: Python<'_>, v: &crate::Vessel) -> PyResult<PyVessel> {
             Force::Body(b) => forces.append(Bound::new(py, PyBodyForce(*b))?)?,
             Force::Inertial(b) => forces.append(Bound::new(py, PyInertialForce(*b))?)?,
             Force::Spring(s) => forces.append(Bound::new(py, PySpring(*s))?)?,
+            Force::Rudder(r) => forces.append(Bound::new(py, PyRudder(*r))?)?,
             _ => {
                 return Err(pyo3::exceptions::PyTypeError::new_err(
                     "a user-defined Rust force has no Python form",

@@ -30,6 +30,18 @@
 //! moment: it destabilises a slender body moving lengthwise. See [`vessel`]
 //! for the inertial (Lagrange) form and [`Vessel`] for the `C_A` switch.
 //!
+//! ## Modules
+//! * [`body`], [`added_mass`], [`frame`]: the rigid body, the added mass (with
+//!   its potential-flow shapes and hydrodynamic derivatives), the rotation
+//!   and the reference-point shift.
+//! * [`forces`]: the force-model trait and the built-ins (damping, constant
+//!   and inertial forces, springs, rudders, closures).
+//! * [`vessel`]: the equations of motion, both forms, and the invariants.
+//! * [`integrate`](mod@integrate): RK4 and Dormand-Prince for any system, with dense output
+//!   and events; [`simulate`](fn@simulate) runs a vessel through them.
+//! * [`batch`]: many trajectories in parallel; [`scenario`]: TOML scenario
+//!   files; [`reference`](mod@reference): the reference vessel V1 and workload W1.
+//!
 //! ## Example
 //! ```
 //! use approx::assert_relative_eq;

@@ -97,3 +97,22 @@ def test_impulses_are_constant_without_forces(rng):
     for s in run.state:
         np.testing.assert_allclose(v.linear_impulse(s), p0, rtol=1e-8, atol=1e-8 * np.abs(p0).max())
         assert v.angular_impulse(s) == pytest.approx(h0, rel=1e-7, abs=1e-7 * np.abs(p0).max())
+
+
+def test_force_models_report_the_parameters_they_were_given():
+    s = hb.Spring(point=(1, 2), anchor=(3, 4), stiffness=5, rest_length=6, tension_only=True)
+    assert (s.point, s.anchor, s.stiffness, s.rest_length, s.tension_only) == (
+        (1, 2),
+        (3, 4),
+        5,
+        6,
+        True,
+    )
+    f = hb.InertialForce(f_x=1, f_y=2, x_p=3, y_p=4)
+    assert (f.f_x, f.f_y, f.x_p, f.y_p) == (1, 2, 3, 4)
+    r = hb.Rudder(point=(-3, 0), area=2, rho=1000, lift_slope=3, angle_deg=10, stall_angle=0.5)
+    assert (r.point, r.area, r.rho, r.lift_slope, r.stall_angle) == ((-3, 0), 2, 1000, 3, 0.5)
+    assert r.angle == pytest.approx(math.radians(10), rel=1e-15)
+    np.testing.assert_array_equal(hb.QuadraticDamping(d_u=1, d_v=2).coefficients, [1, 2, 0])
+    np.testing.assert_array_equal(hb.BodyForce(x=1, n=3).tau, [1, 0, 3])
+    np.testing.assert_array_equal(hb.LinearDamping.diagonal(1, 2, 3).d, np.diag([1, 2, 3]))

@@ -161,6 +161,26 @@ impl PyInertialForce {
     fn new(f_x: f64, f_y: f64, x_p: f64, y_p: f64) -> PyResult<Self> {
         Ok(Self(InertialForce::new(f_x, f_y, x_p, y_p)?))
     }
+    /// F_X (N), inertial axes.
+    #[getter]
+    fn f_x(&self) -> f64 {
+        self.0.inertial_force().0
+    }
+    /// F_Y (N), inertial axes.
+    #[getter]
+    fn f_y(&self) -> f64 {
+        self.0.inertial_force().1
+    }
+    /// x_p (m): the point of application in body axes.
+    #[getter]
+    fn x_p(&self) -> f64 {
+        self.0.point().0
+    }
+    /// y_p (m): the point of application in body axes.
+    #[getter]
+    fn y_p(&self) -> f64 {
+        self.0.point().1
+    }
     /// tau in body axes at (t, state), shape (3,).
     fn force<'py>(
         &self,
@@ -205,6 +225,31 @@ impl PySpring {
         Ok(Self(
             Spring::new(point, anchor, stiffness, rest_length)?.tension_only(tension_only),
         ))
+    }
+    /// The attachment point (x_p, y_p) (m, body axes).
+    #[getter]
+    fn point(&self) -> (f64, f64) {
+        self.0.point()
+    }
+    /// The anchor (x_a, y_a) (m, inertial axes).
+    #[getter]
+    fn anchor(&self) -> (f64, f64) {
+        self.0.anchor()
+    }
+    /// Stiffness k (N/m).
+    #[getter]
+    fn stiffness(&self) -> f64 {
+        self.0.stiffness()
+    }
+    /// Rest length l0 (m).
+    #[getter]
+    fn rest_length(&self) -> f64 {
+        self.0.rest_length()
+    }
+    /// Whether the line goes slack when shorter than its rest length.
+    #[getter]
+    fn tension_only(&self) -> bool {
+        self.0.is_tension_only()
     }
     /// tau in body axes at (t, state), shape (3,).
     fn force<'py>(
@@ -286,6 +331,31 @@ impl PyRudder {
     #[getter]
     fn angle(&self) -> f64 {
         self.0.angle()
+    }
+    /// The rudder point (x_r, y_r) (m, body axes).
+    #[getter]
+    fn point(&self) -> (f64, f64) {
+        self.0.point()
+    }
+    /// Area (m^2).
+    #[getter]
+    fn area(&self) -> f64 {
+        self.0.area()
+    }
+    /// Fluid density (kg/m^3).
+    #[getter]
+    fn rho(&self) -> f64 {
+        self.0.rho()
+    }
+    /// Lift-curve slope (1/rad).
+    #[getter]
+    fn lift_slope(&self) -> f64 {
+        self.0.lift_slope()
+    }
+    /// Stall angle of attack (rad).
+    #[getter]
+    fn stall_angle(&self) -> f64 {
+        self.0.stall_angle()
     }
     /// tau in body axes at (t, state), shape (3,).
     fn force<'py>(

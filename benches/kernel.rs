@@ -63,6 +63,7 @@ fn w2_inputs() -> (Vec<Vessel>, Vec<State>) {
                 1e5 + 4e5 * frac(i, golden[0]),
                 -5e6 + 1e7 * frac(i, golden[1]),
             )
+            .expect("finite thrust")
         })
         .collect();
     let states = (0..n)

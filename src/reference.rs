@@ -21,25 +21,24 @@ use crate::{AddedMass, RigidBody, State, Vessel};
 /// With the constant force it settles into a steady turn.
 #[must_use]
 pub fn v1() -> Vessel {
-    v1_with_thrust(3.0e5, 3.0e6)
+    v1_with_thrust(3.0e5, 3.0e6).expect("V1's own thrust is finite")
 }
 
 /// V1 with its constant surge force `X` (N) and yaw moment `N` (N m) replaced
 /// (the sway force stays 2.0e4 N): the parameters the batch workload W2 varies.
 ///
-/// # Panics
-/// Never for finite `x` and `n`; a non-finite one panics, since this is a
-/// reference case and not an input path (use [`BodyForce::new`] for those).
-#[must_use]
-pub fn v1_with_thrust(x: f64, n: f64) -> Vessel {
+/// # Errors
+/// `x` or `n` not finite.
+pub fn v1_with_thrust(x: f64, n: f64) -> crate::Result<Vessel> {
     let body = RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).expect("V1 body is valid");
     let added = AddedMass::symmetric_body(3.0e5, 4.8e6, 9.12e6, 1.386e9).expect("V1 added mass");
     let d = Matrix3::new(6.3e4, 0.0, 0.0, 0.0, 5.4e5, 1.0e6, 0.0, 1.0e6, 1.78e8);
-    Vessel::new(body, added)
+    let thrust = BodyForce::new(x, 2.0e4, n)?;
+    Ok(Vessel::new(body, added)
         .expect("V1 mass matrix is positive definite")
         .with_force(LinearDamping::new(d).expect("finite"))
         .with_force(QuadraticDamping::new(2.0e4, 0.0, 0.0).expect("valid"))
-        .with_force(BodyForce::new(x, 2.0e4, n).expect("finite force"))
+        .with_force(thrust))
 }
 
 /// The initial state of workload W1: at rest at the origin, heading 0,
@@ -51,3 +50,13 @@ pub fn w1_initial_state() -> State {
 
 /// The span of workload W1 (s).
 pub const W1_SPAN: (f64, f64) = (0.0, 600.0);
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn non_finite_thrust_is_an_error_not_a_panic() {
+        let e = super::v1_with_thrust(f64::NAN, 0.0).unwrap_err();
+        assert!(e.to_string().starts_with("X = NaN"), "{e}");
+        assert!(super::v1_with_thrust(1e5, f64::INFINITY).is_err());
+    }
+}

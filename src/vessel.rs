@@ -22,7 +22,7 @@ use crate::added_mass::{min_eigenvalue, AddedMass};
 use crate::body::RigidBody;
 use crate::error::{all_finite, Error, Result};
 use crate::forces::{Force, ForceModel};
-use crate::frame::{body_to_inertial, inertial_to_body, kinematics, rotation};
+use crate::frame::{body_to_inertial, kinematics, rotation};
 use crate::State;
 
 /// A rigid body with added mass and force models: the system the integrators
@@ -323,12 +323,6 @@ impl Vessel {
     #[must_use]
     pub fn inertial_generalized_force(&self, t: f64, state: &State) -> Vector3<f64> {
         body_to_inertial(state[2], &self.generalized_force(t, state))
-    }
-
-    /// Body velocities of a state given with inertial velocities: `nu = B^T qdot`.
-    #[must_use]
-    pub fn body_velocity(phi: f64, qdot: &Vector3<f64>) -> Vector3<f64> {
-        inertial_to_body(phi, qdot)
     }
 
     /// Checks that a state has six finite components, naming the first that is not.

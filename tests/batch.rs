@@ -14,6 +14,7 @@ fn w2_like(n: usize) -> (Vec<Vessel>, Vec<State>) {
         .map(|i| {
             let f = i as f64 / n as f64;
             reference::v1_with_thrust(1e5 + 4e5 * f, -5e6 + 1e7 * (1.0 - f) * f * 4.0 - 1e6)
+                .unwrap()
         })
         .collect();
     let states = (0..n)

@@ -102,8 +102,6 @@ mod _hydrobody {
     #[pyfunction]
     #[pyo3(signature = (*, x = 3.0e5, n = 3.0e6))]
     fn reference_v1(py: Python<'_>, x: f64, n: f64) -> PyResult<super::vessel::PyVessel> {
-        crate::error::finite("x", x)?;
-        crate::error::finite("n", n)?;
-        super::scenario::vessel_to_py(py, &crate::reference::v1_with_thrust(x, n))
+        super::scenario::vessel_to_py(py, &crate::reference::v1_with_thrust(x, n)?)
     }
 }

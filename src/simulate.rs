@@ -2,7 +2,7 @@
 //! along it.
 
 use crate::error::Result;
-use crate::integrate::{integrate, DenseOutput, Event, Options, Solution, Status};
+use crate::integrate::{integrate, DenseOutput, Event, Options, Solution};
 use crate::{State, Vessel};
 
 /// The names of the state's components, in order: `x, y, phi, u, v, r`.
@@ -40,19 +40,7 @@ pub fn simulate(
     options: &Options,
     events: &[Event<'_, 6>],
 ) -> Result<Trajectory> {
-    let mut sol = integrate(vessel, t_span, state0, options, events)?;
-    if sol.status == Status::Unstable {
-        for (i, name) in STATE_NAMES.iter().enumerate() {
-            let tag = format!("component {i} ");
-            if sol.message.contains(&tag) {
-                sol.message = sol
-                    .message
-                    .replacen(&tag, &format!("component {i} ({name}) "), 1);
-                break;
-            }
-        }
-    }
-    Ok(sol)
+    integrate(vessel, t_span, state0, options, events)
 }
 
 /// The total energy `E = 1/2 nu^T M nu + V(q)` (J) at each output state.

@@ -339,6 +339,10 @@ impl crate::integrate::OdeSystem<6> for Vessel {
     fn rhs(&self, t: f64, y: &State) -> State {
         self.derivative(t, y)
     }
+
+    fn component_name(&self, i: usize) -> Option<&'static str> {
+        crate::simulate::STATE_NAMES.get(i).copied()
+    }
 }
 
 /// `(-r p_y, r p_x, u p_y - v p_x)` with `p = K nu`: the Coriolis term of the

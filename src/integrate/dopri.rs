@@ -27,7 +27,7 @@ use super::options::{Checked, Options};
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::dopri5 as tb;
-use super::{all_finite, first_non_finite, Finished, OdeSystem};
+use super::{all_finite, component, first_non_finite, Finished, OdeSystem};
 
 const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
@@ -146,9 +146,10 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
                 Some((t_bad, i)) => (
                     Status::Unstable,
                     format!(
-                        "component {i} of the state or its derivative is non-finite in every step \
+                        "{} of the state or its derivative is non-finite in every step \
                          beyond t = {t_bad}; \
-                         the step size fell to {h:e}"
+                         the step size fell to {h:e}",
+                        component(sys, i)
                     ),
                 ),
                 None => (

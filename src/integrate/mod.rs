@@ -42,6 +42,20 @@ use output::Parts;
 pub trait OdeSystem<const N: usize> {
     /// The derivative `f(t, y)`.
     fn rhs(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
+
+    /// A name for component `i` of the state, used in failure messages
+    /// (default: none, the index alone is given).
+    fn component_name(&self, _i: usize) -> Option<&'static str> {
+        None
+    }
+}
+
+/// `component i` or `component i (name)`, for messages.
+pub(crate) fn component<S: OdeSystem<N>, const N: usize>(sys: &S, i: usize) -> String {
+    match sys.component_name(i) {
+        Some(name) => format!("component {i} ({name})"),
+        None => format!("component {i}"),
+    }
 }
 
 impl<F, const N: usize> OdeSystem<N> for F

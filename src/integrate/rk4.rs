@@ -7,7 +7,7 @@ use super::options::{Checked, Options};
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
-use super::{all_finite, first_non_finite, Finished, OdeSystem};
+use super::{all_finite, component, first_non_finite, Finished, OdeSystem};
 
 /// Steps closer than this fraction of `dt` to an output time land on it
 /// instead of leaving a sliver step.
@@ -90,9 +90,10 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             counts.rejected += 1;
             status = Status::Unstable;
             message = format!(
-                "component {i} of the state or its derivative turned non-finite in the step \
+                "{} of the state or its derivative turned non-finite in the step \
                  from t = {t} to t = {t_new}; \
-                 the run stops at t = {t}"
+                 the run stops at t = {t}",
+                component(sys, i)
             );
             break;
         }

@@ -131,61 +131,28 @@ fn a_failing_trajectory_leaves_the_others_untouched() {
 #[test]
 fn bad_input_is_refused_before_any_work() {
     let (vessels, mut states) = w2_like(4);
-    let opts = Options::rk4(0.05);
     let control = Control::default();
-    let short = &vessels[..3];
-    let e = simulate_batch(
-        &Batch {
-            vessels: PerTrajectory::Each(short),
-            states0: &states,
+    let refuse = |vessels: &[Vessel], states: &[State], opts: &Options, keep: Keep| {
+        let batch = Batch {
+            vessels: PerTrajectory::Each(vessels),
+            states0: states,
             t_span: PerTrajectory::Shared(&(0.0, 1.0)),
-            options: PerTrajectory::Shared(&opts),
-            keep: Keep::Final,
-        },
-        &control,
-    )
-    .unwrap_err();
-    assert!(e.to_string().starts_with("vessels: expected 4"), "{e}");
+            options: PerTrajectory::Shared(opts),
+            keep,
+        };
+        simulate_batch(&batch, &control).unwrap_err().to_string()
+    };
+    let rk4 = Options::rk4(0.05);
+    let e = refuse(&vessels[..3], &states, &rk4, Keep::Final);
+    assert!(e.starts_with("vessels: expected 4"), "{e}");
     states[2][4] = f64::NAN;
-    let e = simulate_batch(
-        &Batch {
-            vessels: PerTrajectory::Each(&vessels),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&(0.0, 1.0)),
-            options: PerTrajectory::Shared(&opts),
-            keep: Keep::Final,
-        },
-        &control,
-    )
-    .unwrap_err();
-    assert!(e.to_string().starts_with("states0[2][4] = NaN"), "{e}");
+    let e = refuse(&vessels, &states, &rk4, Keep::Final);
+    assert!(e.starts_with("states0[2][4] = NaN"), "{e}");
     states[2][4] = 0.0;
-    let bad = Options::rk4(-1.0);
-    let e = simulate_batch(
-        &Batch {
-            vessels: PerTrajectory::Each(&vessels),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&(0.0, 1.0)),
-            options: PerTrajectory::Shared(&bad),
-            keep: Keep::Final,
-        },
-        &control,
-    )
-    .unwrap_err();
-    assert!(e.to_string().contains("dt = -1"), "{e}");
-    let rk45 = Options::default();
-    let e = simulate_batch(
-        &Batch {
-            vessels: PerTrajectory::Each(&vessels),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&(0.0, 1.0)),
-            options: PerTrajectory::Shared(&rk45),
-            keep: Keep::Full,
-        },
-        &control,
-    )
-    .unwrap_err();
-    assert!(e.to_string().contains("t_eval"), "{e}");
+    let e = refuse(&vessels, &states, &Options::rk4(-1.0), Keep::Final);
+    assert!(e.contains("dt = -1"), "{e}");
+    let e = refuse(&vessels, &states, &Options::default(), Keep::Full);
+    assert!(e.contains("t_eval"), "{e}");
     assert_eq!(control.finished.load(Ordering::Relaxed), 0);
 }
 

@@ -33,6 +33,8 @@ pub fn v1_with_thrust(x: f64, n: f64) -> crate::Result<Vessel> {
     let body = RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).expect("V1 body is valid");
     let added = AddedMass::symmetric_body(3.0e5, 4.8e6, 9.12e6, 1.386e9).expect("V1 added mass");
     let d = Matrix3::new(6.3e4, 0.0, 0.0, 0.0, 5.4e5, 1.0e6, 0.0, 1.0e6, 1.78e8);
+    crate::error::finite("x", x)?;
+    crate::error::finite("n", n)?;
     let thrust = BodyForce::new(x, 2.0e4, n)?;
     Ok(Vessel::new(body, added)
         .expect("V1 mass matrix is positive definite")
@@ -56,7 +58,7 @@ mod tests {
     #[test]
     fn non_finite_thrust_is_an_error_not_a_panic() {
         let e = super::v1_with_thrust(f64::NAN, 0.0).unwrap_err();
-        assert!(e.to_string().starts_with("X = NaN"), "{e}");
+        assert!(e.to_string().starts_with("x = NaN"), "{e}");
         assert!(super::v1_with_thrust(1e5, f64::INFINITY).is_err());
     }
 }

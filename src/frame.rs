@@ -11,6 +11,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::mul_add::{MulAdd, Separate};
 use crate::State;
 
 /// `(sin phi, cos phi)` with one shared argument reduction (fdlibm's
@@ -76,7 +77,18 @@ pub fn matrix_to_body(phi: f64, m: &Matrix3<f64>) -> Matrix3<f64> {
 #[inline(always)]
 #[must_use]
 pub fn kinematics(phi: f64, nu: &Vector3<f64>) -> Vector3<f64> {
-    body_to_inertial(phi, nu)
+    kinematics_with::<Separate>(phi, nu)
+}
+
+/// [`kinematics`] with `a b + c` evaluated by `A` (the integrators' hot path).
+#[inline(always)]
+pub(crate) fn kinematics_with<A: MulAdd>(phi: f64, nu: &Vector3<f64>) -> Vector3<f64> {
+    let (s, c) = crate::trig::sin_cos_with::<A>(phi);
+    Vector3::new(
+        A::mul_add(c, nu.x, -(s * nu.y)),
+        A::mul_add(s, nu.x, c * nu.y),
+        nu.z,
+    )
 }
 
 /// A state `(x, y, phi, u, v, r)` (body velocities) converted to

@@ -1,23 +1,25 @@
 //! `sin` and `cos` of the heading together, for the right-hand side's hot
 //! path.
 //!
-//! The algorithm is fdlibm's (as in musl and the `libm` crate): arguments
-//! within `pi/4` go straight to the minimax kernels; others are reduced by
-//! `pi/2` in Cody and Waite's three-part form first. It drops `libm::sincos`'s
-//! case analysis for small multiples of `pi/2`, taking the medium reduction
-//! for every `pi/4 < |x| < 2^19 pi/2`, and is inlined into the right-hand
-//! side (which made W1 about 15 % faster than calling `libm::sincos`). Larger
-//! and non-finite arguments go to `libm::sincos`. The tests hold it to
-//! `libm::sincos` within 1 ulp.
+//! The algorithm is fdlibm's (as in musl and the `libm` crate): the argument
+//! is reduced by `pi/2` in Cody and Waite's form, `x = n pi/2 + y0 + y1` with
+//! `|y0 + y1| <= pi/4`, and the minimax kernels take `y0 + y1`. The hot path
+//! keeps only fdlibm's first reduction stage, which is exact for `n = 0`
+//! (`|x| <= pi/4`) and accurate to `|n| 1.4e-26` otherwise, and one branch
+//! guards it: arguments that are not finite, are `2^19 pi/2` or larger, or
+//! lie so close to a multiple of `pi/2` that the first stage would leave the
+//! reduced argument with a relative error above `2^-60`
+//! (`|y0| < 2^-24 |n|`) go to `libm::sincos`. It is inlined into the
+//! right-hand side; the tests hold it to `libm::sincos` within 1 ulp.
+
+use crate::mul_add::{MulAdd, Separate};
 
 const TO_INT: f64 = 1.5 / f64::EPSILON;
 const INV_PIO2: f64 = std::f64::consts::FRAC_2_PI;
+/// The first 33 bits of `pi/2`, so that `n PIO2_1` is exact for `|n| < 2^20`.
 const PIO2_1: f64 = 1.570_796_326_734_125_6;
+/// `pi/2 - PIO2_1`.
 const PIO2_1T: f64 = 6.077_100_506_506_192e-11;
-const PIO2_2: f64 = 6.077_100_506_303_966e-11;
-const PIO2_2T: f64 = 2.022_266_248_795_950_6e-21;
-const PIO2_3: f64 = 2.022_266_248_711_166_5e-21;
-const PIO2_3T: f64 = 8.478_427_660_368_9e-32;
 
 const S1: f64 = -1.666_666_666_666_663_2e-1;
 const S2: f64 = 8.333_333_333_322_49e-3;
@@ -33,79 +35,58 @@ const C4: f64 = -2.755_731_435_139_066_3e-7;
 const C5: f64 = 2.087_572_321_298_175e-9;
 const C6: f64 = -1.135_964_755_778_819_5e-11;
 
-/// Below this, the medium reduction is exact enough (fdlibm's bound).
+/// Below this (`2^19 pi/2`, fdlibm's bound), `n PIO2_1` is exact.
 const MEDIUM: f64 = 823_549.6;
+/// The fast path needs `|y0| >= LOSS |n|`: the first stage's error, at most
+/// `|n| 1.4e-26`, is then below `2^-60 |y0|`.
+const LOSS: f64 = 5.960_464_477_539_063e-8; // 2^-24
 
-#[inline(always)]
-fn exponent(x: f64) -> i32 {
-    ((x.to_bits() >> 52) & 0x7ff) as i32
-}
-
-/// Large and non-finite arguments, kept out of line so that the common path
-/// stays small enough to inline.
+/// The arguments the fast path leaves, kept out of line so that the common
+/// path stays small enough to inline.
 #[cold]
 #[inline(never)]
-fn sin_cos_large(x: f64) -> (f64, f64) {
+fn sin_cos_careful(x: f64) -> (f64, f64) {
     libm::sincos(x)
 }
 
-/// `x = n pi/2 + y0 + y1` with `|y0 + y1| <= pi/4` (fdlibm's medium case).
+/// `(sin x, cos x)`, with `a b + c` evaluated by `A` in the kernels.
 #[inline(always)]
-fn reduce(x: f64) -> (u32, f64, f64) {
+pub(crate) fn sin_cos_with<A: MulAdd>(x: f64) -> (f64, f64) {
     let shifted = x * INV_PIO2 + TO_INT;
     let f_n = shifted - TO_INT;
-    // The quadrant sits in the low bits of the shifted value's mantissa.
-    let n = shifted.to_bits() as u32;
-    let mut r = x - f_n * PIO2_1;
-    let mut w = f_n * PIO2_1T;
-    let mut y0 = r - w;
-    let ex = exponent(x);
-    if ex - exponent(y0) > 16 {
-        let t = r;
-        w = f_n * PIO2_2;
-        r = t - w;
-        w = f_n * PIO2_2T - ((t - r) - w);
-        y0 = r - w;
-        if ex - exponent(y0) > 49 {
-            let t = r;
-            w = f_n * PIO2_3;
-            r = t - w;
-            w = f_n * PIO2_3T - ((t - r) - w);
-            y0 = r - w;
-        }
+    // Exact: n PIO2_1 is, and x lies within pi/4 of it.
+    let r = x - f_n * PIO2_1;
+    let w = f_n * PIO2_1T;
+    let y0 = r - w;
+    if !(x.abs() < MEDIUM && y0.abs() >= LOSS * f_n.abs()) {
+        return sin_cos_careful(x);
     }
     let y1 = (r - y0) - w;
-    (n, y0, y1)
-}
-
-/// `(sin x, cos x)`.
-#[inline(always)]
-pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < MEDIUM) {
-        return sin_cos_large(x);
-    }
-    let (n, y0, y1) = if x.abs() <= std::f64::consts::FRAC_PI_4 {
-        // Already reduced (fdlibm's first case).
-        (0, x, 0.0)
-    } else {
-        reduce(x)
-    };
-    // Kernels on the reduced argument y0 + y1, |y0 + y1| <= pi/4.
+    // The quadrant sits in the low bits of the shifted value's mantissa.
+    let n = shifted.to_bits() as u32;
+    // Kernels on the reduced argument y0 + y1, |y0 + y1| <= pi/4, by Horner:
+    // rs = S2 + z S3 + .. + z^4 S6 and rc = z (C1 + z C2 + .. + z^5 C6).
     let z = y0 * y0;
-    let zz = z * z;
-    let rs = S2 + z * (S3 + z * S4) + z * zz * (S5 + z * S6);
+    let ma = A::mul_add;
+    let rs = ma(z, ma(z, ma(z, ma(z, S6, S5), S4), S3), S2);
+    let rc = z * ma(z, ma(z, ma(z, ma(z, ma(z, C6, C5), C4), C3), C2), C1);
     let v = z * y0;
-    let s = y0 - ((z * (0.5 * y1 - v * rs) - y1) - v * S1);
-    let rc = z * (C1 + z * (C2 + z * C3)) + zz * zz * (C4 + z * (C5 + z * C6));
+    let s = y0 - (ma(z, ma(-v, rs, 0.5 * y1), -y1) - v * S1);
     let hz = 0.5 * z;
     let one_hz = 1.0 - hz;
-    let c = one_hz + (((1.0 - one_hz) - hz) + (z * rc - y0 * y1));
+    let c = one_hz + (((1.0 - one_hz) - hz) + ma(z, rc, -(y0 * y1)));
     match n & 3 {
         0 => (s, c),
         1 => (c, -s),
         2 => (-s, -c),
         _ => (-c, s),
     }
+}
+
+/// `(sin x, cos x)`, separate multiply and add.
+#[inline(always)]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    sin_cos_with::<Separate>(x)
 }
 
 #[cfg(test)]
@@ -120,28 +101,35 @@ mod tests {
         a.abs_diff(b)
     }
 
-    #[test]
-    fn agrees_with_libm_within_one_ulp() {
+    /// The worst distance to `libm::sincos`, in ulps, over a spread of
+    /// magnitudes and signs and of points near multiples of `pi/2`, on both
+    /// sides of the fast path's bound.
+    fn worst_ulps<A: MulAdd>() -> u64 {
         let mut x: f64 = 0.123_456_789;
         let mut worst = 0;
         for i in 0..400_000 {
-            // A spread of magnitudes, signs, and points near multiples of pi/2.
             x = (x * 1_103_515.245 + 0.123_45).rem_euclid(2.0);
-            let arg = match i % 4 {
+            let arg = match i % 5 {
                 0 => x - 1.0,
                 1 => (x - 1.0) * 60.0,
                 2 => (x - 1.0) * MEDIUM,
-                _ => (i as f64 / 8.0).round() * std::f64::consts::FRAC_PI_2 + (x - 1.0) * 1e-9,
+                3 => (i as f64 / 8.0).round() * std::f64::consts::FRAC_PI_2 + (x - 1.0) * 1e-9,
+                _ => f64::from(i % 1000) * std::f64::consts::FRAC_PI_2 + (x - 1.0) * 1e-5,
             };
-            let (s, c) = sin_cos(arg);
+            let (s, c) = sin_cos_with::<A>(arg);
             let (ls, lc) = libm::sincos(arg);
-            worst = worst.max(ulps(s, ls)).max(ulps(c, lc));
-            assert!(
-                ulps(s, ls) <= 1 && ulps(c, lc) <= 1,
-                "x = {arg:e}: ({s}, {c}) vs ({ls}, {lc})"
-            );
+            let e = ulps(s, ls).max(ulps(c, lc));
+            assert!(e <= 1, "x = {arg:e}: ({s}, {c}) vs ({ls}, {lc})");
+            worst = worst.max(e);
         }
-        assert!(worst <= 1);
+        worst
+    }
+
+    #[test]
+    fn agrees_with_libm_within_one_ulp() {
+        assert!(worst_ulps::<Separate>() <= 1);
+        // Fused is exact in any build (a library call without FMA).
+        assert!(worst_ulps::<crate::mul_add::Fused>() <= 1);
     }
 
     #[test]

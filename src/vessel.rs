@@ -22,7 +22,8 @@ use crate::added_mass::{min_eigenvalue, AddedMass};
 use crate::body::RigidBody;
 use crate::error::{all_finite, Error, Result};
 use crate::forces::{Force, ForceModel};
-use crate::frame::{body_to_inertial, kinematics, rotation};
+use crate::frame::{body_to_inertial, kinematics, kinematics_with, rotation};
+use crate::mul_add::{MulAdd, Separate};
 use crate::State;
 
 /// A rigid body with added mass and force models: the system the integrators
@@ -175,7 +176,7 @@ impl Vessel {
     #[inline(always)]
     #[must_use]
     pub fn coriolis(&self, nu: &Vector3<f64>) -> Vector3<f64> {
-        momentum_cross(&self.m_coriolis, nu)
+        momentum_cross::<Separate>(&self.m_coriolis, nu)
     }
 
     /// The sum of the generalized forces `tau = (X, Y, N)` of all models, body
@@ -184,14 +185,22 @@ impl Vessel {
     #[inline(always)]
     #[must_use]
     pub fn generalized_force(&self, t: f64, state: &State) -> Vector3<f64> {
-        // Written out in scalars: this is the hot path.
+        self.generalized_force_with::<Separate>(t, state)
+    }
+
+    /// [`Vessel::generalized_force`] with `a b + c` evaluated by `A`.
+    #[inline(always)]
+    fn generalized_force_with<A: MulAdd>(&self, t: f64, state: &State) -> Vector3<f64> {
+        // Written out in scalars: this is the hot path. Row i:
+        // c_i - (d_i0 u + d_i1 v + d_i2 r) - q_i |nu_i| nu_i.
         let (u, v, r) = (state[3], state[4], state[5]);
         let (d, q, c) = (&self.damping, &self.quadratic, &self.tau_const);
-        let tau = Vector3::new(
-            c.x - (d[(0, 0)] * u + d[(0, 1)] * v + d[(0, 2)] * r) - q.x * u.abs() * u,
-            c.y - (d[(1, 0)] * u + d[(1, 1)] * v + d[(1, 2)] * r) - q.y * v.abs() * v,
-            c.z - (d[(2, 0)] * u + d[(2, 1)] * v + d[(2, 2)] * r) - q.z * r.abs() * r,
-        );
+        let ma = A::mul_add;
+        let row = |i: usize, x: f64| {
+            let dnu = ma(d[(i, 2)], r, ma(d[(i, 1)], v, d[(i, 0)] * u));
+            ma(-q[i] * x.abs(), x, c[i] - dnu)
+        };
+        let tau = Vector3::new(row(0, u), row(1, v), row(2, r));
         if self.others.is_empty() {
             tau
         } else {
@@ -211,14 +220,19 @@ impl Vessel {
     #[inline(always)]
     #[must_use]
     pub fn body_acceleration(&self, t: f64, state: &State) -> Vector3<f64> {
+        self.body_acceleration_with::<Separate>(t, state)
+    }
+
+    /// [`Vessel::body_acceleration`] with `a b + c` evaluated by `A`.
+    #[inline(always)]
+    fn body_acceleration_with<A: MulAdd>(&self, t: f64, state: &State) -> Vector3<f64> {
         let nu = Vector3::new(state[3], state[4], state[5]);
-        let g = self.generalized_force(t, state) - self.coriolis(&nu);
+        let g =
+            self.generalized_force_with::<A>(t, state) - momentum_cross::<A>(&self.m_coriolis, &nu);
         let m = &self.m_inv;
-        Vector3::new(
-            m[(0, 0)] * g.x + m[(0, 1)] * g.y + m[(0, 2)] * g.z,
-            m[(1, 0)] * g.x + m[(1, 1)] * g.y + m[(1, 2)] * g.z,
-            m[(2, 0)] * g.x + m[(2, 1)] * g.y + m[(2, 2)] * g.z,
-        )
+        let ma = A::mul_add;
+        let row = |i: usize| ma(m[(i, 2)], g.z, ma(m[(i, 1)], g.y, m[(i, 0)] * g.x));
+        Vector3::new(row(0), row(1), row(2))
     }
 
     /// The time derivative of the state `(x, y, phi, u, v, r)`, body form:
@@ -226,9 +240,16 @@ impl Vessel {
     #[inline(always)]
     #[must_use]
     pub fn derivative(&self, t: f64, state: &State) -> State {
+        self.derivative_with::<Separate>(t, state)
+    }
+
+    /// [`Vessel::derivative`] with `a b + c` evaluated by `A`: what the
+    /// integrators call (see [`mul_add`](crate::mul_add)).
+    #[inline(always)]
+    fn derivative_with<A: MulAdd>(&self, t: f64, state: &State) -> State {
         let nu = Vector3::new(state[3], state[4], state[5]);
-        let qdot = kinematics(state[2], &nu);
-        let nudot = self.body_acceleration(t, state);
+        let qdot = kinematics_with::<A>(state[2], &nu);
+        let nudot = self.body_acceleration_with::<A>(t, state);
         State::from([qdot.x, qdot.y, qdot.z, nudot.x, nudot.y, nudot.z])
     }
 
@@ -255,7 +276,7 @@ impl Vessel {
         let mut g = dmq * qdot * qdot.z;
         g.z -= 0.5 * qdot.dot(&(dmq * qdot));
         if !self.added_mass_coriolis {
-            g -= b * momentum_cross(&self.added_mass.matrix(), &nu);
+            g -= b * momentum_cross::<Separate>(&self.added_mass.matrix(), &nu);
         }
         let q = b * self.generalized_force(t, state);
         match mq.cholesky() {
@@ -340,6 +361,11 @@ impl crate::integrate::OdeSystem<6> for Vessel {
         self.derivative(t, y)
     }
 
+    #[inline(always)]
+    fn rhs_with<A: MulAdd>(&self, t: f64, y: &State) -> State {
+        self.derivative_with::<A>(t, y)
+    }
+
     fn component_name(&self, i: usize) -> Option<&'static str> {
         crate::simulate::STATE_NAMES.get(i).copied()
     }
@@ -348,11 +374,12 @@ impl crate::integrate::OdeSystem<6> for Vessel {
 /// `(-r p_y, r p_x, u p_y - v p_x)` with `p = K nu`: the Coriolis term of the
 /// kinetic energy `1/2 nu^T K nu` in body axes.
 #[inline(always)]
-fn momentum_cross(k: &Matrix3<f64>, nu: &Vector3<f64>) -> Vector3<f64> {
+fn momentum_cross<A: MulAdd>(k: &Matrix3<f64>, nu: &Vector3<f64>) -> Vector3<f64> {
     // Only p_x and p_y enter.
-    let px = k[(0, 0)] * nu.x + k[(0, 1)] * nu.y + k[(0, 2)] * nu.z;
-    let py = k[(1, 0)] * nu.x + k[(1, 1)] * nu.y + k[(1, 2)] * nu.z;
-    Vector3::new(-nu.z * py, nu.z * px, nu.x * py - nu.y * px)
+    let ma = A::mul_add;
+    let px = ma(k[(0, 2)], nu.z, ma(k[(0, 1)], nu.y, k[(0, 0)] * nu.x));
+    let py = ma(k[(1, 2)], nu.z, ma(k[(1, 1)], nu.y, k[(1, 0)] * nu.x));
+    Vector3::new(-nu.z * py, nu.z * px, ma(nu.x, py, -(nu.y * px)))
 }
 
 #[cfg(test)]

@@ -28,6 +28,7 @@ use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::dopri5 as tb;
 use super::{all_finite, component, first_non_finite, Finished, OdeSystem};
+use crate::mul_add::{axpy, weighted_sum, MulAdd, Separate};
 
 const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
@@ -39,7 +40,7 @@ const ORDER: i32 = 5;
 /// explicit Euler step to estimate the second derivative, and
 /// `h = min(100 h0, (0.01 / max(|f'|, |f|))^(1/5), h_max)`, with the norms
 /// `sqrt(sum (v_i/sk_i)^2)`, `sk_i = atol_i + rtol |y_i|`.
-fn initial_step<S: OdeSystem<N>, const N: usize>(
+fn initial_step<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     sys: &S,
     t: f64,
     y: &SVector<f64, N>,
@@ -59,7 +60,7 @@ fn initial_step<S: OdeSystem<N>, const N: usize>(
         (dny / dnf).sqrt() * 0.01
     };
     h = h.min(h_max) * c.direction;
-    let f1 = sys.rhs(t + h, &(y + f0 * h));
+    let f1 = sys.rhs_with::<A>(t + h, &axpy::<A, N>(h, f0, y));
     let mut der2 = 0.0;
     for i in 0..N {
         der2 += ((f1[i] - f0[i]) / sk(i)).powi(2);
@@ -76,7 +77,7 @@ fn initial_step<S: OdeSystem<N>, const N: usize>(
 
 /// Integrates with Dormand-Prince 5(4).
 #[inline(always)]
-pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
+pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     sys: &S,
     c: &Checked<N>,
     y0: SVector<f64, N>,
@@ -97,13 +98,13 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     let interpolate = rec.needs_interpolant();
     let (mut t, mut y) = (c.t0, y0);
     let mut k = [SVector::<f64, N>::zeros(); 7];
-    k[0] = sys.rhs(t, &y);
+    k[0] = sys.rhs_with::<A>(t, &y);
     counts.rhs_evaluations += 1;
     let mut h = match c.first_step {
         Some(h) => h * d,
         None => {
             counts.rhs_evaluations += 1;
-            initial_step(sys, t, &y, &k[0], c, h_max)
+            initial_step::<A, S, N>(sys, t, &y, &k[0], c, h_max)
         }
     };
     if !(h.abs() > 0.0) {
@@ -164,24 +165,9 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             last = true;
         }
         counts.steps += 1;
-        let y1 = stage(&y, h, &k, &[tb::A21], 1);
-        k[1] = sys.rhs(t + tb::C2 * h, &y1);
-        let y1 = stage(&y, h, &k, &tb::A3, 2);
-        k[2] = sys.rhs(t + tb::C3 * h, &y1);
-        let y1 = stage(&y, h, &k, &tb::A4, 3);
-        k[3] = sys.rhs(t + tb::C4 * h, &y1);
-        let y1 = stage(&y, h, &k, &tb::A5, 4);
-        k[4] = sys.rhs(t + tb::C5 * h, &y1);
-        let ysti = stage(&y, h, &k, &tb::A6, 5);
         let t_ph = if last { c.t_end } else { t + h };
-        k[5] = sys.rhs(t_ph, &ysti);
-        let a7 = tb::A7;
-        let y1 = y + (k[0] * a7[0] + k[2] * a7[1] + k[3] * a7[2] + k[4] * a7[3] + k[5] * a7[4]) * h;
-        k[6] = sys.rhs(t_ph, &y1);
+        let (y1, ysti, err_vec) = stages::<A, S, N>(sys, t, &y, h, t_ph, &mut k);
         counts.rhs_evaluations += 6;
-        let e = tb::E;
-        let err_vec =
-            (k[0] * e[0] + k[2] * e[1] + k[3] * e[2] + k[4] * e[3] + k[5] * e[4] + k[6] * e[5]) * h;
         let mut err = 0.0;
         for i in 0..N {
             let sk = c.atol[i] + c.rtol * y[i].abs().max(y1[i].abs());
@@ -290,7 +276,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
 /// returns the 5th-order solution, the 6th stage's state (for stiffness
 /// detection) and the error estimate `h sum e_i k_i`.
 #[inline(always)]
-fn stages<S: OdeSystem<N>, const N: usize>(
+fn stages<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     sys: &S,
     t: f64,
     y: &SVector<f64, N>,
@@ -298,22 +284,31 @@ fn stages<S: OdeSystem<N>, const N: usize>(
     t_end: f64,
     k: &mut [SVector<f64, N>; 7],
 ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
-    let y1 = stage(y, h, k, &[tb::A21], 1);
-    k[1] = sys.rhs(t + tb::C2 * h, &y1);
-    let y1 = stage(y, h, k, &tb::A3, 2);
-    k[2] = sys.rhs(t + tb::C3 * h, &y1);
-    let y1 = stage(y, h, k, &tb::A4, 3);
-    k[3] = sys.rhs(t + tb::C4 * h, &y1);
-    let y1 = stage(y, h, k, &tb::A5, 4);
-    k[4] = sys.rhs(t + tb::C5 * h, &y1);
-    let ysti = stage(y, h, k, &tb::A6, 5);
-    k[5] = sys.rhs(t_end, &ysti);
+    k[1] = sys.rhs_with::<A>(t + tb::C2 * h, &stage::<A, N>(y, h, k, &[tb::A21]));
+    k[2] = sys.rhs_with::<A>(t + tb::C3 * h, &stage::<A, N>(y, h, k, &tb::A3));
+    k[3] = sys.rhs_with::<A>(t + tb::C4 * h, &stage::<A, N>(y, h, k, &tb::A4));
+    k[4] = sys.rhs_with::<A>(t + tb::C5 * h, &stage::<A, N>(y, h, k, &tb::A5));
+    let ysti = stage::<A, N>(y, h, k, &tb::A6);
+    k[5] = sys.rhs_with::<A>(t_end, &ysti);
     let a7 = tb::A7;
-    let y1 = y + (k[0] * a7[0] + k[2] * a7[1] + k[3] * a7[2] + k[4] * a7[3] + k[5] * a7[4]) * h;
-    k[6] = sys.rhs(t_end, &y1);
+    let sum7 = weighted_sum::<A, N>(&[
+        (a7[0], &k[0]),
+        (a7[1], &k[2]),
+        (a7[2], &k[3]),
+        (a7[3], &k[4]),
+        (a7[4], &k[5]),
+    ]);
+    let y1 = axpy::<A, N>(h, &sum7, y);
+    k[6] = sys.rhs_with::<A>(t_end, &y1);
     let e = tb::E;
-    let err =
-        (k[0] * e[0] + k[2] * e[1] + k[3] * e[2] + k[4] * e[3] + k[5] * e[4] + k[6] * e[5]) * h;
+    let err = weighted_sum::<A, N>(&[
+        (e[0], &k[0]),
+        (e[1], &k[2]),
+        (e[2], &k[3]),
+        (e[3], &k[4]),
+        (e[4], &k[5]),
+        (e[5], &k[6]),
+    ]) * h;
     (y1, ysti, err)
 }
 
@@ -333,22 +328,21 @@ pub fn dopri5_step<S: OdeSystem<N>, const N: usize>(
 ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
     let mut k = [SVector::<f64, N>::zeros(); 7];
     k[0] = *f0;
-    let (y1, _, err) = stages(sys, t, y, h, t + h, &mut k);
+    let (y1, _, err) = stages::<Separate, S, N>(sys, t, y, h, t + h, &mut k);
     (y1, k[6], err)
 }
 
-/// `y + h sum_j a_j k_j` over the first `n` stages.
+/// `y + h sum_j a_j k_j` over the first `a.len()` stages.
 #[inline(always)]
-fn stage<const N: usize>(
+fn stage<A: MulAdd, const N: usize>(
     y: &SVector<f64, N>,
     h: f64,
     k: &[SVector<f64, N>; 7],
     a: &[f64],
-    n: usize,
 ) -> SVector<f64, N> {
     let mut acc = k[0] * a[0];
-    for j in 1..n {
-        acc += k[j] * a[j];
+    for j in 1..a.len() {
+        acc = axpy::<A, N>(a[j], &k[j], &acc);
     }
-    y + acc * h
+    axpy::<A, N>(h, &acc, y)
 }

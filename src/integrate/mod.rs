@@ -35,6 +35,7 @@ pub use rk4::rk4_step;
 pub use solution::{Counts, DenseOutput, EventRecord, Solution, Status};
 
 use crate::error::Result;
+use crate::mul_add::{MulAdd, Separate};
 use options::Checked;
 use output::Parts;
 
@@ -42,6 +43,15 @@ use output::Parts;
 pub trait OdeSystem<const N: usize> {
     /// The derivative `f(t, y)`.
     fn rhs(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
+
+    /// The derivative with `a b + c` evaluated by `A`: what the integrators
+    /// call (see [`mul_add`](crate::mul_add)). The default is
+    /// [`rhs`](OdeSystem::rhs); a system whose right-hand side is written
+    /// generic over [`MulAdd`] overrides it to gain from FMA.
+    #[inline(always)]
+    fn rhs_with<A: MulAdd>(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
+        self.rhs(t, y)
+    }
 
     /// A name for component `i` of the state, used in failure messages
     /// (default: none, the index alone is given).
@@ -90,6 +100,7 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
     Ok(run(sys, &c, y0, options, events).into_solution(c.warnings))
 }
 
+/// Runs the method of `options`, fused where the processor has FMA.
 fn run<S: OdeSystem<N>, const N: usize>(
     sys: &S,
     c: &Checked<N>,
@@ -97,9 +108,43 @@ fn run<S: OdeSystem<N>, const N: usize>(
     options: &Options,
     events: &[Event<'_, N>],
 ) -> Finished<N> {
+    #[cfg(target_arch = "x86_64")]
+    if crate::mul_add::fused_available() {
+        // SAFETY: the processor has FMA, the one feature `run_fma` is compiled for.
+        return unsafe { run_fma(sys, c, y0, options, events) };
+    }
+    #[cfg(target_arch = "aarch64")]
+    return run_with::<crate::mul_add::Fused, S, N>(sys, c, y0, options, events);
+    #[allow(unreachable_code)]
+    run_with::<Separate, S, N>(sys, c, y0, options, events)
+}
+
+/// [`run_with`] compiled for FMA, so that [`Fused`](crate::mul_add::Fused)'s
+/// `mul_add` is one instruction.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn run_fma<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    c: &Checked<N>,
+    y0: SVector<f64, N>,
+    options: &Options,
+    events: &[Event<'_, N>],
+) -> Finished<N> {
+    run_with::<crate::mul_add::Fused, S, N>(sys, c, y0, options, events)
+}
+
+/// Runs the method of `options` with `a b + c` evaluated by `A`.
+#[inline(always)]
+pub(crate) fn run_with<A: MulAdd, S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    c: &Checked<N>,
+    y0: SVector<f64, N>,
+    options: &Options,
+    events: &[Event<'_, N>],
+) -> Finished<N> {
     match options.method {
-        Method::Rk4 => rk4::run(sys, c, y0, options, events),
-        Method::Rk45 => dopri::run(sys, c, y0, options, events),
+        Method::Rk4 => rk4::run::<A, S, N>(sys, c, y0, options, events),
+        Method::Rk45 => dopri::run::<A, S, N>(sys, c, y0, options, events),
     }
 }
 
@@ -158,4 +203,39 @@ pub(crate) fn first_non_finite<const N: usize>(v: &SVector<f64, N>) -> Option<us
 #[inline(always)]
 pub(crate) fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
     v.iter().fold(0.0, |acc, &x| acc + 0.0 * x) == 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mul_add::Fused;
+    use crate::reference::{v1, w1_initial_state, W1_SPAN};
+
+    fn w1_with<A: MulAdd>(options: &Options) -> Solution<6> {
+        let c = options::check(options, W1_SPAN, w1_initial_state().as_slice()).unwrap();
+        run_with::<A, _, 6>(&v1(), &c, w1_initial_state(), options, &[]).into_solution(vec![])
+    }
+
+    #[test]
+    fn integrate_runs_fused_exactly_where_the_processor_has_fma() {
+        for options in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {
+            let sol = integrate(&v1(), W1_SPAN, w1_initial_state(), &options, &[]).unwrap();
+            let fused = w1_with::<Fused>(&options);
+            let separate = w1_with::<Separate>(&options);
+            let expected = if crate::mul_add::fused_available() {
+                &fused
+            } else {
+                &separate
+            };
+            assert_eq!(sol.y, expected.y);
+            // (The paths differ, so the comparison above tells them apart.)
+            assert_ne!(fused.y, separate.y);
+            // The two differ in rounding only: W1's final states (positions
+            // near 140 m) agree within 1e-11 (seen: 2e-13 and 7e-13), far below
+            // the methods' own error (about 1e-6 m for RK45).
+            let (a, b) = (fused.last().unwrap(), separate.last().unwrap());
+            assert!((a - b).abs().max() < 1e-11, "{a} vs {b}");
+            assert_eq!(fused.t.len(), separate.t.len());
+        }
+    }
 }

@@ -8,6 +8,7 @@ use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
 use super::{all_finite, component, first_non_finite, Finished, OdeSystem};
+use crate::mul_add::{axpy, weighted_sum, MulAdd, Separate};
 
 /// Steps closer than this fraction of `dt` to an output time land on it
 /// instead of leaving a sliver step.
@@ -16,7 +17,7 @@ const LANDING: f64 = 1e-9;
 /// Integrates with RK4 on the grid `t0 + k dt` (in the direction of
 /// integration), landing exactly on every output time and on `t_end`.
 #[inline(always)]
-pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
+pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     sys: &S,
     c: &Checked<N>,
     y0: SVector<f64, N>,
@@ -35,7 +36,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
     };
     let interpolate = rec.needs_interpolant();
     let (mut t, mut y) = (c.t0, y0);
-    let mut f = sys.rhs(t, &y);
+    let mut f = sys.rhs_with::<A>(t, &y);
     counts.rhs_evaluations += 1;
     // Index of the last grid point reached, and of the next output time.
     // Kept as a float (exact below 2^53): converting an integer each step costs.
@@ -74,14 +75,14 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
             next_out += 1;
         }
         let h = t_new - t;
-        let y_new = stages(sys, t, &y, &f, h, t_new).0;
+        let y_new = stages::<A, S, N>(sys, t, &y, &f, h, t_new).0;
         counts.rhs_evaluations += 3;
         counts.steps += 1;
         // A non-finite stage propagates into y_new; only then are the stages
         // evaluated again, to name the culprit (this keeps them out of the
         // loop's registers).
         if !all_finite(&y_new) {
-            let (y_bad, [_, k2, k3, k4]) = stages(sys, t, &y, &f, h, t_new);
+            let (y_bad, [_, k2, k3, k4]) = stages::<A, S, N>(sys, t, &y, &f, h, t_new);
             let i = [k2, k3, k4]
                 .iter()
                 .find_map(first_non_finite)
@@ -101,7 +102,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
         let is_last = (c.t_end - t_new) * d <= 0.0;
         let f_new = if interpolate || !is_last {
             counts.rhs_evaluations += 1;
-            sys.rhs(t_new, &y_new)
+            sys.rhs_with::<A>(t_new, &y_new)
         } else {
             f
         };
@@ -136,7 +137,7 @@ pub(crate) fn run<S: OdeSystem<N>, const N: usize>(
 /// One classic RK4 step from `(t, y)` with `f = f(t, y)` already known, to
 /// `t_end = t + h`: the new state and the four stages.
 #[inline(always)]
-fn stages<S: OdeSystem<N>, const N: usize>(
+fn stages<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     sys: &S,
     t: f64,
     y: &SVector<f64, N>,
@@ -146,10 +147,11 @@ fn stages<S: OdeSystem<N>, const N: usize>(
 ) -> (SVector<f64, N>, [SVector<f64, N>; 4]) {
     let k1 = *f;
     let half = 0.5 * h;
-    let k2 = sys.rhs(t + half, &(y + k1 * half));
-    let k3 = sys.rhs(t + half, &(y + k2 * half));
-    let k4 = sys.rhs(t_end, &(y + k3 * h));
-    let y_new = y + (k1 * B[0] + k2 * B[1] + k3 * B[2] + k4 * B[3]) * h;
+    let k2 = sys.rhs_with::<A>(t + half, &axpy::<A, N>(half, &k1, y));
+    let k3 = sys.rhs_with::<A>(t + half, &axpy::<A, N>(half, &k2, y));
+    let k4 = sys.rhs_with::<A>(t_end, &axpy::<A, N>(h, &k3, y));
+    let sum = weighted_sum::<A, N>(&[(B[0], &k1), (B[1], &k2), (B[2], &k3), (B[3], &k4)]);
+    let y_new = axpy::<A, N>(h, &sum, y);
     (y_new, [k1, k2, k3, k4])
 }
 
@@ -166,5 +168,5 @@ pub fn rk4_step<S: OdeSystem<N>, const N: usize>(
     f: &SVector<f64, N>,
     h: f64,
 ) -> SVector<f64, N> {
-    stages(sys, t, y, f, h, t + h).0
+    stages::<Separate, S, N>(sys, t, y, f, h, t + h).0
 }

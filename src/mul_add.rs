@@ -1,0 +1,114 @@
+//! How the hot paths evaluate `a b + c`: with two roundings ([`Separate`],
+//! the portable form) or with one ([`Fused`], the processor's fused
+//! multiply-add).
+//!
+//! The right-hand side of a vessel and the Runge-Kutta stage sums are
+//! written once, generic over [`MulAdd`]. The integrators
+//! ([`integrate`](crate::integrate::integrate), [`simulate`](crate::simulate()),
+//! the batches) run them [`Fused`] where the processor has FMA: checked at
+//! run time on x86-64 (every x86-64 processor since about 2013 has it), always
+//! on aarch64. Elsewhere they run [`Separate`]. A build never needs
+//! `target-cpu=native` for this.
+//!
+//! The two agree to rounding (a fused `a b + c` is the exact value rounded
+//! once, the separate one is rounded twice), so a run on a processor without
+//! FMA can differ from one with it in the last bits; on one machine every run
+//! is reproducible bit for bit, whatever the thread count. The public
+//! single-evaluation functions ([`Vessel::derivative`](crate::Vessel::derivative),
+//! [`rk4_step`](crate::integrate::rk4_step),
+//! [`dopri5_step`](crate::integrate::dopri5_step)) evaluate [`Separate`].
+
+use nalgebra::SVector;
+
+/// The evaluation of `a b + c` that generic hot-path code uses.
+pub trait MulAdd: Copy + Send + Sync + 'static {
+    /// `a b + c`.
+    fn mul_add(a: f64, b: f64, c: f64) -> f64;
+}
+
+/// `a b + c` rounded twice: the product, then the sum. Portable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Separate;
+
+/// `a b + c` rounded once ([`f64::mul_add`]). One instruction where the
+/// processor has FMA and the code is compiled for it (the integrators see to
+/// that); a slow library call elsewhere.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Fused;
+
+impl MulAdd for Separate {
+    #[inline(always)]
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a * b + c
+    }
+}
+
+impl MulAdd for Fused {
+    #[inline(always)]
+    fn mul_add(a: f64, b: f64, c: f64) -> f64 {
+        a.mul_add(b, c)
+    }
+}
+
+/// `y + a x`, component by component.
+#[inline(always)]
+pub(crate) fn axpy<A: MulAdd, const N: usize>(
+    a: f64,
+    x: &SVector<f64, N>,
+    y: &SVector<f64, N>,
+) -> SVector<f64, N> {
+    y.zip_map(x, |yi, xi| A::mul_add(xi, a, yi))
+}
+
+/// `sum_j w_j x_j` over the pairs given (at least one).
+#[inline(always)]
+pub(crate) fn weighted_sum<A: MulAdd, const N: usize>(
+    terms: &[(f64, &SVector<f64, N>)],
+) -> SVector<f64, N> {
+    let (w0, x0) = terms[0];
+    terms[1..]
+        .iter()
+        .fold(x0 * w0, |acc, &(w, x)| axpy::<A, N>(w, x, &acc))
+}
+
+/// Whether the integrators run [`Fused`] on this processor.
+#[must_use]
+pub fn fused_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("fma")
+    }
+    #[cfg(target_arch = "aarch64")]
+    {
+        true
+    }
+    #[cfg(not(any(target_arch = "x86_64", target_arch = "aarch64")))]
+    {
+        false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fused_rounds_once_and_separate_twice() {
+        // (1 + 2^-30)^2 - 1 = 2^-29 + 2^-60: the product's last term is lost
+        // when the product is rounded before the sum.
+        let a = 1.0 + 2f64.powi(-30);
+        assert_eq!(Fused::mul_add(a, a, -1.0), 2f64.powi(-29) + 2f64.powi(-60));
+        assert_eq!(Separate::mul_add(a, a, -1.0), 2f64.powi(-29));
+    }
+
+    #[test]
+    fn weighted_sum_and_axpy_are_the_linear_combinations() {
+        let x = SVector::<f64, 2>::new(1.0, 2.0);
+        let y = SVector::<f64, 2>::new(-3.0, 0.5);
+        assert_eq!(axpy::<Separate, 2>(2.0, &x, &y), SVector::from([-1.0, 4.5]));
+        assert_eq!(
+            weighted_sum::<Fused, 2>(&[(2.0, &x), (-1.0, &y), (0.5, &x)]),
+            SVector::from([5.5, 4.5])
+        );
+    }
+}

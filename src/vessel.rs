@@ -204,16 +204,16 @@ impl Vessel {
         if self.others.is_empty() {
             tau
         } else {
-            tau + self.other_forces(t, state)
+            tau + self.other_forces(t, *state)
         }
     }
 
     /// The forces other than the folded built-ins, one by one.
     #[inline(never)]
-    fn other_forces(&self, t: f64, state: &State) -> Vector3<f64> {
+    fn other_forces(&self, t: f64, state: State) -> Vector3<f64> {
         self.others
             .iter()
-            .fold(Vector3::zeros(), |acc, f| acc + f.force(t, state))
+            .fold(Vector3::zeros(), |acc, f| acc + f.force(t, &state))
     }
 
     /// The body accelerations `nudot = M^-1 (tau - C(nu) nu)` (m/s^2, rad/s^2).

@@ -126,7 +126,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     let mut message = String::from("reached the end of the span");
     if span == 0.0 {
         return Finished {
-            parts: rec.finish(t, &y),
+            parts: rec.finish(t, y),
             status,
             message,
             counts,
@@ -235,7 +235,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
                 }
             }
             let seg = interpolate.then(|| Segment::dormand_prince(t, h, &y, &y1, &k));
-            let outcome = rec.step(t_ph, &y1, seg.as_ref());
+            let outcome = rec.step(t_ph, y1, seg.as_ref());
             k[0] = k[6];
             y = y1;
             t = t_ph;
@@ -262,7 +262,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
         h = h_new;
     }
     Finished {
-        parts: rec.finish(t, &y),
+        parts: rec.finish(t, y),
         status,
         message,
         counts,

@@ -112,10 +112,14 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
     /// Records an accepted step ending at `(t_new, y_new)`. `seg` is its
     /// continuous extension, present when [`Recorder::needs_interpolant`].
     #[inline(always)]
+    ///
+    /// The state comes by value, as does the one [`Recorder::finish`] takes:
+    /// a stepper that lent a reference to its state to a function not inlined
+    /// would have that state kept in memory through the whole loop.
     pub fn step(
         &mut self,
         t_new: f64,
-        y_new: &SVector<f64, N>,
+        y_new: SVector<f64, N>,
         seg: Option<&Segment<N>>,
     ) -> Outcome {
         match seg {
@@ -130,17 +134,17 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
     /// A step with no continuous extension: output times, if any, are step
     /// ends here (RK4 lands on them).
     #[inline(always)]
-    fn step_end_only(&mut self, t_new: f64, y_new: &SVector<f64, N>) {
+    fn step_end_only(&mut self, t_new: f64, y_new: SVector<f64, N>) {
         let d = self.direction;
         match self.t_eval {
             Some(te) => {
                 while self.next < te.len() && (te[self.next] - t_new) * d <= 0.0 {
                     let t = te[self.next];
-                    self.push(t, *y_new);
+                    self.push(t, y_new);
                     self.next += 1;
                 }
             }
-            None => self.step_end(t_new, *y_new),
+            None => self.step_end(t_new, y_new),
         }
     }
 
@@ -150,11 +154,11 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
     fn step_with_segment(
         &mut self,
         t_new: f64,
-        y_new: &SVector<f64, N>,
+        y_new: SVector<f64, N>,
         seg: &Segment<N>,
     ) -> Outcome {
         let d = self.direction;
-        let (stop_t, terminal) = match self.tracker.scan(seg, y_new) {
+        let (stop_t, terminal) = match self.tracker.scan(seg, &y_new) {
             Scan::Continue => (t_new, None),
             Scan::Terminal(t, y) => (t, Some(y)),
             Scan::Failed(msg) => return Outcome::EventFailed(msg),
@@ -163,7 +167,7 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
             Some(te) => {
                 while self.next < te.len() && (te[self.next] - stop_t) * d <= 0.0 {
                     let t = te[self.next];
-                    let y = if t == t_new { *y_new } else { seg.eval(t) };
+                    let y = if t == t_new { y_new } else { seg.eval(t) };
                     self.push(t, y);
                     self.next += 1;
                 }
@@ -171,7 +175,7 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
             None => match terminal {
                 Some(y) if self.keep_steps => self.push(stop_t, y),
                 Some(y) => self.last = Some((stop_t, y)),
-                None => self.step_end(t_new, *y_new),
+                None => self.step_end(t_new, y_new),
             },
         }
         if let Some(s) = &mut self.segments {
@@ -186,11 +190,11 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
 
     /// The record, given the stepper's last state `(t, y)` (output when steps
     /// are not kept, unless a terminal event ended the run earlier).
-    pub fn finish(mut self, t: f64, y: &SVector<f64, N>) -> Parts<N> {
+    pub fn finish(mut self, t: f64, y: SVector<f64, N>) -> Parts<N> {
         if !self.keep_steps && self.t_eval.is_none() {
             match self.last.take() {
                 Some((te, ye)) => self.push(te, ye),
-                None if self.t.last() != Some(&t) => self.push(t, *y),
+                None if self.t.last() != Some(&t) => self.push(t, y),
                 None => {}
             }
         }

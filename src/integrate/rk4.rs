@@ -8,7 +8,7 @@ use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
 use super::{all_finite, component, first_non_finite, Finished, OdeSystem};
-use crate::mul_add::{axpy, weighted_sum, MulAdd, Separate};
+use crate::mul_add::{axpy, MulAdd, Separate};
 
 /// Steps closer than this fraction of `dt` to an output time land on it
 /// instead of leaving a sliver step.
@@ -115,9 +115,9 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
                 f0: f,
                 f1: f_new,
             };
-            rec.step(t_new, &y_new, Some(&seg))
+            rec.step(t_new, y_new, Some(&seg))
         } else {
-            rec.step(t_new, &y_new, None)
+            rec.step(t_new, y_new, None)
         };
         if let Some(end) = outcome.end() {
             (status, message) = end;
@@ -126,7 +126,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
         (t, y, f) = (t_new, y_new, f_new);
     }
     Finished {
-        parts: rec.finish(t, &y),
+        parts: rec.finish(t, y),
         status,
         message,
         counts,
@@ -147,10 +147,14 @@ fn stages<A: MulAdd, S: OdeSystem<N>, const N: usize>(
 ) -> (SVector<f64, N>, [SVector<f64, N>; 4]) {
     let k1 = *f;
     let half = 0.5 * h;
+    // The weighted sum b1 k1 + .. + b4 k4 is accumulated as the stages come,
+    // so that only y, the sum and the latest stage stay live.
     let k2 = sys.rhs_with::<A>(t + half, &axpy::<A, N>(half, &k1, y));
+    let sum = axpy::<A, N>(B[1], &k2, &(k1 * B[0]));
     let k3 = sys.rhs_with::<A>(t + half, &axpy::<A, N>(half, &k2, y));
+    let sum = axpy::<A, N>(B[2], &k3, &sum);
     let k4 = sys.rhs_with::<A>(t_end, &axpy::<A, N>(h, &k3, y));
-    let sum = weighted_sum::<A, N>(&[(B[0], &k1), (B[1], &k2), (B[2], &k3), (B[3], &k4)]);
+    let sum = axpy::<A, N>(B[3], &k4, &sum);
     let y_new = axpy::<A, N>(h, &sum, y);
     (y_new, [k1, k2, k3, k4])
 }

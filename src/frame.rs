@@ -11,6 +11,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::lanes::Real;
 use crate::mul_add::{MulAdd, Separate};
 use crate::State;
 
@@ -84,11 +85,15 @@ pub fn kinematics(phi: f64, nu: &Vector3<f64>) -> Vector3<f64> {
 #[inline(always)]
 pub(crate) fn kinematics_with<A: MulAdd>(phi: f64, nu: &Vector3<f64>) -> Vector3<f64> {
     let (s, c) = crate::trig::sin_cos_with::<A>(phi);
-    Vector3::new(
-        A::mul_add(c, nu.x, -(s * nu.y)),
-        A::mul_add(s, nu.x, c * nu.y),
-        nu.z,
-    )
+    let (x, y) = rotate::<A, f64>(s, c, nu.x, nu.y);
+    Vector3::new(x, y, nu.z)
+}
+
+/// `(c x - s y, s x + c y)`: the planar part of `B(phi) (x, y, .)` given
+/// `s = sin phi`, `c = cos phi`, over scalars or lanes.
+#[inline(always)]
+pub(crate) fn rotate<A: MulAdd, T: Real>(s: T, c: T, x: T, y: T) -> (T, T) {
+    (c.mul_add::<A>(x, -(s * y)), s.mul_add::<A>(x, c * y))
 }
 
 /// A state `(x, y, phi, u, v, r)` (body velocities) converted to

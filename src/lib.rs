@@ -73,6 +73,7 @@ pub mod error;
 pub mod forces;
 pub mod frame;
 pub mod integrate;
+mod lanes;
 pub mod mul_add;
 pub mod reference;
 pub mod scenario;

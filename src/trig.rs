@@ -12,6 +12,7 @@
 //! (`|y0| < 2^-24 |n|`) go to `libm::sincos`. It is inlined into the
 //! right-hand side; the tests hold it to `libm::sincos` within 1 ulp.
 
+use crate::lanes::{Lanes, Real};
 use crate::mul_add::{MulAdd, Separate};
 
 const TO_INT: f64 = 1.5 / f64::EPSILON;
@@ -49,38 +50,111 @@ fn sin_cos_careful(x: f64) -> (f64, f64) {
     libm::sincos(x)
 }
 
-/// `(sin x, cos x)`, with `a b + c` evaluated by `A` in the kernels.
+/// The first stage of the reduction, `x = n pi/2 + (r - w)`: the shifted
+/// value (whose low mantissa bits hold `n`), `n` as a float, `r` and `w`,
+/// and `y0 = r - w` rounded.
 #[inline(always)]
-pub(crate) fn sin_cos_with<A: MulAdd>(x: f64) -> (f64, f64) {
-    let shifted = x * INV_PIO2 + TO_INT;
-    let f_n = shifted - TO_INT;
+fn reduce<T: Real>(x: T) -> (T, T, T, T, T) {
+    let shifted = x * T::splat(INV_PIO2) + T::splat(TO_INT);
+    let f_n = shifted - T::splat(TO_INT);
     // Exact: n PIO2_1 is, and x lies within pi/4 of it.
-    let r = x - f_n * PIO2_1;
-    let w = f_n * PIO2_1T;
-    let y0 = r - w;
-    if !(x.abs() < MEDIUM && y0.abs() >= LOSS * f_n.abs()) {
-        return sin_cos_careful(x);
-    }
-    let y1 = (r - y0) - w;
-    // The quadrant sits in the low bits of the shifted value's mantissa.
-    let n = shifted.to_bits() as u32;
-    // Kernels on the reduced argument y0 + y1, |y0 + y1| <= pi/4, by Horner:
-    // rs = S2 + z S3 + .. + z^4 S6 and rc = z (C1 + z C2 + .. + z^5 C6).
+    let r = x - f_n * T::splat(PIO2_1);
+    let w = f_n * T::splat(PIO2_1T);
+    (shifted, f_n, r, w, r - w)
+}
+
+/// Whether the fast path holds for `x` (see the module docs).
+#[inline(always)]
+fn fast(x: f64, f_n: f64, y0: f64) -> bool {
+    // `&`, not `&&`: no branch, so that lanes of it vectorize.
+    (x.abs() < MEDIUM) & (y0.abs() >= LOSS * f_n.abs())
+}
+
+/// fdlibm's kernels: `(sin, cos)` of `y0 + y1`, `|y0 + y1| <= pi/4`, by
+/// Horner: `rs = S2 + z S3 + .. + z^4 S6`, `rc = z (C1 + z C2 + .. + z^5 C6)`.
+#[inline(always)]
+fn kernels<A: MulAdd, T: Real>(y0: T, y1: T) -> (T, T) {
+    let k = T::splat;
+    let ma = |a: T, b: T, c: T| a.mul_add::<A>(b, c);
     let z = y0 * y0;
-    let ma = A::mul_add;
-    let rs = ma(z, ma(z, ma(z, ma(z, S6, S5), S4), S3), S2);
-    let rc = z * ma(z, ma(z, ma(z, ma(z, ma(z, C6, C5), C4), C3), C2), C1);
+    let rs = ma(z, ma(z, ma(z, ma(z, k(S6), k(S5)), k(S4)), k(S3)), k(S2));
+    let rc = z * ma(
+        z,
+        ma(z, ma(z, ma(z, ma(z, k(C6), k(C5)), k(C4)), k(C3)), k(C2)),
+        k(C1),
+    );
     let v = z * y0;
-    let s = y0 - (ma(z, ma(-v, rs, 0.5 * y1), -y1) - v * S1);
-    let hz = 0.5 * z;
-    let one_hz = 1.0 - hz;
-    let c = one_hz + (((1.0 - one_hz) - hz) + ma(z, rc, -(y0 * y1)));
+    let s = y0 - (ma(z, ma(-v, rs, k(0.5) * y1), -y1) - v * k(S1));
+    let hz = k(0.5) * z;
+    let one_hz = k(1.0) - hz;
+    let c = one_hz + (((k(1.0) - one_hz) - hz) + ma(z, rc, -(y0 * y1)));
+    (s, c)
+}
+
+/// `(sin x, cos x)` from the kernels' values on the reduced argument and the
+/// quadrant `n mod 4`.
+#[inline(always)]
+fn quadrant(n: u32, s: f64, c: f64) -> (f64, f64) {
     match n & 3 {
         0 => (s, c),
         1 => (c, -s),
         2 => (-s, -c),
         _ => (-c, s),
     }
+}
+
+/// `(sin x, cos x)`, with `a b + c` evaluated by `A` in the kernels.
+#[inline(always)]
+pub(crate) fn sin_cos_with<A: MulAdd>(x: f64) -> (f64, f64) {
+    let (shifted, f_n, r, w, y0) = reduce(x);
+    if !fast(x, f_n, y0) {
+        return sin_cos_careful(x);
+    }
+    let (s, c) = kernels::<A, f64>(y0, (r - y0) - w);
+    quadrant(shifted.to_bits() as u32, s, c)
+}
+
+/// [`sin_cos_with`] lane by lane: the same operations, so each lane gets
+/// exactly what the scalar function gives for it. Without branches while
+/// every lane takes the fast path: the quadrant `n mod 4` is taken from `n`
+/// as a float, and the swap and signs are selections and exact products by
+/// `-1`.
+#[inline(always)]
+pub(crate) fn sin_cos_lanes<A: MulAdd, const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
+    let (_, f_n, r, w, y0) = reduce(x);
+    let (s, c) = kernels::<A, Lanes<L>>(y0, (r - y0) - w);
+    let mut all_fast = true;
+    for i in 0..L {
+        all_fast &= fast(x.0[i], f_n.0[i], y0.0[i]);
+    }
+    if !all_fast {
+        return (
+            Lanes::from_fn(|i| sin_cos_with::<A>(x.0[i]).0),
+            Lanes::from_fn(|i| sin_cos_with::<A>(x.0[i]).1),
+        );
+    }
+    let q = Lanes::<L>::from_fn(|i| f_n.0[i] - 4.0 * (f_n.0[i] * 0.25).floor());
+    let sin = Lanes::from_fn(|i| {
+        let v = if (q.0[i] == 1.0) | (q.0[i] == 3.0) {
+            c.0[i]
+        } else {
+            s.0[i]
+        };
+        v * if q.0[i] >= 2.0 { -1.0 } else { 1.0 }
+    });
+    let cos = Lanes::from_fn(|i| {
+        let v = if (q.0[i] == 1.0) | (q.0[i] == 3.0) {
+            s.0[i]
+        } else {
+            c.0[i]
+        };
+        v * if (q.0[i] == 1.0) | (q.0[i] == 2.0) {
+            -1.0
+        } else {
+            1.0
+        }
+    });
+    (sin, cos)
 }
 
 /// `(sin x, cos x)`, separate multiply and add.
@@ -130,6 +204,27 @@ mod tests {
         assert!(worst_ulps::<Separate>() <= 1);
         // Fused is exact in any build (a library call without FMA).
         assert!(worst_ulps::<crate::mul_add::Fused>() <= 1);
+    }
+
+    #[test]
+    fn lanes_give_each_lane_its_scalar_value() {
+        use crate::mul_add::Fused;
+        let xs = [
+            0.3,
+            -2.0,
+            1e7,
+            f64::NAN,
+            7.0 * std::f64::consts::FRAC_PI_2,
+            19.68,
+            -0.0,
+            std::f64::consts::FRAC_PI_4,
+        ];
+        let (s, c) = sin_cos_lanes::<Fused, 8>(Lanes(xs));
+        for (i, &x) in xs.iter().enumerate() {
+            let (si, ci) = sin_cos_with::<Fused>(x);
+            assert_eq!(s.0[i].to_bits(), si.to_bits(), "sin {x}");
+            assert_eq!(c.0[i].to_bits(), ci.to_bits(), "cos {x}");
+        }
     }
 
     #[test]

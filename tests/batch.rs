@@ -56,7 +56,7 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
         assert_eq!(one, two);
         assert_eq!(one, three);
         let per = one.states.len() / states.len();
-        for i in [0, 17, 23] {
+        for i in 0..states.len() {
             let solo = simulate(&vessels[i], states[i], (0.0, 100.0), &opts, &[]).unwrap();
             match keep {
                 Keep::Final => assert_eq!(one.states[i], *solo.last().unwrap()),
@@ -68,6 +68,48 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
         if keep == Keep::Full {
             assert_eq!(one.t.len(), per);
         }
+    }
+}
+
+#[test]
+fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
+    // Final states of RK4 runs over one span go four at a time in SIMD lanes
+    // when the group's vessels have built-in forces only. Here the group
+    // 4..8 holds a trajectory that overflows at once (|u| u = inf) and the
+    // tail group 8..10 a vessel with a user force: both run one by one.
+    let (mut vessels, mut states) = w2_like(10);
+    states[5][3] = 1e200;
+    vessels[9] = vessels[9]
+        .clone()
+        .with_force(Force::from_fn(|_, _| Vector3::zeros()));
+    let few_steps = Options {
+        max_steps: Some(1500),
+        ..Options::rk4(0.05)
+    };
+    for opts in [Options::rk4(0.05), few_steps] {
+        let batch = Batch {
+            vessels: PerTrajectory::Each(&vessels),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 100.0)),
+            options: PerTrajectory::Shared(&opts),
+            keep: Keep::Final,
+        };
+        let res = run(&batch, 2);
+        for i in 0..states.len() {
+            let solo = simulate(&vessels[i], states[i], (0.0, 100.0), &opts, &[]).unwrap();
+            assert_eq!(res.states[i], *solo.last().unwrap(), "trajectory {i}");
+            assert_eq!(res.status[i], solo.status, "trajectory {i}");
+            assert_eq!(res.message[i], solo.message, "trajectory {i}");
+            assert_eq!(res.counts[i], solo.counts, "trajectory {i}");
+            assert_eq!(res.t_final[i], *solo.t.last().unwrap(), "trajectory {i}");
+        }
+        assert_eq!(res.status[5], Status::Unstable);
+        let expected = if opts.max_steps == Some(1500) {
+            Status::MaxSteps
+        } else {
+            Status::Success
+        };
+        assert_eq!(res.status[0], expected);
     }
 }
 

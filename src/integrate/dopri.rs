@@ -27,7 +27,7 @@ use super::options::{Checked, Options};
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::dopri5 as tb;
-use super::{all_finite, component, first_non_finite, Finished, OdeSystem};
+use super::{all_finite, component, first_non_finite, Finished, OdeSystem, REACHED_END};
 use crate::mul_add::{axpy, weighted_sum, MulAdd, Separate};
 
 const SAFETY: f64 = 0.9;
@@ -123,7 +123,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     let (mut iasti, mut nonsti) = (0usize, 0usize);
     let mut stiffness_detected_at = None;
     let mut status = Status::Success;
-    let mut message = String::from("reached the end of the span");
+    let mut message = String::from(REACHED_END);
     if span == 0.0 {
         return Finished {
             parts: rec.finish(t, y),

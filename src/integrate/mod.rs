@@ -30,13 +30,14 @@ use nalgebra::SVector;
 
 pub use dopri::dopri5_step;
 pub use events::{Direction, Event, EventFn};
+pub(crate) use options::{check, Checked};
 pub use options::{Atol, Method, Options};
 pub use rk4::rk4_step;
+pub(crate) use rk4::Grid;
 pub use solution::{Counts, DenseOutput, EventRecord, Solution, Status};
 
 use crate::error::Result;
 use crate::mul_add::{MulAdd, Separate};
-use options::Checked;
 use output::Parts;
 
 /// A system of ordinary differential equations `y' = f(t, y)`.
@@ -147,6 +148,9 @@ pub(crate) fn run_with<A: MulAdd, S: OdeSystem<N>, const N: usize>(
         Method::Rk45 => dopri::run::<A, S, N>(sys, c, y0, options, events),
     }
 }
+
+/// The message of a run that reached the end of its span.
+pub(crate) const REACHED_END: &str = "reached the end of the span";
 
 /// What a stepper hands back.
 pub(crate) struct Finished<const N: usize> {

@@ -7,7 +7,7 @@ use super::options::{Checked, Options};
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
-use super::{all_finite, component, first_non_finite, Finished, OdeSystem};
+use super::{all_finite, component, first_non_finite, Finished, OdeSystem, REACHED_END};
 use crate::mul_add::{axpy, MulAdd, Separate};
 
 /// Steps closer than this fraction of `dt` to an output time land on it
@@ -38,15 +38,13 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     let (mut t, mut y) = (c.t0, y0);
     let mut f = sys.rhs_with::<A>(t, &y);
     counts.rhs_evaluations += 1;
-    // Index of the last grid point reached, and of the next output time.
-    // Kept as a float (exact below 2^53): converting an integer each step costs.
-    let mut k: f64 = 0.0;
-    let step = dt * d;
+    let mut grid = Grid::new(c.t0, dt, d);
+    // Index of the next output time.
     let mut next_out = t_eval.map_or(0, |te| {
         te.iter().take_while(|&&x| (x - t) * d <= 0.0).count()
     });
     let mut status = Status::Success;
-    let mut message = String::from("reached the end of the span");
+    let mut message = String::from(REACHED_END);
     while (c.t_end - t) * d > 0.0 {
         if counts.steps >= c.max_steps {
             status = Status::MaxSteps;
@@ -60,17 +58,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
             Some(te) if next_out < te.len() => te[next_out],
             _ => c.t_end,
         };
-        let grid_next = c.t0 + (k + 1.0) * step;
-        let gap = (target - grid_next) * d;
-        let t_new = if gap <= LANDING * dt {
-            if gap.abs() <= LANDING * dt {
-                k += 1.0;
-            }
-            target
-        } else {
-            k += 1.0;
-            grid_next
-        };
+        let t_new = grid.next(target);
         if (t_new - target) * d >= 0.0 && target != c.t_end {
             next_out += 1;
         }
@@ -131,6 +119,49 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
         message,
         counts,
         stiffness_detected_at: None,
+    }
+}
+
+/// The RK4 time grid `t0 + k dt` (in the direction of integration), landing
+/// exactly on each target time that a grid point falls within
+/// [`LANDING`]` dt` of.
+pub(crate) struct Grid {
+    t0: f64,
+    step: f64,
+    tol: f64,
+    d: f64,
+    /// The index of the last grid point reached, kept as a float (exact
+    /// below 2^53): converting an integer each step costs.
+    k: f64,
+}
+
+impl Grid {
+    pub(crate) fn new(t0: f64, dt: f64, direction: f64) -> Self {
+        Self {
+            t0,
+            step: dt * direction,
+            tol: LANDING * dt,
+            d: direction,
+            k: 0.0,
+        }
+    }
+
+    /// The end of the next step towards `target`: the next grid point, or
+    /// `target` when that is nearer than the grid point after it less the
+    /// landing tolerance.
+    #[inline(always)]
+    pub(crate) fn next(&mut self, target: f64) -> f64 {
+        let grid_next = self.t0 + (self.k + 1.0) * self.step;
+        let gap = (target - grid_next) * self.d;
+        if gap <= self.tol {
+            if gap.abs() <= self.tol {
+                self.k += 1.0;
+            }
+            target
+        } else {
+            self.k += 1.0;
+            grid_next
+        }
     }
 }
 

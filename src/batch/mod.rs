@@ -7,6 +7,17 @@
 //! number of threads, bit for bit. One trajectory that fails (unstable, too
 //! many steps, a panic inside a user force) gets its own status; the others
 //! finish untouched.
+//!
+//! Batches that keep final states only and share their span and RK4 options
+//! (no output times) run trajectories whose vessels carry built-in forces
+//! only (damping and constant body forces) four at a time, one per SIMD
+//! lane: the scalar code applied to four numbers at once, on the same time
+//! grid, so each trajectory ends bit for bit where its solo run ends (W2
+//! runs about 1.6 times faster that way). A group of four in which one
+//! trajectory would fail, and every trajectory with another force model,
+//! runs one by one.
+
+mod lanes;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -14,9 +25,11 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use rayon::prelude::*;
 
 use crate::error::{Error, Result};
-use crate::integrate::{Counts, Options, Status};
+use crate::integrate::{check, Checked, Counts, Method, Options, Status, REACHED_END};
 use crate::simulate::simulate;
+use crate::vessel::Coefficients;
 use crate::{State, Vessel};
+use lanes::LANES;
 
 /// One value shared by every trajectory, or one per trajectory.
 #[derive(Debug)]
@@ -166,6 +179,52 @@ impl Batch<'_> {
     }
 }
 
+/// What one trajectory gives: its kept states, the time reached, its status,
+/// message and counters.
+type Part = (Vec<State>, f64, Status, String, Counts);
+
+/// The checked shared options when the batch's trajectories may run in lanes:
+/// final states only, one span and one RK4 step for all, no output times.
+fn lane_plan(batch: &Batch<'_>) -> Option<Checked<6>> {
+    let (PerTrajectory::Shared(opts), PerTrajectory::Shared(span)) = (batch.options, batch.t_span)
+    else {
+        return None;
+    };
+    let plain = batch.keep == Keep::Final
+        && opts.method == Method::Rk4
+        && opts.t_eval.is_none()
+        && !opts.dense_output;
+    let y0 = batch.states0.first()?;
+    plain
+        .then(|| check::<6>(opts, *span, y0.as_slice()).ok())
+        .flatten()
+}
+
+/// The trajectories `ids` run together in lanes (the last one repeated to
+/// fill the group), or `None` when one of them has a force model other than
+/// the built-ins or would not end in success.
+fn run_in_lanes(
+    batch: &Batch<'_>,
+    ids: std::ops::Range<usize>,
+    c: &Checked<6>,
+) -> Option<Vec<Part>> {
+    let last = ids.end - 1;
+    let member = |l: usize| (ids.start + l).min(last);
+    let mut each = [batch.vessels.get(ids.start).coefficients()?; LANES];
+    for (l, slot) in each.iter_mut().enumerate() {
+        *slot = batch.vessels.get(member(l)).coefficients()?;
+    }
+    let coef = Coefficients::gather(each);
+    let y0 = std::array::from_fn(|l| batch.states0[member(l)]);
+    let (states, t, counts) = lanes::rk4_final(&coef, &y0, c)?;
+    Some(
+        states[..ids.len()]
+            .iter()
+            .map(|&s| (vec![s], t, Status::Success, REACHED_END.to_string(), counts))
+            .collect(),
+    )
+}
+
 /// Runs a batch.
 ///
 /// # Errors
@@ -173,7 +232,7 @@ impl Batch<'_> {
 pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResult> {
     let grid = batch.validate()?;
     let n = batch.states0.len();
-    let run_one = |i: usize| -> (Vec<State>, f64, Status, String, Counts) {
+    let run_one = |i: usize| -> Part {
         let y0 = batch.states0[i];
         if control.cancel.load(Ordering::Relaxed) {
             return (
@@ -230,11 +289,31 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
             }
         }
     };
-    let parts: Vec<_> = match control.threads {
-        // The global pool when it has the size asked for: no threads to spawn.
-        Some(k) if k == rayon::current_num_threads() => {
-            (0..n).into_par_iter().map(run_one).collect()
+    let lane_plan = lane_plan(batch);
+    // Groups of LANES trajectories: in lanes when the batch allows it and
+    // every vessel of the group has built-in forces only, one by one else.
+    let run_group = |g: usize| -> Vec<Part> {
+        let ids = g * LANES..((g + 1) * LANES).min(n);
+        if let Some(c) = &lane_plan {
+            if !control.cancel.load(Ordering::Relaxed) {
+                if let Some(parts) = run_in_lanes(batch, ids.clone(), c) {
+                    control.finished.fetch_add(ids.len(), Ordering::Relaxed);
+                    return parts;
+                }
+            }
         }
+        ids.map(run_one).collect()
+    };
+    let groups = n.div_ceil(LANES);
+    let run_all = || -> Vec<Part> {
+        (0..groups)
+            .into_par_iter()
+            .flat_map_iter(run_group)
+            .collect()
+    };
+    let parts: Vec<Part> = match control.threads {
+        // The global pool when it has the size asked for: no threads to spawn.
+        Some(k) if k == rayon::current_num_threads() => run_all(),
         Some(k) => rayon::ThreadPoolBuilder::new()
             .num_threads(k)
             .build()
@@ -242,8 +321,8 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
                 field: "threads".into(),
                 reason: e.to_string(),
             })?
-            .install(|| (0..n).into_par_iter().map(run_one).collect()),
-        None => (0..n).into_par_iter().map(run_one).collect(),
+            .install(run_all),
+        None => run_all(),
     };
     let n_times = grid.as_ref().map_or(1, Vec::len);
     let mut out = BatchResult {

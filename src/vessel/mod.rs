@@ -25,6 +25,10 @@ use crate::forces::{Force, ForceModel};
 use crate::frame::{body_to_inertial, kinematics, kinematics_with, rotation};
 use crate::mul_add::{MulAdd, Separate};
 use crate::State;
+pub(crate) use coefficients::Coefficients;
+use coefficients::{momentum_cross, top_rows};
+
+mod coefficients;
 
 /// A rigid body with added mass and force models: the system the integrators
 /// advance.
@@ -73,6 +77,8 @@ pub struct Vessel {
     tau_const: Vector3<f64>,
     quadratic: Vector3<f64>,
     others: Vec<Force>,
+    /// The numbers above, as the right-hand side reads them.
+    coef: Coefficients<f64>,
 }
 
 impl Vessel {
@@ -90,6 +96,7 @@ impl Vessel {
                 min_eigenvalue: min_eigenvalue(&m),
             })?
             .inverse();
+        let zero = Vector3::zeros();
         Ok(Self {
             body,
             added_mass,
@@ -99,10 +106,28 @@ impl Vessel {
             m_inv,
             m_coriolis: m,
             damping: Matrix3::zeros(),
-            tau_const: Vector3::zeros(),
-            quadratic: Vector3::zeros(),
+            tau_const: zero,
+            quadratic: zero,
             others: Vec::new(),
+            coef: Coefficients::new(&Matrix3::zeros(), &zero, &zero, &m, &m_inv),
         })
+    }
+
+    /// Forms the right-hand side's numbers again after a change.
+    fn refresh(mut self) -> Self {
+        self.coef = Coefficients::new(
+            &self.damping,
+            &self.quadratic,
+            &self.tau_const,
+            &self.m_coriolis,
+            &self.m_inv,
+        );
+        self
+    }
+
+    /// The right-hand side's numbers, for batches that gather several vessels.
+    pub(crate) fn coefficients(&self) -> Option<&Coefficients<f64>> {
+        self.others.is_empty().then_some(&self.coef)
     }
 
     /// Adds a force model.
@@ -116,7 +141,7 @@ impl Vessel {
             other => self.others.push(other.clone()),
         }
         self.forces.push(force);
-        self
+        self.refresh()
     }
 
     /// Adds several force models.
@@ -135,7 +160,7 @@ impl Vessel {
         } else {
             self.body.mass_matrix()
         };
-        self
+        self.refresh()
     }
 
     /// The rigid body.
@@ -176,7 +201,10 @@ impl Vessel {
     #[inline(always)]
     #[must_use]
     pub fn coriolis(&self, nu: &Vector3<f64>) -> Vector3<f64> {
-        momentum_cross::<Separate>(&self.m_coriolis, nu)
+        Vector3::from(momentum_cross::<Separate, f64>(
+            &top_rows(&self.m_coriolis),
+            [nu.x, nu.y, nu.z],
+        ))
     }
 
     /// The sum of the generalized forces `tau = (X, Y, N)` of all models, body
@@ -191,16 +219,7 @@ impl Vessel {
     /// [`Vessel::generalized_force`] with `a b + c` evaluated by `A`.
     #[inline(always)]
     fn generalized_force_with<A: MulAdd>(&self, t: f64, state: &State) -> Vector3<f64> {
-        // Written out in scalars: this is the hot path. Row i:
-        // c_i - (d_i0 u + d_i1 v + d_i2 r) - q_i |nu_i| nu_i.
-        let (u, v, r) = (state[3], state[4], state[5]);
-        let (d, q, c) = (&self.damping, &self.quadratic, &self.tau_const);
-        let ma = A::mul_add;
-        let row = |i: usize, x: f64| {
-            let dnu = ma(d[(i, 2)], r, ma(d[(i, 1)], v, d[(i, 0)] * u));
-            ma(-q[i] * x.abs(), x, c[i] - dnu)
-        };
-        let tau = Vector3::new(row(0, u), row(1, v), row(2, r));
+        let tau = Vector3::from(self.coef.tau::<A>([state[3], state[4], state[5]]));
         if self.others.is_empty() {
             tau
         } else {
@@ -226,13 +245,9 @@ impl Vessel {
     /// [`Vessel::body_acceleration`] with `a b + c` evaluated by `A`.
     #[inline(always)]
     fn body_acceleration_with<A: MulAdd>(&self, t: f64, state: &State) -> Vector3<f64> {
-        let nu = Vector3::new(state[3], state[4], state[5]);
-        let g =
-            self.generalized_force_with::<A>(t, state) - momentum_cross::<A>(&self.m_coriolis, &nu);
-        let m = &self.m_inv;
-        let ma = A::mul_add;
-        let row = |i: usize| ma(m[(i, 2)], g.z, ma(m[(i, 1)], g.y, m[(i, 0)] * g.x));
-        Vector3::new(row(0), row(1), row(2))
+        let tau = self.generalized_force_with::<A>(t, state);
+        let nu = [state[3], state[4], state[5]];
+        Vector3::from(self.coef.acceleration::<A>(nu, [tau.x, tau.y, tau.z]))
     }
 
     /// The time derivative of the state `(x, y, phi, u, v, r)`, body form:
@@ -276,7 +291,11 @@ impl Vessel {
         let mut g = dmq * qdot * qdot.z;
         g.z -= 0.5 * qdot.dot(&(dmq * qdot));
         if !self.added_mass_coriolis {
-            g -= b * momentum_cross::<Separate>(&self.added_mass.matrix(), &nu);
+            let ca = momentum_cross::<Separate, f64>(
+                &top_rows(&self.added_mass.matrix()),
+                [nu.x, nu.y, nu.z],
+            );
+            g -= b * Vector3::from(ca);
         }
         let q = b * self.generalized_force(t, state);
         match mq.cholesky() {
@@ -369,17 +388,6 @@ impl crate::integrate::OdeSystem<6> for Vessel {
     fn component_name(&self, i: usize) -> Option<&'static str> {
         crate::simulate::STATE_NAMES.get(i).copied()
     }
-}
-
-/// `(-r p_y, r p_x, u p_y - v p_x)` with `p = K nu`: the Coriolis term of the
-/// kinetic energy `1/2 nu^T K nu` in body axes.
-#[inline(always)]
-fn momentum_cross<A: MulAdd>(k: &Matrix3<f64>, nu: &Vector3<f64>) -> Vector3<f64> {
-    // Only p_x and p_y enter.
-    let ma = A::mul_add;
-    let px = ma(k[(0, 2)], nu.z, ma(k[(0, 1)], nu.y, k[(0, 0)] * nu.x));
-    let py = ma(k[(1, 2)], nu.z, ma(k[(1, 1)], nu.y, k[(1, 0)] * nu.x));
-    Vector3::new(-nu.z * py, nu.z * px, ma(nu.x, py, -(nu.y * px)))
 }
 
 #[cfg(test)]

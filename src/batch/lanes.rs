@@ -1,0 +1,132 @@
+//! Several trajectories advanced together, one per SIMD lane.
+//!
+//! A batch whose trajectories share their span and RK4 step, keep only their
+//! final states and carry built-in forces only (damping, constant body
+//! forces: no user functions, springs or rudders) runs them [`LANES`] at a
+//! time: every operation of the right-hand side and of the RK4 stages is
+//! applied to [`LANES`] numbers at once, which the compiler turns into
+//! vector instructions. The code is the scalar code, written once over
+//! [`Real`](crate::lanes::Real) numbers, on the same time grid, so each lane
+//! ends exactly, bit for bit, where its trajectory run alone ends. A group
+//! in which any trajectory would not end in success (a non-finite state, too
+//! many steps) is run again one trajectory at a time, which reports each
+//! failure as a single run does.
+
+use crate::integrate::{Checked, Counts, Grid};
+use crate::lanes::{Lanes, Real};
+use crate::mul_add::MulAdd;
+use crate::vessel::Coefficients;
+use crate::State;
+
+/// Trajectories per group: four `f64` fill a 256-bit register.
+pub(crate) const LANES: usize = 4;
+
+type Y = [Lanes<LANES>; 6];
+
+/// The final states of the group's RK4 runs from `y0` (lane `l` with lane
+/// `l`'s coefficients), the time reached and the counters (the same for
+/// every lane); `None` when a lane would not end in success.
+pub(crate) fn rk4_final(
+    coef: &Coefficients<Lanes<LANES>>,
+    y0: &[State; LANES],
+    c: &Checked<6>,
+) -> Option<([State; LANES], f64, Counts)> {
+    #[cfg(target_arch = "x86_64")]
+    if crate::mul_add::fused_available() {
+        // SAFETY: the processor has AVX and FMA, the features `rk4_final_fma`
+        // is compiled for.
+        return unsafe { rk4_final_fma(coef, y0, c) };
+    }
+    #[cfg(target_arch = "aarch64")]
+    return rk4_final_with::<crate::mul_add::Fused>(coef, y0, c);
+    #[allow(unreachable_code)]
+    rk4_final_with::<crate::mul_add::Separate>(coef, y0, c)
+}
+
+/// [`rk4_final_with`] compiled for AVX and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx,fma")]
+fn rk4_final_fma(
+    coef: &Coefficients<Lanes<LANES>>,
+    y0: &[State; LANES],
+    c: &Checked<6>,
+) -> Option<([State; LANES], f64, Counts)> {
+    rk4_final_with::<crate::mul_add::Fused>(coef, y0, c)
+}
+
+/// The loop of the scalar RK4 integrator for a run with no output times and
+/// no events, over lanes.
+#[inline(always)]
+fn rk4_final_with<A: MulAdd>(
+    coef: &Coefficients<Lanes<LANES>>,
+    y0: &[State; LANES],
+    c: &Checked<6>,
+) -> Option<([State; LANES], f64, Counts)> {
+    let d = c.direction;
+    let mut grid = Grid::new(c.t0, c.dt, d);
+    let mut t = c.t0;
+    let mut y: Y = std::array::from_fn(|i| Lanes::from_fn(|l| y0[l][i]));
+    let mut f = derivative::<A>(coef, &y);
+    let mut counts = Counts {
+        rhs_evaluations: 1,
+        ..Counts::default()
+    };
+    while (c.t_end - t) * d > 0.0 {
+        if counts.steps >= c.max_steps {
+            return None;
+        }
+        let t_new = grid.next(c.t_end);
+        let y_new = step::<A>(coef, &y, &f, t_new - t);
+        counts.rhs_evaluations += 3;
+        counts.steps += 1;
+        if !y_new.iter().all(|x| x.0.iter().all(|v| v.is_finite())) {
+            return None;
+        }
+        counts.accepted += 1;
+        if (c.t_end - t_new) * d > 0.0 {
+            counts.rhs_evaluations += 1;
+            f = derivative::<A>(coef, &y_new);
+        }
+        (t, y) = (t_new, y_new);
+    }
+    let states = std::array::from_fn(|l| State::from_fn(|i, _| y[i].0[l]));
+    Some((states, t, counts))
+}
+
+/// `y + a x`, component by component (as the scalar `axpy`).
+#[inline(always)]
+fn axpy<A: MulAdd>(a: f64, x: &Y, y: &Y) -> Y {
+    let a = Lanes::splat(a);
+    let mut out = *y;
+    for (o, xi) in out.iter_mut().zip(x) {
+        *o = xi.mul_add::<A>(a, *o);
+    }
+    out
+}
+
+/// One RK4 step of size `h` given `f = f(y)`, in the scalar stepper's order
+/// of operations.
+#[inline(always)]
+fn step<A: MulAdd>(coef: &Coefficients<Lanes<LANES>>, y: &Y, f: &Y, h: f64) -> Y {
+    use crate::integrate::tableau::rk4::B;
+    let half = 0.5 * h;
+    let k2 = derivative::<A>(coef, &axpy::<A>(half, f, y));
+    let b0 = Lanes::splat(B[0]);
+    let sum = axpy::<A>(B[1], &k2, &f.map(|fi| fi * b0));
+    let k3 = derivative::<A>(coef, &axpy::<A>(half, &k2, y));
+    let sum = axpy::<A>(B[2], &k3, &sum);
+    let k4 = derivative::<A>(coef, &axpy::<A>(h, &k3, y));
+    let sum = axpy::<A>(B[3], &k4, &sum);
+    axpy::<A>(h, &sum, y)
+}
+
+/// The vessel's state derivative over lanes, as
+/// [`Vessel::derivative`](crate::Vessel::derivative) forms it.
+#[inline(always)]
+fn derivative<A: MulAdd>(coef: &Coefficients<Lanes<LANES>>, y: &Y) -> Y {
+    let nu = [y[3], y[4], y[5]];
+    let (s, c) = crate::trig::sin_cos_lanes::<A, LANES>(y[2]);
+    let (xdot, ydot) = crate::frame::rotate::<A, _>(s, c, nu[0], nu[1]);
+    let nudot = coef.acceleration::<A>(nu, coef.tau::<A>(nu));
+    [xdot, ydot, nu[2], nudot[0], nudot[1], nudot[2]]
+}

@@ -1,0 +1,112 @@
+//! Numbers the right-hand side is written over: one `f64`, or [`Lanes`] of
+//! them, one per trajectory, so that a batch advances several trajectories
+//! with each instruction (SIMD).
+//!
+//! Every operation on [`Lanes`] is the same IEEE operation, lane by lane, as
+//! on `f64`; code written once over [`Real`] therefore gives in each lane
+//! exactly, bit for bit, what it gives for that lane's numbers alone.
+
+use std::ops::{Add, Mul, Neg, Sub};
+
+use crate::mul_add::MulAdd;
+
+/// What the right-hand side needs of its numbers.
+pub(crate) trait Real:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    /// `x` in every lane.
+    fn splat(x: f64) -> Self;
+    /// `|x|`.
+    fn abs(self) -> Self;
+    /// `self b + c`, evaluated by `A`.
+    fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self;
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self {
+        A::mul_add(self, b, c)
+    }
+}
+
+/// `L` numbers, one per trajectory, operated on lane by lane.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Lanes<const L: usize>(pub [f64; L]);
+
+impl<const L: usize> Lanes<L> {
+    /// `Lanes([f(0), .., f(L - 1)])`.
+    #[inline(always)]
+    pub fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        // A plain loop (not `std::array::from_fn`), which the compiler
+        // inlines and vectorizes.
+        let mut out = [0.0; L];
+        for (i, x) in out.iter_mut().enumerate() {
+            *x = f(i);
+        }
+        Self(out)
+    }
+}
+
+macro_rules! lanewise {
+    ($trait:ident, $method:ident, $op:tt) => {
+        impl<const L: usize> $trait for Lanes<L> {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, rhs: Self) -> Self {
+                Self::from_fn(|i| self.0[i] $op rhs.0[i])
+            }
+        }
+    };
+}
+lanewise!(Add, add, +);
+lanewise!(Sub, sub, -);
+lanewise!(Mul, mul, *);
+
+impl<const L: usize> Neg for Lanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Self::from_fn(|i| -self.0[i])
+    }
+}
+
+impl<const L: usize> Real for Lanes<L> {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        Self([x; L])
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        Self::from_fn(|i| self.0[i].abs())
+    }
+    #[inline(always)]
+    fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self {
+        Self::from_fn(|i| A::mul_add(self.0[i], b.0[i], c.0[i]))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mul_add::{Fused, Separate};
+
+    #[test]
+    fn each_lane_computes_what_its_scalar_computes() {
+        let (a, b, c) = (0.1, 3.0_f64.sqrt(), -7.25);
+        let (la, lb, lc) = (Lanes([a, -b]), Lanes([b, c]), Lanes([c, a]));
+        let got = (la * lb - lc).mul_add::<Fused>(la + lb, -lc).abs();
+        let lane0 = Real::mul_add::<Fused>(a * b - c, a + b, -c).abs();
+        let lane1 = Real::mul_add::<Fused>(-b * c - a, -b + c, -a).abs();
+        assert_eq!(got.0, [lane0, lane1]);
+        assert_eq!(Lanes::<3>::splat(2.5).0, [2.5; 3]);
+        assert_eq!(la.mul_add::<Separate>(lb, lc).0, [a * b + c, -b * c + a]);
+    }
+}

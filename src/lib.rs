@@ -39,6 +39,8 @@
 //! * [`vessel`]: the equations of motion, both forms, and the invariants.
 //! * [`integrate`](mod@integrate): RK4 and Dormand-Prince for any system, with dense output
 //!   and events; [`simulate`](fn@simulate) runs a vessel through them.
+//! * [`mul_add`]: how the hot paths evaluate `a b + c` (fused where the
+//!   processor has FMA, checked at run time).
 //! * [`batch`]: many trajectories in parallel; [`scenario`]: TOML scenario
 //!   files; [`reference`](mod@reference): the reference vessel V1 and workload W1.
 //!

@@ -217,6 +217,10 @@ fn parse_states(obj: &Bound<'_, PyAny>) -> PyResult<Vec<State>> {
 /// while the batch runs; with Python force functions it still works, their
 /// calls serialised on the interpreter, and an exception one raises is raised
 /// here. Ctrl-C stops the batch promptly with ``KeyboardInterrupt``.
+///
+/// Speed: with ``keep="final"``, ``method="rk4"`` and no ``t_eval``,
+/// vessels with built-in forces only (damping, constant forces) run four at
+/// a time in SIMD lanes, with the same results bit for bit.
 #[pyfunction]
 #[pyo3(signature = (vessels, states0, t_span, *, keep = "final", threads = None, progress = false,
                     method = "rk45", t_eval = None, dt = None, rtol = 1e-6, atol = None,

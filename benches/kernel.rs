@@ -10,8 +10,8 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 
 use hydrobody::batch::{simulate_batch, Batch, Control, Keep, PerTrajectory};
 use hydrobody::integrate::{dopri5_step, rk4_step, Options};
-use hydrobody::reference::{v1, v1_with_thrust, w1_initial_state, W1_SPAN};
-use hydrobody::{simulate, State, Vessel};
+use hydrobody::reference::{v1, w1_initial_state, w2_spread, W1_SPAN};
+use hydrobody::{simulate, State};
 
 fn w1_t_eval() -> Vec<f64> {
     (0..=600).map(f64::from).collect()
@@ -46,34 +46,8 @@ fn w1(c: &mut Criterion) {
     g.finish();
 }
 
-/// W2's shape: 10,000 V1 trajectories with thrust in [1e5, 5e5] N, yaw moment
-/// in [-5e6, 5e6] N m and initial surge in [0, 3] m/s, spread by a fixed
-/// low-discrepancy sequence (the Python benchmark uses W2's numpy draws).
-fn w2_inputs() -> (Vec<Vessel>, Vec<State>) {
-    let n = 10_000;
-    let golden = [
-        0.754_877_666_246_693,
-        0.569_840_290_998_053,
-        0.430_159_709_001_947,
-    ];
-    let frac = |i: usize, a: f64| (0.5 + a * i as f64).fract();
-    let vessels = (0..n)
-        .map(|i| {
-            v1_with_thrust(
-                1e5 + 4e5 * frac(i, golden[0]),
-                -5e6 + 1e7 * frac(i, golden[1]),
-            )
-            .expect("finite thrust")
-        })
-        .collect();
-    let states = (0..n)
-        .map(|i| State::from([0.0, 0.0, 0.0, 3.0 * frac(i, golden[2]), 0.0, 0.0]))
-        .collect();
-    (vessels, states)
-}
-
 fn w2(c: &mut Criterion) {
-    let (vessels, states) = w2_inputs();
+    let (vessels, states) = w2_spread(10_000);
     let opts = Options::rk4(0.05);
     let batch = Batch {
         vessels: PerTrajectory::Each(&vessels),

@@ -4,35 +4,19 @@
 //!
 //!     cargo run --release --example w2 -- 2 5
 //!
-//! (threads, runs). The parameters are spread as in the `kernel` bench (a
+//! (threads, runs). The parameters are spread by `reference::w2_spread` (a
 //! fixed low-discrepancy sequence, not W2's numpy draws). Prints the mean
 //! final surge and the best time of the runs.
 use hydrobody::batch::{simulate_batch, Batch, Control, Keep, PerTrajectory};
-use hydrobody::reference::v1_with_thrust;
-use hydrobody::{Options, State};
+use hydrobody::reference::w2_spread;
+use hydrobody::Options;
 
 fn main() -> Result<(), hydrobody::Error> {
     let args: Vec<String> = std::env::args().collect();
     let threads: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(1);
     let runs: u32 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(3);
     let n = 10_000;
-    let golden = [
-        0.754_877_666_246_693,
-        0.569_840_290_998_053,
-        0.430_159_709_001_947,
-    ];
-    let frac = |i: usize, a: f64| (0.5 + a * i as f64).fract();
-    let vessels = (0..n)
-        .map(|i| {
-            v1_with_thrust(
-                1e5 + 4e5 * frac(i, golden[0]),
-                -5e6 + 1e7 * frac(i, golden[1]),
-            )
-        })
-        .collect::<Result<Vec<_>, _>>()?;
-    let states: Vec<State> = (0..n)
-        .map(|i| State::from([0.0, 0.0, 0.0, 3.0 * frac(i, golden[2]), 0.0, 0.0]))
-        .collect();
+    let (vessels, states) = w2_spread(n);
     let options = Options::rk4(0.05);
     let batch = Batch {
         vessels: PerTrajectory::Each(&vessels),

@@ -53,6 +53,34 @@ pub fn w1_initial_state() -> State {
 /// The span of workload W1 (s).
 pub const W1_SPAN: (f64, f64) = (0.0, 600.0);
 
+/// `n` trajectories of workload W2's shape without numpy: V1 with thrust
+/// `X` in [1e5, 5e5] N, yaw moment `N` in [-5e6, 5e6] N m and initial surge
+/// in [0, 3] m/s (at rest otherwise), spread by a fixed low-discrepancy
+/// (golden-ratio) sequence instead of W2's `default_rng(42)` draws. For Rust
+/// benchmarks and examples.
+#[must_use]
+pub fn w2_spread(n: usize) -> (Vec<Vessel>, Vec<State>) {
+    let golden = [
+        0.754_877_666_246_693,
+        0.569_840_290_998_053,
+        0.430_159_709_001_947,
+    ];
+    let frac = |i: usize, a: f64| (0.5 + a * i as f64).fract();
+    let vessels = (0..n)
+        .map(|i| {
+            v1_with_thrust(
+                1e5 + 4e5 * frac(i, golden[0]),
+                -5e6 + 1e7 * frac(i, golden[1]),
+            )
+            .expect("finite thrust")
+        })
+        .collect();
+    let states = (0..n)
+        .map(|i| State::from([0.0, 0.0, 0.0, 3.0 * frac(i, golden[2]), 0.0, 0.0]))
+        .collect();
+    (vessels, states)
+}
+
 #[cfg(test)]
 mod tests {
     #[test]

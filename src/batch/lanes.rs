@@ -130,3 +130,35 @@ fn derivative<A: MulAdd>(coef: &Coefficients<Lanes<LANES>>, y: &Y) -> Y {
     let nudot = coef.acceleration::<A>(nu, coef.tau::<A>(nu));
     [xdot, ydot, nu[2], nudot[0], nudot[1], nudot[2]]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrate::{check, run_with, Options};
+    use crate::mul_add::{Fused, Separate};
+
+    /// Each lane against the scalar integrator with the same arithmetic,
+    /// for both arithmetics (this machine's batches only ever take one).
+    fn lanes_equal_solo_runs<A: MulAdd>() {
+        let (vessels, states) = crate::reference::w2_spread(LANES);
+        let options = Options::rk4(0.05);
+        let c = check::<6>(&options, (0.0, 30.0), states[0].as_slice()).unwrap();
+        let each: [&Coefficients<f64>; LANES] =
+            std::array::from_fn(|l| vessels[l].coefficients().unwrap());
+        let y0: [State; LANES] = std::array::from_fn(|l| states[l]);
+        let (finals, t, counts) =
+            rk4_final_with::<A>(&Coefficients::gather(each), &y0, &c).unwrap();
+        for l in 0..LANES {
+            let solo = run_with::<A, _, 6>(&vessels[l], &c, y0[l], &options, &[]);
+            assert_eq!(finals[l], *solo.parts.y.last().unwrap(), "lane {l}");
+            assert_eq!(t, *solo.parts.t.last().unwrap());
+            assert_eq!(counts, solo.counts);
+        }
+    }
+
+    #[test]
+    fn every_lane_ends_as_its_solo_run_with_either_arithmetic() {
+        lanes_equal_solo_runs::<Separate>();
+        lanes_equal_solo_runs::<Fused>();
+    }
+}

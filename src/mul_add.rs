@@ -76,7 +76,8 @@ pub(crate) fn weighted_sum<A: MulAdd, const N: usize>(
 pub fn fused_available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::arch::is_x86_feature_detected!("fma")
+        // The batches' lane copies are compiled for AVX as well as FMA.
+        std::arch::is_x86_feature_detected!("avx") && std::arch::is_x86_feature_detected!("fma")
     }
     #[cfg(target_arch = "aarch64")]
     {

@@ -128,10 +128,11 @@ pub(crate) fn sin_cos_lanes<A: MulAdd, const L: usize>(x: Lanes<L>) -> (Lanes<L>
         all_fast &= fast(x.0[i], f_n.0[i], y0.0[i]);
     }
     if !all_fast {
-        return (
-            Lanes::from_fn(|i| sin_cos_with::<A>(x.0[i]).0),
-            Lanes::from_fn(|i| sin_cos_with::<A>(x.0[i]).1),
-        );
+        let (mut sin, mut cos) = (s, c);
+        for i in 0..L {
+            (sin.0[i], cos.0[i]) = sin_cos_with::<A>(x.0[i]);
+        }
+        return (sin, cos);
     }
     let q = Lanes::<L>::from_fn(|i| f_n.0[i] - 4.0 * (f_n.0[i] * 0.25).floor());
     let sin = Lanes::from_fn(|i| {

@@ -208,13 +208,11 @@ fn run_in_lanes(
     ids: std::ops::Range<usize>,
     c: &Checked<6>,
 ) -> Option<Vec<Part>> {
-    let last = ids.end - 1;
-    let member = |l: usize| (ids.start + l).min(last);
-    let mut each = [batch.vessels.get(ids.start).coefficients()?; LANES];
-    for (l, slot) in each.iter_mut().enumerate() {
-        *slot = batch.vessels.get(member(l)).coefficients()?;
-    }
-    let coef = Coefficients::gather(each);
+    let member = |l: usize| (ids.start + l).min(ids.end - 1);
+    let each: Vec<&Coefficients<f64>> = (0..LANES)
+        .map(|l| batch.vessels.get(member(l)).coefficients())
+        .collect::<Option<_>>()?;
+    let coef = Coefficients::gather(each.try_into().ok()?);
     let y0 = std::array::from_fn(|l| batch.states0[member(l)]);
     let (states, t, counts) = lanes::rk4_final(&coef, &y0, c)?;
     Some(

@@ -28,22 +28,39 @@ pub(crate) struct Coefficients<T> {
 }
 
 impl Coefficients<f64> {
-    /// From the summed forces and the matrices.
-    pub(crate) fn new(
-        d: &Matrix3<f64>,
-        q: &Vector3<f64>,
-        c: &Vector3<f64>,
-        k: &Matrix3<f64>,
-        m_inv: &Matrix3<f64>,
-    ) -> Self {
-        let rows = |m: &Matrix3<f64>| std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
+    /// No forces yet; `C(nu) nu` from `k`, accelerations through `m_inv`.
+    pub(crate) fn new(k: &Matrix3<f64>, m_inv: &Matrix3<f64>) -> Self {
         Self {
-            d: rows(d),
-            q: [q.x, q.y, q.z],
-            c: [c.x, c.y, c.z],
+            d: [[0.0; 3]; 3],
+            q: [0.0; 3],
+            c: [0.0; 3],
             k: top_rows(k),
-            m_inv: rows(m_inv),
+            m_inv: std::array::from_fn(|i| std::array::from_fn(|j| m_inv[(i, j)])),
         }
+    }
+
+    /// Adds a linear damping matrix `D` (`tau = -D nu`).
+    pub(crate) fn add_damping(&mut self, d: &Matrix3<f64>) {
+        for (i, row) in self.d.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x += d[(i, j)];
+            }
+        }
+    }
+
+    /// Adds quadratic damping coefficients `q` (`tau = -q o |nu| o nu`).
+    pub(crate) fn add_quadratic(&mut self, q: &Vector3<f64>) {
+        self.q.iter_mut().zip(q.iter()).for_each(|(x, y)| *x += y);
+    }
+
+    /// Adds a constant body-axis force `(X, Y, N)`.
+    pub(crate) fn add_body_force(&mut self, c: &Vector3<f64>) {
+        self.c.iter_mut().zip(c.iter()).for_each(|(x, y)| *x += y);
+    }
+
+    /// Sets the matrix `K` whose momentum enters `C(nu) nu`.
+    pub(crate) fn set_coriolis_matrix(&mut self, k: &Matrix3<f64>) {
+        self.k = top_rows(k);
     }
 }
 
@@ -76,11 +93,17 @@ impl<T: Real> Coefficients<T> {
         [row(0), row(1), row(2)]
     }
 
+    /// `C(nu) nu = (-r p_y, r p_x, u p_y - v p_x)` with `p = K nu` (N, N, N m).
+    #[inline(always)]
+    pub(crate) fn coriolis<A: MulAdd>(&self, nu: [T; 3]) -> [T; 3] {
+        momentum_cross::<A, T>(&self.k, nu)
+    }
+
     /// `nudot = M^-1 (tau - C(nu) nu)` (m/s^2, rad/s^2) for the total force
     /// `tau`.
     #[inline(always)]
     pub(crate) fn acceleration<A: MulAdd>(&self, nu: [T; 3], tau: [T; 3]) -> [T; 3] {
-        let cor = momentum_cross::<A, T>(&self.k, nu);
+        let cor = self.coriolis::<A>(nu);
         let g = [tau[0] - cor[0], tau[1] - cor[1], tau[2] - cor[2]];
         let m = &self.m_inv;
         let row = |i: usize| m[i][2].mul_add::<A>(g[2], m[i][1].mul_add::<A>(g[1], m[i][0] * g[0]));
@@ -112,13 +135,11 @@ mod tests {
     fn gathered_lanes_compute_each_vessels_numbers() {
         let m = |a: f64| Matrix3::new(7.0, a, -0.9, 0.4, 5.0, 1.3, -0.9, 1.3, 4.0 + a);
         let one = |a: f64| {
-            Coefficients::new(
-                &m(a),
-                &Vector3::new(0.8, a, 0.3),
-                &Vector3::new(1.5, -a, 0.9),
-                &m(2.0 * a),
-                &m(-a),
-            )
+            let mut c = Coefficients::new(&m(2.0 * a), &m(-a));
+            c.add_damping(&m(a));
+            c.add_quadratic(&Vector3::new(0.8, a, 0.3));
+            c.add_body_force(&Vector3::new(1.5, -a, 0.9));
+            c
         };
         let (c0, c1) = (one(0.25), one(-0.5));
         let lanes = Coefficients::<Lanes<2>>::gather([&c0, &c1]);

@@ -66,18 +66,12 @@ pub struct Vessel {
     added_mass_coriolis: bool,
     /// `M = M_RB + M_A`.
     m: Matrix3<f64>,
-    /// `M^-1`, from the Cholesky factor.
-    m_inv: Matrix3<f64>,
-    /// The matrix whose momentum enters `C(nu) nu`: `M`, or `M_RB` without `C_A`.
-    m_coriolis: Matrix3<f64>,
-    /// The built-in forces folded for evaluation: the sum of the linear
-    /// damping matrices, of the constant body forces, of the quadratic
-    /// coefficients; the other models are evaluated one by one.
-    damping: Matrix3<f64>,
-    tau_const: Vector3<f64>,
-    quadratic: Vector3<f64>,
+    /// The models other than the built-ins, evaluated one by one.
     others: Vec<Force>,
-    /// The numbers above, as the right-hand side reads them.
+    /// What the right-hand side reads: the built-in forces summed (linear
+    /// damping matrices, quadratic coefficients, constant body forces), the
+    /// matrix whose momentum enters `C(nu) nu` (`M`, or `M_RB` without
+    /// `C_A`) and `M^-1` (from the Cholesky factor).
     coef: Coefficients<f64>,
 }
 
@@ -96,33 +90,15 @@ impl Vessel {
                 min_eigenvalue: min_eigenvalue(&m),
             })?
             .inverse();
-        let zero = Vector3::zeros();
         Ok(Self {
             body,
             added_mass,
             forces: Vec::new(),
             added_mass_coriolis: true,
             m,
-            m_inv,
-            m_coriolis: m,
-            damping: Matrix3::zeros(),
-            tau_const: zero,
-            quadratic: zero,
             others: Vec::new(),
-            coef: Coefficients::new(&Matrix3::zeros(), &zero, &zero, &m, &m_inv),
+            coef: Coefficients::new(&m, &m_inv),
         })
-    }
-
-    /// Forms the right-hand side's numbers again after a change.
-    fn refresh(mut self) -> Self {
-        self.coef = Coefficients::new(
-            &self.damping,
-            &self.quadratic,
-            &self.tau_const,
-            &self.m_coriolis,
-            &self.m_inv,
-        );
-        self
     }
 
     /// The right-hand side's numbers, for batches that gather several vessels.
@@ -135,13 +111,13 @@ impl Vessel {
     pub fn with_force(mut self, force: impl Into<Force>) -> Self {
         let force = force.into();
         match &force {
-            Force::LinearDamping(d) => self.damping += d.matrix(),
-            Force::QuadraticDamping(q) => self.quadratic += q.coefficients(),
-            Force::Body(b) => self.tau_const += b.tau(),
+            Force::LinearDamping(d) => self.coef.add_damping(&d.matrix()),
+            Force::QuadraticDamping(q) => self.coef.add_quadratic(&q.coefficients()),
+            Force::Body(b) => self.coef.add_body_force(&b.tau()),
             other => self.others.push(other.clone()),
         }
         self.forces.push(force);
-        self.refresh()
+        self
     }
 
     /// Adds several force models.
@@ -155,12 +131,13 @@ impl Vessel {
     #[must_use]
     pub fn with_added_mass_coriolis(mut self, include: bool) -> Self {
         self.added_mass_coriolis = include;
-        self.m_coriolis = if include {
+        let k = if include {
             self.m
         } else {
             self.body.mass_matrix()
         };
-        self.refresh()
+        self.coef.set_coriolis_matrix(&k);
+        self
     }
 
     /// The rigid body.
@@ -201,15 +178,12 @@ impl Vessel {
     #[inline(always)]
     #[must_use]
     pub fn coriolis(&self, nu: &Vector3<f64>) -> Vector3<f64> {
-        Vector3::from(momentum_cross::<Separate, f64>(
-            &top_rows(&self.m_coriolis),
-            [nu.x, nu.y, nu.z],
-        ))
+        Vector3::from(self.coef.coriolis::<Separate>([nu.x, nu.y, nu.z]))
     }
 
     /// The sum of the generalized forces `tau = (X, Y, N)` of all models, body
-    /// axes. The linear and quadratic damping and the constant body forces
-    /// are evaluated folded: `tau_0 - D nu - d o |nu| o nu`, plus each other model.
+    /// axes: the built-ins summed, `tau_0 - D nu - q o |nu| o nu`, plus each
+    /// other model.
     #[inline(always)]
     #[must_use]
     pub fn generalized_force(&self, t: f64, state: &State) -> Vector3<f64> {
@@ -227,7 +201,7 @@ impl Vessel {
         }
     }
 
-    /// The forces other than the folded built-ins, one by one.
+    /// The forces other than the built-ins, one by one.
     #[inline(never)]
     fn other_forces(&self, t: f64, state: State) -> Vector3<f64> {
         self.others

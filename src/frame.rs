@@ -13,7 +13,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::lanes::Real;
 use crate::mul_add::{MulAdd, Separate};
-use crate::State;
+use crate::state::State;
 
 /// `(sin phi, cos phi)` with one shared argument reduction (fdlibm's
 /// algorithm, within 1 ulp): the right-hand side's one transcendental.

@@ -80,6 +80,7 @@ pub mod mul_add;
 pub mod reference;
 pub mod scenario;
 pub mod simulate;
+pub mod state;
 mod trig;
 pub mod vessel;
 
@@ -93,11 +94,8 @@ pub use forces::{Force, ForceModel};
 pub use integrate::{integrate, Options, Solution, Status};
 pub use scenario::Scenario;
 pub use simulate::{simulate, Trajectory};
+pub use state::{State, STATE_NAMES};
 pub use vessel::Vessel;
-
-/// The state `(x, y, phi, u, v, r)`: position of A (m), heading (rad), body
-/// velocities (m/s, m/s, rad/s).
-pub type State = nalgebra::SVector<f64, 6>;
 
 /// The README's Rust example, compiled and run as a doctest.
 #[cfg(doctest)]

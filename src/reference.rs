@@ -4,7 +4,8 @@
 use nalgebra::Matrix3;
 
 use crate::forces::{BodyForce, LinearDamping, QuadraticDamping};
-use crate::{AddedMass, RigidBody, State, Vessel};
+use crate::state::State;
+use crate::{AddedMass, RigidBody, Vessel};
 
 /// The reference vessel "V1": a supply vessel about 76 m long.
 ///

@@ -47,7 +47,8 @@ use crate::forces::{
 };
 use crate::integrate::{Atol, Method, Options, Status};
 use crate::simulate::{simulate, work_of_forces, Trajectory};
-use crate::{AddedMass, HydroDerivatives, RigidBody, State, Vessel};
+use crate::state::State;
+use crate::{AddedMass, HydroDerivatives, RigidBody, Vessel};
 
 /// A scenario as read from TOML, before validation.
 #[derive(Debug, Clone, Deserialize)]

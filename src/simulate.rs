@@ -3,10 +3,8 @@
 
 use crate::error::Result;
 use crate::integrate::{integrate, DenseOutput, Event, Options, Solution};
-use crate::{State, Vessel};
-
-/// The names of the state's components, in order: `x, y, phi, u, v, r`.
-pub const STATE_NAMES: [&str; 6] = ["x", "y", "phi", "u", "v", "r"];
+use crate::state::State;
+use crate::Vessel;
 
 /// A trajectory of a vessel: times (s), states `(x, y, phi, u, v, r)`, status,
 /// counts, events, dense output.

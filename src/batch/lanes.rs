@@ -15,8 +15,8 @@
 use crate::integrate::{Checked, Counts, Grid};
 use crate::lanes::{Lanes, Real};
 use crate::mul_add::MulAdd;
+use crate::state::State;
 use crate::vessel::Coefficients;
-use crate::State;
 
 /// Trajectories per group: four `f64` fill a 256-bit register.
 pub(crate) const LANES: usize = 4;

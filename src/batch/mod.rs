@@ -27,8 +27,9 @@ use rayon::prelude::*;
 use crate::error::{Error, Result};
 use crate::integrate::{check, Checked, Counts, Method, Options, Status, REACHED_END};
 use crate::simulate::simulate;
+use crate::state::State;
 use crate::vessel::Coefficients;
-use crate::{State, Vessel};
+use crate::Vessel;
 use lanes::LANES;
 
 /// One value shared by every trajectory, or one per trajectory.

@@ -5,7 +5,7 @@ use nalgebra::Vector3;
 use super::{point_load, ForceModel};
 use crate::error::{finite, Result};
 use crate::frame::inertial_to_body;
-use crate::State;
+use crate::state::State;
 
 /// A constant generalized force in body axes: `tau = (X, Y, N)` (N, N, N m).
 /// Thrust, a steady rudder force, a constant moment.

@@ -4,7 +4,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::ForceModel;
 use crate::error::{finite, non_negative, Result};
-use crate::State;
+use crate::state::State;
 
 /// Linear damping `tau = -D nu` with a full 3x3 matrix `D` (body axes; kg/s,
 /// kg m/s, kg m^2/s). `D` need not be symmetric (manoeuvring derivatives

@@ -24,7 +24,7 @@ pub use damping::{LinearDamping, QuadraticDamping};
 pub use rudder::Rudder;
 pub use spring::Spring;
 
-use crate::State;
+use crate::state::State;
 
 /// A generalized-force model: `tau(t, state)` in body axes.
 pub trait ForceModel: Send + Sync + fmt::Debug {

@@ -4,7 +4,7 @@ use nalgebra::Vector3;
 
 use super::{point_load, ForceModel};
 use crate::error::{finite, positive, Error, Result};
-use crate::State;
+use crate::state::State;
 
 /// A rudder (or any lifting fin) at the body point `(x_r, y_r)` (m), with
 /// area `area` (m^2), in fluid of density `rho` (kg/m^3), with lift-curve

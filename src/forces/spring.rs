@@ -5,7 +5,7 @@ use nalgebra::Vector3;
 use super::{point_load, ForceModel};
 use crate::error::{finite, non_negative, Result};
 use crate::frame::{body_to_inertial, inertial_to_body};
-use crate::State;
+use crate::state::State;
 
 /// A linear spring from the body point `(x_p, y_p)` (m, body axes) to a fixed
 /// anchor `(x_a, y_a)` (m, inertial axes), with stiffness `k` (N/m) and rest

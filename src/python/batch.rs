@@ -12,7 +12,8 @@ use super::convert::array;
 use super::simulate::options_from;
 use super::vessel::PyVessel;
 use crate::batch::{simulate_batch as run_batch, Batch, BatchResult, Control, Keep, PerTrajectory};
-use crate::{State, Vessel};
+use crate::state::State;
+use crate::Vessel;
 
 /// The result of ``simulate_batch``.
 ///

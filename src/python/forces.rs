@@ -13,7 +13,7 @@ use super::convert::{matrix3, matrix3_to_py, new_args, vector, vector3_to_py, Ne
 use crate::forces::{
     BodyForce, Force, ForceModel, InertialForce, LinearDamping, QuadraticDamping, Rudder, Spring,
 };
-use crate::State;
+use crate::state::State;
 
 /// The generalized force (X, Y, N) of a model at (t, state), as a (3,) array.
 fn force_at<'py>(

@@ -11,7 +11,8 @@ use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
 use super::vessel::PyVessel;
 use crate::integrate::{Atol, Direction, Event, EventRecord, Method, Options, Solution, Status};
 use crate::simulate::{energy_along, work_of_forces};
-use crate::{State, Vessel};
+use crate::state::State;
+use crate::Vessel;
 
 /// A Python event callable `g(t, state) -> float`, with the solve_ivp
 /// attributes `terminal` (bool, or the number of occurrences after which to

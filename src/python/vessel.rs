@@ -9,7 +9,8 @@ use pyo3::types::{PyDict, PyList, PyTuple};
 use super::body::{PyAddedMass, PyRigidBody};
 use super::convert::{matrix3_to_py, vec_to_py, vector, vector3_to_py, NewArgs};
 use super::forces::{force_from_py, PyForce, PyForceFn};
-use crate::{AddedMass, State, Vessel};
+use crate::state::State;
+use crate::{AddedMass, Vessel};
 
 /// A rigid body with added mass and force models: the system hydrobody
 /// integrates.

@@ -24,7 +24,7 @@ use crate::error::{all_finite, Error, Result};
 use crate::forces::{Force, ForceModel};
 use crate::frame::{body_to_inertial, kinematics, kinematics_with, rotation};
 use crate::mul_add::{MulAdd, Separate};
-use crate::State;
+use crate::state::State;
 pub(crate) use coefficients::Coefficients;
 use coefficients::{momentum_cross, top_rows};
 
@@ -360,7 +360,7 @@ impl crate::integrate::OdeSystem<6> for Vessel {
     }
 
     fn component_name(&self, i: usize) -> Option<&'static str> {
-        crate::simulate::STATE_NAMES.get(i).copied()
+        crate::state::STATE_NAMES.get(i).copied()
     }
 }
 

@@ -3,7 +3,7 @@
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{finite, positive, Result};
+use crate::error::{finite, positive, Error, Result};
 
 /// A rigid body moving in the plane.
 ///
@@ -22,6 +22,7 @@ use crate::error::{finite, positive, Result};
 /// # Ok::<(), hydrobody::Error>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "RigidBodyParameters", into = "RigidBodyParameters")]
 pub struct RigidBody {
     mass: f64,
     x_g: f64,
@@ -29,12 +30,47 @@ pub struct RigidBody {
     j_g: f64,
 }
 
+/// The parameters of a [`RigidBody`] as a user writes them (a scenario's
+/// `[body]` table), before validation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RigidBodyParameters {
+    /// Mass `m` (kg), > 0.
+    pub mass: f64,
+    /// Longitudinal position of the CG from A, `x_G` (m); 0 when not given.
+    #[serde(default)]
+    pub x_g: f64,
+    /// Transverse position of the CG from A, `y_G` (m); 0 when not given.
+    #[serde(default)]
+    pub y_g: f64,
+    /// Yaw inertia about the CG, `J_G` (kg m^2), > 0.
+    pub j_g: f64,
+}
+
+impl TryFrom<RigidBodyParameters> for RigidBody {
+    type Error = Error;
+    fn try_from(p: RigidBodyParameters) -> Result<Self> {
+        Self::new(p.mass, p.x_g, p.y_g, p.j_g)
+    }
+}
+
+impl From<RigidBody> for RigidBodyParameters {
+    fn from(b: RigidBody) -> Self {
+        Self {
+            mass: b.mass,
+            x_g: b.x_g,
+            y_g: b.y_g,
+            j_g: b.j_g,
+        }
+    }
+}
+
 impl RigidBody {
     /// A body of mass `mass` (kg) with its CG at `(x_g, y_g)` (m, body axes) and
     /// yaw inertia `j_g` (kg m^2) about the CG.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) when `mass` or
+    /// [`Error::InvalidParameter`] when `mass` or
     /// `j_g` is not finite and > 0, or `x_g`, `y_g` is not finite.
     pub fn new(mass: f64, x_g: f64, y_g: f64, j_g: f64) -> Result<Self> {
         Ok(Self {

@@ -69,9 +69,62 @@ pub enum Error {
         /// Why it is rejected.
         reason: String,
     },
-    /// A scenario file could not be read or parsed; the message names the key path.
-    #[error("scenario: {0}")]
-    Scenario(String),
+    /// A scenario file could not be read: a syntax error, an unknown key, a
+    /// value of the wrong type, or a value that breaks its rule.
+    #[error("scenario: {}", scenario_message(path, reason, source.as_deref()))]
+    Scenario {
+        /// The key path in the file (for example `"forces[2]"`,
+        /// `"initial"`); empty for the file as a whole.
+        path: String,
+        /// What is wrong, when no inner error says it (syntax, types, keys).
+        reason: String,
+        /// The validation error of the value at `path`, kept whole.
+        #[source]
+        source: Option<Box<Error>>,
+    },
+}
+
+impl Error {
+    /// A scenario error at `path` from the validation error `inner`.
+    pub(crate) fn at(path: &str, inner: Error) -> Self {
+        Self::Scenario {
+            path: path.to_string(),
+            reason: String::new(),
+            source: Some(Box::new(inner)),
+        }
+    }
+
+    /// A scenario error at `path` described by `reason`.
+    pub(crate) fn scenario(path: &str, reason: impl Into<String>) -> Self {
+        Self::Scenario {
+            path: path.to_string(),
+            reason: reason.into(),
+            source: None,
+        }
+    }
+
+    /// The field or key path the error names, if it names one.
+    #[must_use]
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            Self::InvalidParameter { field, .. }
+            | Self::WrongLength { field, .. }
+            | Self::InvalidArgument { field, .. } => Some(field),
+            Self::NotSymmetric { upper, .. } => Some(upper),
+            Self::NotPositiveDefinite { matrix, .. } => Some(matrix),
+            Self::Scenario { path, .. } => Some(path),
+        }
+    }
+}
+
+/// `path: what`, or `what` alone at the top of the file.
+fn scenario_message(path: &str, reason: &str, source: Option<&Error>) -> String {
+    let what = source.map_or_else(|| reason.to_string(), ToString::to_string);
+    if path.is_empty() || path == "." {
+        what
+    } else {
+        format!("{path}: {what}")
+    }
 }
 
 /// Shorthand for `std::result::Result<T, hydrobody::Error>`.
@@ -113,6 +166,19 @@ pub(crate) fn finite(field: &str, value: f64) -> Result<f64> {
             value,
             rule: "must be finite",
         })
+    }
+}
+
+/// An angle given in radians (`field`) or in degrees (`field_deg`), at most
+/// one of them: the value in radians, if any.
+pub(crate) fn radians(field: &str, rad: Option<f64>, deg: Option<f64>) -> Result<Option<f64>> {
+    match (rad, deg) {
+        (Some(_), Some(_)) => Err(Error::InvalidArgument {
+            field: field.to_string(),
+            reason: format!("give either {field} or {field}_deg, not both"),
+        }),
+        (Some(r), None) => Ok(Some(r)),
+        (None, d) => Ok(d.map(f64::to_radians)),
     }
 }
 

@@ -75,6 +75,7 @@ pub mod error;
 pub mod forces;
 pub mod frame;
 pub mod integrate;
+mod introspect;
 mod lanes;
 pub mod mul_add;
 pub mod reference;
@@ -88,7 +89,7 @@ pub mod vessel;
 mod python;
 
 pub use added_mass::{AddedMass, HydroDerivatives, SpheroidFactors};
-pub use body::RigidBody;
+pub use body::{RigidBody, RigidBodyParameters};
 pub use error::{Error, Result};
 pub use forces::{Force, ForceModel};
 pub use integrate::{integrate, Options, Solution, Status};

@@ -2,6 +2,7 @@
 shapes, energy and impulses. Each test asserts a truth of mechanics."""
 
 import math
+import pickle
 
 import numpy as np
 import pytest
@@ -113,6 +114,82 @@ def test_force_models_report_the_parameters_they_were_given():
     r = hb.Rudder(point=(-3, 0), area=2, rho=1000, lift_slope=3, angle_deg=10, stall_angle=0.5)
     assert (r.point, r.area, r.rho, r.lift_slope, r.stall_angle) == ((-3, 0), 2, 1000, 3, 0.5)
     assert r.angle == pytest.approx(math.radians(10), rel=1e-15)
-    np.testing.assert_array_equal(hb.QuadraticDamping(d_u=1, d_v=2).coefficients, [1, 2, 0])
-    np.testing.assert_array_equal(hb.BodyForce(x=1, n=3).tau, [1, 0, 3])
+    q = hb.QuadraticDamping(d_u=1, d_v=2)
+    assert (q.d_u, q.d_v, q.d_r) == (1, 2, 0)
+    b = hb.BodyForce(x=1, n=3)
+    assert (b.x, b.y, b.n) == (1, 0, 3)
     np.testing.assert_array_equal(hb.LinearDamping.diagonal(1, 2, 3).d, np.diag([1, 2, 3]))
+
+
+FORCE_MODELS = [
+    hb.LinearDamping([[1.0, 2.0, 0.0], [-2.0, 5.0, 0.5], [0.0, 0.5, 9.0]]),
+    hb.QuadraticDamping(d_u=1.0, d_r=3.0),
+    hb.BodyForce(x=1.0, y=-2.0, n=3.0),
+    hb.InertialForce(f_x=4.0, f_y=5.0, x_p=-6.0, y_p=0.25),
+    hb.Spring(point=(1.0, 2.0), anchor=(3.0, -4.0), stiffness=5.0, tension_only=True),
+    hb.Rudder(point=(-30.0, 0.5), area=10.0, rho=1025.0, lift_slope=3.0, angle_deg=5.0),
+]
+
+
+def test_every_built_in_model_has_a_class_built_from_its_parameters():
+    names = {type(f).__name__ for f in FORCE_MODELS}
+    kernel = dict(hb._hydrobody._force_models())
+    # One class per kernel model, named as the scenario's type in CamelCase.
+    assert {n.replace("_", "") for n in kernel} == {n.lower() for n in names}
+    for f in FORCE_MODELS:
+        cls = type(f)
+        # The class is rebuilt from its parameters, by keyword and by its repr.
+        assert cls(**f.parameters) == f
+        assert eval(repr(f), {cls.__name__: cls}) == f
+        # Every parameter is an attribute; unknown names are not.
+        for key, value in f.parameters.items():
+            assert getattr(f, key) == value
+        with pytest.raises(AttributeError, match="no attribute"):
+            _ = f.no_such_parameter
+        with pytest.raises(TypeError, match=r"unknown field `no_such_key`"):
+            cls(**f.parameters, no_such_key=1.0)
+        assert cls.__doc__ and "Keys:" in cls.__doc__
+
+
+def test_model_classes_tell_a_wrong_call_from_a_wrong_value():
+    with pytest.raises(TypeError, match=r"Spring: missing field `stiffness`"):
+        hb.Spring(point=(0, 0), anchor=(1, 1))
+    with pytest.raises(TypeError, match=r"Spring: takes keyword arguments only"):
+        hb.Spring((0, 0), (1, 1), 1.0)
+    with pytest.raises(TypeError, match="given twice"):
+        hb.LinearDamping(np.eye(3), d=np.eye(3))
+    with pytest.raises(TypeError, match=r"Rudder: area: expected an array or a number"):
+        hb.Rudder(point=(0, 0), area="20", rho=1.0, lift_slope=1.0)
+    # A value that breaks a rule is the kernel's error, with its structure.
+    with pytest.raises(hb.InvalidInputError) as caught:
+        hb.Spring(point=(0, 0), anchor=(1, 1), stiffness=-2.0)
+    e = caught.value
+    assert isinstance(e, ValueError) and isinstance(e, hb.HydrobodyError)
+    assert (e.field, e.value, e.rule) == ("stiffness", -2.0, "must be finite and >= 0")
+    # Angles in radians or in degrees, in Python as in scenario files.
+    r = hb.Rudder(point=(0, 0), area=1.0, rho=1.0, lift_slope=1.0, stall_angle_deg=20.0)
+    assert r.stall_angle == pytest.approx(math.radians(20.0), rel=1e-15)
+
+
+def test_errors_keep_their_structure_and_pickle():
+    with pytest.raises(hb.ScenarioError) as caught:
+        hb.Scenario.from_toml("[body]\nmass = 1.0\nj_g = -3.0\n[time]\nend = 1.0\n")
+    e = caught.value
+    assert e.path == "body" == e.field
+    assert isinstance(e.cause, hb.InvalidInputError)
+    assert (e.cause.field, e.cause.value) == ("j_g", -3.0)
+    assert str(e) == "scenario: body: j_g = -3: must be finite and > 0"
+    back = pickle.loads(pickle.dumps(e))
+    assert (type(back), str(back), back.path, back.cause.field) == (
+        hb.ScenarioError,
+        str(e),
+        "body",
+        "j_g",
+    )
+    with pytest.raises(hb.ScenarioError) as caught:
+        hb.Scenario.from_toml("[body]\nmass = 1.0\n")
+    assert caught.value.cause is None and "j_g" in str(caught.value)
+
+
+def test_the_package_has_a_version():
+    assert hb.__version__.count(".") == 2

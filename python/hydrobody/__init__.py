@@ -17,6 +17,8 @@ Example::
     run.x[-1], run.y[-1]
 """
 
+from importlib.metadata import version
+
 from hydrobody._hydrobody import (
     AddedMass,
     BatchResult,
@@ -37,20 +39,27 @@ from hydrobody._hydrobody import (
     simulate,
     simulate_batch,
 )
+from hydrobody.errors import HydrobodyError, InvalidInputError, ScenarioError
+
+__version__ = version("hydrobody")
 
 __all__ = [
     "AddedMass",
     "BatchResult",
     "BodyForce",
+    "HydrobodyError",
     "InertialForce",
+    "InvalidInputError",
     "LinearDamping",
     "QuadraticDamping",
     "RigidBody",
     "Rudder",
     "Scenario",
+    "ScenarioError",
     "Spring",
     "Trajectory",
     "Vessel",
+    "__version__",
     "body_to_inertial",
     "inertial_to_body",
     "reference_v1",

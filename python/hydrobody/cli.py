@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrobody._hydrobody import Scenario, Trajectory
+from hydrobody._hydrobody import Scenario, Trajectory, _force_models
 
 EXIT_RUN_FAILED = 1
 EXIT_BAD_INPUT = 2
@@ -35,7 +35,7 @@ energy balance: the change of energy minus the work of the forces, which is
 zero up to the integration error.
 """
 
-SCENARIO_HELP = """\
+_SCENARIO_HELP = """\
 Scenario keys (SI units; angles in rad, or degrees through *_deg keys):
   name                        a title for the report
   [body]                      mass, j_g (about the CG), x_g, y_g
@@ -43,11 +43,7 @@ Scenario keys (SI units; angles in rad, or degrees through *_deg keys):
                               | shape = {kind = "ellipse"|"circle"|"flat_plate"|
                                 "prolate_spheroid", ...}; about = [x_c, y_c]
   added_mass_coriolis         true (default) | false (MMG: derivatives hold C_A)
-  [[forces]] type = ...       linear_damping (d), quadratic_damping (d_u d_v d_r),
-                              body_force (x y n), inertial_force (f_x f_y x_p y_p),
-                              spring (point anchor stiffness rest_length tension_only),
-                              rudder (point area rho lift_slope angle|angle_deg
-                              stall_angle_deg)
+  [[forces]] type = ...       @FORCES@
   [initial]                   x y heading|heading_deg u v r|r_deg
   [time]                      start end
   [integrator]                method = "rk45"|"rk4", dt, rtol, atol, max_step,
@@ -55,6 +51,15 @@ Scenario keys (SI units; angles in rad, or degrees through *_deg keys):
   [output]                    interval (s), hull_length, hull_beam (for --plot)
 Unknown keys are errors. A bad scenario exits with code 2.
 """
+
+
+def _forces_help() -> str:
+    """The force models and their keys, as the kernel lists them."""
+    lines = [f"{name} ({' '.join(keys)})" for name, keys in _force_models()]
+    return ",\n                              ".join(lines)
+
+
+SCENARIO_HELP = _SCENARIO_HELP.replace("@FORCES@", _forces_help())
 
 
 def _parser() -> argparse.ArgumentParser:

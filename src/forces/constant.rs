@@ -2,17 +2,61 @@
 
 use nalgebra::Vector3;
 
-use super::{point_load, ForceModel};
-use crate::error::{finite, Result};
+use serde::{Deserialize, Serialize};
+
+use super::{described, point_load, ForceModel};
+use crate::error::{finite, Error, Result};
 use crate::frame::inertial_to_body;
 use crate::state::State;
 
-/// A constant generalized force in body axes: `tau = (X, Y, N)` (N, N, N m).
-/// Thrust, a steady rudder force, a constant moment.
-#[derive(Debug, Clone, Copy, PartialEq)]
+macro_rules! doc_bodyforce {
+    () => {
+        "A constant generalized force in body axes, tau = (X, Y, N): x and y (N)
+and the moment n (N m) about the reference point A, each 0 when not given.
+Thrust, a steady rudder force, a constant moment.
+
+Keys: x, y, n."
+    };
+}
+
+#[doc = doc_bodyforce!()]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "BodyForceParameters", into = "BodyForceParameters")]
 pub struct BodyForce {
     tau: Vector3<f64>,
 }
+
+/// The parameters of a [`BodyForce`] (scenario keys, Python keywords); each
+/// 0 when not given.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BodyForceParameters {
+    /// Surge force `X` (N).
+    pub x: f64,
+    /// Sway force `Y` (N).
+    pub y: f64,
+    /// Yaw moment `N` about A (N m).
+    pub n: f64,
+}
+
+impl TryFrom<BodyForceParameters> for BodyForce {
+    type Error = Error;
+    fn try_from(p: BodyForceParameters) -> Result<Self> {
+        Self::new(p.x, p.y, p.n)
+    }
+}
+
+impl From<BodyForce> for BodyForceParameters {
+    fn from(m: BodyForce) -> Self {
+        Self {
+            x: m.tau.x,
+            y: m.tau.y,
+            n: m.tau.z,
+        }
+    }
+}
+
+described!(BodyForce, BodyForceParameters, doc_bodyforce!());
 
 impl BodyForce {
     /// `X`, `Y` (N) and `N` (N m) about A, body axes.
@@ -39,15 +83,60 @@ impl ForceModel for BodyForce {
     }
 }
 
-/// A constant force `(F_X, F_Y)` (N) fixed in inertial axes, acting at the body
-/// point `(x_p, y_p)` (m). In body axes `F_b = B(phi)^T F` and the moment about
-/// A is `x_p F_by - y_p F_bx` (physics.md, "Generalized forces").
-#[derive(Debug, Clone, Copy, PartialEq)]
+macro_rules! doc_inertialforce {
+    () => {
+        "A constant force (f_x, f_y) (N) fixed in inertial axes, acting at the body
+point (x_p, y_p) (m): wind, a tow line, a current force. In body axes it
+turns with the heading, F_b = B(phi)^T F, and its moment about A is
+x_p F_by - y_p F_bx. Each key is 0 when not given.
+
+Keys: f_x, f_y, x_p, y_p."
+    };
+}
+
+#[doc = doc_inertialforce!()]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "InertialForceParameters", into = "InertialForceParameters")]
 pub struct InertialForce {
     f: Vector3<f64>,
     x_p: f64,
     y_p: f64,
 }
+
+/// The parameters of an [`InertialForce`] (scenario keys, Python keywords);
+/// each 0 when not given.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct InertialForceParameters {
+    /// Force along inertial X, `F_X` (N).
+    pub f_x: f64,
+    /// Force along inertial Y, `F_Y` (N).
+    pub f_y: f64,
+    /// Body x of the point of application (m).
+    pub x_p: f64,
+    /// Body y of the point of application (m).
+    pub y_p: f64,
+}
+
+impl TryFrom<InertialForceParameters> for InertialForce {
+    type Error = Error;
+    fn try_from(p: InertialForceParameters) -> Result<Self> {
+        Self::new(p.f_x, p.f_y, p.x_p, p.y_p)
+    }
+}
+
+impl From<InertialForce> for InertialForceParameters {
+    fn from(m: InertialForce) -> Self {
+        Self {
+            f_x: m.f.x,
+            f_y: m.f.y,
+            x_p: m.x_p,
+            y_p: m.y_p,
+        }
+    }
+}
+
+described!(InertialForce, InertialForceParameters, doc_inertialforce!());
 
 impl InertialForce {
     /// Force `(f_x, f_y)` (N, inertial axes) at body point `(x_p, y_p)` (m).

@@ -2,13 +2,23 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::ForceModel;
-use crate::error::{finite, non_negative, Result};
+use serde::{Deserialize, Serialize};
+
+use super::{described, ForceModel};
+use crate::error::{finite, non_negative, Error, Result};
 use crate::state::State;
 
-/// Linear damping `tau = -D nu` with a full 3x3 matrix `D` (body axes; kg/s,
-/// kg m/s, kg m^2/s). `D` need not be symmetric (manoeuvring derivatives
-/// rarely are).
+macro_rules! doc_lineardamping {
+    () => {
+        "Linear damping tau = -D nu, with a full 3x3 matrix D (body axes; kg/s,
+kg m/s, kg m^2/s), rows first. D need not be symmetric (manoeuvring
+derivatives rarely are).
+
+Keys: d (the matrix D)."
+    };
+}
+
+#[doc = doc_lineardamping!()]
 ///
 /// # Example
 /// ```
@@ -18,20 +28,46 @@ use crate::state::State;
 /// assert_eq!(tau, nalgebra::Vector3::new(-10.0, -10.0, -3.0));
 /// # Ok::<(), hydrobody::Error>(())
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "LinearDampingParameters", into = "LinearDampingParameters")]
 pub struct LinearDamping {
     d: Matrix3<f64>,
 }
+
+/// The parameters of a [`LinearDamping`] (scenario keys, Python keywords).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LinearDampingParameters {
+    /// The matrix `D`, rows first (kg/s, kg m/s, kg m^2/s).
+    pub d: [[f64; 3]; 3],
+}
+
+impl TryFrom<LinearDampingParameters> for LinearDamping {
+    type Error = Error;
+    fn try_from(p: LinearDampingParameters) -> Result<Self> {
+        Self::new(Matrix3::from_fn(|i, j| p.d[i][j]))
+    }
+}
+
+impl From<LinearDamping> for LinearDampingParameters {
+    fn from(m: LinearDamping) -> Self {
+        Self {
+            d: std::array::from_fn(|i| std::array::from_fn(|j| m.d[(i, j)])),
+        }
+    }
+}
+
+described!(LinearDamping, LinearDampingParameters, doc_lineardamping!());
 
 impl LinearDamping {
     /// From the full matrix `D`.
     ///
     /// # Errors
-    /// An entry is not finite; the error names it as `D[i][j]`.
+    /// An entry is not finite; the error names it as `d[i][j]`.
     pub fn new(d: Matrix3<f64>) -> Result<Self> {
         for i in 0..3 {
             for j in 0..3 {
-                finite(&format!("D[{i}][{j}]"), d[(i, j)])?;
+                finite(&format!("d[{i}][{j}]"), d[(i, j)])?;
             }
         }
         Ok(Self { d })
@@ -60,12 +96,60 @@ impl ForceModel for LinearDamping {
     }
 }
 
-/// Quadratic damping per axis: `tau_i = -d_i |nu_i| nu_i` (coefficients in
-/// kg/m, kg/m, kg m^2 for surge, sway, yaw).
-#[derive(Debug, Clone, Copy, PartialEq)]
+macro_rules! doc_quadraticdamping {
+    () => {
+        "Quadratic damping per axis: tau_i = -d_i |nu_i| nu_i, with d_u, d_v (kg/m)
+and d_r (kg m^2), each >= 0 and 0 when not given.
+
+Keys: d_u, d_v, d_r."
+    };
+}
+
+#[doc = doc_quadraticdamping!()]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(
+    try_from = "QuadraticDampingParameters",
+    into = "QuadraticDampingParameters"
+)]
 pub struct QuadraticDamping {
     d: Vector3<f64>,
 }
+
+/// The parameters of a [`QuadraticDamping`] (scenario keys, Python keywords);
+/// each 0 when not given.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct QuadraticDampingParameters {
+    /// Surge coefficient `d_u` (kg/m), >= 0.
+    pub d_u: f64,
+    /// Sway coefficient `d_v` (kg/m), >= 0.
+    pub d_v: f64,
+    /// Yaw coefficient `d_r` (kg m^2), >= 0.
+    pub d_r: f64,
+}
+
+impl TryFrom<QuadraticDampingParameters> for QuadraticDamping {
+    type Error = Error;
+    fn try_from(p: QuadraticDampingParameters) -> Result<Self> {
+        Self::new(p.d_u, p.d_v, p.d_r)
+    }
+}
+
+impl From<QuadraticDamping> for QuadraticDampingParameters {
+    fn from(m: QuadraticDamping) -> Self {
+        Self {
+            d_u: m.d.x,
+            d_v: m.d.y,
+            d_r: m.d.z,
+        }
+    }
+}
+
+described!(
+    QuadraticDamping,
+    QuadraticDampingParameters,
+    doc_quadraticdamping!()
+);
 
 impl QuadraticDamping {
     /// Coefficients `(d_u, d_v, d_r)`, each finite and >= 0.
@@ -122,6 +206,6 @@ mod tests {
         let mut m = Matrix3::identity();
         m[(1, 2)] = f64::NAN;
         let e = LinearDamping::new(m).unwrap_err();
-        assert!(e.to_string().starts_with("D[1][2] = NaN"), "{e}");
+        assert!(e.to_string().starts_with("d[1][2] = NaN"), "{e}");
     }
 }

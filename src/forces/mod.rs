@@ -6,6 +6,37 @@
 //! `tau^c = B^T Q^c`, `Q^c = -dV/dq` (physics.md, "Generalized forces").
 //! [`Force`] holds one model, built-in or user-defined; a
 //! [`Vessel`](crate::Vessel) sums any number of them.
+//!
+//! ## One description per model
+//! A built-in model is described once, in its own file: its kernel type
+//! (validated parameters, formula, units) and the plain record of its
+//! parameters ([`Described::Parameters`], e.g. [`RudderParameters`]) that
+//! the kernel type is validated from and gives back. Everything else follows
+//! from that record: the scenario file's `[[forces]]` table (serde, tagged
+//! by the model's name in snake case: [`ForceParameters`]), the Python class
+//! with its keywords, attributes, `repr`, pickling and equality (made by one
+//! macro in the bindings), and the command line's help text.
+//!
+//! ## How to add a force model
+//! A model the size of [`Rudder`] touches these files and no others:
+//! 1. `src/forces/<model>.rs`: the type with its formula and units in a
+//!    `doc_<model>!` macro (shared by rustdoc and the Python docstring);
+//!    `impl ForceModel`; a `<Model>Parameters` record (`serde`,
+//!    `deny_unknown_fields`, defaults, `_deg` twins for angles);
+//!    `TryFrom<<Model>Parameters>` (which validates, naming the field) and
+//!    `From<Model>` back; `described!(Model, ModelParameters, doc_model!())`;
+//!    the unit tests.
+//! 2. `src/forces/mod.rs`: `mod <model>;`, its `pub use`, and its name in
+//!    `for_each_model!`, the one registration line.
+//! 3. `python/hydrobody/_hydrobody.pyi`: the class's stub (and its name in
+//!    the `_Force` union and in `.ci/stubtest-allowlist`);
+//!    `python/hydrobody/__init__.py`: its name in the curated API.
+//! 4. Behaviour tests in `tests/` (Rust and pytest).
+//!
+//! A model whose force can be summed into the vessel's folded built-ins
+//! (linear in `nu` or constant) may also be folded in
+//! [`Vessel::with_force`](crate::Vessel::with_force); any other is
+//! evaluated on its own, with no further change.
 
 mod constant;
 mod custom;
@@ -17,13 +48,18 @@ use std::fmt;
 use std::sync::Arc;
 
 use nalgebra::Vector3;
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
 
-pub use constant::{BodyForce, InertialForce};
+pub use constant::{BodyForce, BodyForceParameters, InertialForce, InertialForceParameters};
 pub use custom::FnForce;
-pub use damping::{LinearDamping, QuadraticDamping};
-pub use rudder::Rudder;
-pub use spring::Spring;
+pub use damping::{
+    LinearDamping, LinearDampingParameters, QuadraticDamping, QuadraticDampingParameters,
+};
+pub use rudder::{Rudder, RudderParameters};
+pub use spring::{Spring, SpringParameters};
 
+use crate::error::Error;
 use crate::state::State;
 
 /// A generalized-force model: `tau(t, state)` in body axes.
@@ -45,26 +81,155 @@ pub trait ForceModel: Send + Sync + fmt::Debug {
     }
 }
 
-/// One force model of a vessel: a built-in, or any user [`ForceModel`].
-#[derive(Debug, Clone)]
-#[non_exhaustive]
-pub enum Force {
-    /// `tau = -D nu`.
-    LinearDamping(LinearDamping),
-    /// `tau_i = -d_i |nu_i| nu_i`.
-    QuadraticDamping(QuadraticDamping),
-    /// A constant force and moment in body axes (thrust, a steady rudder force).
-    Body(BodyForce),
-    /// A constant force fixed in inertial axes acting at a body point (wind,
-    /// current drag, a tow).
-    Inertial(InertialForce),
-    /// A linear spring (mooring line) from a body point to a fixed anchor.
-    Spring(Spring),
-    /// A rudder (lifting fin) at a fixed angle.
-    Rudder(Rudder),
-    /// A user model (a Rust closure through [`FnForce`], or any type).
-    Custom(Arc<dyn ForceModel>),
+/// Calls the macro `$m` with the list of the built-in force models: the one
+/// place where a model is registered (see "How to add a force model" in
+/// the module docs). [`Force`] and the Python classes are made from it.
+macro_rules! for_each_model {
+    ($m:ident) => {
+        $m! {
+            LinearDamping,
+            QuadraticDamping,
+            BodyForce,
+            InertialForce,
+            Spring,
+            Rudder,
+        }
+    };
 }
+#[allow(unused_imports)] // used by the python feature
+pub(crate) use for_each_model;
+
+/// A force model described once: its kernel type is validated from its
+/// [`Parameters`](Described::Parameters), the plain record of what a user
+/// writes (the keys of a scenario's `[[forces]]` table, the keywords of its
+/// Python class), and gives them back unchanged.
+pub trait Described:
+    ForceModel + Clone + PartialEq + TryFrom<Self::Parameters, Error = Error> + 'static
+{
+    /// The parameters as given, before validation (serde: TOML, Python).
+    type Parameters: Serialize + DeserializeOwned + Clone;
+    /// What the model is: its parameters with their units, and its formula
+    /// (the type's documentation, shared with its Python class).
+    const DOC: &'static str;
+    /// The parameters this model was built from.
+    fn parameters(&self) -> Self::Parameters;
+}
+
+/// Implements [`Described`] and the serde conversions of a model from its
+/// parameter record (`TryFrom<$params>` is written by hand: it validates).
+macro_rules! described {
+    ($model:ty, $params:ty, $doc:expr) => {
+        impl $crate::forces::Described for $model {
+            type Parameters = $params;
+            const DOC: &'static str = $doc;
+            fn parameters(&self) -> $params {
+                <$params>::from(*self)
+            }
+        }
+    };
+}
+pub(crate) use described;
+
+macro_rules! force_enum {
+    ($($name:ident),* $(,)?) => {
+        /// One force model of a vessel: a built-in, or any user [`ForceModel`].
+        ///
+        /// A scenario file writes a built-in as a `[[forces]]` table whose
+        /// `type` is the model's name in snake case (`type = "rudder"`) and
+        /// whose other keys are its parameters.
+        #[derive(Debug, Clone, Deserialize)]
+        #[serde(try_from = "ForceParameters")]
+        #[non_exhaustive]
+        pub enum Force {
+            $(
+                #[doc = concat!("A [`", stringify!($name), "`].")]
+                $name($name),
+            )*
+            /// A user model (a Rust closure through [`FnForce`], or any type).
+            Custom(Arc<dyn ForceModel>),
+        }
+
+        /// The parameters of one built-in force model, tagged with its
+        /// name in snake case: a scenario's `[[forces]]` table
+        /// (`type = "rudder"`, then the model's keys), before validation.
+        #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+        #[serde(tag = "type", rename_all = "snake_case")]
+        #[non_exhaustive]
+        pub enum ForceParameters {
+            $(
+                #[doc = concat!("The parameters of a [`", stringify!($name), "`].")]
+                $name(<$name as Described>::Parameters),
+            )*
+        }
+
+        impl TryFrom<ForceParameters> for Force {
+            type Error = Error;
+            /// Validates the parameters into their model.
+            fn try_from(p: ForceParameters) -> Result<Self, Error> {
+                Ok(match p {
+                    $(ForceParameters::$name(p) => Self::$name($name::try_from(p)?),)*
+                })
+            }
+        }
+
+        impl Force {
+            fn model(&self) -> &dyn ForceModel {
+                match self {
+                    $(Self::$name(m) => m,)*
+                    Self::Custom(m) => m.as_ref(),
+                }
+            }
+
+            /// The names (snake case, as in scenario files) of the built-in
+            /// models and of their parameters.
+            #[must_use]
+            pub fn built_in_models() -> Vec<(String, &'static [&'static str])> {
+                vec![$((
+                    snake_case(stringify!($name)),
+                    crate::introspect::fields::<<$name as Described>::Parameters>(),
+                ),)*]
+            }
+        }
+
+        impl ForceModel for Force {
+            #[inline]
+            fn force(&self, t: f64, state: &State) -> Vector3<f64> {
+                // Static dispatch for the built-ins keeps the right-hand side inlined.
+                match self {
+                    $(Self::$name(m) => m.force(t, state),)*
+                    Self::Custom(m) => m.force(t, state),
+                }
+            }
+            fn potential(&self, state: &State) -> Option<f64> {
+                self.model().potential(state)
+            }
+            fn is_conservative(&self) -> bool {
+                self.model().is_conservative()
+            }
+        }
+
+        /// Equality of the built-ins by value; two `Custom` forces are equal when they
+        /// are the same object.
+        impl PartialEq for Force {
+            fn eq(&self, other: &Self) -> bool {
+                match (self, other) {
+                    $((Self::$name(a), Self::$name(b)) => a == b,)*
+                    (Self::Custom(a), Self::Custom(b)) => Arc::ptr_eq(a, b),
+                    _ => false,
+                }
+            }
+        }
+
+        $(
+            impl From<$name> for Force {
+                fn from(m: $name) -> Self {
+                    Self::$name(m)
+                }
+            }
+        )*
+    };
+}
+for_each_model!(force_enum);
 
 impl Force {
     /// Wraps a closure `f(t, state) -> tau` as a non-conservative force.
@@ -74,70 +239,19 @@ impl Force {
     {
         Self::Custom(Arc::new(FnForce::new(f)))
     }
-
-    fn model(&self) -> &dyn ForceModel {
-        match self {
-            Self::LinearDamping(m) => m,
-            Self::QuadraticDamping(m) => m,
-            Self::Body(m) => m,
-            Self::Inertial(m) => m,
-            Self::Spring(m) => m,
-            Self::Rudder(m) => m,
-            Self::Custom(m) => m.as_ref(),
-        }
-    }
 }
 
-impl ForceModel for Force {
-    #[inline]
-    fn force(&self, t: f64, state: &State) -> Vector3<f64> {
-        // Static dispatch for the built-ins keeps the right-hand side inlined.
-        match self {
-            Self::LinearDamping(m) => m.force(t, state),
-            Self::QuadraticDamping(m) => m.force(t, state),
-            Self::Body(m) => m.force(t, state),
-            Self::Inertial(m) => m.force(t, state),
-            Self::Spring(m) => m.force(t, state),
-            Self::Rudder(m) => m.force(t, state),
-            Self::Custom(m) => m.force(t, state),
+/// `"BodyForce"` -> `"body_force"`: serde's `rename_all = "snake_case"`.
+fn snake_case(name: &str) -> String {
+    let mut out = String::with_capacity(name.len() + 4);
+    for (i, c) in name.char_indices() {
+        if c.is_ascii_uppercase() && i > 0 {
+            out.push('_');
         }
+        out.push(c.to_ascii_lowercase());
     }
-    fn potential(&self, state: &State) -> Option<f64> {
-        self.model().potential(state)
-    }
-    fn is_conservative(&self) -> bool {
-        self.model().is_conservative()
-    }
+    out
 }
-
-/// Equality of the built-ins by value; two `Custom` forces are equal when they
-/// are the same object.
-impl PartialEq for Force {
-    fn eq(&self, other: &Self) -> bool {
-        match (self, other) {
-            (Self::LinearDamping(a), Self::LinearDamping(b)) => a == b,
-            (Self::QuadraticDamping(a), Self::QuadraticDamping(b)) => a == b,
-            (Self::Body(a), Self::Body(b)) => a == b,
-            (Self::Inertial(a), Self::Inertial(b)) => a == b,
-            (Self::Spring(a), Self::Spring(b)) => a == b,
-            (Self::Rudder(a), Self::Rudder(b)) => a == b,
-            (Self::Custom(a), Self::Custom(b)) => Arc::ptr_eq(a, b),
-            _ => false,
-        }
-    }
-}
-
-macro_rules! impl_from {
-    ($($t:ident => $v:ident),*) => {$(
-        impl From<$t> for Force {
-            fn from(m: $t) -> Self {
-                Self::$v(m)
-            }
-        }
-    )*};
-}
-impl_from!(LinearDamping => LinearDamping, QuadraticDamping => QuadraticDamping,
-           BodyForce => Body, InertialForce => Inertial, Spring => Spring, Rudder => Rudder);
 
 /// A force `f_body = (F_x, F_y)` (N, body axes) acting at the body point
 /// `(x_p, y_p)` (m) as a generalized force about A:
@@ -159,6 +273,80 @@ mod tests {
             point_load(2.0, 1.0, 3.0, -4.0),
             Vector3::new(3.0, -4.0, -11.0)
         );
+    }
+
+    fn one_of_each() -> Vec<Force> {
+        vec![
+            LinearDamping::new(nalgebra::Matrix3::new(
+                1.0, 2.0, 0.0, -2.0, 5.0, 0.5, 0.0, 0.5, 9.0,
+            ))
+            .unwrap()
+            .into(),
+            QuadraticDamping::new(1.0, 0.0, 3.0).unwrap().into(),
+            BodyForce::new(1.0, -2.0, 3.0).unwrap().into(),
+            InertialForce::new(4.0, 5.0, -6.0, 0.25).unwrap().into(),
+            Spring::new((1.0, 2.0), (3.0, -4.0), 5.0, 0.5)
+                .unwrap()
+                .tension_only(true)
+                .into(),
+            Rudder::new((-30.0, 0.5), 10.0, 1025.0, 3.0, 0.2)
+                .unwrap()
+                .with_stall_angle(0.4)
+                .unwrap()
+                .into(),
+        ]
+    }
+
+    /// The parameter record of `f`, through the model's own `parameters`.
+    fn record(f: &Force) -> ForceParameters {
+        macro_rules! record_of {
+            ($($name:ident),* $(,)?) => {
+                match f {
+                    $(Force::$name(m) => ForceParameters::$name(m.parameters()),)*
+                    Force::Custom(_) => panic!("a user model has no record"),
+                }
+            };
+        }
+        for_each_model!(record_of)
+    }
+
+    #[test]
+    fn every_built_in_model_survives_its_parameter_record_and_toml() {
+        let all = one_of_each();
+        assert_eq!(
+            all.len(),
+            Force::built_in_models().len(),
+            "one of each model"
+        );
+        for f in all {
+            let back = Force::try_from(record(&f)).unwrap();
+            assert_eq!(back, f);
+            // As a scenario writes it, and read back.
+            let text = toml::to_string(&record(&f)).unwrap();
+            let read: Force = toml::from_str(&text).unwrap();
+            assert_eq!(read, f, "{text}");
+            // The help text's name is the tag a scenario uses.
+            let tag = text.lines().find(|l| l.starts_with("type")).unwrap();
+            assert!(Force::built_in_models()
+                .iter()
+                .any(|(name, _)| tag == format!("type = \"{name}\"")));
+        }
+    }
+
+    #[test]
+    fn a_models_record_rejects_unknown_keys_and_validates_by_field() {
+        let e = toml::from_str::<Force>(
+            "type = \"spring\"\npoint = [0, 0]\nanchor = [1, 1]\nstiffness = 1\nk = 2",
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("unknown field `k`"), "{e}");
+        let p: ForceParameters =
+            toml::from_str("type = \"rudder\"\npoint = [0, 0]\narea = 1\nrho = 1\nlift_slope = 1\nangle = 0.1\nangle_deg = 3")
+                .unwrap();
+        match Force::try_from(p).unwrap_err() {
+            Error::InvalidArgument { field, .. } => assert_eq!(field, "angle"),
+            other => panic!("{other:?}"),
+        }
     }
 
     #[test]

@@ -2,29 +2,43 @@
 
 use nalgebra::Vector3;
 
-use super::{point_load, ForceModel};
-use crate::error::{finite, positive, Error, Result};
+use serde::{Deserialize, Serialize};
+
+use super::{described, point_load, ForceModel};
+use crate::error::{finite, positive, radians, Error, Result};
 use crate::state::State;
 
-/// A rudder (or any lifting fin) at the body point `(x_r, y_r)` (m), with
-/// area `area` (m^2), in fluid of density `rho` (kg/m^3), with lift-curve
-/// slope `lift_slope` (1/rad, about `2 pi AR / (AR + 2)` for aspect ratio
-/// `AR`), set at the angle `angle` `delta` (rad). Quasi-steady lift, no drag:
-///
-/// ```text
-/// (u_r, v_r) = (u - r y_r, v + r x_r)            velocity of the rudder point, body axes
-/// V = |(u_r, v_r)|,  beta = atan2(v_r, u_r),  alpha = delta - beta (wrapped to [-pi, pi])
-/// C_L = lift_slope * clamp(alpha, -stall_angle, stall_angle)
-/// F = 1/2 rho area C_L V^2 * (-v_r, u_r) / V       lift, normal to the rudder's motion
-/// tau = (F_x, F_y, x_r F_y - y_r F_x)
-/// ```
-///
-/// `delta > 0` turns the rudder's leading edge towards +y: at a stern rudder
-/// (`x_r < 0`) going ahead it pushes the stern towards +y, a clockwise yaw
-/// moment. Lift is normal to the rudder's velocity, so it does no work:
-/// a rudder alone neither adds nor removes energy. For a rudder commanded
-/// over time (an autopilot), write the same force as a user function.
-#[derive(Debug, Clone, Copy, PartialEq)]
+macro_rules! doc_rudder {
+    () => {
+        "A rudder (or any lifting fin) at the body point point = (x_r, y_r) (m),
+with area (m^2), in fluid of density rho (kg/m^3), with lift-curve slope
+lift_slope (1/rad, about 2 pi AR / (AR + 2) for aspect ratio AR), set at
+the angle delta (angle in rad or angle_deg in degrees; 0 when not given),
+stalling at stall_angle (rad, or stall_angle_deg; 35 degrees when not
+given). Quasi-steady lift, no drag:
+
+```text
+(u_r, v_r) = (u - r y_r, v + r x_r)     velocity of the rudder point, body axes
+V = |(u_r, v_r)|,  beta = atan2(v_r, u_r),  alpha = delta - beta (wrapped to [-pi, pi])
+C_L = lift_slope * clamp(alpha, -stall_angle, stall_angle)
+F = 1/2 rho area C_L V^2 (-v_r, u_r) / V   lift, normal to the rudder's motion
+tau = (F_x, F_y, x_r F_y - y_r F_x)
+```
+
+delta > 0 turns the rudder's leading edge towards +y: at a stern rudder
+(x_r < 0) going ahead it pushes the stern towards +y, a clockwise yaw
+moment. Lift is normal to the rudder's velocity, so it does no work: a
+rudder alone neither adds nor removes energy. For a rudder commanded over
+time (an autopilot), write the same force as a user function.
+
+Keys: point, area, rho, lift_slope, angle | angle_deg,
+stall_angle | stall_angle_deg."
+    };
+}
+
+#[doc = doc_rudder!()]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "RudderParameters", into = "RudderParameters")]
 pub struct Rudder {
     x_r: f64,
     y_r: f64,
@@ -36,6 +50,63 @@ pub struct Rudder {
     rho: f64,
     lift_slope: f64,
 }
+
+/// The parameters of a [`Rudder`] (scenario keys, Python keywords). Each
+/// angle is given in radians or, through its `_deg` key, in degrees.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RudderParameters {
+    /// The rudder point `(x_r, y_r)` (m, body axes).
+    pub point: (f64, f64),
+    /// Area (m^2), > 0.
+    pub area: f64,
+    /// Fluid density (kg/m^3), > 0.
+    pub rho: f64,
+    /// Lift-curve slope (1/rad), > 0.
+    pub lift_slope: f64,
+    /// Rudder angle `delta` (rad); 0 when neither it nor `angle_deg` is given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle: Option<f64>,
+    /// Rudder angle `delta` (degrees).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle_deg: Option<f64>,
+    /// Stall angle of attack (rad) in `(0, pi/2]`; 35 degrees when neither it
+    /// nor `stall_angle_deg` is given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stall_angle: Option<f64>,
+    /// Stall angle of attack (degrees).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stall_angle_deg: Option<f64>,
+}
+
+impl TryFrom<RudderParameters> for Rudder {
+    type Error = Error;
+    fn try_from(p: RudderParameters) -> Result<Self> {
+        let angle = radians("angle", p.angle, p.angle_deg)?.unwrap_or(0.0);
+        let rudder = Self::new(p.point, p.area, p.rho, p.lift_slope, angle)?;
+        match radians("stall_angle", p.stall_angle, p.stall_angle_deg)? {
+            Some(stall) => rudder.with_stall_angle(stall),
+            None => Ok(rudder),
+        }
+    }
+}
+
+impl From<Rudder> for RudderParameters {
+    fn from(m: Rudder) -> Self {
+        Self {
+            point: m.point(),
+            area: m.area,
+            rho: m.rho,
+            lift_slope: m.lift_slope,
+            angle: Some(m.angle),
+            angle_deg: None,
+            stall_angle: Some(m.stall_angle),
+            stall_angle_deg: None,
+        }
+    }
+}
+
+described!(Rudder, RudderParameters, doc_rudder!());
 
 impl Rudder {
     /// A rudder at `point = (x_r, y_r)` (m) with `area` (m^2), fluid density
@@ -127,9 +198,11 @@ impl ForceModel for Rudder {
         let beta = vr.atan2(ur);
         let alpha = (self.angle - beta + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
             - std::f64::consts::PI;
-        let c_l = alpha.clamp(-self.stall_angle, self.stall_angle);
-        // |F| = gain C_L V^2, along (-v_r, u_r) / V.
-        let k = self.gain * c_l * speed;
+        // The angle of attack that produces lift, held at stall beyond it:
+        // C_L = lift_slope * alpha_lift, and |F| = gain alpha_lift V^2
+        // along (-v_r, u_r) / V.
+        let alpha_lift = alpha.clamp(-self.stall_angle, self.stall_angle);
+        let k = self.gain * alpha_lift * speed;
         point_load(self.x_r, self.y_r, -k * vr, k * ur)
     }
 }

@@ -2,22 +2,34 @@
 
 use nalgebra::Vector3;
 
-use super::{point_load, ForceModel};
-use crate::error::{finite, non_negative, Result};
+use serde::{Deserialize, Serialize};
+
+use super::{described, point_load, ForceModel};
+use crate::error::{finite, non_negative, Error, Result};
 use crate::frame::{body_to_inertial, inertial_to_body};
 use crate::state::State;
 
-/// A linear spring from the body point `(x_p, y_p)` (m, body axes) to a fixed
-/// anchor `(x_a, y_a)` (m, inertial axes), with stiffness `k` (N/m) and rest
-/// length `l0` (m). Conservative, with potential
-/// `V = 1/2 k (l - l0)^2`, `l` the distance from the point to the anchor.
-///
-/// The force on the body, in inertial axes, is `-k (l - l0) d / l` with `d`
-/// from the anchor to the point; it acts at the point, so its moment about A
-/// is `x_p F_y - y_p F_x` in body axes. With `tension_only` (a slack line) the
-/// spring pulls only: `V = 1/2 k max(l - l0, 0)^2`. Where `l = 0` the
-/// direction is undefined and the force is taken as 0.
-#[derive(Debug, Clone, Copy, PartialEq)]
+macro_rules! doc_spring {
+    () => {
+        "A linear spring (mooring line) from the body point point = (x_p, y_p)
+(m, body axes) to a fixed anchor = (x_a, y_a) (m, inertial axes), with
+stiffness k (N/m) >= 0 and rest_length l0 (m) >= 0 (0 when not given).
+Conservative, with potential V = 1/2 k (l - l0)^2, l the distance from the
+point to the anchor.
+
+The force on the body, in inertial axes, is -k (l - l0) d / l with d from
+the anchor to the point; it acts at the point, so its moment about A is
+x_p F_y - y_p F_x in body axes. With tension_only (a slack line; false when
+not given) the spring pulls only: V = 1/2 k max(l - l0, 0)^2. Where l = 0
+the direction is undefined and the force is taken as 0.
+
+Keys: point, anchor, stiffness, rest_length, tension_only."
+    };
+}
+
+#[doc = doc_spring!()]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "SpringParameters", into = "SpringParameters")]
 pub struct Spring {
     x_p: f64,
     y_p: f64,
@@ -27,6 +39,45 @@ pub struct Spring {
     l0: f64,
     tension_only: bool,
 }
+
+/// The parameters of a [`Spring`] (scenario keys, Python keywords).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpringParameters {
+    /// The body point `(x_p, y_p)` (m, body axes).
+    pub point: (f64, f64),
+    /// The anchor `(x_a, y_a)` (m, inertial axes).
+    pub anchor: (f64, f64),
+    /// Stiffness `k` (N/m), >= 0.
+    pub stiffness: f64,
+    /// Rest length `l0` (m), >= 0; 0 when not given.
+    #[serde(default)]
+    pub rest_length: f64,
+    /// Whether the line goes slack when shorter than `l0`; false when not given.
+    #[serde(default)]
+    pub tension_only: bool,
+}
+
+impl TryFrom<SpringParameters> for Spring {
+    type Error = Error;
+    fn try_from(p: SpringParameters) -> Result<Self> {
+        Ok(Self::new(p.point, p.anchor, p.stiffness, p.rest_length)?.tension_only(p.tension_only))
+    }
+}
+
+impl From<Spring> for SpringParameters {
+    fn from(m: Spring) -> Self {
+        Self {
+            point: m.point(),
+            anchor: m.anchor(),
+            stiffness: m.k,
+            rest_length: m.l0,
+            tension_only: m.tension_only,
+        }
+    }
+}
+
+described!(Spring, SpringParameters, doc_spring!());
 
 impl Spring {
     /// A spring pulling and pushing (`tension_only = false`).

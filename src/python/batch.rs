@@ -4,11 +4,12 @@ use std::time::Duration;
 
 use numpy::ndarray::{Array1, Array2, Array3};
 use numpy::{PyArray1, ToPyArray};
-use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError};
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PyTuple};
+use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
 use super::convert::array;
+use super::errors::invalid;
 use super::simulate::options_from;
 use super::vessel::PyVessel;
 use crate::batch::{simulate_batch as run_batch, Batch, BatchResult, Control, Keep, PerTrajectory};
@@ -189,9 +190,10 @@ impl PyBatchResult {
 fn parse_states(obj: &Bound<'_, PyAny>) -> PyResult<Vec<State>> {
     let (v, shape) = array(obj, "states0")?;
     if shape.len() != 2 || shape[1] != 6 {
-        return Err(PyValueError::new_err(format!(
-            "states0: expected shape (n, 6), got {shape:?}"
-        )));
+        return Err(invalid(
+            "states0",
+            format!("expected shape (n, 6), got {shape:?}"),
+        ));
     }
     Ok(v.chunks_exact(6).map(State::from_column_slice).collect())
 }
@@ -252,9 +254,10 @@ pub fn simulate_batch(
         "final" => Keep::Final,
         "full" => Keep::Full,
         other => {
-            return Err(PyValueError::new_err(format!(
-                "keep = {other:?}: expected \"final\" or \"full\""
-            )))
+            return Err(invalid(
+                "keep",
+                format!("{other:?}: expected \"final\" or \"full\""),
+            ))
         }
     };
     let threads = super::convert::count("threads", threads)?;
@@ -365,5 +368,3 @@ pub fn simulate_batch(
     }
     PyBatchResult::new(py, result, keep)
 }
-
-use pyo3::types::IntoPyDict;

@@ -1,22 +1,15 @@
-//! Conversions between Python objects and kernel types, and the mapping of
-//! kernel errors to Python exceptions. No physics here.
+//! Conversions between Python objects and kernel types. No physics here.
 
 use nalgebra::{Matrix3, SVector, Vector3};
 use numpy::ndarray::Array2;
 use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLikeDyn, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::PyTypeError;
+
+use super::errors::invalid;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 
 use crate::Error;
-
-impl From<Error> for PyErr {
-    /// Every kernel error is a `ValueError`: the input had the right type but
-    /// broke a rule. The message names the field, the value and the rule.
-    fn from(e: Error) -> Self {
-        PyValueError::new_err(e.to_string())
-    }
-}
 
 /// `obj` as a float64 array: its values (C order) and shape.
 /// A `TypeError` naming `name` when it is not numeric.
@@ -56,10 +49,10 @@ fn shape_str(shape: &[usize]) -> String {
 pub fn vector<const N: usize>(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<SVector<f64, N>> {
     let (v, shape) = array(obj, name)?;
     if shape != [N] {
-        return Err(PyValueError::new_err(format!(
-            "{name}: expected shape ({N},), got {}",
-            shape_str(&shape)
-        )));
+        return Err(invalid(
+            name,
+            format!("expected shape ({N},), got {}", shape_str(&shape)),
+        ));
     }
     crate::error::all_finite(name, &v)?;
     Ok(SVector::from_column_slice(&v))
@@ -69,10 +62,10 @@ pub fn vector<const N: usize>(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<SV
 pub fn matrix3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Matrix3<f64>> {
     let (v, shape) = array(obj, name)?;
     if shape != [3, 3] {
-        return Err(PyValueError::new_err(format!(
-            "{name}: expected shape (3, 3), got {}",
-            shape_str(&shape)
-        )));
+        return Err(invalid(
+            name,
+            format!("expected shape (3, 3), got {}", shape_str(&shape)),
+        ));
     }
     for (k, x) in v.iter().enumerate() {
         if !x.is_finite() {
@@ -91,10 +84,10 @@ pub fn matrix3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Matrix3<f64>> {
 pub fn floats(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
     let (v, shape) = array(obj, name)?;
     if shape.len() > 1 {
-        return Err(PyValueError::new_err(format!(
-            "{name}: expected a 1-D array, got shape {}",
-            shape_str(&shape)
-        )));
+        return Err(invalid(
+            name,
+            format!("expected a 1-D array, got shape {}", shape_str(&shape)),
+        ));
     }
     crate::error::all_finite(name, &v)?;
     Ok(v)

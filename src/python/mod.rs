@@ -4,6 +4,7 @@
 mod batch;
 mod body;
 mod convert;
+mod errors;
 mod forces;
 mod scenario;
 mod simulate;
@@ -24,15 +25,26 @@ mod _hydrobody {
     #[pymodule_export]
     use super::body::{PyAddedMass, PyRigidBody};
     #[pymodule_export]
-    use super::forces::{
-        PyBodyForce, PyInertialForce, PyLinearDamping, PyQuadraticDamping, PyRudder, PySpring,
-    };
-    #[pymodule_export]
     use super::scenario::PyScenario;
     #[pymodule_export]
     use super::simulate::{_trajectory_from_parts, simulate, PyTrajectory};
     #[pymodule_export]
     use super::vessel::PyVessel;
+
+    #[pymodule_init]
+    fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        super::forces::classes::add_all(m)
+    }
+
+    /// The built-in force models as (name in scenario files, parameter keys),
+    /// for help texts.
+    #[pyfunction]
+    fn _force_models() -> Vec<(String, Vec<&'static str>)> {
+        crate::forces::Force::built_in_models()
+            .into_iter()
+            .map(|(name, keys)| (name, keys.to_vec()))
+            .collect()
+    }
 
     /// The rotation B(phi) = [[c, -s, 0], [s, c, 0], [0, 0, 1]] (phi in rad), shape (3, 3).
     #[pyfunction]
@@ -77,9 +89,10 @@ mod _hydrobody {
             "w1_rk4" => crate::Options::rk4(0.05).with_t_eval(t_eval),
             "w1_rk45" => crate::Options::rk45(1e-8, 1e-8).with_t_eval(t_eval),
             other => {
-                return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                    "workload = {other:?}: expected \"w1_rk4\" or \"w1_rk45\""
-                )))
+                return Err(super::errors::invalid(
+                    "workload",
+                    format!("{other:?}: expected \"w1_rk4\" or \"w1_rk45\""),
+                ))
             }
         };
         let vessel = v1();

@@ -5,26 +5,18 @@ use pyo3::types::{PyDict, PyList};
 
 use super::body::{PyAddedMass, PyRigidBody};
 use super::convert::vec_to_py;
-use super::forces::{
-    PyBodyForce, PyInertialForce, PyLinearDamping, PyQuadraticDamping, PyRudder, PySpring,
-};
+use super::forces::classes;
 use super::simulate::PyTrajectory;
 use super::vessel::PyVessel;
-use crate::forces::Force;
 use crate::scenario::{summarise, Scenario, DEFAULT_SCENARIO};
 
 /// A kernel vessel with built-in forces only, as Python objects.
 pub fn vessel_to_py(py: Python<'_>, v: &crate::Vessel) -> PyResult<PyVessel> {
     let forces = PyList::empty(py);
     for f in v.forces() {
-        match f {
-            Force::LinearDamping(d) => forces.append(Bound::new(py, PyLinearDamping(*d))?)?,
-            Force::QuadraticDamping(d) => forces.append(Bound::new(py, PyQuadraticDamping(*d))?)?,
-            Force::Body(b) => forces.append(Bound::new(py, PyBodyForce(*b))?)?,
-            Force::Inertial(b) => forces.append(Bound::new(py, PyInertialForce(*b))?)?,
-            Force::Spring(s) => forces.append(Bound::new(py, PySpring(*s))?)?,
-            Force::Rudder(r) => forces.append(Bound::new(py, PyRudder(*r))?)?,
-            _ => {
+        match classes::to_py(py, f)? {
+            Some(obj) => forces.append(obj)?,
+            None => {
                 return Err(pyo3::exceptions::PyTypeError::new_err(
                     "a user-defined Rust force has no Python form",
                 ))

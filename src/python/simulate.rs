@@ -3,11 +3,12 @@
 use std::cell::RefCell;
 
 use numpy::{PyArray1, PyArray2};
-use pyo3::exceptions::{PyTypeError, PyUserWarning, PyValueError};
+use pyo3::exceptions::{PyTypeError, PyUserWarning};
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PySlice, PyTuple};
 
 use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
+use super::errors::invalid;
 use super::vessel::PyVessel;
 use crate::integrate::{Atol, Direction, Event, EventRecord, Method, Options, Solution, Status};
 use crate::simulate::{energy_along, work_of_forces};
@@ -38,10 +39,13 @@ impl PyEvent {
                     usize::from(b.is_true())
                 } else {
                     t.extract::<usize>().map_err(|_| {
-                        PyValueError::new_err(format!(
-                            "events[{index}].terminal: expected a bool or a count >= 0, got {}",
-                            t.repr().map_or_else(|_| "?".into(), |r| r.to_string())
-                        ))
+                        invalid(
+                            &format!("events[{index}].terminal"),
+                            format!(
+                                "expected a bool or a count >= 0, got {}",
+                                t.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+                            ),
+                        )
                     })?
                 }
             }
@@ -99,9 +103,10 @@ fn method_from(name: &str) -> PyResult<Method> {
     match name.to_ascii_lowercase().as_str() {
         "rk45" | "dopri5" => Ok(Method::Rk45),
         "rk4" => Ok(Method::Rk4),
-        _ => Err(PyValueError::new_err(format!(
-            "method = {name:?}: expected \"rk45\" or \"rk4\""
-        ))),
+        _ => Err(invalid(
+            "method",
+            format!("{name:?}: expected \"rk45\" or \"rk4\""),
+        )),
     }
 }
 
@@ -119,10 +124,10 @@ fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
     let v = floats(obj, name)?;
     match v[..] {
         [a, b] => Ok((a, b)),
-        _ => Err(PyValueError::new_err(format!(
-            "{name}: expected two numbers (t0, t_end), got {}",
-            v.len()
-        ))),
+        _ => Err(invalid(
+            name,
+            format!("expected two numbers (t0, t_end), got {}", v.len()),
+        )),
     }
 }
 
@@ -419,13 +424,15 @@ impl PyTrajectory {
     /// The dense output: the state at time ``t`` (shape (6,)) or at each of an
     /// array of times (shape (n, 6)). Needs ``dense_output=True``.
     fn sol<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let dense = self.sol.dense.as_ref().ok_or_else(|| {
-            PyValueError::new_err("sol: the run was made without dense_output=True")
-        })?;
+        let dense = self
+            .sol
+            .dense
+            .as_ref()
+            .ok_or_else(|| invalid("sol", "the run was made without dense_output=True"))?;
         let at = |t: f64| {
             dense.eval(t).ok_or_else(|| {
                 let (a, b) = dense.span().unwrap_or((f64::NAN, f64::NAN));
-                PyValueError::new_err(format!("sol: t = {t} is outside the run [{a}, {b}]"))
+                invalid("sol", format!("t = {t} is outside the run [{a}, {b}]"))
             })
         };
         if let Ok(t) = t.extract::<f64>() {
@@ -454,9 +461,11 @@ impl PyTrajectory {
     /// output. ``energy()[-1] - energy()[0] - work()`` is the energy-balance
     /// residual. Needs ``dense_output=True``.
     fn work(&self) -> PyResult<f64> {
-        let dense = self.sol.dense.as_ref().ok_or_else(|| {
-            PyValueError::new_err("work: the run was made without dense_output=True")
-        })?;
+        let dense = self
+            .sol
+            .dense
+            .as_ref()
+            .ok_or_else(|| invalid("work", "the run was made without dense_output=True"))?;
         let v = self.vessel.get();
         let w = work_of_forces(&v.vessel, dense);
         match v.take_error() {
@@ -535,7 +544,7 @@ pub fn _trajectory_from_parts(
     stiffness_detected_at: Option<f64>,
     warnings: Vec<String>,
 ) -> PyResult<PyTrajectory> {
-    let bad = || PyValueError::new_err("not a pickled hydrobody Trajectory");
+    let bad = || invalid("state", "not a pickled hydrobody Trajectory");
     let rows = |v: &[f64]| {
         v.chunks_exact(6)
             .map(State::from_column_slice)

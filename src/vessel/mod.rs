@@ -113,7 +113,7 @@ impl Vessel {
         match &force {
             Force::LinearDamping(d) => self.coef.add_damping(&d.matrix()),
             Force::QuadraticDamping(q) => self.coef.add_quadratic(&q.coefficients()),
-            Force::Body(b) => self.coef.add_body_force(&b.tau()),
+            Force::BodyForce(b) => self.coef.add_body_force(&b.tau()),
             other => self.others.push(other.clone()),
         }
         self.forces.push(force);

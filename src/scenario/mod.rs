@@ -41,14 +41,18 @@
 
 use serde::Deserialize;
 
-use crate::error::{Error, Result};
-use crate::forces::{
-    BodyForce, Force, InertialForce, LinearDamping, QuadraticDamping, Rudder, Spring,
-};
-use crate::integrate::{Atol, Method, Options, Status};
-use crate::simulate::{simulate, work_of_forces, Trajectory};
+use crate::added_mass::{AddedMass, HydroDerivatives};
+use crate::body::{RigidBody, RigidBodyParameters};
+use crate::error::{positive, radians, Error, Result};
+use crate::forces::{Force, ForceParameters};
+use crate::integrate::{Atol, Method, Options};
+use crate::simulate::{simulate, Trajectory};
 use crate::state::State;
-use crate::{AddedMass, HydroDerivatives, RigidBody, Vessel};
+use crate::vessel::Vessel;
+
+mod summary;
+
+pub use summary::{summarise, Summary};
 
 /// A scenario as read from TOML, before validation.
 #[derive(Debug, Clone, Deserialize)]
@@ -56,13 +60,13 @@ use crate::{AddedMass, HydroDerivatives, RigidBody, Vessel};
 struct File {
     #[serde(default)]
     name: Option<String>,
-    body: BodySpec,
+    body: RigidBodyParameters,
     #[serde(default)]
     added_mass: Option<AddedMassSpec>,
     #[serde(default = "yes")]
     added_mass_coriolis: bool,
     #[serde(default)]
-    forces: Vec<ForceSpec>,
+    forces: Vec<ForceParameters>,
     #[serde(default)]
     initial: InitialSpec,
     time: TimeSpec,
@@ -72,19 +76,8 @@ struct File {
     output: OutputSpec,
 }
 
-fn yes() -> bool {
+const fn yes() -> bool {
     true
-}
-
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct BodySpec {
-    mass: f64,
-    #[serde(default)]
-    x_g: f64,
-    #[serde(default)]
-    y_g: f64,
-    j_g: f64,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -143,58 +136,6 @@ enum ShapeSpec {
 
 fn one() -> f64 {
     1.0
-}
-
-#[derive(Debug, Clone, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
-enum ForceSpec {
-    LinearDamping {
-        d: [[f64; 3]; 3],
-    },
-    QuadraticDamping {
-        #[serde(default)]
-        d_u: f64,
-        #[serde(default)]
-        d_v: f64,
-        #[serde(default)]
-        d_r: f64,
-    },
-    BodyForce {
-        #[serde(default)]
-        x: f64,
-        #[serde(default)]
-        y: f64,
-        #[serde(default)]
-        n: f64,
-    },
-    InertialForce {
-        #[serde(default)]
-        f_x: f64,
-        #[serde(default)]
-        f_y: f64,
-        #[serde(default)]
-        x_p: f64,
-        #[serde(default)]
-        y_p: f64,
-    },
-    Spring {
-        point: [f64; 2],
-        anchor: [f64; 2],
-        stiffness: f64,
-        #[serde(default)]
-        rest_length: f64,
-        #[serde(default)]
-        tension_only: bool,
-    },
-    Rudder {
-        point: [f64; 2],
-        area: f64,
-        rho: f64,
-        lift_slope: f64,
-        angle: Option<f64>,
-        angle_deg: Option<f64>,
-        stall_angle_deg: Option<f64>,
-    },
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -263,7 +204,7 @@ struct OutputSpec {
 }
 
 /// The default scenario, vessel V1 in workload W1 (a 600 s turn), as TOML.
-pub const DEFAULT_SCENARIO: &str = include_str!("scenarios/v1_w1.toml");
+pub const DEFAULT_SCENARIO: &str = include_str!("v1_w1.toml");
 
 /// A validated scenario: a vessel, an initial state, a span and integrator
 /// options, ready to run.
@@ -284,11 +225,7 @@ pub struct Scenario {
 }
 
 fn at(path: &str, e: Error) -> Error {
-    Error::Scenario(format!("{path}: {e}"))
-}
-
-fn both(path: &str, a: &str, b: &str) -> Error {
-    Error::Scenario(format!("{path}: give either {a} or {b}, not both"))
+    Error::at(path, e)
 }
 
 impl Scenario {
@@ -298,17 +235,16 @@ impl Scenario {
     /// [`Error::Scenario`] naming the key path: a syntax error, an unknown key,
     /// a value of the wrong type, or a value that breaks its rule.
     pub fn from_toml(text: &str) -> Result<Self> {
-        let de = toml::Deserializer::parse(text).map_err(|e| Error::Scenario(e.to_string()))?;
+        let de = toml::Deserializer::parse(text).map_err(|e| Error::scenario("", e.to_string()))?;
         let file: File = serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();
-            Error::Scenario(format!("{path}: {}", e.into_inner().message()))
+            Error::scenario(&path, e.into_inner().message())
         })?;
         Self::from_file(file)
     }
 
     fn from_file(f: File) -> Result<Self> {
-        let b = &f.body;
-        let body = RigidBody::new(b.mass, b.x_g, b.y_g, b.j_g).map_err(|e| at("body", e))?;
+        let body = RigidBody::try_from(f.body).map_err(|e| at("body", e))?;
         let added = match &f.added_mass {
             None => AddedMass::zero(),
             Some(a) => added_mass(a)?,
@@ -316,18 +252,17 @@ impl Scenario {
         let mut vessel = Vessel::new(body, added)
             .map_err(|e| at("added_mass", e))?
             .with_added_mass_coriolis(f.added_mass_coriolis);
-        for (i, spec) in f.forces.iter().enumerate() {
-            vessel = vessel.with_force(force(spec).map_err(|e| at(&format!("forces[{i}]"), e))?);
+        for (i, spec) in f.forces.into_iter().enumerate() {
+            vessel = vessel
+                .with_force(Force::try_from(spec).map_err(|e| at(&format!("forces[{i}]"), e))?);
         }
         let s = &f.initial;
-        let heading = match (s.heading, s.heading_deg) {
-            (Some(_), Some(_)) => return Err(both("initial", "heading", "heading_deg")),
-            (h, d) => h.or(d.map(f64::to_radians)).unwrap_or(0.0),
-        };
-        let r = match (s.r, s.r_deg) {
-            (Some(_), Some(_)) => return Err(both("initial", "r", "r_deg")),
-            (r, d) => r.or(d.map(f64::to_radians)).unwrap_or(0.0),
-        };
+        let heading = radians("heading", s.heading, s.heading_deg)
+            .map_err(|e| at("initial", e))?
+            .unwrap_or(0.0);
+        let r = radians("r", s.r, s.r_deg)
+            .map_err(|e| at("initial", e))?
+            .unwrap_or(0.0);
         let state0 = State::from([s.x, s.y, heading, s.u, s.v, r]);
         Vessel::check_state(&state0).map_err(|e| at("initial", e))?;
         let t_span = (f.time.start, f.time.end);
@@ -337,13 +272,14 @@ impl Scenario {
             .map_err(|e| at("integrator", e))?;
         let hull = match (f.output.hull_length, f.output.hull_beam) {
             (Some(l), Some(w)) => Some((
-                crate::error::positive("hull_length", l).map_err(|e| at("output", e))?,
-                crate::error::positive("hull_beam", w).map_err(|e| at("output", e))?,
+                positive("hull_length", l).map_err(|e| at("output", e))?,
+                positive("hull_beam", w).map_err(|e| at("output", e))?,
             )),
             (None, None) => None,
             _ => {
-                return Err(Error::Scenario(
-                    "output: give hull_length and hull_beam together".into(),
+                return Err(Error::scenario(
+                    "output",
+                    "give hull_length and hull_beam together",
                 ))
             }
         };
@@ -383,9 +319,9 @@ fn added_mass(a: &AddedMassSpec) -> Result<AddedMass> {
         + usize::from(a.derivatives.is_some())
         + usize::from(a.shape.is_some());
     if given > 1 {
-        return Err(Error::Scenario(
-            "added_mass: give its entries (m11 ...), derivatives or a shape, only one of them"
-                .into(),
+        return Err(Error::scenario(
+            "added_mass",
+            "give its entries (m11 ...), derivatives or a shape, only one of them",
         ));
     }
     let m = if let Some(d) = &a.derivatives {
@@ -412,75 +348,22 @@ fn added_mass(a: &AddedMassSpec) -> Result<AddedMass> {
     }
 }
 
-fn force(s: &ForceSpec) -> Result<Force> {
-    Ok(match *s {
-        ForceSpec::LinearDamping { d } => {
-            LinearDamping::new(nalgebra::Matrix3::from_fn(|i, j| d[i][j]))?.into()
-        }
-        ForceSpec::QuadraticDamping { d_u, d_v, d_r } => {
-            QuadraticDamping::new(d_u, d_v, d_r)?.into()
-        }
-        ForceSpec::BodyForce { x, y, n } => BodyForce::new(x, y, n)?.into(),
-        ForceSpec::InertialForce { f_x, f_y, x_p, y_p } => {
-            InertialForce::new(f_x, f_y, x_p, y_p)?.into()
-        }
-        ForceSpec::Spring {
-            point,
-            anchor,
-            stiffness,
-            rest_length,
-            tension_only,
-        } => Spring::new(
-            (point[0], point[1]),
-            (anchor[0], anchor[1]),
-            stiffness,
-            rest_length,
-        )?
-        .tension_only(tension_only)
-        .into(),
-        ForceSpec::Rudder {
-            point,
-            area,
-            rho,
-            lift_slope,
-            angle,
-            angle_deg,
-            stall_angle_deg,
-        } => {
-            let angle = match (angle, angle_deg) {
-                (Some(_), Some(_)) => {
-                    return Err(Error::InvalidArgument {
-                        field: "angle".into(),
-                        reason: "give either angle or angle_deg, not both".into(),
-                    })
-                }
-                (a, d) => a.or(d.map(f64::to_radians)).unwrap_or(0.0),
-            };
-            let r = Rudder::new((point[0], point[1]), area, rho, lift_slope, angle)?;
-            match stall_angle_deg {
-                Some(s) => r.with_stall_angle(s.to_radians())?,
-                None => r,
-            }
-            .into()
-        }
-    })
-}
-
 fn options(i: &IntegratorSpec, o: &OutputSpec, t_span: (f64, f64)) -> Result<Options> {
     let method = match i.method.as_str() {
         "rk45" => Method::Rk45,
         "rk4" => Method::Rk4,
         other => {
-            return Err(Error::Scenario(format!(
-                "integrator.method: {other:?} is not \"rk45\" or \"rk4\""
-            )))
+            return Err(Error::scenario(
+                "integrator.method",
+                format!("{other:?} is not \"rk45\" or \"rk4\""),
+            ))
         }
     };
     let d = Options::default();
     let t_eval = match o.interval {
         None => None,
         Some(dt) => {
-            crate::error::positive("interval", dt).map_err(|e| at("output", e))?;
+            positive("interval", dt).map_err(|e| at("output", e))?;
             Some(output_times(t_span, dt))
         }
     };
@@ -509,76 +392,6 @@ fn output_times((t0, t_end): (f64, f64), dt: f64) -> Vec<f64> {
         *l = t_end;
     }
     t
-}
-
-/// What a run of a scenario comes to, for a report.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Summary {
-    /// How the run ended.
-    pub status: Status,
-    /// The integrator's account.
-    pub message: String,
-    /// The last time reached (s).
-    pub t_final: f64,
-    /// The last state.
-    pub final_state: State,
-    /// Speed over ground `sqrt(u^2 + v^2)` at the end (m/s).
-    pub speed: f64,
-    /// Yaw rate at the end (rad/s).
-    pub turning_rate: f64,
-    /// Diameter of the steady turn `2 U / |r|` (m), when the last tenth of the
-    /// run holds `U` and `r` within 0.1 % (`None` otherwise).
-    pub turning_diameter: Option<f64>,
-    /// Steps attempted, accepted, rejected; right-hand-side evaluations.
-    pub counts: crate::integrate::Counts,
-    /// Energy at the start and at the end (J).
-    pub energy: (f64, f64),
-    /// Work of the non-conservative forces over the run (J).
-    pub work: f64,
-    /// `E(end) - E(start) - W` (J): zero up to the integration error.
-    pub energy_residual: f64,
-}
-
-/// Summarises a run of `vessel` (made with dense output).
-#[must_use]
-pub fn summarise(vessel: &Vessel, run: &Trajectory) -> Summary {
-    let last = *run.last().expect("a run has its initial point");
-    let speed = last[3].hypot(last[4]);
-    let t0 = run.t[0];
-    let t_final = *run.t.last().expect("non-empty");
-    let tail_start = t_final - 0.1 * (t_final - t0);
-    let tail: Vec<&State> = run
-        .t
-        .iter()
-        .zip(&run.y)
-        .filter(|(t, _)| (**t - tail_start) * (t_final - t0).signum() >= 0.0)
-        .map(|(_, s)| s)
-        .collect();
-    let steady = tail.len() >= 3
-        && last[5] != 0.0
-        && tail.iter().all(|s| {
-            ((s[5] - last[5]) / last[5]).abs() < 1e-3
-                && (s[3].hypot(s[4]) - speed).abs() < 1e-3 * speed.max(f64::MIN_POSITIVE)
-        });
-    let e0 = vessel.energy(&run.y[0]);
-    let e1 = vessel.energy(&last);
-    let work = run
-        .dense
-        .as_ref()
-        .map_or(f64::NAN, |d| work_of_forces(vessel, d));
-    Summary {
-        status: run.status,
-        message: run.message.clone(),
-        t_final,
-        final_state: last,
-        speed,
-        turning_rate: last[5],
-        turning_diameter: steady.then(|| 2.0 * speed / last[5].abs()),
-        counts: run.counts,
-        energy: (e0, e1),
-        work,
-        energy_residual: e1 - e0 - work,
-    }
 }
 
 #[cfg(test)]

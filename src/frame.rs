@@ -11,8 +11,6 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::lanes::Real;
-use crate::mul_add::{MulAdd, Separate};
 use crate::state::State;
 
 /// `(sin phi, cos phi)` with one shared argument reduction (fdlibm's
@@ -78,22 +76,8 @@ pub fn matrix_to_body(phi: f64, m: &Matrix3<f64>) -> Matrix3<f64> {
 #[inline(always)]
 #[must_use]
 pub fn kinematics(phi: f64, nu: &Vector3<f64>) -> Vector3<f64> {
-    kinematics_with::<Separate>(phi, nu)
-}
-
-/// [`kinematics`] with `a b + c` evaluated by `A` (the integrators' hot path).
-#[inline(always)]
-pub(crate) fn kinematics_with<A: MulAdd>(phi: f64, nu: &Vector3<f64>) -> Vector3<f64> {
-    let (s, c) = crate::trig::sin_cos_with::<A>(phi);
-    let (x, y) = rotate::<A, f64>(s, c, nu.x, nu.y);
-    Vector3::new(x, y, nu.z)
-}
-
-/// `(c x - s y, s x + c y)`: the planar part of `B(phi) (x, y, .)` given
-/// `s = sin phi`, `c = cos phi`, over scalars or lanes.
-#[inline(always)]
-pub(crate) fn rotate<A: MulAdd, T: Real>(s: T, c: T, x: T, y: T) -> (T, T) {
-    (c.mul_add::<A>(x, -(s * y)), s.mul_add::<A>(x, c * y))
+    let (s, c) = sin_cos(phi);
+    Vector3::new(c * nu.x - s * nu.y, s * nu.x + c * nu.y, nu.z)
 }
 
 /// A state `(x, y, phi, u, v, r)` (body velocities) converted to

@@ -8,6 +8,8 @@
 
 use std::ops::{Add, Mul, Neg, Sub};
 
+use nalgebra::SVector;
+
 use crate::mul_add::MulAdd;
 
 /// What the right-hand side needs of its numbers.
@@ -20,6 +22,45 @@ pub(crate) trait Real:
     fn abs(self) -> Self;
     /// `self b + c`, evaluated by `A`.
     fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self;
+    /// `(sin self, cos self)` within 1 ulp (fdlibm's kernels, `a b + c` by `A`).
+    fn sin_cos<A: MulAdd>(self) -> (Self, Self);
+}
+
+/// A state vector the Runge-Kutta stage sums are written over: one state
+/// (`SVector<f64, N>`) or one per lane (`[Lanes<L>; N]`).
+pub(crate) trait StateVector: Copy {
+    /// `y + a x`, component by component.
+    fn axpy<A: MulAdd>(a: f64, x: &Self, y: &Self) -> Self;
+    /// `w x`, component by component.
+    fn scaled(&self, w: f64) -> Self;
+}
+
+impl<const N: usize> StateVector for SVector<f64, N> {
+    #[inline(always)]
+    fn axpy<A: MulAdd>(a: f64, x: &Self, y: &Self) -> Self {
+        crate::mul_add::axpy::<A, N>(a, x, y)
+    }
+    #[inline(always)]
+    fn scaled(&self, w: f64) -> Self {
+        self * w
+    }
+}
+
+impl<const L: usize, const N: usize> StateVector for [Lanes<L>; N] {
+    #[inline(always)]
+    fn axpy<A: MulAdd>(a: f64, x: &Self, y: &Self) -> Self {
+        let a = Lanes::splat(a);
+        let mut out = *y;
+        for (o, xi) in out.iter_mut().zip(x) {
+            *o = xi.mul_add::<A>(a, *o);
+        }
+        out
+    }
+    #[inline(always)]
+    fn scaled(&self, w: f64) -> Self {
+        let w = Lanes::splat(w);
+        self.map(|x| x * w)
+    }
 }
 
 impl Real for f64 {
@@ -34,6 +75,10 @@ impl Real for f64 {
     #[inline(always)]
     fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self {
         A::mul_add(self, b, c)
+    }
+    #[inline(always)]
+    fn sin_cos<A: MulAdd>(self) -> (Self, Self) {
+        crate::trig::sin_cos_with::<A>(self)
     }
 }
 
@@ -90,6 +135,10 @@ impl<const L: usize> Real for Lanes<L> {
     #[inline(always)]
     fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self {
         Self::from_fn(|i| A::mul_add(self.0[i], b.0[i], c.0[i]))
+    }
+    #[inline(always)]
+    fn sin_cos<A: MulAdd>(self) -> (Self, Self) {
+        crate::trig::sin_cos_lanes::<A, L>(self)
     }
 }
 

@@ -77,7 +77,7 @@ pub mod frame;
 pub mod integrate;
 mod introspect;
 mod lanes;
-pub mod mul_add;
+mod mul_add;
 pub mod reference;
 pub mod scenario;
 pub mod simulate;

@@ -2,13 +2,15 @@
 //! the portable form) or with one ([`Fused`], the processor's fused
 //! multiply-add).
 //!
-//! The right-hand side of a vessel and the Runge-Kutta stage sums are
-//! written once, generic over [`MulAdd`]. The integrators
-//! ([`integrate`](crate::integrate::integrate), [`simulate`](crate::simulate()),
-//! the batches) run them [`Fused`] where the processor has FMA: checked at
-//! run time on x86-64 (every x86-64 processor since about 2013 has it), always
-//! on aarch64. Elsewhere they run [`Separate`]. A build never needs
-//! `target-cpu=native` for this.
+//! An implementation detail of the integrators, not part of the API: the
+//! right-hand side of a vessel and the Runge-Kutta stage sums are written
+//! once, generic over [`MulAdd`], and [`fastest`] runs them [`Fused`] where
+//! the processor has FMA: checked at run time on x86-64 (every x86-64
+//! processor since about 2013 has it), always on aarch64. Elsewhere they run
+//! [`Separate`]. A build never needs `target-cpu=native` for this.
+//! [`integrate`](crate::integrate::integrate) fuses its stage sums and calls
+//! a user's right-hand side as written; [`simulate`](crate::simulate())
+//! and the batches fuse the vessel's right-hand side as well.
 //!
 //! The two agree to rounding (a fused `a b + c` is the exact value rounded
 //! once, the separate one is rounded twice), so a run on a processor without
@@ -21,20 +23,20 @@
 use nalgebra::SVector;
 
 /// The evaluation of `a b + c` that generic hot-path code uses.
-pub trait MulAdd: Copy + Send + Sync + 'static {
+pub(crate) trait MulAdd: Copy + Send + Sync + 'static {
     /// `a b + c`.
     fn mul_add(a: f64, b: f64, c: f64) -> f64;
 }
 
 /// `a b + c` rounded twice: the product, then the sum. Portable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Separate;
+pub(crate) struct Separate;
 
 /// `a b + c` rounded once ([`f64::mul_add`]). One instruction where the
 /// processor has FMA and the code is compiled for it (the integrators see to
 /// that); a slow library call elsewhere.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Fused;
+pub(crate) struct Fused;
 
 impl MulAdd for Separate {
     #[inline(always)]
@@ -71,9 +73,42 @@ pub(crate) fn weighted_sum<A: MulAdd, const N: usize>(
         .fold(x0 * w0, |acc, &(w, x)| axpy::<A, N>(w, x, &acc))
 }
 
+/// Work written once, generic over [`MulAdd`], for [`fastest`] to run.
+pub(crate) trait Job {
+    /// What the work gives.
+    type Output;
+    /// Does the work with `a b + c` evaluated by `A`.
+    fn run<A: MulAdd>(self) -> Self::Output;
+}
+
+/// Runs `job` [`Fused`] where the processor has FMA (in a copy compiled
+/// for FMA and AVX, so that a fused `a b + c` is one instruction and the
+/// lanes fill 256-bit registers), [`Separate`] elsewhere: the one place where
+/// the integrators and the batches choose their arithmetic.
+#[inline]
+pub(crate) fn fastest<J: Job>(job: J) -> J::Output {
+    #[cfg(target_arch = "x86_64")]
+    if fused_available() {
+        // SAFETY: the processor has AVX and FMA, the features `fused_x86`
+        // is compiled for.
+        return unsafe { fused_x86(job) };
+    }
+    #[cfg(target_arch = "aarch64")]
+    return job.run::<Fused>();
+    #[allow(unreachable_code)]
+    job.run::<Separate>()
+}
+
+/// `job` run [`Fused`], compiled for AVX and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx,fma")]
+fn fused_x86<J: Job>(job: J) -> J::Output {
+    job.run::<Fused>()
+}
+
 /// Whether the integrators run [`Fused`] on this processor.
 #[must_use]
-pub fn fused_available() -> bool {
+pub(crate) fn fused_available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         // The batches' lane copies are compiled for AVX as well as FMA.

@@ -2,7 +2,7 @@
 //! along it.
 
 use crate::error::Result;
-use crate::integrate::{integrate, DenseOutput, Event, Options, Solution};
+use crate::integrate::{integrate_rhs, DenseOutput, Event, Options, Solution};
 use crate::state::State;
 use crate::Vessel;
 
@@ -12,6 +12,11 @@ pub type Trajectory = Solution<6>;
 
 /// Simulates `vessel` from `state0` over `t_span` (s) with `options`,
 /// locating the roots of `events`.
+///
+/// The same run as [`integrate`](crate::integrate::integrate) of the
+/// vessel, but where the processor has fused multiply-add the vessel's
+/// right-hand side uses it too (results then differ from `integrate`'s in
+/// the last bits, and are as reproducible).
 ///
 /// # Errors
 /// A non-finite `state0` (named `state0[i]`) or invalid options.
@@ -38,7 +43,7 @@ pub fn simulate(
     options: &Options,
     events: &[Event<'_, 6>],
 ) -> Result<Trajectory> {
-    integrate(vessel, t_span, state0, options, events)
+    integrate_rhs(vessel, t_span, state0, options, events)
 }
 
 /// The total energy `E = 1/2 nu^T M nu + V(q)` (J) at each output state.

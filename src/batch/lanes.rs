@@ -12,9 +12,9 @@
 //! many steps) is run again one trajectory at a time, which reports each
 //! failure as a single run does.
 
-use crate::integrate::{Checked, Counts, Grid};
-use crate::lanes::{Lanes, Real};
-use crate::mul_add::MulAdd;
+use crate::integrate::{rk4_stages, Checked, Counts, Grid};
+use crate::lanes::Lanes;
+use crate::mul_add::{Job, MulAdd};
 use crate::state::State;
 use crate::vessel::Coefficients;
 
@@ -31,42 +31,40 @@ pub(crate) fn rk4_final(
     y0: &[State; LANES],
     c: &Checked<6>,
 ) -> Option<([State; LANES], f64, Counts)> {
-    #[cfg(target_arch = "x86_64")]
-    if crate::mul_add::fused_available() {
-        // SAFETY: the processor has AVX and FMA, the features `rk4_final_fma`
-        // is compiled for.
-        return unsafe { rk4_final_fma(coef, y0, c) };
-    }
-    #[cfg(target_arch = "aarch64")]
-    return rk4_final_with::<crate::mul_add::Fused>(coef, y0, c);
-    #[allow(unreachable_code)]
-    rk4_final_with::<crate::mul_add::Separate>(coef, y0, c)
+    crate::mul_add::fastest(Group { coef, y0, c })
 }
 
-/// [`rk4_final_with`] compiled for AVX and FMA.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx,fma")]
-fn rk4_final_fma(
-    coef: &Coefficients<Lanes<LANES>>,
-    y0: &[State; LANES],
-    c: &Checked<6>,
-) -> Option<([State; LANES], f64, Counts)> {
-    rk4_final_with::<crate::mul_add::Fused>(coef, y0, c)
+/// One group's run, for [`fastest`](crate::mul_add::fastest).
+struct Group<'a> {
+    coef: &'a Coefficients<Lanes<LANES>>,
+    y0: &'a [State; LANES],
+    c: &'a Checked<6>,
+}
+
+impl Job for Group<'_> {
+    type Output = Option<([State; LANES], f64, Counts)>;
+    #[inline(always)]
+    fn run<A: MulAdd>(self) -> Self::Output {
+        rk4_final_with::<A>(self.coef, self.y0, self.c)
+    }
 }
 
 /// The loop of the scalar RK4 integrator for a run with no output times and
-/// no events, over lanes.
+/// no events, over lanes: its steps are the scalar steps
+/// ([`rk4::stages`](crate::integrate::rk4_stages)) of the vessel's
+/// right-hand side ([`Coefficients::derivative`]).
 #[inline(always)]
 fn rk4_final_with<A: MulAdd>(
     coef: &Coefficients<Lanes<LANES>>,
     y0: &[State; LANES],
     c: &Checked<6>,
 ) -> Option<([State; LANES], f64, Counts)> {
+    let rhs = |_t: f64, y: &Y| coef.derivative::<A>(y, coef.tau::<A>([y[3], y[4], y[5]]));
     let d = c.direction;
     let mut grid = Grid::new(c.t0, c.dt, d);
     let mut t = c.t0;
     let mut y: Y = std::array::from_fn(|i| Lanes::from_fn(|l| y0[l][i]));
-    let mut f = derivative::<A>(coef, &y);
+    let mut f = rhs(t, &y);
     let mut counts = Counts {
         rhs_evaluations: 1,
         ..Counts::default()
@@ -76,7 +74,7 @@ fn rk4_final_with<A: MulAdd>(
             return None;
         }
         let t_new = grid.next(c.t_end);
-        let y_new = step::<A>(coef, &y, &f, t_new - t);
+        let y_new = rk4_stages::<A, Y>(rhs, t, &y, &f, t_new - t, t_new).0;
         counts.rhs_evaluations += 3;
         counts.steps += 1;
         if !y_new.iter().all(|x| x.0.iter().all(|v| v.is_finite())) {
@@ -85,50 +83,12 @@ fn rk4_final_with<A: MulAdd>(
         counts.accepted += 1;
         if (c.t_end - t_new) * d > 0.0 {
             counts.rhs_evaluations += 1;
-            f = derivative::<A>(coef, &y_new);
+            f = rhs(t_new, &y_new);
         }
         (t, y) = (t_new, y_new);
     }
     let states = std::array::from_fn(|l| State::from_fn(|i, _| y[i].0[l]));
     Some((states, t, counts))
-}
-
-/// `y + a x`, component by component (as the scalar `axpy`).
-#[inline(always)]
-fn axpy<A: MulAdd>(a: f64, x: &Y, y: &Y) -> Y {
-    let a = Lanes::splat(a);
-    let mut out = *y;
-    for (o, xi) in out.iter_mut().zip(x) {
-        *o = xi.mul_add::<A>(a, *o);
-    }
-    out
-}
-
-/// One RK4 step of size `h` given `f = f(y)`, in the scalar stepper's order
-/// of operations.
-#[inline(always)]
-fn step<A: MulAdd>(coef: &Coefficients<Lanes<LANES>>, y: &Y, f: &Y, h: f64) -> Y {
-    use crate::integrate::tableau::rk4::B;
-    let half = 0.5 * h;
-    let k2 = derivative::<A>(coef, &axpy::<A>(half, f, y));
-    let b0 = Lanes::splat(B[0]);
-    let sum = axpy::<A>(B[1], &k2, &f.map(|fi| fi * b0));
-    let k3 = derivative::<A>(coef, &axpy::<A>(half, &k2, y));
-    let sum = axpy::<A>(B[2], &k3, &sum);
-    let k4 = derivative::<A>(coef, &axpy::<A>(h, &k3, y));
-    let sum = axpy::<A>(B[3], &k4, &sum);
-    axpy::<A>(h, &sum, y)
-}
-
-/// The vessel's state derivative over lanes, as
-/// [`Vessel::derivative`](crate::Vessel::derivative) forms it.
-#[inline(always)]
-fn derivative<A: MulAdd>(coef: &Coefficients<Lanes<LANES>>, y: &Y) -> Y {
-    let nu = [y[3], y[4], y[5]];
-    let (s, c) = crate::trig::sin_cos_lanes::<A, LANES>(y[2]);
-    let (xdot, ydot) = crate::frame::rotate::<A, _>(s, c, nu[0], nu[1]);
-    let nudot = coef.acceleration::<A>(nu, coef.tau::<A>(nu));
-    [xdot, ydot, nu[2], nudot[0], nudot[1], nudot[2]]
 }
 
 #[cfg(test)]

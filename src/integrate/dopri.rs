@@ -27,7 +27,9 @@ use super::options::{Checked, Options};
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::dopri5 as tb;
-use super::{all_finite, component, first_non_finite, Finished, OdeSystem, REACHED_END};
+use super::{
+    all_finite, component, first_non_finite, Finished, OdeSystem, Plain, Rhs, REACHED_END,
+};
 use crate::mul_add::{axpy, weighted_sum, MulAdd, Separate};
 
 const SAFETY: f64 = 0.9;
@@ -40,7 +42,7 @@ const ORDER: i32 = 5;
 /// explicit Euler step to estimate the second derivative, and
 /// `h = min(100 h0, (0.01 / max(|f'|, |f|))^(1/5), h_max)`, with the norms
 /// `sqrt(sum (v_i/sk_i)^2)`, `sk_i = atol_i + rtol |y_i|`.
-fn initial_step<A: MulAdd, S: OdeSystem<N>, const N: usize>(
+fn initial_step<A: MulAdd, S: Rhs<N>, const N: usize>(
     sys: &S,
     t: f64,
     y: &SVector<f64, N>,
@@ -60,7 +62,7 @@ fn initial_step<A: MulAdd, S: OdeSystem<N>, const N: usize>(
         (dny / dnf).sqrt() * 0.01
     };
     h = h.min(h_max) * c.direction;
-    let f1 = sys.rhs_with::<A>(t + h, &axpy::<A, N>(h, f0, y));
+    let f1 = sys.eval::<A>(t + h, &axpy::<A, N>(h, f0, y));
     let mut der2 = 0.0;
     for i in 0..N {
         der2 += ((f1[i] - f0[i]) / sk(i)).powi(2);
@@ -77,7 +79,7 @@ fn initial_step<A: MulAdd, S: OdeSystem<N>, const N: usize>(
 
 /// Integrates with Dormand-Prince 5(4).
 #[inline(always)]
-pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
+pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
     sys: &S,
     c: &Checked<N>,
     y0: SVector<f64, N>,
@@ -98,7 +100,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     let interpolate = rec.needs_interpolant();
     let (mut t, mut y) = (c.t0, y0);
     let mut k = [SVector::<f64, N>::zeros(); 7];
-    k[0] = sys.rhs_with::<A>(t, &y);
+    k[0] = sys.eval::<A>(t, &y);
     counts.rhs_evaluations += 1;
     let mut h = match c.first_step {
         Some(h) => h * d,
@@ -276,7 +278,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
 /// returns the 5th-order solution, the 6th stage's state (for stiffness
 /// detection) and the error estimate `h sum e_i k_i`.
 #[inline(always)]
-fn stages<A: MulAdd, S: OdeSystem<N>, const N: usize>(
+fn stages<A: MulAdd, S: Rhs<N>, const N: usize>(
     sys: &S,
     t: f64,
     y: &SVector<f64, N>,
@@ -284,12 +286,12 @@ fn stages<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     t_end: f64,
     k: &mut [SVector<f64, N>; 7],
 ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
-    k[1] = sys.rhs_with::<A>(t + tb::C2 * h, &stage::<A, N>(y, h, k, &[tb::A21]));
-    k[2] = sys.rhs_with::<A>(t + tb::C3 * h, &stage::<A, N>(y, h, k, &tb::A3));
-    k[3] = sys.rhs_with::<A>(t + tb::C4 * h, &stage::<A, N>(y, h, k, &tb::A4));
-    k[4] = sys.rhs_with::<A>(t + tb::C5 * h, &stage::<A, N>(y, h, k, &tb::A5));
+    k[1] = sys.eval::<A>(t + tb::C2 * h, &stage::<A, N>(y, h, k, &[tb::A21]));
+    k[2] = sys.eval::<A>(t + tb::C3 * h, &stage::<A, N>(y, h, k, &tb::A3));
+    k[3] = sys.eval::<A>(t + tb::C4 * h, &stage::<A, N>(y, h, k, &tb::A4));
+    k[4] = sys.eval::<A>(t + tb::C5 * h, &stage::<A, N>(y, h, k, &tb::A5));
     let ysti = stage::<A, N>(y, h, k, &tb::A6);
-    k[5] = sys.rhs_with::<A>(t_end, &ysti);
+    k[5] = sys.eval::<A>(t_end, &ysti);
     let a7 = tb::A7;
     let sum7 = weighted_sum::<A, N>(&[
         (a7[0], &k[0]),
@@ -299,7 +301,7 @@ fn stages<A: MulAdd, S: OdeSystem<N>, const N: usize>(
         (a7[4], &k[5]),
     ]);
     let y1 = axpy::<A, N>(h, &sum7, y);
-    k[6] = sys.rhs_with::<A>(t_end, &y1);
+    k[6] = sys.eval::<A>(t_end, &y1);
     let e = tb::E;
     let err = weighted_sum::<A, N>(&[
         (e[0], &k[0]),
@@ -328,7 +330,7 @@ pub fn dopri5_step<S: OdeSystem<N>, const N: usize>(
 ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
     let mut k = [SVector::<f64, N>::zeros(); 7];
     k[0] = *f0;
-    let (y1, _, err) = stages::<Separate, S, N>(sys, t, y, h, t + h, &mut k);
+    let (y1, _, err) = stages::<Separate, _, N>(&Plain(sys), t, y, h, t + h, &mut k);
     (y1, k[6], err)
 }
 

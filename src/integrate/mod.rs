@@ -33,26 +33,17 @@ pub use events::{Direction, Event, EventFn};
 pub(crate) use options::{check, Checked};
 pub use options::{Atol, Method, Options};
 pub use rk4::rk4_step;
-pub(crate) use rk4::Grid;
+pub(crate) use rk4::{stages as rk4_stages, Grid};
 pub use solution::{Counts, DenseOutput, EventRecord, Solution, Status};
 
 use crate::error::Result;
-use crate::mul_add::{MulAdd, Separate};
+use crate::mul_add::MulAdd;
 use output::Parts;
 
 /// A system of ordinary differential equations `y' = f(t, y)`.
 pub trait OdeSystem<const N: usize> {
     /// The derivative `f(t, y)`.
     fn rhs(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
-
-    /// The derivative with `a b + c` evaluated by `A`: what the integrators
-    /// call (see [`mul_add`](crate::mul_add)). The default is
-    /// [`rhs`](OdeSystem::rhs); a system whose right-hand side is written
-    /// generic over [`MulAdd`] overrides it to gain from FMA.
-    #[inline(always)]
-    fn rhs_with<A: MulAdd>(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
-        self.rhs(t, y)
-    }
 
     /// A name for component `i` of the state, used in failure messages
     /// (default: none, the index alone is given).
@@ -61,9 +52,33 @@ pub trait OdeSystem<const N: usize> {
     }
 }
 
+/// What the steppers call: a right-hand side with `a b + c` evaluated by
+/// `A` (see `mul_add`), and the components' names. A user's [`OdeSystem`]
+/// is one through [`Plain`]; a [`Vessel`](crate::Vessel) is one with its
+/// right-hand side written generic over `A`.
+pub(crate) trait Rhs<const N: usize> {
+    /// The derivative `f(t, y)`.
+    fn eval<A: MulAdd>(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
+    /// A name for component `i`, as [`OdeSystem::component_name`].
+    fn name(&self, i: usize) -> Option<&'static str>;
+}
+
+/// A user's system as the steppers call it: its right-hand side as written.
+pub(crate) struct Plain<'a, S>(pub &'a S);
+
+impl<S: OdeSystem<N>, const N: usize> Rhs<N> for Plain<'_, S> {
+    #[inline(always)]
+    fn eval<A: MulAdd>(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
+        self.0.rhs(t, y)
+    }
+    fn name(&self, i: usize) -> Option<&'static str> {
+        self.0.component_name(i)
+    }
+}
+
 /// `component i` or `component i (name)`, for messages.
-pub(crate) fn component<S: OdeSystem<N>, const N: usize>(sys: &S, i: usize) -> String {
-    match sys.component_name(i) {
+pub(crate) fn component<S: Rhs<N>, const N: usize>(sys: &S, i: usize) -> String {
+    match sys.name(i) {
         Some(name) => format!("component {i} ({name})"),
         None => format!("component {i}"),
     }
@@ -97,46 +112,49 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
     options: &Options,
     events: &[Event<'_, N>],
 ) -> Result<Solution<N>> {
+    integrate_rhs(&Plain(sys), t_span, y0, options, events)
+}
+
+/// [`integrate`] for any [`Rhs`]: what [`simulate`](crate::simulate()) calls
+/// with a vessel.
+pub(crate) fn integrate_rhs<S: Rhs<N>, const N: usize>(
+    sys: &S,
+    t_span: (f64, f64),
+    y0: SVector<f64, N>,
+    options: &Options,
+    events: &[Event<'_, N>],
+) -> Result<Solution<N>> {
     let c: Checked<N> = options::check(options, t_span, y0.as_slice())?;
-    Ok(run(sys, &c, y0, options, events).into_solution(c.warnings))
+    let job = Run {
+        sys,
+        c: &c,
+        y0,
+        options,
+        events,
+    };
+    Ok(crate::mul_add::fastest(job).into_solution(c.warnings))
 }
 
-/// Runs the method of `options`, fused where the processor has FMA.
-fn run<S: OdeSystem<N>, const N: usize>(
-    sys: &S,
-    c: &Checked<N>,
+/// One run of the method of `options`, for [`fastest`](crate::mul_add::fastest).
+struct Run<'a, 'e, S, const N: usize> {
+    sys: &'a S,
+    c: &'a Checked<N>,
     y0: SVector<f64, N>,
-    options: &Options,
-    events: &[Event<'_, N>],
-) -> Finished<N> {
-    #[cfg(target_arch = "x86_64")]
-    if crate::mul_add::fused_available() {
-        // SAFETY: the processor has FMA, the one feature `run_fma` is compiled for.
-        return unsafe { run_fma(sys, c, y0, options, events) };
+    options: &'a Options,
+    events: &'a [Event<'e, N>],
+}
+
+impl<S: Rhs<N>, const N: usize> crate::mul_add::Job for Run<'_, '_, S, N> {
+    type Output = Finished<N>;
+    #[inline(always)]
+    fn run<A: MulAdd>(self) -> Finished<N> {
+        run_with::<A, S, N>(self.sys, self.c, self.y0, self.options, self.events)
     }
-    #[cfg(target_arch = "aarch64")]
-    return run_with::<crate::mul_add::Fused, S, N>(sys, c, y0, options, events);
-    #[allow(unreachable_code)]
-    run_with::<Separate, S, N>(sys, c, y0, options, events)
-}
-
-/// [`run_with`] compiled for FMA, so that [`Fused`](crate::mul_add::Fused)'s
-/// `mul_add` is one instruction.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "fma")]
-fn run_fma<S: OdeSystem<N>, const N: usize>(
-    sys: &S,
-    c: &Checked<N>,
-    y0: SVector<f64, N>,
-    options: &Options,
-    events: &[Event<'_, N>],
-) -> Finished<N> {
-    run_with::<crate::mul_add::Fused, S, N>(sys, c, y0, options, events)
 }
 
 /// Runs the method of `options` with `a b + c` evaluated by `A`.
 #[inline(always)]
-pub(crate) fn run_with<A: MulAdd, S: OdeSystem<N>, const N: usize>(
+pub(crate) fn run_with<A: MulAdd, S: Rhs<N>, const N: usize>(
     sys: &S,
     c: &Checked<N>,
     y0: SVector<f64, N>,
@@ -212,7 +230,7 @@ pub(crate) fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mul_add::Fused;
+    use crate::mul_add::{Fused, Separate};
     use crate::reference::{v1, w1_initial_state, W1_SPAN};
 
     fn w1_with<A: MulAdd>(options: &Options) -> Solution<6> {
@@ -221,9 +239,9 @@ mod tests {
     }
 
     #[test]
-    fn integrate_runs_fused_exactly_where_the_processor_has_fma() {
+    fn simulate_runs_fused_exactly_where_the_processor_has_fma() {
         for options in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {
-            let sol = integrate(&v1(), W1_SPAN, w1_initial_state(), &options, &[]).unwrap();
+            let sol = crate::simulate(&v1(), w1_initial_state(), W1_SPAN, &options, &[]).unwrap();
             let fused = w1_with::<Fused>(&options);
             let separate = w1_with::<Separate>(&options);
             let expected = if crate::mul_add::fused_available() {

@@ -7,8 +7,9 @@ use super::options::{Checked, Options};
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
-use super::{all_finite, component, first_non_finite, Finished, OdeSystem, REACHED_END};
-use crate::mul_add::{axpy, MulAdd, Separate};
+use super::{all_finite, component, first_non_finite, Finished, OdeSystem, Rhs, REACHED_END};
+use crate::lanes::StateVector;
+use crate::mul_add::{MulAdd, Separate};
 
 /// Steps closer than this fraction of `dt` to an output time land on it
 /// instead of leaving a sliver step.
@@ -17,7 +18,7 @@ const LANDING: f64 = 1e-9;
 /// Integrates with RK4 on the grid `t0 + k dt` (in the direction of
 /// integration), landing exactly on every output time and on `t_end`.
 #[inline(always)]
-pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
+pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
     sys: &S,
     c: &Checked<N>,
     y0: SVector<f64, N>,
@@ -36,7 +37,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
     };
     let interpolate = rec.needs_interpolant();
     let (mut t, mut y) = (c.t0, y0);
-    let mut f = sys.rhs_with::<A>(t, &y);
+    let mut f = sys.eval::<A>(t, &y);
     counts.rhs_evaluations += 1;
     let mut grid = Grid::new(c.t0, dt, d);
     // Index of the next output time.
@@ -63,14 +64,15 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
             next_out += 1;
         }
         let h = t_new - t;
-        let y_new = stages::<A, S, N>(sys, t, &y, &f, h, t_new).0;
+        let y_new = stages::<A, _>(|t, y| sys.eval::<A>(t, y), t, &y, &f, h, t_new).0;
         counts.rhs_evaluations += 3;
         counts.steps += 1;
         // A non-finite stage propagates into y_new; only then are the stages
         // evaluated again, to name the culprit (this keeps them out of the
         // loop's registers).
         if !all_finite(&y_new) {
-            let (y_bad, [_, k2, k3, k4]) = stages::<A, S, N>(sys, t, &y, &f, h, t_new);
+            let (y_bad, [_, k2, k3, k4]) =
+                stages::<A, _>(|t, y| sys.eval::<A>(t, y), t, &y, &f, h, t_new);
             let i = [k2, k3, k4]
                 .iter()
                 .find_map(first_non_finite)
@@ -90,7 +92,7 @@ pub(crate) fn run<A: MulAdd, S: OdeSystem<N>, const N: usize>(
         let is_last = (c.t_end - t_new) * d <= 0.0;
         let f_new = if interpolate || !is_last {
             counts.rhs_evaluations += 1;
-            sys.rhs_with::<A>(t_new, &y_new)
+            sys.eval::<A>(t_new, &y_new)
         } else {
             f
         };
@@ -166,27 +168,28 @@ impl Grid {
 }
 
 /// One classic RK4 step from `(t, y)` with `f = f(t, y)` already known, to
-/// `t_end = t + h`: the new state and the four stages.
+/// `t_end = t + h`: the new state and the four stages. Written over any
+/// [`StateVector`], so that a batch's lanes take exactly the scalar steps.
 #[inline(always)]
-fn stages<A: MulAdd, S: OdeSystem<N>, const N: usize>(
-    sys: &S,
+pub(crate) fn stages<A: MulAdd, V: StateVector>(
+    rhs: impl Fn(f64, &V) -> V,
     t: f64,
-    y: &SVector<f64, N>,
-    f: &SVector<f64, N>,
+    y: &V,
+    f: &V,
     h: f64,
     t_end: f64,
-) -> (SVector<f64, N>, [SVector<f64, N>; 4]) {
+) -> (V, [V; 4]) {
     let k1 = *f;
     let half = 0.5 * h;
     // The weighted sum b1 k1 + .. + b4 k4 is accumulated as the stages come,
     // so that only y, the sum and the latest stage stay live.
-    let k2 = sys.rhs_with::<A>(t + half, &axpy::<A, N>(half, &k1, y));
-    let sum = axpy::<A, N>(B[1], &k2, &(k1 * B[0]));
-    let k3 = sys.rhs_with::<A>(t + half, &axpy::<A, N>(half, &k2, y));
-    let sum = axpy::<A, N>(B[2], &k3, &sum);
-    let k4 = sys.rhs_with::<A>(t_end, &axpy::<A, N>(h, &k3, y));
-    let sum = axpy::<A, N>(B[3], &k4, &sum);
-    let y_new = axpy::<A, N>(h, &sum, y);
+    let k2 = rhs(t + half, &V::axpy::<A>(half, &k1, y));
+    let sum = V::axpy::<A>(B[1], &k2, &k1.scaled(B[0]));
+    let k3 = rhs(t + half, &V::axpy::<A>(half, &k2, y));
+    let sum = V::axpy::<A>(B[2], &k3, &sum);
+    let k4 = rhs(t_end, &V::axpy::<A>(h, &k3, y));
+    let sum = V::axpy::<A>(B[3], &k4, &sum);
+    let y_new = V::axpy::<A>(h, &sum, y);
     (y_new, [k1, k2, k3, k4])
 }
 
@@ -203,5 +206,5 @@ pub fn rk4_step<S: OdeSystem<N>, const N: usize>(
     f: &SVector<f64, N>,
     h: f64,
 ) -> SVector<f64, N> {
-    stages::<Separate, S, N>(sys, t, y, f, h, t + h).0
+    stages::<Separate, _>(|t, y| sys.rhs(t, y), t, y, f, h, t + h).0
 }

@@ -111,6 +111,27 @@ impl<T: Real> Coefficients<T> {
     }
 }
 
+impl<T: Real> Coefficients<T> {
+    /// The state derivative `(B(phi) nu, M^-1 (tau - C(nu) nu))` of the
+    /// state `y = (x, y, phi, u, v, r)` for the total force `tau`: the one
+    /// right-hand side of a vessel, alone or in a batch's lanes.
+    #[inline(always)]
+    pub(crate) fn derivative<A: MulAdd>(&self, y: &[T; 6], tau: [T; 3]) -> [T; 6] {
+        let nu = [y[3], y[4], y[5]];
+        let (s, c) = y[2].sin_cos::<A>();
+        let (xdot, ydot) = rotate::<A, T>(s, c, nu[0], nu[1]);
+        let nudot = self.acceleration::<A>(nu, tau);
+        [xdot, ydot, nu[2], nudot[0], nudot[1], nudot[2]]
+    }
+}
+
+/// `(c x - s y, s x + c y)`: the planar part of `B(phi) (x, y, .)` given
+/// `s = sin phi`, `c = cos phi`.
+#[inline(always)]
+fn rotate<A: MulAdd, T: Real>(s: T, c: T, x: T, y: T) -> (T, T) {
+    (c.mul_add::<A>(x, -(s * y)), s.mul_add::<A>(x, c * y))
+}
+
 /// `(-r p_y, r p_x, u p_y - v p_x)` with `p = K nu`, given rows 0 and 1 of
 /// `K`: the Coriolis term of the kinetic energy `1/2 nu^T K nu` in body axes.
 #[inline(always)]

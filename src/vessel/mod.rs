@@ -22,7 +22,7 @@ use crate::added_mass::{min_eigenvalue, AddedMass};
 use crate::body::RigidBody;
 use crate::error::{all_finite, Error, Result};
 use crate::forces::{Force, ForceModel};
-use crate::frame::{body_to_inertial, kinematics, kinematics_with, rotation};
+use crate::frame::{body_to_inertial, kinematics, rotation};
 use crate::mul_add::{MulAdd, Separate};
 use crate::state::State;
 pub(crate) use coefficients::Coefficients;
@@ -187,17 +187,42 @@ impl Vessel {
     #[inline(always)]
     #[must_use]
     pub fn generalized_force(&self, t: f64, state: &State) -> Vector3<f64> {
-        self.generalized_force_with::<Separate>(t, state)
+        Vector3::from(self.tau::<Separate>(t, state))
     }
 
-    /// [`Vessel::generalized_force`] with `a b + c` evaluated by `A`.
+    /// The body accelerations `nudot = M^-1 (tau - C(nu) nu)` (m/s^2, rad/s^2).
     #[inline(always)]
-    fn generalized_force_with<A: MulAdd>(&self, t: f64, state: &State) -> Vector3<f64> {
-        let tau = Vector3::from(self.coef.tau::<A>([state[3], state[4], state[5]]));
+    #[must_use]
+    pub fn body_acceleration(&self, t: f64, state: &State) -> Vector3<f64> {
+        let d = self.rhs::<Separate>(t, state);
+        Vector3::new(d[3], d[4], d[5])
+    }
+
+    /// The time derivative of the state `(x, y, phi, u, v, r)`, body form:
+    /// `(B(phi) nu, M^-1 (tau - C(nu) nu))`. Allocation-free.
+    #[inline(always)]
+    #[must_use]
+    pub fn derivative(&self, t: f64, state: &State) -> State {
+        self.rhs::<Separate>(t, state)
+    }
+
+    /// The one right-hand side, with `a b + c` evaluated by `A`: the
+    /// derivative of the built-ins' coefficients for the total force.
+    #[inline(always)]
+    fn rhs<A: MulAdd>(&self, t: f64, state: &State) -> State {
+        let y = [state[0], state[1], state[2], state[3], state[4], state[5]];
+        State::from(self.coef.derivative::<A>(&y, self.tau::<A>(t, state)))
+    }
+
+    /// `tau`, with `a b + c` evaluated by `A` in the built-ins.
+    #[inline(always)]
+    fn tau<A: MulAdd>(&self, t: f64, state: &State) -> [f64; 3] {
+        let tau = self.coef.tau::<A>([state[3], state[4], state[5]]);
         if self.others.is_empty() {
             tau
         } else {
-            tau + self.other_forces(t, *state)
+            let o = self.other_forces(t, *state);
+            [tau[0] + o.x, tau[1] + o.y, tau[2] + o.z]
         }
     }
 
@@ -207,39 +232,6 @@ impl Vessel {
         self.others
             .iter()
             .fold(Vector3::zeros(), |acc, f| acc + f.force(t, &state))
-    }
-
-    /// The body accelerations `nudot = M^-1 (tau - C(nu) nu)` (m/s^2, rad/s^2).
-    #[inline(always)]
-    #[must_use]
-    pub fn body_acceleration(&self, t: f64, state: &State) -> Vector3<f64> {
-        self.body_acceleration_with::<Separate>(t, state)
-    }
-
-    /// [`Vessel::body_acceleration`] with `a b + c` evaluated by `A`.
-    #[inline(always)]
-    fn body_acceleration_with<A: MulAdd>(&self, t: f64, state: &State) -> Vector3<f64> {
-        let tau = self.generalized_force_with::<A>(t, state);
-        let nu = [state[3], state[4], state[5]];
-        Vector3::from(self.coef.acceleration::<A>(nu, [tau.x, tau.y, tau.z]))
-    }
-
-    /// The time derivative of the state `(x, y, phi, u, v, r)`, body form:
-    /// `(B(phi) nu, M^-1 (tau - C(nu) nu))`. Allocation-free.
-    #[inline(always)]
-    #[must_use]
-    pub fn derivative(&self, t: f64, state: &State) -> State {
-        self.derivative_with::<Separate>(t, state)
-    }
-
-    /// [`Vessel::derivative`] with `a b + c` evaluated by `A`: what the
-    /// integrators call (see [`mul_add`](crate::mul_add)).
-    #[inline(always)]
-    fn derivative_with<A: MulAdd>(&self, t: f64, state: &State) -> State {
-        let nu = Vector3::new(state[3], state[4], state[5]);
-        let qdot = kinematics_with::<A>(state[2], &nu);
-        let nudot = self.body_acceleration_with::<A>(t, state);
-        State::from([qdot.x, qdot.y, qdot.z, nudot.x, nudot.y, nudot.z])
     }
 
     /// The inertial accelerations `qddot = (xddot, yddot, phiddot)` from
@@ -354,12 +346,20 @@ impl crate::integrate::OdeSystem<6> for Vessel {
         self.derivative(t, y)
     }
 
+    fn component_name(&self, i: usize) -> Option<&'static str> {
+        crate::state::STATE_NAMES.get(i).copied()
+    }
+}
+
+/// What [`simulate`](crate::simulate()) and the batches integrate: the same
+/// right-hand side, fused where the processor has FMA.
+impl crate::integrate::Rhs<6> for Vessel {
     #[inline(always)]
-    fn rhs_with<A: MulAdd>(&self, t: f64, y: &State) -> State {
-        self.derivative_with::<A>(t, y)
+    fn eval<A: MulAdd>(&self, t: f64, y: &State) -> State {
+        self.rhs::<A>(t, y)
     }
 
-    fn component_name(&self, i: usize) -> Option<&'static str> {
+    fn name(&self, i: usize) -> Option<&'static str> {
         crate::state::STATE_NAMES.get(i).copied()
     }
 }

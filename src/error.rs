@@ -183,7 +183,7 @@ pub(crate) fn radians(field: &str, rad: Option<f64>, deg: Option<f64>) -> Result
 }
 
 /// Checks every entry of a slice with [`finite`], naming the entry as `field[i]`.
-pub(crate) fn all_finite(field: &str, values: &[f64]) -> Result<()> {
+pub(crate) fn finite_entries(field: &str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
         None => Ok(()),
         Some(i) => finite(&format!("{field}[{i}]"), values[i]).map(|_| ()),
@@ -203,7 +203,7 @@ mod tests {
         assert_eq!(positive("mass", 2.0), Ok(2.0));
         assert!(non_negative("k", -1e-300).is_err());
         assert_eq!(non_negative("k", 0.0), Ok(0.0));
-        let e = all_finite("state", &[0.0, f64::NEG_INFINITY]).unwrap_err();
+        let e = finite_entries("state", &[0.0, f64::NEG_INFINITY]).unwrap_err();
         assert!(e.to_string().contains("state[1]"), "{e}");
     }
 }

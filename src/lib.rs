@@ -39,10 +39,14 @@
 //! * [`vessel`]: the equations of motion, both forms, and the invariants.
 //! * [`integrate`](mod@integrate): RK4 and Dormand-Prince for any system, with dense output
 //!   and events; [`simulate`](fn@simulate) runs a vessel through them.
-//! * [`mul_add`]: how the hot paths evaluate `a b + c` (fused where the
-//!   processor has FMA, checked at run time).
+//! * [`state`]: the state `(x, y, phi, u, v, r)` and its component names.
 //! * [`batch`]: many trajectories in parallel; [`scenario`]: TOML scenario
 //!   files; [`reference`](mod@reference): the reference vessel V1 and workload W1.
+//!
+//! The integrators use fused multiply-add where the processor has it
+//! (checked at run time; no `target-cpu=native` needed): on one machine
+//! every run is reproducible bit for bit, and a processor without FMA
+//! rounds `a b + c` twice, so its results differ in the last bits.
 //!
 //! ## Example
 //! ```

@@ -139,7 +139,7 @@ impl Batch<'_> {
         self.t_span.check_len("t_span", n)?;
         self.options.check_len("options", n)?;
         for (i, s) in self.states0.iter().enumerate() {
-            crate::error::all_finite(&format!("states0[{i}]"), s.as_slice())?;
+            crate::error::finite_entries(&format!("states0[{i}]"), s.as_slice())?;
         }
         let each = matches!(self.options, PerTrajectory::Each(_))
             || matches!(self.t_span, PerTrajectory::Each(_));
@@ -180,9 +180,29 @@ impl Batch<'_> {
     }
 }
 
-/// What one trajectory gives: its kept states, the time reached, its status,
-/// message and counters.
-type Part = (Vec<State>, f64, Status, String, Counts);
+/// What one trajectory gives.
+struct Part {
+    /// Its kept states (the last one, or all on the shared grid).
+    states: Vec<State>,
+    /// The time reached (s).
+    t_final: f64,
+    status: Status,
+    message: String,
+    counts: Counts,
+}
+
+impl Part {
+    /// A trajectory that did not run past `y0` at `t`.
+    fn stopped(y0: State, t: f64, status: Status, message: String) -> Self {
+        Self {
+            states: vec![y0],
+            t_final: t,
+            status,
+            message,
+            counts: Counts::default(),
+        }
+    }
+}
 
 /// The checked shared options when the batch's trajectories may run in lanes:
 /// final states only, one span and one RK4 step for all, no output times.
@@ -219,7 +239,13 @@ fn run_in_lanes(
     Some(
         states[..ids.len()]
             .iter()
-            .map(|&s| (vec![s], t, Status::Success, REACHED_END.to_string(), counts))
+            .map(|&s| Part {
+                states: vec![s],
+                t_final: t,
+                status: Status::Success,
+                message: REACHED_END.to_string(),
+                counts,
+            })
             .collect(),
     )
 }
@@ -234,13 +260,7 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
     let run_one = |i: usize| -> Part {
         let y0 = batch.states0[i];
         if control.cancel.load(Ordering::Relaxed) {
-            return (
-                vec![y0],
-                f64::NAN,
-                Status::Cancelled,
-                "cancelled".into(),
-                Counts::default(),
-            );
+            return Part::stopped(y0, f64::NAN, Status::Cancelled, "cancelled".into());
         }
         let span = *batch.t_span.get(i);
         let outcome = catch_unwind(AssertUnwindSafe(|| {
@@ -263,27 +283,26 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
                     Keep::Full => sol.y,
                     Keep::Final => sol.y.last().copied().into_iter().collect(),
                 };
-                (states, t_final, sol.status, sol.message, sol.counts)
+                Part {
+                    states,
+                    t_final,
+                    status: sol.status,
+                    message: sol.message,
+                    counts: sol.counts,
+                }
             }
-            Ok(Err(e)) => (
-                vec![y0],
-                span.0,
-                Status::Unstable,
-                e.to_string(),
-                Counts::default(),
-            ),
+            Ok(Err(e)) => Part::stopped(y0, span.0, Status::Unstable, e.to_string()),
             Err(panic) => {
                 let what = panic
                     .downcast_ref::<&str>()
                     .map(ToString::to_string)
                     .or_else(|| panic.downcast_ref::<String>().cloned())
                     .unwrap_or_else(|| "a panic".into());
-                (
-                    vec![y0],
+                Part::stopped(
+                    y0,
                     span.0,
                     Status::Panicked,
                     format!("a force panicked: {what}"),
-                    Counts::default(),
                 )
             }
         }
@@ -332,15 +351,15 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
         message: Vec::with_capacity(n),
         counts: Vec::with_capacity(n),
     };
-    for (mut states, t_final, status, message, counts) in parts {
+    for mut part in parts {
         if batch.keep == Keep::Full {
-            states.resize(n_times, State::repeat(f64::NAN));
+            part.states.resize(n_times, State::repeat(f64::NAN));
         }
-        out.states.extend(states);
-        out.t_final.push(t_final);
-        out.status.push(status);
-        out.message.push(message);
-        out.counts.push(counts);
+        out.states.extend(part.states);
+        out.t_final.push(part.t_final);
+        out.status.push(part.status);
+        out.message.push(part.message);
+        out.counts.push(part.counts);
     }
     Ok(out)
 }

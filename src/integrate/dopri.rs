@@ -77,6 +77,73 @@ fn initial_step<A: MulAdd, S: Rhs<N>, const N: usize>(
     (100.0 * h.abs()).min(h1).min(h_max) * c.direction
 }
 
+/// `DOPRI5`'s stiffness test: `h lambda = h |k7 - k6| / |y1 - y_sti|`, an
+/// estimate of `h` times the dominant eigenvalue, is checked every
+/// `interval` accepted steps and, while a suspicion lasts, at every step;
+/// the problem is stiff at the 15th check in a row above 3.25, and six
+/// checks below it clear the suspicion.
+struct Stiffness {
+    interval: usize,
+    /// Accepted steps until the next periodic check (`accepted % interval
+    /// == 0`, counted down rather than divided).
+    until_check: usize,
+    /// Checks above 3.25 since the suspicion began (`IASTI` in `DOPRI5`).
+    stiff_checks: usize,
+    /// Checks below it since the last one above (`NONSTI`).
+    calm_checks: usize,
+}
+
+impl Stiffness {
+    fn new(interval: usize) -> Self {
+        Self {
+            interval,
+            until_check: interval,
+            stiff_checks: 0,
+            calm_checks: 0,
+        }
+    }
+
+    /// After an accepted step of size `h` with stages `k7`, `k6`, solution
+    /// `y1` and sixth-stage state `y_sti`: whether this check is the 15th
+    /// in a row above 3.25 (true once per suspicion).
+    #[inline(always)]
+    fn is_stiff_after<const N: usize>(
+        &mut self,
+        h: f64,
+        k7: &SVector<f64, N>,
+        k6: &SVector<f64, N>,
+        y1: &SVector<f64, N>,
+        y_sti: &SVector<f64, N>,
+    ) -> bool {
+        self.until_check -= 1;
+        let periodic = self.until_check == 0;
+        if periodic {
+            self.until_check = self.interval;
+        }
+        if !periodic && self.stiff_checks == 0 {
+            return false;
+        }
+        let num = (k7 - k6).norm_squared();
+        let den = (y1 - y_sti).norm_squared();
+        let h_lambda = if den > 0.0 {
+            h * (num / den).sqrt()
+        } else {
+            0.0
+        };
+        if h_lambda.abs() > 3.25 {
+            self.calm_checks = 0;
+            self.stiff_checks += 1;
+            self.stiff_checks == 15
+        } else {
+            self.calm_checks += 1;
+            if self.calm_checks == 6 {
+                self.stiff_checks = 0;
+            }
+            false
+        }
+    }
+}
+
 /// Integrates with Dormand-Prince 5(4).
 #[inline(always)]
 pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
@@ -86,8 +153,6 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
     options: &Options,
     events: &[Event<'_, N>],
 ) -> Finished<N> {
-    let stiffness_interval = options.stiffness_check_interval;
-    let mut until_stiffness_check = stiffness_interval;
     let stop_on_stiffness = options.stop_on_stiffness;
     let d = c.direction;
     let span = (c.t_end - c.t0).abs();
@@ -122,7 +187,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
     let mut last = false;
     // Consecutive rejections for a non-finite result, and where.
     let mut non_finite: Option<(f64, usize)> = None;
-    let (mut iasti, mut nonsti) = (0usize, 0usize);
+    let mut stiffness = Stiffness::new(options.stiffness_check_interval);
     let mut stiffness_detected_at = None;
     let mut status = Status::Success;
     let mut message = String::from(REACHED_END);
@@ -205,35 +270,13 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
             fac_old = err.max(1e-4);
             fac_old_beta = fac_old.powf(BETA);
             counts.accepted += 1;
-            // `accepted % interval == 0`, counted down rather than divided.
-            until_stiffness_check -= 1;
-            let periodic = until_stiffness_check == 0;
-            if periodic {
-                until_stiffness_check = stiffness_interval;
-            }
-            if periodic || iasti > 0 {
-                let stnum = (k[6] - k[5]).norm_squared();
-                let stden = (y1 - ysti).norm_squared();
-                let hlamb = if stden > 0.0 {
-                    h * (stnum / stden).sqrt()
-                } else {
-                    0.0
-                };
-                if hlamb.abs() > 3.25 {
-                    nonsti = 0;
-                    iasti += 1;
-                    if iasti == 15 && stiffness_detected_at.is_none() {
-                        stiffness_detected_at = Some(t);
-                        if stop_on_stiffness {
-                            status = Status::Stiff;
-                            message = format!("the problem seems to become stiff at t = {t}");
-                        }
-                    }
-                } else {
-                    nonsti += 1;
-                    if nonsti == 6 {
-                        iasti = 0;
-                    }
+            if stiffness.is_stiff_after(h, &k[6], &k[5], &y1, &ysti)
+                && stiffness_detected_at.is_none()
+            {
+                stiffness_detected_at = Some(t);
+                if stop_on_stiffness {
+                    status = Status::Stiff;
+                    message = format!("the problem seems to become stiff at t = {t}");
                 }
             }
             let seg = interpolate.then(|| Segment::dormand_prince(t, h, &y, &y1, &k));

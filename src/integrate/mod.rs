@@ -220,7 +220,9 @@ pub(crate) fn first_non_finite<const N: usize>(v: &SVector<f64, N>) -> Option<us
     v.iter().position(|x| !x.is_finite())
 }
 
-/// Whether every component is finite, without a branch per component:
+/// Whether every component of a state is finite (a bool, for the hot loop;
+/// [`crate::error::finite_entries`] is the input check that names the
+/// culprit), without a branch per component:
 /// `0 x` is 0 for a finite `x` and NaN for an infinite or NaN one.
 #[inline(always)]
 pub(crate) fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {

@@ -177,7 +177,7 @@ pub(crate) fn check<const N: usize>(
     if !t_end.is_finite() {
         return Err(invalid("t_span[1]", t_end, "must be finite"));
     }
-    crate::error::all_finite("state0", y0)?;
+    crate::error::finite_entries("state0", y0)?;
     let direction = if t_end >= t0 { 1.0 } else { -1.0 };
     let span = (t_end - t0).abs();
     let mut warnings = Vec::new();

@@ -98,10 +98,9 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
         self.y.push(y);
     }
 
-    /// Records a step's end when every step is output (or keeps it as the
-    /// last point when steps are not kept).
-    /// (When steps are not kept, the stepper hands its last state to
-    /// [`Recorder::finish`] instead.)
+    /// Records a step's end when every step is output. (When steps are not
+    /// kept, the stepper hands its last state to [`Recorder::finish`]
+    /// instead.)
     #[inline(always)]
     fn step_end(&mut self, t: f64, y: SVector<f64, N>) {
         if self.keep_steps {
@@ -111,11 +110,11 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
 
     /// Records an accepted step ending at `(t_new, y_new)`. `seg` is its
     /// continuous extension, present when [`Recorder::needs_interpolant`].
-    #[inline(always)]
     ///
     /// The state comes by value, as does the one [`Recorder::finish`] takes:
     /// a stepper that lent a reference to its state to a function not inlined
     /// would have that state kept in memory through the whole loop.
+    #[inline(always)]
     pub fn step(
         &mut self,
         t_new: f64,

@@ -54,7 +54,7 @@ pub fn vector<const N: usize>(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<SV
             format!("expected shape ({N},), got {}", shape_str(&shape)),
         ));
     }
-    crate::error::all_finite(name, &v)?;
+    crate::error::finite_entries(name, &v)?;
     Ok(SVector::from_column_slice(&v))
 }
 
@@ -89,7 +89,7 @@ pub fn floats(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
             format!("expected a 1-D array, got shape {}", shape_str(&shape)),
         ));
     }
-    crate::error::all_finite(name, &v)?;
+    crate::error::finite_entries(name, &v)?;
     Ok(v)
 }
 

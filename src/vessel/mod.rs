@@ -20,7 +20,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::added_mass::{min_eigenvalue, AddedMass};
 use crate::body::RigidBody;
-use crate::error::{all_finite, Error, Result};
+use crate::error::{finite_entries, Error, Result};
 use crate::forces::{Force, ForceModel};
 use crate::frame::{body_to_inertial, kinematics, rotation};
 use crate::mul_add::{MulAdd, Separate};
@@ -336,7 +336,7 @@ impl Vessel {
     /// # Errors
     /// [`Error::InvalidParameter`] naming `state[i]`.
     pub fn check_state(state: &State) -> Result<()> {
-        all_finite("state", state.as_slice())
+        finite_entries("state", state.as_slice())
     }
 }
 

@@ -8,7 +8,7 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 
-use hydrobody::batch::{simulate_batch, Batch, Control, Keep, PerTrajectory};
+use hydrobody::batch::{simulate_batch, Batch, Control, Keep};
 use hydrobody::integrate::{dopri5_step, rk4_step, Options};
 use hydrobody::reference::{v1, w1_initial_state, w2_spread, W1_SPAN};
 use hydrobody::{simulate, State};
@@ -49,13 +49,7 @@ fn w1(c: &mut Criterion) {
 fn w2(c: &mut Criterion) {
     let (vessels, states) = w2_spread(10_000);
     let opts = Options::rk4(0.05);
-    let batch = Batch {
-        vessels: PerTrajectory::Each(&vessels),
-        states0: &states,
-        t_span: PerTrajectory::Shared(&(0.0, 100.0)),
-        options: PerTrajectory::Shared(&opts),
-        keep: Keep::Final,
-    };
+    let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &opts, Keep::Final);
     let mut g = c.benchmark_group("W2");
     g.sample_size(10);
     for threads in [1, 2] {

@@ -7,7 +7,7 @@
 //! (threads, runs). The parameters are spread by `reference::w2_spread` (a
 //! fixed low-discrepancy sequence, not W2's numpy draws). Prints the mean
 //! final surge and the best time of the runs.
-use hydrobody::batch::{simulate_batch, Batch, Control, Keep, PerTrajectory};
+use hydrobody::batch::{simulate_batch, Batch, Control, Keep};
 use hydrobody::reference::w2_spread;
 use hydrobody::Options;
 
@@ -18,13 +18,7 @@ fn main() -> Result<(), hydrobody::Error> {
     let n = 10_000;
     let (vessels, states) = w2_spread(n);
     let options = Options::rk4(0.05);
-    let batch = Batch {
-        vessels: PerTrajectory::Each(&vessels),
-        states0: &states,
-        t_span: PerTrajectory::Shared(&(0.0, 100.0)),
-        options: PerTrajectory::Shared(&options),
-        keep: Keep::Final,
-    };
+    let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &options, Keep::Final);
     let control = Control {
         threads: Some(threads),
         ..Control::default()

@@ -112,7 +112,7 @@ impl AddedMass {
     /// [`Error::NotSymmetric`] naming both entries, plus the errors of [`AddedMass::new`].
     pub fn from_matrix(m: &Matrix3<f64>) -> Result<Self> {
         let names = |i: usize, j: usize| format!("m[{i}][{j}]");
-        Self::symmetrised(m, "added mass", names)
+        Self::symmetrised(m, 1.0, "added mass", names)
     }
 
     /// From hydrodynamic derivatives: `M_A = -[derivatives]` (see
@@ -133,7 +133,7 @@ impl AddedMass {
             d.x_udot, d.x_vdot, d.x_rdot, d.y_udot, d.y_vdot, d.y_rdot, d.n_udot, d.n_vdot,
             d.n_rdot,
         );
-        Self::symmetrised(&m, "added mass from derivatives", |i, j| {
+        Self::symmetrised(&m, -1.0, "added mass from derivatives", |i, j| {
             NAMES[i][j].to_string()
         })
     }
@@ -267,14 +267,18 @@ impl AddedMass {
         self.m[(2, 2)]
     }
 
+    /// `m` made symmetric; errors name the entries as `names` gives them,
+    /// with their values as the user wrote them (`shown` times `m`'s: the
+    /// derivatives are `-M_A`).
     fn symmetrised(
         m: &Matrix3<f64>,
+        shown: f64,
         matrix: &'static str,
         names: impl Fn(usize, usize) -> String,
     ) -> Result<Self> {
         for i in 0..3 {
             for j in 0..3 {
-                finite(&names(i, j), m[(i, j)])?;
+                finite(&names(i, j), shown * m[(i, j)])?;
             }
         }
         let tol = ROUNDING * m.amax();
@@ -284,9 +288,9 @@ impl AddedMass {
                 return Err(Error::NotSymmetric {
                     matrix,
                     upper: names(i, j),
-                    upper_value: m[(i, j)],
+                    upper_value: shown * m[(i, j)],
                     lower: names(j, i),
-                    lower_value: m[(j, i)],
+                    lower_value: shown * m[(j, i)],
                 });
             }
         }
@@ -481,7 +485,8 @@ mod tests {
         let e = AddedMass::from_derivatives(&d).unwrap_err();
         let msg = e.to_string();
         assert!(
-            msg.contains("Y_rdot = 0.5") && msg.contains("N_vdot = 0.4"),
+            // The values as the user wrote them, signs included.
+            msg.contains("Y_rdot = -0.5") && msg.contains("N_vdot = -0.4"),
             "{msg}"
         );
         let m = Matrix3::new(1.0, 0.2, 0.0, 0.1, 1.0, 0.0, 0.0, 0.0, 1.0);

@@ -87,13 +87,7 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
         ..Options::rk4(0.05)
     };
     for opts in [Options::rk4(0.05), few_steps] {
-        let batch = Batch {
-            vessels: PerTrajectory::Each(&vessels),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&(0.0, 100.0)),
-            options: PerTrajectory::Shared(&opts),
-            keep: Keep::Final,
-        };
+        let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &opts, Keep::Final);
         let res = run(&batch, 2);
         for i in 0..states.len() {
             let solo = simulate(&vessels[i], states[i], (0.0, 100.0), &opts, &[]).unwrap();
@@ -138,13 +132,7 @@ fn a_failing_trajectory_leaves_the_others_untouched() {
         Vector3::zeros()
     }));
     let opts = Options::rk4(0.05);
-    let batch = Batch {
-        vessels: PerTrajectory::Each(&vessels),
-        states0: &states,
-        t_span: PerTrajectory::Shared(&(0.0, 100.0)),
-        options: PerTrajectory::Shared(&opts),
-        keep: Keep::Full,
-    };
+    let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &opts, Keep::Full);
     let res = run(&batch, 2);
     assert_eq!(res.status[3], Status::Unstable);
     assert_eq!(res.status[5], Status::Panicked);

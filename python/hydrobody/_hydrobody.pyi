@@ -328,7 +328,7 @@ def simulate(
     dt: float | None = None,
     rtol: float = 1e-6,
     atol: float | _ArrayLike | None = None,
-    max_step: float = ...,
+    max_step: float | None = None,
     first_step: float | None = None,
     max_steps: int | None = None,
     events: _EventFn | Sequence[_EventFn] | None = None,
@@ -403,7 +403,7 @@ def simulate_batch(
     dt: float | None = None,
     rtol: float = 1e-6,
     atol: float | _ArrayLike | None = None,
-    max_step: float = ...,
+    max_step: float | None = None,
     first_step: float | None = None,
     max_steps: int | None = None,
 ) -> BatchResult: ...

@@ -133,6 +133,17 @@ def format_summary(scenario: Scenario, run: Trajectory) -> str:
     return "\n".join(lines)
 
 
+def check_outputs(out: Path | None, plot: Path | None) -> None:
+    """Refuses output files that could not be written, before any work."""
+    if out is not None and out.suffix.lower() not in (".csv", ".npz"):
+        raise ValueError(f"--out {out}: expected a .csv or .npz file name")
+    if plot is not None and plot.suffix.lower() != ".png":
+        raise ValueError(f"--plot {plot}: expected a .png file name")
+    for path in (out, plot):
+        if path is not None and not path.parent.is_dir():
+            raise ValueError(f"{path}: the folder {path.parent} does not exist")
+
+
 def write_output(path: Path, run: Trajectory) -> None:
     """Writes the trajectory as CSV or NPZ, chosen by the file's suffix."""
     suffix = path.suffix.lower()
@@ -154,6 +165,7 @@ def main(argv: list[str] | None = None) -> int:
         sys.stdout.write(Scenario.default_text())
         return 0
     try:
+        check_outputs(args.out, args.plot)
         scenario = _load(args.scenario)
     except (OSError, ValueError) as e:
         print(f"hydrobody: error: {e}", file=sys.stderr)

@@ -12,7 +12,7 @@
 //! many steps) is run again one trajectory at a time, which reports each
 //! failure as a single run does.
 
-use crate::integrate::{rk4_stages, Checked, Counts, Grid};
+use crate::integrate::{rk4_stages, Checked, Counts, Grid, StageRhs};
 use crate::lanes::Lanes;
 use crate::mul_add::{Job, MulAdd};
 use crate::state::State;
@@ -49,6 +49,14 @@ impl Job for Group<'_> {
     }
 }
 
+/// The vessels' right-hand side over lanes: the scalar one, lane by lane.
+impl StageRhs<Y> for Coefficients<Lanes<LANES>> {
+    #[inline(always)]
+    fn at<A: MulAdd>(&self, _t: f64, y: &Y) -> Y {
+        self.derivative::<A>(y, self.tau::<A>([y[3], y[4], y[5]]))
+    }
+}
+
 /// The loop of the scalar RK4 integrator for a run with no output times and
 /// no events, over lanes: its steps are the scalar steps
 /// ([`rk4::stages`](crate::integrate::rk4_stages)) of the vessel's
@@ -59,12 +67,11 @@ fn rk4_final_with<A: MulAdd>(
     y0: &[State; LANES],
     c: &Checked<6>,
 ) -> Option<([State; LANES], f64, Counts)> {
-    let rhs = |_t: f64, y: &Y| coef.derivative::<A>(y, coef.tau::<A>([y[3], y[4], y[5]]));
     let d = c.direction;
     let mut grid = Grid::new(c.t0, c.dt, d);
     let mut t = c.t0;
     let mut y: Y = std::array::from_fn(|i| Lanes::from_fn(|l| y0[l][i]));
-    let mut f = rhs(t, &y);
+    let mut f = coef.at::<A>(t, &y);
     let mut counts = Counts {
         rhs_evaluations: 1,
         ..Counts::default()
@@ -74,7 +81,7 @@ fn rk4_final_with<A: MulAdd>(
             return None;
         }
         let t_new = grid.next(c.t_end);
-        let y_new = rk4_stages::<A, Y>(rhs, t, &y, &f, t_new - t, t_new).0;
+        let y_new = rk4_stages::<A, Y>(coef, t, &y, &f, t_new - t, t_new).0;
         counts.rhs_evaluations += 3;
         counts.steps += 1;
         if !y_new.iter().all(|x| x.0.iter().all(|v| v.is_finite())) {
@@ -83,7 +90,7 @@ fn rk4_final_with<A: MulAdd>(
         counts.accepted += 1;
         if (c.t_end - t_new) * d > 0.0 {
             counts.rhs_evaluations += 1;
-            f = rhs(t_new, &y_new);
+            f = coef.at::<A>(t_new, &y_new);
         }
         (t, y) = (t_new, y_new);
     }
@@ -94,7 +101,7 @@ fn rk4_final_with<A: MulAdd>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::integrate::{check, run_with, Options};
+    use crate::integrate::{check, Options, Run};
     use crate::mul_add::{Fused, Separate};
 
     /// Each lane against the scalar integrator with the same arithmetic,
@@ -109,7 +116,14 @@ mod tests {
         let (finals, t, counts) =
             rk4_final_with::<A>(&Coefficients::gather(each), &y0, &c).unwrap();
         for l in 0..LANES {
-            let solo = run_with::<A, _, 6>(&vessels[l], &c, y0[l], &options, &[]);
+            let run = Run {
+                sys: &vessels[l],
+                c: &c,
+                y0: y0[l],
+                options: &options,
+                events: &[],
+            };
+            let solo = run.run::<A>();
             assert_eq!(finals[l], *solo.parts.y.last().unwrap(), "lane {l}");
             assert_eq!(t, *solo.parts.t.last().unwrap());
             assert_eq!(counts, solo.counts);

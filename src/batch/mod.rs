@@ -32,6 +32,14 @@ use crate::vessel::Coefficients;
 use crate::Vessel;
 use lanes::LANES;
 
+/// The most threads a batch may ask for: far more than any machine's cores,
+/// and few enough that starting them costs no noticeable time.
+pub const MAX_THREADS: usize = 256;
+
+/// The most states a batch keeps with [`Keep::Full`] (trajectories times
+/// output times): 50 million, about 2.4 GB.
+pub const MAX_BATCH_STATES: usize = 50_000_000;
+
 /// One value shared by every trajectory, or one per trajectory.
 #[derive(Debug)]
 pub enum PerTrajectory<'a, T> {
@@ -118,7 +126,7 @@ pub struct BatchResult {
 /// trajectories (for progress displays) and a cancellation flag.
 #[derive(Debug, Default)]
 pub struct Control {
-    /// Threads to use; `None` for all cores (rayon's default).
+    /// Threads to use, in `[1, MAX_THREADS]`; `None` for all cores (rayon's default).
     pub threads: Option<usize>,
     /// Incremented each time a trajectory finishes.
     pub finished: AtomicUsize,
@@ -127,7 +135,26 @@ pub struct Control {
     pub cancel: AtomicBool,
 }
 
-impl Batch<'_> {
+impl<'a> Batch<'a> {
+    /// One vessel per initial state, with a shared span and shared options:
+    /// the common sweep.
+    #[must_use]
+    pub fn each(
+        vessels: &'a [Vessel],
+        states0: &'a [State],
+        t_span: &'a (f64, f64),
+        options: &'a Options,
+        keep: Keep,
+    ) -> Self {
+        Self {
+            vessels: PerTrajectory::Each(vessels),
+            states0,
+            t_span: PerTrajectory::Shared(t_span),
+            options: PerTrajectory::Shared(options),
+            keep,
+        }
+    }
+
     /// Checks every input before any work: lengths, finite initial states,
     /// options against their spans, and a shared grid for [`Keep::Full`].
     ///
@@ -155,6 +182,14 @@ impl Batch<'_> {
         if self.keep == Keep::Final || n == 0 {
             return Ok(None);
         }
+        let too_many = |n_times: usize| Error::InvalidArgument {
+            field: "keep".into(),
+            reason: format!(
+                "\"full\" would keep {n} trajectories x {n_times} output times, more than \
+                 {MAX_BATCH_STATES} states (hydrobody::batch::MAX_BATCH_STATES); keep final \
+                 states, or split the batch"
+            ),
+        };
         let grid_error = || Error::InvalidArgument {
             field: "keep".into(),
             reason: "full trajectories need the same output times for all: a shared t_eval, \
@@ -167,6 +202,9 @@ impl Batch<'_> {
             return Err(grid_error());
         };
         if let Some(te) = &opts.t_eval {
+            if n.saturating_mul(te.len()) > MAX_BATCH_STATES {
+                return Err(too_many(te.len()));
+            }
             return Ok(Some(te.clone()));
         }
         if opts.method != crate::integrate::Method::Rk4 {
@@ -174,6 +212,10 @@ impl Batch<'_> {
         }
         // The RK4 grid: a run of a trivial system gives exactly its times.
         let zero = |_t: f64, _y: &nalgebra::SVector<f64, 1>| nalgebra::SVector::<f64, 1>::zeros();
+        let steps = ((span.1 - span.0).abs() / opts.dt.unwrap_or(f64::NAN)).ceil();
+        if !(steps + 1.0 <= (MAX_BATCH_STATES / n) as f64) {
+            return Err(too_many(steps as usize + 1));
+        }
         let grid =
             crate::integrate::integrate(&zero, *span, nalgebra::SVector::zeros(), opts, &[])?;
         Ok(Some(grid.t))
@@ -255,6 +297,15 @@ fn run_in_lanes(
 /// # Errors
 /// Invalid input (see [`Batch::validate`]); nothing runs then.
 pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResult> {
+    if let Some(k) = control.threads {
+        if k == 0 || k > MAX_THREADS {
+            return Err(Error::InvalidParameter {
+                field: "threads".into(),
+                value: k as f64,
+                rule: "must be in [1, 256] (hydrobody::batch::MAX_THREADS)",
+            });
+        }
+    }
     let grid = batch.validate()?;
     let n = batch.states0.len();
     let run_one = |i: usize| -> Part {

@@ -162,6 +162,28 @@ macro_rules! force_enum {
             )*
         }
 
+        impl ForceParameters {
+            /// The parameters of the model named `name` (in snake case, a
+            /// scenario's `type`) read from `de`, which holds the model's keys
+            /// alone; `None` when no built-in model has that name. (Read this
+            /// way rather than as a tagged enum, errors can name the key.)
+            ///
+            /// # Errors
+            /// The deserializer's, for a missing, unknown or mistyped key.
+            pub fn deserialize_named<'de, D: serde::Deserializer<'de>>(
+                name: &str,
+                de: D,
+            ) -> Result<Option<Self>, D::Error> {
+                $(
+                    if name == snake_case(stringify!($name)) {
+                        return <<$name as Described>::Parameters as Deserialize>::deserialize(de)
+                            .map(|p| Some(Self::$name(p)));
+                    }
+                )*
+                Ok(None)
+            }
+        }
+
         impl TryFrom<ForceParameters> for Force {
             type Error = Error;
             /// Validates the parameters into their model.

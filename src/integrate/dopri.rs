@@ -22,13 +22,12 @@
 
 use nalgebra::SVector;
 
-use super::events::Event;
-use super::options::{Checked, Options};
+use super::options::Checked;
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::dopri5 as tb;
 use super::{
-    all_finite, component, first_non_finite, Finished, OdeSystem, Plain, Rhs, REACHED_END,
+    all_finite, component, first_non_finite, Finished, OdeSystem, Plain, Rhs, Run, REACHED_END,
 };
 use crate::mul_add::{axpy, weighted_sum, MulAdd, Separate};
 
@@ -146,13 +145,14 @@ impl Stiffness {
 
 /// Integrates with Dormand-Prince 5(4).
 #[inline(always)]
-pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
-    sys: &S,
-    c: &Checked<N>,
-    y0: SVector<f64, N>,
-    options: &Options,
-    events: &[Event<'_, N>],
-) -> Finished<N> {
+pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) -> Finished<N> {
+    let Run {
+        sys,
+        c,
+        y0,
+        options,
+        events,
+    } = run;
     let stop_on_stiffness = options.stop_on_stiffness;
     let d = c.direction;
     let span = (c.t_end - c.t0).abs();
@@ -246,8 +246,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
         let bad = if all_finite(&y1) && all_finite(&k[6]) {
             None
         } else {
-            k[1..]
-                .iter()
+            k.iter()
                 .find_map(first_non_finite)
                 .or_else(|| first_non_finite(&y1))
         };

@@ -31,9 +31,9 @@ use nalgebra::SVector;
 pub use dopri::dopri5_step;
 pub use events::{Direction, Event, EventFn};
 pub(crate) use options::{check, Checked};
-pub use options::{Atol, Method, Options};
+pub use options::{Atol, Method, Options, MAX_DENSE_SEGMENTS, MAX_OUTPUT_POINTS, MAX_STEPS};
 pub use rk4::rk4_step;
-pub(crate) use rk4::{stages as rk4_stages, Grid};
+pub(crate) use rk4::{stages as rk4_stages, Grid, StageRhs};
 pub use solution::{Counts, DenseOutput, EventRecord, Solution, Status};
 
 use crate::error::Result;
@@ -135,35 +135,26 @@ pub(crate) fn integrate_rhs<S: Rhs<N>, const N: usize>(
     Ok(crate::mul_add::fastest(job).into_solution(c.warnings))
 }
 
-/// One run of the method of `options`, for [`fastest`](crate::mul_add::fastest).
-struct Run<'a, 'e, S, const N: usize> {
-    sys: &'a S,
-    c: &'a Checked<N>,
-    y0: SVector<f64, N>,
-    options: &'a Options,
-    events: &'a [Event<'e, N>],
+/// One run: the system, the checked options, the initial state, the options
+/// and the events; what [`fastest`](crate::mul_add::fastest) runs and the
+/// steppers take.
+pub(crate) struct Run<'a, 'e, S, const N: usize> {
+    pub sys: &'a S,
+    pub c: &'a Checked<N>,
+    pub y0: SVector<f64, N>,
+    pub options: &'a Options,
+    pub events: &'a [Event<'e, N>],
 }
 
 impl<S: Rhs<N>, const N: usize> crate::mul_add::Job for Run<'_, '_, S, N> {
     type Output = Finished<N>;
+    /// Runs the method of `options` with `a b + c` evaluated by `A`.
     #[inline(always)]
     fn run<A: MulAdd>(self) -> Finished<N> {
-        run_with::<A, S, N>(self.sys, self.c, self.y0, self.options, self.events)
-    }
-}
-
-/// Runs the method of `options` with `a b + c` evaluated by `A`.
-#[inline(always)]
-pub(crate) fn run_with<A: MulAdd, S: Rhs<N>, const N: usize>(
-    sys: &S,
-    c: &Checked<N>,
-    y0: SVector<f64, N>,
-    options: &Options,
-    events: &[Event<'_, N>],
-) -> Finished<N> {
-    match options.method {
-        Method::Rk4 => rk4::run::<A, S, N>(sys, c, y0, options, events),
-        Method::Rk45 => dopri::run::<A, S, N>(sys, c, y0, options, events),
+        match self.options.method {
+            Method::Rk4 => rk4::run::<A, S, N>(self),
+            Method::Rk45 => dopri::run::<A, S, N>(self),
+        }
     }
 }
 
@@ -237,7 +228,15 @@ mod tests {
 
     fn w1_with<A: MulAdd>(options: &Options) -> Solution<6> {
         let c = options::check(options, W1_SPAN, w1_initial_state().as_slice()).unwrap();
-        run_with::<A, _, 6>(&v1(), &c, w1_initial_state(), options, &[]).into_solution(vec![])
+        let vessel = v1();
+        let run = Run {
+            sys: &vessel,
+            c: &c,
+            y0: w1_initial_state(),
+            options,
+            events: &[],
+        };
+        crate::mul_add::Job::run::<A>(run).into_solution(vec![])
     }
 
     #[test]

@@ -2,6 +2,21 @@
 
 use crate::error::{Error, Result};
 
+/// The most output points (times and states) one run keeps: 10 million,
+/// about 0.6 GB for a vessel's six components. A `t_eval` longer than this
+/// is refused; a run that keeps its steps stops there with
+/// [`Status::OutputLimit`](super::Status::OutputLimit).
+pub const MAX_OUTPUT_POINTS: usize = 10_000_000;
+
+/// The most dense-output segments one run keeps (`dense_output`): 2 million,
+/// about 0.8 GB for a vessel. A run that would keep more stops there with
+/// [`Status::OutputLimit`](super::Status::OutputLimit).
+pub const MAX_DENSE_SEGMENTS: usize = 2_000_000;
+
+/// The largest `max_steps` a run accepts: one billion steps (a minute or
+/// two of RK4 for a vessel), so that no setting runs for days.
+pub const MAX_STEPS: usize = 1_000_000_000;
+
 /// The integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
@@ -10,6 +25,26 @@ pub enum Method {
     /// Adaptive Dormand-Prince 5(4) with error control ([`Options::rtol`], [`Options::atol`]).
     #[default]
     Rk45,
+}
+
+impl Method {
+    /// The method named `name`, in any case: `"rk45"` (or `"dopri5"`) and
+    /// `"rk4"`; the one rule for Python keywords and scenario files.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `method` for any other name.
+    pub fn from_name(name: &str) -> Result<Self> {
+        match name.to_ascii_lowercase().as_str() {
+            "rk45" | "dopri5" => Ok(Self::Rk45),
+            "rk4" => Ok(Self::Rk4),
+            _ => Err(Error::InvalidArgument {
+                field: "method".into(),
+                reason: format!(
+                    "{name:?}: expected \"rk45\" (or \"dopri5\") or \"rk4\", in any case"
+                ),
+            }),
+        }
+    }
 }
 
 /// The absolute tolerance: one value for every component, or one per component.
@@ -243,6 +278,16 @@ pub(crate) fn check<const N: usize>(
         (_, dt) => dt.unwrap_or(f64::NAN),
     };
     if let Some(te) = &options.t_eval {
+        if te.len() > MAX_OUTPUT_POINTS {
+            return Err(Error::InvalidArgument {
+                field: "t_eval".into(),
+                reason: format!(
+                    "{} output times; a run keeps at most {MAX_OUTPUT_POINTS} \
+                     (hydrobody::integrate::MAX_OUTPUT_POINTS)",
+                    te.len()
+                ),
+            });
+        }
         for (i, &t) in te.iter().enumerate() {
             if !t.is_finite() {
                 return Err(invalid(&format!("t_eval[{i}]"), t, "must be finite"));
@@ -271,6 +316,13 @@ pub(crate) fn check<const N: usize>(
     }
     if options.max_steps == Some(0) {
         return Err(invalid("max_steps", 0.0, "must be >= 1"));
+    }
+    if let Some(n) = options.max_steps.filter(|&n| n > MAX_STEPS) {
+        return Err(invalid(
+            "max_steps",
+            n as f64,
+            "must be <= 1e9 (hydrobody::integrate::MAX_STEPS)",
+        ));
     }
     let max_steps = options.max_steps.unwrap_or(match options.method {
         Method::Rk45 => 100_000,

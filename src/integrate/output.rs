@@ -4,7 +4,7 @@
 use nalgebra::SVector;
 
 use super::events::{Event, Scan, Tracker};
-use super::options::Options;
+use super::options::{Options, MAX_DENSE_SEGMENTS, MAX_OUTPUT_POINTS};
 use super::solution::{DenseOutput, EventRecord, Segment, Status};
 
 /// What a step's record concluded.
@@ -12,6 +12,8 @@ pub(crate) enum Outcome {
     Continue,
     Terminal,
     EventFailed(String),
+    /// The record holds as many points or segments as a run may keep.
+    Full(String),
 }
 
 impl Outcome {
@@ -21,6 +23,7 @@ impl Outcome {
             Self::Continue => None,
             Self::Terminal => Some((Status::Event, "a terminal event occurred".into())),
             Self::EventFailed(msg) => Some((Status::EventFailed, msg)),
+            Self::Full(msg) => Some((Status::OutputLimit, msg)),
         }
     }
 }
@@ -121,13 +124,30 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
         y_new: SVector<f64, N>,
         seg: Option<&Segment<N>>,
     ) -> Outcome {
-        match seg {
+        let outcome = match seg {
             None => {
                 self.step_end_only(t_new, y_new);
                 Outcome::Continue
             }
             Some(seg) => self.step_with_segment(t_new, y_new, seg),
+        };
+        // (A `t_eval` was bounded when the options were checked.)
+        if self.t_eval.is_none() && self.t.len() >= MAX_OUTPUT_POINTS {
+            return self.full(t_new);
         }
+        outcome
+    }
+
+    /// The outcome of a record that may keep no more (checked after a step).
+    #[cold]
+    #[inline(never)]
+    fn full(&self, t: f64) -> Outcome {
+        Outcome::Full(format!(
+            "kept {} output points, the most a run keeps \
+             (hydrobody::integrate::MAX_OUTPUT_POINTS); stopped at t = {t}; \
+             ask for fewer (t_eval, or keep_steps = false)",
+            self.t.len()
+        ))
     }
 
     /// A step with no continuous extension: output times, if any, are step
@@ -178,6 +198,14 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
             },
         }
         if let Some(s) = &mut self.segments {
+            if s.len() >= MAX_DENSE_SEGMENTS {
+                return Outcome::Full(format!(
+                    "kept {} dense-output segments, the most a run keeps \
+                     (hydrobody::integrate::MAX_DENSE_SEGMENTS); stopped at t = {}",
+                    s.len(),
+                    seg.t_old()
+                ));
+            }
             s.push(seg.clone());
         }
         if terminal.is_some() {

@@ -2,12 +2,10 @@
 
 use nalgebra::SVector;
 
-use super::events::Event;
-use super::options::{Checked, Options};
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
-use super::{all_finite, component, first_non_finite, Finished, OdeSystem, Rhs, REACHED_END};
+use super::{all_finite, component, first_non_finite, Finished, OdeSystem, Rhs, Run, REACHED_END};
 use crate::lanes::StateVector;
 use crate::mul_add::{MulAdd, Separate};
 
@@ -18,13 +16,14 @@ const LANDING: f64 = 1e-9;
 /// Integrates with RK4 on the grid `t0 + k dt` (in the direction of
 /// integration), landing exactly on every output time and on `t_end`.
 #[inline(always)]
-pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
-    sys: &S,
-    c: &Checked<N>,
-    y0: SVector<f64, N>,
-    options: &Options,
-    events: &[Event<'_, N>],
-) -> Finished<N> {
+pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) -> Finished<N> {
+    let Run {
+        sys,
+        c,
+        y0,
+        options,
+        events,
+    } = run;
     let t_eval = options.t_eval.as_deref();
     let d = c.direction;
     let dt = c.dt;
@@ -64,16 +63,18 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(
             next_out += 1;
         }
         let h = t_new - t;
-        let y_new = stages::<A, _>(|t, y| sys.eval::<A>(t, y), t, &y, &f, h, t_new).0;
+        let y_new = stages::<A, _>(sys, t, &y, &f, h, t_new).0;
         counts.rhs_evaluations += 3;
         counts.steps += 1;
         // A non-finite stage propagates into y_new; only then are the stages
         // evaluated again, to name the culprit (this keeps them out of the
         // loop's registers).
         if !all_finite(&y_new) {
-            let (y_bad, [_, k2, k3, k4]) =
-                stages::<A, _>(|t, y| sys.eval::<A>(t, y), t, &y, &f, h, t_new);
-            let i = [k2, k3, k4]
+            // The first stage (the derivative at the step's start, computed at
+            // the end of the step before) comes first: a force that returned
+            // NaN there made it.
+            let (y_bad, stages) = stages::<A, _>(sys, t, &y, &f, h, t_new);
+            let i = stages
                 .iter()
                 .find_map(first_non_finite)
                 .or_else(|| first_non_finite(&y_bad))
@@ -167,12 +168,27 @@ impl Grid {
     }
 }
 
+/// A right-hand side over the state vectors `V` the stages are written over.
+/// (A trait, not a closure: a closure is compiled on its own, without the
+/// FMA of the copy of the loop that calls it.)
+pub(crate) trait StageRhs<V> {
+    /// The derivative at `(t, y)`, with `a b + c` evaluated by `A`.
+    fn at<A: MulAdd>(&self, t: f64, y: &V) -> V;
+}
+
+impl<S: Rhs<N>, const N: usize> StageRhs<SVector<f64, N>> for S {
+    #[inline(always)]
+    fn at<A: MulAdd>(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
+        self.eval::<A>(t, y)
+    }
+}
+
 /// One classic RK4 step from `(t, y)` with `f = f(t, y)` already known, to
 /// `t_end = t + h`: the new state and the four stages. Written over any
 /// [`StateVector`], so that a batch's lanes take exactly the scalar steps.
 #[inline(always)]
 pub(crate) fn stages<A: MulAdd, V: StateVector>(
-    rhs: impl Fn(f64, &V) -> V,
+    rhs: &impl StageRhs<V>,
     t: f64,
     y: &V,
     f: &V,
@@ -183,11 +199,11 @@ pub(crate) fn stages<A: MulAdd, V: StateVector>(
     let half = 0.5 * h;
     // The weighted sum b1 k1 + .. + b4 k4 is accumulated as the stages come,
     // so that only y, the sum and the latest stage stay live.
-    let k2 = rhs(t + half, &V::axpy::<A>(half, &k1, y));
+    let k2 = rhs.at::<A>(t + half, &V::axpy::<A>(half, &k1, y));
     let sum = V::axpy::<A>(B[1], &k2, &k1.scaled(B[0]));
-    let k3 = rhs(t + half, &V::axpy::<A>(half, &k2, y));
+    let k3 = rhs.at::<A>(t + half, &V::axpy::<A>(half, &k2, y));
     let sum = V::axpy::<A>(B[2], &k3, &sum);
-    let k4 = rhs(t_end, &V::axpy::<A>(h, &k3, y));
+    let k4 = rhs.at::<A>(t_end, &V::axpy::<A>(h, &k3, y));
     let sum = V::axpy::<A>(B[3], &k4, &sum);
     let y_new = V::axpy::<A>(h, &sum, y);
     (y_new, [k1, k2, k3, k4])
@@ -206,5 +222,5 @@ pub fn rk4_step<S: OdeSystem<N>, const N: usize>(
     f: &SVector<f64, N>,
     h: f64,
 ) -> SVector<f64, N> {
-    stages::<Separate, _>(|t, y| sys.rhs(t, y), t, y, f, h, t + h).0
+    stages::<Separate, _>(&super::Plain(sys), t, y, f, h, t + h).0
 }

@@ -28,6 +28,11 @@ pub enum Status {
     Panicked,
     /// The batch was cancelled before this trajectory ran to its end.
     Cancelled,
+    /// The run kept as many output points
+    /// ([`MAX_OUTPUT_POINTS`](super::MAX_OUTPUT_POINTS)) or dense-output
+    /// segments ([`MAX_DENSE_SEGMENTS`](super::MAX_DENSE_SEGMENTS)) as one
+    /// run may, and stopped there with what it had.
+    OutputLimit,
 }
 
 impl Status {
@@ -38,7 +43,7 @@ impl Status {
     }
 
     /// Every status, in order.
-    pub const ALL: [Status; 9] = [
+    pub const ALL: [Status; 10] = [
         Self::Success,
         Self::Event,
         Self::MaxSteps,
@@ -48,6 +53,7 @@ impl Status {
         Self::EventFailed,
         Self::Panicked,
         Self::Cancelled,
+        Self::OutputLimit,
     ];
 
     /// The status of a [`Status::name`].
@@ -69,6 +75,7 @@ impl Status {
             Self::EventFailed => "event_failed",
             Self::Panicked => "panicked",
             Self::Cancelled => "cancelled",
+            Self::OutputLimit => "output_limit",
         }
     }
 }

@@ -3,7 +3,7 @@
 use std::time::Duration;
 
 use numpy::ndarray::{Array1, Array2, Array3};
-use numpy::{PyArray1, ToPyArray};
+use numpy::{PyArray1, PyUntypedArrayMethods, ToPyArray};
 use pyo3::exceptions::{PyRuntimeError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{IntoPyDict, PyList, PyTuple};
@@ -108,7 +108,7 @@ impl PyBatchResult {
     }
 
     fn __len__(&self, py: Python<'_>) -> usize {
-        self.t_final.bind(py).len().unwrap_or(0)
+        self.t_final.bind(py).len()
     }
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         let n = self.__len__(py);
@@ -131,8 +131,45 @@ pub fn _batch_result_from_parts(
     nsteps: Py<PyArray1<u64>>,
     naccepted: Py<PyArray1<u64>>,
     nrejected: Py<PyArray1<u64>>,
-) -> PyBatchResult {
-    PyBatchResult {
+) -> PyResult<PyBatchResult> {
+    Python::attach(|py| -> PyResult<()> {
+        // Everything the result will rely on: n trajectories of 6 (or of
+        // len(t) x 6) float64 states, and n of every per-trajectory field.
+        let shape = state
+            .bind(py)
+            .cast::<numpy::PyArrayDyn<f64>>()
+            .map_err(|_| invalid("state", "not a float64 array: not a pickled BatchResult"))?
+            .shape()
+            .to_vec();
+        let n_times = t.bind(py).len();
+        let n = match shape[..] {
+            [n, 6] => n,
+            [n, m, 6] if m == n_times => n,
+            _ => {
+                return Err(invalid(
+                    "state",
+                    format!("shape {shape:?} is not (n, 6) or (n, len(t) = {n_times}, 6)"),
+                ))
+            }
+        };
+        let lengths = [
+            ("t_final", t_final.bind(py).len()),
+            ("status", status.bind(py).len()?),
+            ("success", success.bind(py).len()),
+            ("message", message.bind(py).len()),
+            ("nfev", nfev.bind(py).len()),
+            ("nsteps", nsteps.bind(py).len()),
+            ("naccepted", naccepted.bind(py).len()),
+            ("nrejected", nrejected.bind(py).len()),
+        ];
+        for (name, len) in lengths {
+            if len != n {
+                return Err(invalid(name, format!("{len} entries for {n} trajectories")));
+            }
+        }
+        Ok(())
+    })?;
+    Ok(PyBatchResult {
         t,
         state,
         t_final,
@@ -143,7 +180,7 @@ pub fn _batch_result_from_parts(
         nsteps,
         naccepted,
         nrejected,
-    }
+    })
 }
 
 impl PyBatchResult {
@@ -227,7 +264,7 @@ fn parse_states(obj: &Bound<'_, PyAny>) -> PyResult<Vec<State>> {
 #[pyfunction]
 #[pyo3(signature = (vessels, states0, t_span, *, keep = "final", threads = None, progress = false,
                     method = "rk45", t_eval = None, dt = None, rtol = 1e-6, atol = None,
-                    max_step = f64::INFINITY, first_step = None, max_steps = None))]
+                    max_step = None, first_step = None, max_steps = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate_batch(
     py: Python<'_>,
@@ -242,7 +279,7 @@ pub fn simulate_batch(
     dt: Option<f64>,
     rtol: f64,
     atol: Option<&Bound<'_, PyAny>>,
-    max_step: f64,
+    max_step: Option<f64>,
     first_step: Option<f64>,
     max_steps: Option<i64>,
 ) -> PyResult<PyBatchResult> {

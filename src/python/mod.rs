@@ -59,10 +59,7 @@ mod _hydrobody {
         phi: f64,
         v: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        Ok(vector3_to_py(
-            py,
-            &crate::frame::body_to_inertial(phi, &vector(v, "v")?),
-        ))
+        rotated(py, crate::frame::body_to_inertial, phi, v)
     }
 
     /// Inertial components to body components: B(phi)^T v, shape (3,).
@@ -72,10 +69,17 @@ mod _hydrobody {
         phi: f64,
         v: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        Ok(vector3_to_py(
-            py,
-            &crate::frame::inertial_to_body(phi, &vector(v, "v")?),
-        ))
+        rotated(py, crate::frame::inertial_to_body, phi, v)
+    }
+
+    /// `v` (a 3-vector) through one of the frame's rotations.
+    fn rotated<'py>(
+        py: Python<'py>,
+        rotation: fn(f64, &nalgebra::Vector3<f64>) -> nalgebra::Vector3<f64>,
+        phi: f64,
+        v: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        Ok(vector3_to_py(py, &rotation(phi, &vector(v, "v")?)))
     }
 
     /// For the benchmarks: the median wall time (s) of `repeats` runs of a

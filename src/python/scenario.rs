@@ -117,7 +117,7 @@ impl PyScenario {
         py: Python<'py>,
         trajectory: PyRef<'py, PyTrajectory>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let s = summarise(&self.inner.vessel, trajectory.solution());
+        let s = summarise(&self.inner.vessel, trajectory.solution())?;
         let d = PyDict::new(py);
         d.set_item("status", s.status.name())?;
         d.set_item("message", s.message)?;

@@ -100,14 +100,7 @@ impl PyEvent {
 }
 
 fn method_from(name: &str) -> PyResult<Method> {
-    match name.to_ascii_lowercase().as_str() {
-        "rk45" | "dopri5" => Ok(Method::Rk45),
-        "rk4" => Ok(Method::Rk4),
-        _ => Err(invalid(
-            "method",
-            format!("{name:?}: expected \"rk45\" or \"rk4\""),
-        )),
-    }
+    Ok(Method::from_name(name)?)
 }
 
 fn atol_from(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Atol> {
@@ -117,7 +110,15 @@ fn atol_from(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Atol> {
     if let Ok(a) = obj.extract::<f64>() {
         return Ok(Atol::Scalar(a));
     }
-    Ok(Atol::PerComponent(super::convert::array(obj, "atol")?.0))
+    let (values, shape) = super::convert::array(obj, "atol")?;
+    match shape[..] {
+        [] => Ok(Atol::Scalar(values[0])),
+        [_] => Ok(Atol::PerComponent(values)),
+        _ => Err(invalid(
+            "atol",
+            format!("expected a number or one per component (shape (6,)), got shape {shape:?}"),
+        )),
+    }
 }
 
 fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
@@ -140,7 +141,7 @@ pub fn options_from(
     dt: Option<f64>,
     rtol: f64,
     atol: Option<&Bound<'_, PyAny>>,
-    max_step: f64,
+    max_step: Option<f64>,
     first_step: Option<f64>,
     max_steps: Option<i64>,
     dense_output: bool,
@@ -152,7 +153,8 @@ pub fn options_from(
         dt,
         rtol,
         atol: atol_from(atol)?,
-        max_step,
+        // None: unbounded (the span), scipy's default.
+        max_step: max_step.unwrap_or(f64::INFINITY),
         first_step,
         max_steps,
         t_eval: t_eval.map(|t| floats(t, "t_eval")).transpose()?,
@@ -197,7 +199,7 @@ pub fn options_from(
 ///     Exception: whatever a force callable or event raised, unchanged.
 #[pyfunction]
 #[pyo3(signature = (vessel, state0, t_span, *, method = "rk45", t_eval = None, dt = None,
-                    rtol = 1e-6, atol = None, max_step = f64::INFINITY, first_step = None,
+                    rtol = 1e-6, atol = None, max_step = None, first_step = None,
                     max_steps = None, events = None, dense_output = false))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate(
@@ -210,7 +212,7 @@ pub fn simulate(
     dt: Option<f64>,
     rtol: f64,
     atol: Option<&Bound<'_, PyAny>>,
-    max_step: f64,
+    max_step: Option<f64>,
     first_step: Option<f64>,
     max_steps: Option<i64>,
     events: Option<&Bound<'_, PyAny>>,
@@ -233,7 +235,15 @@ pub fn simulate(
         None => Vec::new(),
         Some(e) if e.is_callable() => vec![PyEvent::new(e, 0)?],
         Some(e) => e
-            .try_iter()?
+            .try_iter()
+            .map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "events: expected a callable or a sequence of callables, got {}",
+                    e.get_type()
+                        .name()
+                        .map_or_else(|_| "?".into(), |n| n.to_string())
+                ))
+            })?
             .enumerate()
             .map(|(i, ev)| PyEvent::new(&ev?, i))
             .collect::<PyResult<_>>()?,
@@ -544,16 +554,36 @@ pub fn _trajectory_from_parts(
     stiffness_detected_at: Option<f64>,
     warnings: Vec<String>,
 ) -> PyResult<PyTrajectory> {
-    let bad = || invalid("state", "not a pickled hydrobody Trajectory");
-    let rows = |v: &[f64]| {
-        v.chunks_exact(6)
-            .map(State::from_column_slice)
-            .collect::<Vec<_>>()
+    let bad = |what: &str| invalid(what, "not a pickled hydrobody Trajectory");
+    // Everything the trajectory will rely on: one state of 6 per time.
+    let rows = |v: &[f64], times: &[f64], what: &str| -> PyResult<Vec<State>> {
+        if v.len() != 6 * times.len() {
+            return Err(invalid(
+                what,
+                format!(
+                    "{} numbers for {} times: a pickled Trajectory holds 6 per time",
+                    v.len(),
+                    times.len()
+                ),
+            ));
+        }
+        Ok(v.chunks_exact(6).map(State::from_column_slice).collect())
     };
+    let y = rows(&y, &t, "state")?;
+    let events = events
+        .iter()
+        .enumerate()
+        .map(|(i, (t, y))| {
+            Ok(EventRecord {
+                t: t.clone(),
+                y: rows(y, t, &format!("state_events[{i}]"))?,
+            })
+        })
+        .collect::<PyResult<_>>()?;
     let sol = Solution {
         t,
-        y: rows(&y),
-        status: Status::from_name(status).ok_or_else(bad)?,
+        y,
+        status: Status::from_name(status).ok_or_else(|| bad("status"))?,
         message,
         counts: crate::integrate::Counts {
             rhs_evaluations: counts.0,
@@ -561,16 +591,12 @@ pub fn _trajectory_from_parts(
             accepted: counts.2,
             rejected: counts.3,
         },
-        events: events
-            .iter()
-            .map(|(t, y)| EventRecord {
-                t: t.clone(),
-                y: rows(y),
-            })
-            .collect(),
+        events,
         dense: match dense {
             None => None,
-            Some(d) => Some(crate::integrate::DenseOutput::from_flat(&d).ok_or_else(bad)?),
+            Some(d) => {
+                Some(crate::integrate::DenseOutput::from_flat(&d).ok_or_else(|| bad("sol"))?)
+            }
         },
         stiffness_detected_at,
         warnings,

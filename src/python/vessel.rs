@@ -54,6 +54,13 @@ impl PyVessel {
         self.callables.iter().find_map(|c| c.take_error())
     }
 
+    /// `f` of the state `state` (checked), or the error a callable raised in it.
+    fn at<T>(&self, state: &Bound<'_, PyAny>, f: impl FnOnce(&State) -> T) -> PyResult<T> {
+        let s: State = vector(state, "state")?;
+        let value = f(&s);
+        self.checked(value)
+    }
+
     fn checked<T>(&self, value: T) -> PyResult<T> {
         match self.take_error() {
             Some(e) => Err(e),
@@ -72,7 +79,16 @@ impl PyVessel {
             Some(a) => a,
             None => Bound::new(py, PyAddedMass(AddedMass::zero()))?,
         };
-        let forces = PyTuple::new(py, forces.try_iter()?.collect::<PyResult<Vec<_>>>()?)?;
+        let items = forces.try_iter().map_err(|_| {
+            pyo3::exceptions::PyTypeError::new_err(format!(
+                "forces: expected a sequence of force models and callables, got {}",
+                forces
+                    .get_type()
+                    .name()
+                    .map_or_else(|_| "?".into(), |n| n.to_string())
+            ))
+        })?;
+        let forces = PyTuple::new(py, items.collect::<PyResult<Vec<_>>>()?)?;
         let mut vessel = Vessel::new(body.get().0, added_mass.get().0)?
             .with_added_mass_coriolis(added_mass_coriolis);
         let mut callables = Vec::new();
@@ -148,9 +164,8 @@ impl PyVessel {
         t: f64,
         state: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let s: State = vector(state, "state")?;
-        let d = self.vessel.derivative(t, &s);
-        self.checked(vec_to_py(py, d.as_slice()))
+        let d = self.at(state, |s| self.vessel.derivative(t, s))?;
+        Ok(vec_to_py(py, d.as_slice()))
     }
 
     /// The inertial accelerations (xddot, yddot, phiddot) from Lagrange's
@@ -161,9 +176,8 @@ impl PyVessel {
         t: f64,
         state: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let s: State = vector(state, "state")?;
-        let a = self.vessel.inertial_acceleration(t, &s);
-        self.checked(vector3_to_py(py, &a))
+        let a = self.at(state, |s| self.vessel.inertial_acceleration(t, s))?;
+        Ok(vector3_to_py(py, &a))
     }
 
     /// The sum of the generalized forces tau = (X, Y, N) in body axes, shape (3,).
@@ -173,9 +187,8 @@ impl PyVessel {
         t: f64,
         state: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let s: State = vector(state, "state")?;
-        let f = self.vessel.generalized_force(t, &s);
-        self.checked(vector3_to_py(py, &f))
+        let f = self.at(state, |s| self.vessel.generalized_force(t, s))?;
+        Ok(vector3_to_py(py, &f))
     }
 
     /// Total energy E = 1/2 nu^T M nu + V(q) (J).

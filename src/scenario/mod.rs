@@ -43,9 +43,9 @@ use serde::Deserialize;
 
 use crate::added_mass::{AddedMass, HydroDerivatives};
 use crate::body::{RigidBody, RigidBodyParameters};
-use crate::error::{positive, radians, Error, Result};
+use crate::error::{finite, positive, radians, Error, Result};
 use crate::forces::{Force, ForceParameters};
-use crate::integrate::{Atol, Method, Options};
+use crate::integrate::{Atol, Method, Options, MAX_OUTPUT_POINTS};
 use crate::simulate::{simulate, Trajectory};
 use crate::state::State;
 use crate::vessel::Vessel;
@@ -66,7 +66,7 @@ struct File {
     #[serde(default = "yes")]
     added_mass_coriolis: bool,
     #[serde(default)]
-    forces: Vec<ForceParameters>,
+    forces: Vec<toml::Table>,
     #[serde(default)]
     initial: InitialSpec,
     time: TimeSpec,
@@ -252,7 +252,8 @@ impl Scenario {
         let mut vessel = Vessel::new(body, added)
             .map_err(|e| at("added_mass", e))?
             .with_added_mass_coriolis(f.added_mass_coriolis);
-        for (i, spec) in f.forces.into_iter().enumerate() {
+        for (i, table) in f.forces.into_iter().enumerate() {
+            let spec = force_parameters(i, table)?;
             vessel = vessel
                 .with_force(Force::try_from(spec).map_err(|e| at(&format!("forces[{i}]"), e))?);
         }
@@ -265,7 +266,10 @@ impl Scenario {
             .unwrap_or(0.0);
         let state0 = State::from([s.x, s.y, heading, s.u, s.v, r]);
         Vessel::check_state(&state0).map_err(|e| at("initial", e))?;
-        let t_span = (f.time.start, f.time.end);
+        let t_span = (
+            finite("start", f.time.start).map_err(|e| at("time", e))?,
+            finite("end", f.time.end).map_err(|e| at("time", e))?,
+        );
         let options = options(&f.integrator, &f.output, t_span)?;
         options
             .validate::<6>(t_span)
@@ -348,23 +352,57 @@ fn added_mass(a: &AddedMassSpec) -> Result<AddedMass> {
     }
 }
 
-fn options(i: &IntegratorSpec, o: &OutputSpec, t_span: (f64, f64)) -> Result<Options> {
-    let method = match i.method.as_str() {
-        "rk45" => Method::Rk45,
-        "rk4" => Method::Rk4,
-        other => {
+/// One `[[forces]]` table: its `type`, then that model's keys, with errors
+/// naming the key (`forces[2].area`).
+fn force_parameters(i: usize, mut table: toml::Table) -> Result<ForceParameters> {
+    let path = format!("forces[{i}]");
+    let name = match table.remove("type") {
+        Some(toml::Value::String(name)) => name,
+        Some(other) => {
             return Err(Error::scenario(
-                "integrator.method",
-                format!("{other:?} is not \"rk45\" or \"rk4\""),
+                &format!("{path}.type"),
+                format!("expected a model's name, got {}", other.type_str()),
             ))
         }
+        None => return Err(Error::scenario(&path, "missing field `type`")),
     };
+    let mut track = serde_path_to_error::Track::new();
+    let de = serde_path_to_error::Deserializer::new(toml::Value::Table(table), &mut track);
+    match ForceParameters::deserialize_named(&name, de) {
+        Ok(Some(p)) => Ok(p),
+        Ok(None) => {
+            let known: Vec<String> = Force::built_in_models()
+                .into_iter()
+                .map(|(n, _)| format!("{n:?}"))
+                .collect();
+            Err(Error::scenario(
+                &format!("{path}.type"),
+                format!(
+                    "{name:?} is not a force model; expected one of {}",
+                    known.join(", ")
+                ),
+            ))
+        }
+        Err(e) => {
+            let key = track.path().to_string();
+            let at = if key == "." {
+                path
+            } else {
+                format!("{path}.{key}")
+            };
+            Err(Error::scenario(&at, e.message()))
+        }
+    }
+}
+
+fn options(i: &IntegratorSpec, o: &OutputSpec, t_span: (f64, f64)) -> Result<Options> {
+    let method = Method::from_name(&i.method).map_err(|e| at("integrator", e))?;
     let d = Options::default();
     let t_eval = match o.interval {
         None => None,
         Some(dt) => {
             positive("interval", dt).map_err(|e| at("output", e))?;
-            Some(output_times(t_span, dt))
+            Some(output_times(t_span, dt).map_err(|e| at("output", e))?)
         }
     };
     Ok(Options {
@@ -381,9 +419,21 @@ fn options(i: &IntegratorSpec, o: &OutputSpec, t_span: (f64, f64)) -> Result<Opt
 }
 
 /// `t0, t0 + dt, ...` up to and including `t_end` (which is always included).
-fn output_times((t0, t_end): (f64, f64), dt: f64) -> Vec<f64> {
+/// The span and `dt` are finite and `dt > 0` (checked before); the count is
+/// bounded by [`MAX_OUTPUT_POINTS`] before anything is allocated.
+fn output_times((t0, t_end): (f64, f64), dt: f64) -> Result<Vec<f64>> {
     let span = t_end - t0;
-    let n = (span.abs() / dt * (1.0 + 1e-12)).floor() as usize;
+    let count = (span.abs() / dt * (1.0 + 1e-12)).floor();
+    // `count + 2` points at most (both ends).
+    if !(count + 2.0 <= MAX_OUTPUT_POINTS as f64) {
+        return Err(Error::InvalidParameter {
+            field: "interval".into(),
+            value: dt,
+            rule: "gives more output samples over the span than a run keeps \
+                   (10 million, hydrobody::integrate::MAX_OUTPUT_POINTS)",
+        });
+    }
+    let n = count as usize;
     let step = dt * span.signum();
     let mut t: Vec<f64> = (0..=n).map(|k| t0 + k as f64 * step).collect();
     if t.last().is_some_and(|&l| (l - t_end).abs() > 1e-9 * dt) {
@@ -391,7 +441,7 @@ fn output_times((t0, t_end): (f64, f64), dt: f64) -> Vec<f64> {
     } else if let Some(l) = t.last_mut() {
         *l = t_end;
     }
-    t
+    Ok(t)
 }
 
 #[cfg(test)]
@@ -422,10 +472,7 @@ mod tests {
         assert!(e.to_string().contains("jg"), "{e}");
         let text = format!("{MINIMAL}\n[[forces]]\ntype = \"body_force\"\nx = 1.0\nz = 2.0\n");
         let e = Scenario::from_toml(&text).unwrap_err();
-        assert!(
-            e.to_string().contains("forces[0]") || e.to_string().contains("forces"),
-            "{e}"
-        );
+        assert!(e.to_string().contains("forces[0]"), "{e}");
         assert!(e.to_string().contains('z'), "{e}");
         let text = format!("{MINIMAL}\n[initial]\nheading = 1.0\nheading_deg = 20.0\n");
         let e = Scenario::from_toml(&text).unwrap_err();
@@ -481,10 +528,15 @@ mod tests {
 
     #[test]
     fn output_times_include_both_ends() {
-        assert_eq!(output_times((0.0, 1.0), 0.5), vec![0.0, 0.5, 1.0]);
-        assert_eq!(output_times((0.0, 1.2), 0.5), vec![0.0, 0.5, 1.0, 1.2]);
-        let t = output_times((0.0, 600.0), 1.0);
-        assert_eq!(t.len(), 601);
-        assert_eq!(output_times((1.0, 0.0), 0.5), vec![1.0, 0.5, 0.0]);
+        let times = |span, dt| output_times(span, dt).unwrap();
+        assert_eq!(times((0.0, 1.0), 0.5), vec![0.0, 0.5, 1.0]);
+        assert_eq!(times((0.0, 1.2), 0.5), vec![0.0, 0.5, 1.0, 1.2]);
+        assert_eq!(times((0.0, 600.0), 1.0).len(), 601);
+        assert_eq!(times((1.0, 0.0), 0.5), vec![1.0, 0.5, 0.0]);
+        // Far too many samples: an error, before any allocation.
+        for (span, dt) in [((0.0, 1e15), 1.0), ((0.0, 1.0), 1e-300)] {
+            let e = output_times(span, dt).unwrap_err();
+            assert!(e.to_string().starts_with("interval = "), "{e}");
+        }
     }
 }

@@ -1,5 +1,6 @@
 //! What a run of a scenario comes to: the figures of a report.
 
+use crate::error::{Error, Result};
 use crate::integrate::{Counts, Status};
 use crate::simulate::{work_of_forces, Trajectory};
 use crate::state::State;
@@ -34,12 +35,18 @@ pub struct Summary {
 }
 
 /// Summarises a run of `vessel` (made with dense output).
-#[must_use]
-pub fn summarise(vessel: &Vessel, run: &Trajectory) -> Summary {
-    let last = *run.last().expect("a run has its initial point");
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for a trajectory with no points (a run with an
+/// empty `t_eval`): there is nothing to summarise.
+pub fn summarise(vessel: &Vessel, run: &Trajectory) -> Result<Summary> {
+    let (Some(&last), Some(&t0), Some(&t_final)) = (run.last(), run.t.first(), run.t.last()) else {
+        return Err(Error::InvalidArgument {
+            field: "trajectory".into(),
+            reason: "has no points (a run with an empty t_eval): nothing to summarise".into(),
+        });
+    };
     let speed = last[3].hypot(last[4]);
-    let t0 = run.t[0];
-    let t_final = *run.t.last().expect("non-empty");
     let tail_start = t_final - 0.1 * (t_final - t0);
     let tail: Vec<&State> = run
         .t
@@ -60,7 +67,7 @@ pub fn summarise(vessel: &Vessel, run: &Trajectory) -> Summary {
         .dense
         .as_ref()
         .map_or(f64::NAN, |d| work_of_forces(vessel, d));
-    Summary {
+    Ok(Summary {
         status: run.status,
         message: run.message.clone(),
         t_final,
@@ -72,5 +79,5 @@ pub fn summarise(vessel: &Vessel, run: &Trajectory) -> Summary {
         energy: (e0, e1),
         work,
         energy_residual: e1 - e0 - work,
-    }
+    })
 }

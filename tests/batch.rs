@@ -230,3 +230,31 @@ fn a_cancelled_batch_marks_what_did_not_run() {
     .unwrap();
     assert!(res.status.iter().all(|s| *s == Status::Cancelled));
 }
+
+#[test]
+fn counts_beyond_their_limits_are_refused_before_any_work() {
+    let (vessels, states) = reference::w2_spread(3);
+    let opts = Options::rk4(0.05);
+    let batch = Batch::each(&vessels, &states, &(0.0, 1.0), &opts, Keep::Final);
+    for threads in [0, hydrobody::batch::MAX_THREADS + 1, usize::MAX] {
+        let control = Control {
+            threads: Some(threads),
+            ..Control::default()
+        };
+        let e = simulate_batch(&batch, &control).unwrap_err();
+        assert!(e.to_string().starts_with("threads = "), "{e}");
+        assert_eq!(control.finished.load(Ordering::Relaxed), 0);
+    }
+    // Full trajectories of a tiny step over a long span: refused, not allocated.
+    let tiny = Options::rk4(1e-9);
+    let batch = Batch::each(&vessels, &states, &(0.0, 1.0e3), &tiny, Keep::Full);
+    let e = simulate_batch(&batch, &Control::default()).unwrap_err();
+    assert!(e.to_string().contains("MAX_BATCH_STATES"), "{e}");
+    // max_steps beyond MAX_STEPS.
+    let greedy = Options {
+        max_steps: Some(hydrobody::integrate::MAX_STEPS + 1),
+        ..Options::rk4(0.05)
+    };
+    let e = simulate(&vessels[0], states[0], (0.0, 1.0), &greedy, &[]).unwrap_err();
+    assert!(e.to_string().starts_with("max_steps = "), "{e}");
+}

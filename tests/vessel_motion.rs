@@ -221,3 +221,19 @@ fn max_steps_stops_the_vessel_with_its_partial_trajectory() {
     assert!(*run.t.last().unwrap() < 600.0);
     assert!(run.y.iter().all(|s| s.iter().all(|x| x.is_finite())));
 }
+
+#[test]
+fn a_nan_surge_force_is_named_as_the_surge_component() {
+    // The force goes NaN at t > 1 in X alone: the first thing to go
+    // non-finite is the surge acceleration, component 3 (u), for both
+    // methods (RK4 used to name x, diagnosing from its second stage).
+    let v = hydrobody::reference::v1().with_force(Force::from_fn(|t, _| {
+        Vector3::new(if t > 1.0 { f64::NAN } else { 0.0 }, 0.0, 0.0)
+    }));
+    for opts in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {
+        let run = simulate(&v, State::from([0.0, 0.0, 0.0, 2.0, 0.0, 0.0]), (0.0, 10.0), &opts, &[])
+            .unwrap();
+        assert_eq!(run.status, Status::Unstable);
+        assert!(run.message.contains("component 3 (u)"), "{}", run.message);
+    }
+}

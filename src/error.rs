@@ -94,10 +94,11 @@ impl Error {
         }
     }
 
-    /// A scenario error at `path` described by `reason`.
+    /// A scenario error at `path` (`.`, serde's name for the top, is the
+    /// empty path) described by `reason`.
     pub(crate) fn scenario(path: &str, reason: impl Into<String>) -> Self {
         Self::Scenario {
-            path: path.to_string(),
+            path: if path == "." { "" } else { path }.to_string(),
             reason: reason.into(),
             source: None,
         }
@@ -120,7 +121,7 @@ impl Error {
 /// `path: what`, or `what` alone at the top of the file.
 fn scenario_message(path: &str, reason: &str, source: Option<&Error>) -> String {
     let what = source.map_or_else(|| reason.to_string(), ToString::to_string);
-    if path.is_empty() || path == "." {
+    if path.is_empty() {
         what
     } else {
         format!("{path}: {what}")

@@ -134,3 +134,36 @@ def test_help_explains_the_command():
     assert "run" in out.stdout and "default-scenario" in out.stdout
     out = hydrobody("run", "--help")
     assert "--out" in out.stdout and "--plot" in out.stdout and "[[forces]]" in out.stdout
+
+
+def test_scenario_errors_name_the_key_at_fault():
+    base = hb.Scenario.default_text()
+    cases = [
+        (
+            base + '\n[[forces]]\ntype = "rudder"\npoint = [0, 0]\narea = "20"\nrho = 1.0\n'
+            "lift_slope = 1.0\n",
+            "forces[3].area",
+        ),
+        (base + '\n[[forces]]\ntype = "sail"\n', "forces[3].type"),
+        (base + "\n[[forces]]\nx = 1.0\n", "forces[3]"),
+        (base.replace("start = 0.0", "start = nan"), "time"),
+        ("", ""),
+    ]
+    for text, path in cases:
+        with pytest.raises(hb.ScenarioError) as caught:
+            hb.Scenario.from_toml(text)
+        assert caught.value.path == path, str(caught.value)
+    with pytest.raises(hb.ScenarioError, match=r"^scenario: missing field `body`"):
+        hb.Scenario.from_toml("")
+    # One method-name rule everywhere: any case, rk45 or dopri5.
+    text = base.replace('method = "rk45"', 'method = "DOPRI5"')
+    assert hb.Scenario.from_toml(text).run().success
+
+
+def test_bad_output_names_are_refused_before_the_run(tmp_path, capsys):
+    from hydrobody.cli import main
+
+    assert main(["run", "--out", str(tmp_path / "track.txt")]) == 2
+    captured = capsys.readouterr()
+    assert "expected a .csv or .npz" in captured.err
+    assert "hydrobody:" not in captured.out  # no report: nothing ran

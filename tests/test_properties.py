@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import pickle
+import warnings
 
 import numpy as np
 import pytest
@@ -59,7 +60,10 @@ STATUSES = {
 def answers_well(make, name: str):
     """`make()` returns, or raises a ValueError/TypeError whose message names `name`."""
     try:
-        return make()
+        # A warning (rtol raised to its floor, say) is a truthful answer too.
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            return make()
     except (ValueError, TypeError) as e:
         # pyo3 names an argument it could not convert in a note
         # ("while processing 'm11'"), which the traceback shows.

@@ -231,8 +231,14 @@ fn a_nan_surge_force_is_named_as_the_surge_component() {
         Vector3::new(if t > 1.0 { f64::NAN } else { 0.0 }, 0.0, 0.0)
     }));
     for opts in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {
-        let run = simulate(&v, State::from([0.0, 0.0, 0.0, 2.0, 0.0, 0.0]), (0.0, 10.0), &opts, &[])
-            .unwrap();
+        let run = simulate(
+            &v,
+            State::from([0.0, 0.0, 0.0, 2.0, 0.0, 0.0]),
+            (0.0, 10.0),
+            &opts,
+            &[],
+        )
+        .unwrap();
         assert_eq!(run.status, Status::Unstable);
         assert!(run.message.contains("component 3 (u)"), "{}", run.message);
     }

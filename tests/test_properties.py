@@ -179,7 +179,9 @@ def test_simulate_batch_answers_any_argument_well(key, value):
         "keep": "final",
         "threads": 1,
         "dt": 0.1,
-        "max_steps": None,
+        # (Bounded here only to keep the suite quick: huge spans are bounded
+        # by the default max_steps too, in seconds rather than milliseconds.)
+        "max_steps": 10_000,
     }
     args[key] = value
     states0, t_span = args.pop("states0"), args.pop("t_span")

@@ -3,7 +3,7 @@
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{finite, positive, Error, Result};
+use crate::error::{finite, positive, Result};
 
 /// A rigid body moving in the plane.
 ///
@@ -47,22 +47,10 @@ pub struct RigidBodyParameters {
     pub j_g: f64,
 }
 
-impl TryFrom<RigidBodyParameters> for RigidBody {
-    type Error = Error;
-    fn try_from(p: RigidBodyParameters) -> Result<Self> {
-        Self::new(p.mass, p.x_g, p.y_g, p.j_g)
-    }
-}
-
-impl From<RigidBody> for RigidBodyParameters {
-    fn from(b: RigidBody) -> Self {
-        Self {
-            mass: b.mass,
-            x_g: b.x_g,
-            y_g: b.y_g,
-            j_g: b.j_g,
-        }
-    }
+crate::record::parameter_record! {
+    RigidBody, RigidBodyParameters,
+    validate |p| Self::new(p.mass, p.x_g, p.y_g, p.j_g),
+    record |m| Self { mass: m.mass, x_g: m.x_g, y_g: m.y_g, j_g: m.j_g },
 }
 
 impl RigidBody {

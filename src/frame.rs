@@ -76,8 +76,7 @@ pub fn matrix_to_body(phi: f64, m: &Matrix3<f64>) -> Matrix3<f64> {
 #[inline(always)]
 #[must_use]
 pub fn kinematics(phi: f64, nu: &Vector3<f64>) -> Vector3<f64> {
-    let (s, c) = sin_cos(phi);
-    Vector3::new(c * nu.x - s * nu.y, s * nu.x + c * nu.y, nu.z)
+    body_to_inertial(phi, nu)
 }
 
 /// A state `(x, y, phi, u, v, r)` (body velocities) converted to

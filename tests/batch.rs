@@ -110,14 +110,9 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
 #[test]
 fn a_failing_trajectory_leaves_the_others_untouched() {
     let (mut vessels, states) = w2_like(9);
+    let opts = Options::rk4(0.05);
     let reference_run = run(
-        &Batch {
-            vessels: PerTrajectory::Each(&vessels),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&(0.0, 100.0)),
-            options: PerTrajectory::Shared(&Options::rk4(0.05)),
-            keep: Keep::Full,
-        },
+        &Batch::each(&vessels, &states, &(0.0, 100.0), &opts, Keep::Full),
         2,
     );
     vessels[3] = reference::v1().with_force(Force::from_fn(|t, _| {
@@ -217,14 +212,9 @@ fn a_cancelled_batch_marks_what_did_not_run() {
     let (vessels, states) = w2_like(5);
     let control = Control::default();
     control.cancel.store(true, Ordering::Relaxed);
+    let opts = Options::rk4(0.1);
     let res = simulate_batch(
-        &Batch {
-            vessels: PerTrajectory::Each(&vessels),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&(0.0, 10.0)),
-            options: PerTrajectory::Shared(&Options::rk4(0.1)),
-            keep: Keep::Final,
-        },
+        &Batch::each(&vessels, &states, &(0.0, 10.0), &opts, Keep::Final),
         &control,
     )
     .unwrap();

@@ -24,20 +24,23 @@ fn seed() -> String {
 
 /// Values a hostile file might hold.
 fn hostile_value() -> impl Strategy<Value = String> {
+    const FIXED: [&str; 13] = [
+        "nan",
+        "inf",
+        "-inf",
+        "1e308",
+        "1e-308",
+        "0",
+        "-1",
+        "1e15",
+        "18446744073709551615",
+        "\"20\"",
+        "[1, 2, 3]",
+        "{ a = 1 }",
+        "true",
+    ];
     prop_oneof![
-        Just("nan".to_string()),
-        Just("inf".to_string()),
-        Just("-inf".to_string()),
-        Just("1e308".to_string()),
-        Just("1e-308".to_string()),
-        Just("0".to_string()),
-        Just("-1".to_string()),
-        Just("1e15".to_string()),
-        Just("18446744073709551615".to_string()),
-        Just("\"20\"".to_string()),
-        Just("[1, 2, 3]".to_string()),
-        Just("{ a = 1 }".to_string()),
-        Just("true".to_string()),
+        proptest::sample::select(&FIXED[..]).prop_map(str::to_string),
         any::<f64>().prop_map(|x| format!("{x:?}")),
         any::<i64>().prop_map(|x| x.to_string()),
     ]
@@ -69,7 +72,18 @@ fn check(text: &str) {
     }
 }
 
+/// 64 cases by default (the suite's quick pass); `PROPTEST_CASES` for more.
+fn config() -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(64);
+    ProptestConfig::with_cases(cases)
+}
+
 proptest! {
+    #![proptest_config(config())]
+
     #[test]
     fn arbitrary_bytes_are_answered(bytes in proptest::collection::vec(any::<u8>(), 0..400)) {
         check(&String::from_utf8_lossy(&bytes));

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{SVector, Vector1, Vector2, Vector4};
 
-use hydrobody::integrate::{integrate, Atol, Direction, Event, Method, Options, Status};
+use hydrobody::integrate::{integrate, Atol, Direction, Event, Method, Options, Solution, Status};
 use hydrobody::Error;
 
 type V2 = SVector<f64, 2>;
@@ -80,14 +80,7 @@ fn oscillator_error_fixed(method: Method, dt: f64, t_end: f64) -> f64 {
             ..Options::default()
         },
     };
-    let sol = integrate(
-        &oscillator,
-        (0.0, t_end),
-        Vector2::new(1.0, 0.0),
-        &opts,
-        &[],
-    )
-    .unwrap();
+    let sol = cosine((0.0, t_end), &opts, &[]).unwrap();
     assert_eq!(sol.status, Status::Success);
     assert_eq!(*sol.t.last().unwrap(), t_end);
     let y = sol.last().unwrap();
@@ -122,14 +115,7 @@ fn rk4_lands_on_t_eval_and_t_end_exactly() {
         assert!((y[0] - t.cos()).abs() < 1e-5, "{t}: {}", y[0] - t.cos());
     }
     // Every step, and a span that is not a multiple of dt: the last step is shortened.
-    let sol = integrate(
-        &oscillator,
-        (0.0, 1.05),
-        Vector2::new(1.0, 0.0),
-        &Options::rk4(0.1),
-        &[],
-    )
-    .unwrap();
+    let sol = cosine((0.0, 1.05), &Options::rk4(0.1), &[]).unwrap();
     assert_eq!(sol.t.len(), 12);
     assert_eq!(*sol.t.last().unwrap(), 1.05);
     assert!((sol.t[10] - 1.0).abs() < 1e-15);
@@ -181,14 +167,7 @@ fn error_falls_monotonically_with_rtol() {
     for k in 3..=10 {
         let tol = 10f64.powi(-k);
         let opts = Options::rk45(tol, tol);
-        let sol = integrate(
-            &oscillator,
-            (0.0, t_end),
-            Vector2::new(1.0, 0.0),
-            &opts,
-            &[],
-        )
-        .unwrap();
+        let sol = cosine((0.0, t_end), &opts, &[]).unwrap();
         let err = (sol.last().unwrap() - exact).amax();
         assert!(
             err < previous,
@@ -298,17 +277,19 @@ fn step_counts_equal_hairers_dopri5() {
     }
 }
 
+/// The oscillator from `(1, 0)`: `y0 = cos t`, `y1 = -sin t`.
+fn cosine(
+    span: (f64, f64),
+    opts: &Options,
+    events: &[Event<'_, 2>],
+) -> hydrobody::Result<Solution<2>> {
+    integrate(&oscillator, span, Vector2::new(1.0, 0.0), opts, events)
+}
+
 #[test]
 fn first_root_of_cosine_to_1e_12() {
     let ev = [Event::new(|_t, y: &V2| y[0]).terminal(1)];
-    let sol = integrate(
-        &oscillator,
-        (0.0, 10.0),
-        Vector2::new(1.0, 0.0),
-        &Options::rk45(1e-12, 1e-14),
-        &ev,
-    )
-    .unwrap();
+    let sol = cosine((0.0, 10.0), &Options::rk45(1e-12, 1e-14), &ev).unwrap();
     assert_eq!(sol.status, Status::Event);
     let t = sol.events[0].t[0];
     assert!((t - PI / 2.0).abs() < 1e-12, "{t}");
@@ -324,14 +305,7 @@ fn direction_filter_and_terminal_after_n() {
         Event::new(|_t, y: &V2| y[0]).direction(Direction::Falling),
         Event::new(|_t, y: &V2| y[0]).terminal(3),
     ];
-    let sol = integrate(
-        &oscillator,
-        (0.0, 100.0),
-        Vector2::new(1.0, 0.0),
-        &Options::rk45(1e-10, 1e-12),
-        &events,
-    )
-    .unwrap();
+    let sol = cosine((0.0, 100.0), &Options::rk45(1e-10, 1e-12), &events).unwrap();
     assert_eq!(sol.status, Status::Event);
     // The third root of cos is 5 pi/2: the run stops there.
     let stop = *sol.t.last().unwrap();
@@ -439,14 +413,7 @@ fn max_steps_stops_with_a_partial_trajectory() {
         max_steps: Some(50),
         ..Options::rk45(1e-10, 1e-12)
     };
-    let sol = integrate(
-        &oscillator,
-        (0.0, 100.0),
-        Vector2::new(1.0, 0.0),
-        &opts,
-        &[],
-    )
-    .unwrap();
+    let sol = cosine((0.0, 100.0), &opts, &[]).unwrap();
     assert_eq!(sol.status, Status::MaxSteps);
     assert_eq!(sol.counts.steps, 50);
     assert!(sol.t.len() > 10 && *sol.t.last().unwrap() < 100.0);
@@ -454,14 +421,7 @@ fn max_steps_stops_with_a_partial_trajectory() {
         max_steps: Some(10),
         ..Options::rk4(0.1)
     };
-    let sol = integrate(
-        &oscillator,
-        (0.0, 100.0),
-        Vector2::new(1.0, 0.0),
-        &opts,
-        &[],
-    )
-    .unwrap();
+    let sol = cosine((0.0, 100.0), &opts, &[]).unwrap();
     assert_eq!(sol.status, Status::MaxSteps);
     assert_eq!(sol.t.len(), 11);
 }

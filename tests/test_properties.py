@@ -267,22 +267,10 @@ def test_scenario_text_of_any_kind_is_answered(text):
             "area",
         ]
     ),
-    value=st.sampled_from(
-        [
-            "nan",
-            "inf",
-            "-inf",
-            "1e308",
-            "1e-308",
-            "0",
-            "-1",
-            '"20"',
-            "[1, 2]",
-            "true",
-            "1e15",
-            "18446744073709551616",
-            "-0.0",
-        ]
+    value=st.one_of(
+        st.sampled_from(["nan", "inf", "-inf", '"20"', "[1, 2]", "true", "{ a = 1 }"]),
+        st.floats(allow_nan=False, allow_infinity=False).map(repr),
+        st.integers(min_value=-(2**70), max_value=2**70).map(str),
     ),
 )
 def test_a_mutated_scenario_is_answered(line, value):
@@ -296,7 +284,9 @@ def test_a_mutated_scenario_is_answered(line, value):
     try:
         sc = hb.Scenario.from_toml("\n".join(lines))
     except hb.ScenarioError as e:
-        assert e.path, f"no key path in {e}"
+        # A value that is no TOML (an integer beyond 64 bits) is a syntax
+        # error, located by line; any other names its key path.
+        assert e.path or "TOML parse error" in str(e), f"no key path in {e}"
         return
     if abs(sc.t_span[1] - sc.t_span[0]) <= 1e4:
         run = sc.run()

@@ -149,18 +149,23 @@ fn rk4_energy_drift_falls_with_order_4() {
     );
 }
 
+/// A run of `v` from a straight surge at `u0` (m/s) over `(0, t_end)`.
+fn surging(v: &Vessel, u0: f64, t_end: f64, opts: &Options) -> hydrobody::Trajectory {
+    let s0 = State::from([0.0, 0.0, 0.0, u0, 0.0, 0.0]);
+    simulate(v, s0, (0.0, t_end), opts, &[]).unwrap()
+}
+
+/// Workload W1's start and span, with `opts`.
+fn w1_run(v: &Vessel, opts: &Options) -> hydrobody::Trajectory {
+    let s0 = hydrobody::reference::w1_initial_state();
+    simulate(v, s0, hydrobody::reference::W1_SPAN, opts, &[]).unwrap()
+}
+
 #[test]
 fn damped_run_balances_energy_with_the_work_of_the_forces() {
     let v = hydrobody::reference::v1();
     let opts = Options::rk45(1e-10, 1e-10).with_dense_output();
-    let run = simulate(
-        &v,
-        hydrobody::reference::w1_initial_state(),
-        (0.0, 600.0),
-        &opts,
-        &[],
-    )
-    .unwrap();
+    let run = w1_run(&v, &opts);
     let dense = run.dense.as_ref().unwrap();
     let work = hydrobody::simulate::work_of_forces(&v, dense);
     let de = v.energy(run.last().unwrap()) - v.energy(&run.y[0]);
@@ -179,14 +184,7 @@ fn nan_force_at_t5_stops_the_vessel_as_unstable() {
         }
     }));
     for opts in [Options::rk45(1e-8, 1e-10), Options::rk4(0.05)] {
-        let run = simulate(
-            &v,
-            State::from([0.0, 0.0, 0.0, 1.0, 0.0, 0.0]),
-            (0.0, 60.0),
-            &opts,
-            &[],
-        )
-        .unwrap();
+        let run = surging(&v, 1.0, 60.0, &opts);
         assert_eq!(run.status, Status::Unstable);
         let t_last = *run.t.last().unwrap();
         assert!((4.9..=5.0).contains(&t_last), "{t_last}");
@@ -208,14 +206,7 @@ fn max_steps_stops_the_vessel_with_its_partial_trajectory() {
         max_steps: Some(20),
         ..Options::rk45(1e-10, 1e-10)
     };
-    let run = simulate(
-        &v,
-        hydrobody::reference::w1_initial_state(),
-        (0.0, 600.0),
-        &opts,
-        &[],
-    )
-    .unwrap();
+    let run = w1_run(&v, &opts);
     assert_eq!(run.status, Status::MaxSteps);
     assert_eq!(run.t.len(), run.counts.accepted + 1);
     assert!(*run.t.last().unwrap() < 600.0);
@@ -231,14 +222,7 @@ fn a_nan_surge_force_is_named_as_the_surge_component() {
         Vector3::new(if t > 1.0 { f64::NAN } else { 0.0 }, 0.0, 0.0)
     }));
     for opts in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {
-        let run = simulate(
-            &v,
-            State::from([0.0, 0.0, 0.0, 2.0, 0.0, 0.0]),
-            (0.0, 10.0),
-            &opts,
-            &[],
-        )
-        .unwrap();
+        let run = surging(&v, 2.0, 10.0, &opts);
         assert_eq!(run.status, Status::Unstable);
         assert!(run.message.contains("component 3 (u)"), "{}", run.message);
     }

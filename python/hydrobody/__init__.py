@@ -19,51 +19,18 @@ Example::
 
 from importlib.metadata import version
 
-from hydrobody._hydrobody import (
-    AddedMass,
-    BatchResult,
-    BodyForce,
-    InertialForce,
-    LinearDamping,
-    QuadraticDamping,
-    RigidBody,
-    Rudder,
-    Scenario,
-    Spring,
-    Trajectory,
-    Vessel,
-    body_to_inertial,
-    inertial_to_body,
-    reference_v1,
-    rotation,
-    simulate,
-    simulate_batch,
-)
+from hydrobody import _hydrobody
+from hydrobody._hydrobody import *  # noqa: F403 (the compiled core's __all__)
 from hydrobody.errors import HydrobodyError, InvalidInputError, ScenarioError
 
 __version__ = version("hydrobody")
 
+# The curated API: the compiled core's public names (its stub lists them),
+# the errors and the version.
 __all__ = [
-    "AddedMass",
-    "BatchResult",
-    "BodyForce",
+    *(name for name in _hydrobody.__all__ if not name.startswith("_")),
     "HydrobodyError",
-    "InertialForce",
     "InvalidInputError",
-    "LinearDamping",
-    "QuadraticDamping",
-    "RigidBody",
-    "Rudder",
-    "Scenario",
     "ScenarioError",
-    "Spring",
-    "Trajectory",
-    "Vessel",
     "__version__",
-    "body_to_inertial",
-    "inertial_to_body",
-    "reference_v1",
-    "rotation",
-    "simulate",
-    "simulate_batch",
 ]

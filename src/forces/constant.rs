@@ -5,7 +5,7 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::{described, point_load, ForceModel};
-use crate::error::{finite, Error, Result};
+use crate::error::{finite, Result};
 use crate::frame::inertial_to_body;
 use crate::state::State;
 
@@ -39,21 +39,10 @@ pub struct BodyForceParameters {
     pub n: f64,
 }
 
-impl TryFrom<BodyForceParameters> for BodyForce {
-    type Error = Error;
-    fn try_from(p: BodyForceParameters) -> Result<Self> {
-        Self::new(p.x, p.y, p.n)
-    }
-}
-
-impl From<BodyForce> for BodyForceParameters {
-    fn from(m: BodyForce) -> Self {
-        Self {
-            x: m.tau.x,
-            y: m.tau.y,
-            n: m.tau.z,
-        }
-    }
+crate::record::parameter_record! {
+    BodyForce, BodyForceParameters,
+    validate |p| Self::new(p.x, p.y, p.n),
+    record |m| Self { x: m.tau.x, y: m.tau.y, n: m.tau.z },
 }
 
 described!(BodyForce, BodyForceParameters, doc_bodyforce!());
@@ -118,22 +107,10 @@ pub struct InertialForceParameters {
     pub y_p: f64,
 }
 
-impl TryFrom<InertialForceParameters> for InertialForce {
-    type Error = Error;
-    fn try_from(p: InertialForceParameters) -> Result<Self> {
-        Self::new(p.f_x, p.f_y, p.x_p, p.y_p)
-    }
-}
-
-impl From<InertialForce> for InertialForceParameters {
-    fn from(m: InertialForce) -> Self {
-        Self {
-            f_x: m.f.x,
-            f_y: m.f.y,
-            x_p: m.x_p,
-            y_p: m.y_p,
-        }
-    }
+crate::record::parameter_record! {
+    InertialForce, InertialForceParameters,
+    validate |p| Self::new(p.f_x, p.f_y, p.x_p, p.y_p),
+    record |m| Self { f_x: m.f.x, f_y: m.f.y, x_p: m.x_p, y_p: m.y_p },
 }
 
 described!(InertialForce, InertialForceParameters, doc_inertialforce!());

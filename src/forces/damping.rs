@@ -5,7 +5,7 @@ use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::{described, ForceModel};
-use crate::error::{finite, non_negative, Error, Result};
+use crate::error::{finite, non_negative, Result};
 use crate::state::State;
 
 macro_rules! doc_lineardamping {
@@ -42,19 +42,10 @@ pub struct LinearDampingParameters {
     pub d: [[f64; 3]; 3],
 }
 
-impl TryFrom<LinearDampingParameters> for LinearDamping {
-    type Error = Error;
-    fn try_from(p: LinearDampingParameters) -> Result<Self> {
-        Self::new(Matrix3::from_fn(|i, j| p.d[i][j]))
-    }
-}
-
-impl From<LinearDamping> for LinearDampingParameters {
-    fn from(m: LinearDamping) -> Self {
-        Self {
-            d: std::array::from_fn(|i| std::array::from_fn(|j| m.d[(i, j)])),
-        }
-    }
+crate::record::parameter_record! {
+    LinearDamping, LinearDampingParameters,
+    validate |p| Self::new(Matrix3::from_fn(|i, j| p.d[i][j])),
+    record |m| Self { d: std::array::from_fn(|i| std::array::from_fn(|j| m.d[(i, j)])) },
 }
 
 described!(LinearDamping, LinearDampingParameters, doc_lineardamping!());
@@ -128,21 +119,10 @@ pub struct QuadraticDampingParameters {
     pub d_r: f64,
 }
 
-impl TryFrom<QuadraticDampingParameters> for QuadraticDamping {
-    type Error = Error;
-    fn try_from(p: QuadraticDampingParameters) -> Result<Self> {
-        Self::new(p.d_u, p.d_v, p.d_r)
-    }
-}
-
-impl From<QuadraticDamping> for QuadraticDampingParameters {
-    fn from(m: QuadraticDamping) -> Self {
-        Self {
-            d_u: m.d.x,
-            d_v: m.d.y,
-            d_r: m.d.z,
-        }
-    }
+crate::record::parameter_record! {
+    QuadraticDamping, QuadraticDampingParameters,
+    validate |p| Self::new(p.d_u, p.d_v, p.d_r),
+    record |m| Self { d_u: m.d.x, d_v: m.d.y, d_r: m.d.z },
 }
 
 described!(

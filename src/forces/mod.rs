@@ -23,9 +23,10 @@
 //!    `doc_<model>!` macro (shared by rustdoc and the Python docstring);
 //!    `impl ForceModel`; a `<Model>Parameters` record (`serde`,
 //!    `deny_unknown_fields`, defaults, `_deg` twins for angles);
-//!    `TryFrom<<Model>Parameters>` (which validates, naming the field) and
-//!    `From<Model>` back; `described!(Model, ModelParameters, doc_model!())`;
-//!    the unit tests.
+//!    the conversions `parameter_record! { Model, ModelParameters, validate
+//!    |p| .., record |m| .. }` (validation naming the field at fault, and the
+//!    record back); `described!(Model, ModelParameters, doc_model!())`; the
+//!    unit tests.
 //! 2. `src/forces/mod.rs`: `mod <model>;`, its `pub use`, and its name in
 //!    `for_each_model!`, the one registration line.
 //! 3. `python/hydrobody/_hydrobody.pyi`: the class's stub (and its name in
@@ -208,7 +209,7 @@ macro_rules! force_enum {
             pub fn built_in_models() -> Vec<(String, &'static [&'static str])> {
                 vec![$((
                     snake_case(stringify!($name)),
-                    crate::introspect::fields::<<$name as Described>::Parameters>(),
+                    crate::record::fields::<<$name as Described>::Parameters>(),
                 ),)*]
             }
         }

@@ -5,7 +5,7 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::{described, point_load, ForceModel};
-use crate::error::{finite, non_negative, Error, Result};
+use crate::error::{finite, non_negative, Result};
 use crate::frame::{body_to_inertial, inertial_to_body};
 use crate::state::State;
 
@@ -58,23 +58,14 @@ pub struct SpringParameters {
     pub tension_only: bool,
 }
 
-impl TryFrom<SpringParameters> for Spring {
-    type Error = Error;
-    fn try_from(p: SpringParameters) -> Result<Self> {
-        Ok(Self::new(p.point, p.anchor, p.stiffness, p.rest_length)?.tension_only(p.tension_only))
-    }
-}
-
-impl From<Spring> for SpringParameters {
-    fn from(m: Spring) -> Self {
-        Self {
-            point: m.point(),
-            anchor: m.anchor(),
-            stiffness: m.k,
-            rest_length: m.l0,
-            tension_only: m.tension_only,
-        }
-    }
+crate::record::parameter_record! {
+    Spring, SpringParameters,
+    validate |p| Ok(Self::new(p.point, p.anchor, p.stiffness, p.rest_length)?
+        .tension_only(p.tension_only)),
+    record |m| Self {
+        point: m.point(), anchor: m.anchor(), stiffness: m.k,
+        rest_length: m.l0, tension_only: m.tension_only,
+    },
 }
 
 described!(Spring, SpringParameters, doc_spring!());

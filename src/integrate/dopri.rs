@@ -27,7 +27,8 @@ use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::dopri5 as tb;
 use super::{
-    all_finite, component, first_non_finite, Finished, OdeSystem, Plain, Rhs, Run, REACHED_END,
+    all_finite, component, first_non_finite, max_steps_reached, Finished, OdeSystem, Plain, Rhs,
+    Run, REACHED_END,
 };
 use crate::mul_add::{axpy, weighted_sum, MulAdd, Separate};
 
@@ -146,13 +147,7 @@ impl Stiffness {
 /// Integrates with Dormand-Prince 5(4).
 #[inline(always)]
 pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) -> Finished<N> {
-    let Run {
-        sys,
-        c,
-        y0,
-        options,
-        events,
-    } = run;
+    let (sys, c, y0, options, events) = (run.sys, run.c, run.y0, run.options, run.events);
     let stop_on_stiffness = options.stop_on_stiffness;
     let d = c.direction;
     let span = (c.t_end - c.t0).abs();
@@ -202,11 +197,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
     }
     loop {
         if counts.steps >= c.max_steps {
-            status = Status::MaxSteps;
-            message = format!(
-                "more than max_steps = {} steps needed; stopped at t = {t}",
-                c.max_steps
-            );
+            (status, message) = max_steps_reached(c.max_steps, t);
             break;
         }
         if 0.1 * h.abs() <= t.abs() * f64::EPSILON {

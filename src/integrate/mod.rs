@@ -158,6 +158,15 @@ impl<S: Rhs<N>, const N: usize> crate::mul_add::Job for Run<'_, '_, S, N> {
     }
 }
 
+/// How a run that needed more than `max_steps` steps ends, at `t`.
+#[cold]
+pub(crate) fn max_steps_reached(max_steps: usize, t: f64) -> (Status, String) {
+    (
+        Status::MaxSteps,
+        format!("more than max_steps = {max_steps} steps needed; stopped at t = {t}"),
+    )
+}
+
 /// The message of a run that reached the end of its span.
 pub(crate) const REACHED_END: &str = "reached the end of the span";
 

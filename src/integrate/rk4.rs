@@ -5,7 +5,10 @@ use nalgebra::SVector;
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
-use super::{all_finite, component, first_non_finite, Finished, OdeSystem, Rhs, Run, REACHED_END};
+use super::{
+    all_finite, component, first_non_finite, max_steps_reached, Finished, OdeSystem, Rhs, Run,
+    REACHED_END,
+};
 use crate::lanes::StateVector;
 use crate::mul_add::{MulAdd, Separate};
 
@@ -17,13 +20,7 @@ const LANDING: f64 = 1e-9;
 /// integration), landing exactly on every output time and on `t_end`.
 #[inline(always)]
 pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) -> Finished<N> {
-    let Run {
-        sys,
-        c,
-        y0,
-        options,
-        events,
-    } = run;
+    let (sys, c, y0, options, events) = (run.sys, run.c, run.y0, run.options, run.events);
     let t_eval = options.t_eval.as_deref();
     let d = c.direction;
     let dt = c.dt;
@@ -47,11 +44,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
     let mut message = String::from(REACHED_END);
     while (c.t_end - t) * d > 0.0 {
         if counts.steps >= c.max_steps {
-            status = Status::MaxSteps;
-            message = format!(
-                "more than max_steps = {} steps needed; stopped at t = {t}",
-                c.max_steps
-            );
+            (status, message) = max_steps_reached(c.max_steps, t);
             break;
         }
         let target = match t_eval {
@@ -101,10 +94,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
             let seg = Segment::Hermite {
                 t_old: t,
                 h,
-                y0: y,
-                y1: y_new,
-                f0: f,
-                f1: f_new,
+                ends: [y, y_new, f, f_new],
             };
             rec.step(t_new, y_new, Some(&seg))
         } else {

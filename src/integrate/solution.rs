@@ -112,14 +112,12 @@ pub(crate) enum Segment<const N: usize> {
         h: f64,
         r: [SVector<f64, N>; 5],
     },
-    /// Cubic Hermite from the states and derivatives at both ends (for RK4).
+    /// Cubic Hermite from the states and derivatives at both ends (for
+    /// RK4): `ends = [y0, y1, f0, f1]`.
     Hermite {
         t_old: f64,
         h: f64,
-        y0: SVector<f64, N>,
-        y1: SVector<f64, N>,
-        f0: SVector<f64, N>,
-        f1: SVector<f64, N>,
+        ends: [SVector<f64, N>; 4],
     },
 }
 
@@ -166,14 +164,8 @@ impl<const N: usize> Segment<N> {
                 let th1 = 1.0 - th;
                 r[0] + (r[1] + (r[2] + (r[3] + r[4] * th1) * th) * th1) * th
             }
-            Self::Hermite {
-                t_old,
-                h,
-                y0,
-                y1,
-                f0,
-                f1,
-            } => {
+            Self::Hermite { t_old, h, ends } => {
+                let [y0, y1, f0, f1] = ends;
                 let s = (t - t_old) / h;
                 let s2 = s * s;
                 let s3 = s2 * s;
@@ -216,16 +208,9 @@ impl<const N: usize> DenseOutput<N> {
                     out.extend([0.0, *t_old, *h]);
                     r.iter().for_each(|v| out.extend(v.iter()));
                 }
-                Segment::Hermite {
-                    t_old,
-                    h,
-                    y0,
-                    y1,
-                    f0,
-                    f1,
-                } => {
+                Segment::Hermite { t_old, h, ends } => {
                     out.extend([1.0, *t_old, *h]);
-                    [y0, y1, f0, f1].iter().for_each(|v| out.extend(v.iter()));
+                    ends.iter().for_each(|v| out.extend(v.iter()));
                 }
             }
         }
@@ -257,14 +242,11 @@ impl<const N: usize> DenseOutput<N> {
                 }
                 Segment::DormandPrince { t_old, h, r }
             } else {
-                Segment::Hermite {
-                    t_old,
-                    h,
-                    y0: take(&mut rest)?,
-                    y1: take(&mut rest)?,
-                    f0: take(&mut rest)?,
-                    f1: take(&mut rest)?,
+                let mut ends = [SVector::zeros(); 4];
+                for v in &mut ends {
+                    *v = take(&mut rest)?;
                 }
+                Segment::Hermite { t_old, h, ends }
             };
             segments.push(seg);
         }
@@ -362,10 +344,7 @@ mod tests {
                 Segment::Hermite {
                     t_old: 0.5,
                     h: 0.25,
-                    y0: v(1.0),
-                    y1: v(2.0),
-                    f0: v(3.0),
-                    f1: v(4.0),
+                    ends: [v(1.0), v(2.0), v(3.0), v(4.0)],
                 },
             ],
             direction: 1.0,

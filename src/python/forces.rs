@@ -30,7 +30,7 @@ fn from_arguments<M: Described>(
     kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<M> {
     let py = args.py();
-    let fields = crate::introspect::fields::<M::Parameters>();
+    let fields = crate::record::fields::<M::Parameters>();
     let given = PyDict::new(py);
     if let Some(kw) = kwargs {
         for (k, v) in kw.iter() {
@@ -156,7 +156,7 @@ pub mod classes {
 
                 fn __dir__<'py>(slf: &Bound<'py, Self>) -> PyResult<Bound<'py, PyList>> {
                     let py = slf.py();
-                    let names = PyList::new(py, crate::introspect::fields::<
+                    let names = PyList::new(py, crate::record::fields::<
                         <crate::forces::$name as Described>::Parameters>())?;
                     for n in slf.get_type().dir()? {
                         names.append(n)?;

@@ -52,23 +52,18 @@ mod _hydrobody {
         matrix3_to_py(py, &crate::frame::rotation(phi))
     }
 
+    /// A (3,) array, or the error that stopped it.
+    type Array3<'py> = PyResult<Bound<'py, PyArray1<f64>>>;
+
     /// Body components to inertial components: B(phi) v, shape (3,).
     #[pyfunction]
-    fn body_to_inertial<'py>(
-        py: Python<'py>,
-        phi: f64,
-        v: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn body_to_inertial<'py>(py: Python<'py>, phi: f64, v: &Bound<'py, PyAny>) -> Array3<'py> {
         rotated(py, crate::frame::body_to_inertial, phi, v)
     }
 
     /// Inertial components to body components: B(phi)^T v, shape (3,).
     #[pyfunction]
-    fn inertial_to_body<'py>(
-        py: Python<'py>,
-        phi: f64,
-        v: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn inertial_to_body<'py>(py: Python<'py>, phi: f64, v: &Bound<'py, PyAny>) -> Array3<'py> {
         rotated(py, crate::frame::inertial_to_body, phi, v)
     }
 
@@ -78,7 +73,7 @@ mod _hydrobody {
         rotation: fn(f64, &nalgebra::Vector3<f64>) -> nalgebra::Vector3<f64>,
         phi: f64,
         v: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    ) -> Array3<'py> {
         Ok(vector3_to_py(py, &rotation(phi, &vector(v, "v")?)))
     }
 

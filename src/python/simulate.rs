@@ -333,6 +333,48 @@ impl PyTrajectory {
     }
 }
 
+/// The state's columns as read-only views, named as the state's components.
+macro_rules! state_columns {
+    ($($name:ident = $i:literal: $doc:literal),* $(,)?) => {
+        #[pymethods]
+        impl PyTrajectory {$(
+            #[doc = $doc]
+            #[getter]
+            fn $name<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                self.column(py, $i)
+            }
+        )*}
+    };
+}
+
+/// The work counters, under scipy's names.
+macro_rules! counters {
+    ($($name:ident = $field:ident: $doc:literal),* $(,)?) => {
+        #[pymethods]
+        impl PyTrajectory {$(
+            #[doc = $doc]
+            #[getter]
+            fn $name(&self) -> usize {
+                self.sol.counts.$field
+            }
+        )*}
+    };
+}
+counters! {
+    nfev = rhs_evaluations: "Right-hand-side evaluations.",
+    nsteps = steps: "Steps attempted.",
+    naccepted = accepted: "Steps accepted.",
+    nrejected = rejected: "Steps rejected.",
+}
+state_columns! {
+    x = 0: "x (m): inertial position of A, view of state[:, 0].",
+    y = 1: "y (m), view of state[:, 1].",
+    heading = 2: "Heading phi (rad, counter-clockwise, not wrapped), view of state[:, 2].",
+    u = 3: "Surge u (m/s), view of state[:, 3].",
+    v = 4: "Sway v (m/s), view of state[:, 4].",
+    r = 5: "Yaw rate r (rad/s), view of state[:, 5].",
+}
+
 #[pymethods]
 impl PyTrajectory {
     /// Output times (s), shape (n,).
@@ -344,36 +386,6 @@ impl PyTrajectory {
     #[getter]
     fn state(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
         self.state.clone_ref(py)
-    }
-    /// x (m): inertial position of A, view of state[:, 0].
-    #[getter]
-    fn x<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        self.column(py, 0)
-    }
-    /// y (m), view of state[:, 1].
-    #[getter]
-    fn y<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        self.column(py, 1)
-    }
-    /// Heading phi (rad, counter-clockwise, not wrapped), view of state[:, 2].
-    #[getter]
-    fn heading<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        self.column(py, 2)
-    }
-    /// Surge u (m/s), view of state[:, 3].
-    #[getter]
-    fn u<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        self.column(py, 3)
-    }
-    /// Sway v (m/s), view of state[:, 4].
-    #[getter]
-    fn v<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        self.column(py, 4)
-    }
-    /// Yaw rate r (rad/s), view of state[:, 5].
-    #[getter]
-    fn r<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        self.column(py, 5)
     }
     /// How the run ended (see the class docstring).
     #[getter]
@@ -389,26 +401,6 @@ impl PyTrajectory {
     #[getter]
     fn message(&self) -> &str {
         &self.sol.message
-    }
-    /// Right-hand-side evaluations.
-    #[getter]
-    fn nfev(&self) -> usize {
-        self.sol.counts.rhs_evaluations
-    }
-    /// Steps attempted.
-    #[getter]
-    fn nsteps(&self) -> usize {
-        self.sol.counts.steps
-    }
-    /// Steps accepted.
-    #[getter]
-    fn naccepted(&self) -> usize {
-        self.sol.counts.accepted
-    }
-    /// Steps rejected.
-    #[getter]
-    fn nrejected(&self) -> usize {
-        self.sol.counts.rejected
     }
     /// Time at which stiffness was detected (rk45), or None.
     #[getter]

@@ -7,7 +7,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 
 use super::body::{PyAddedMass, PyRigidBody};
-use super::convert::{matrix3_to_py, vec_to_py, vector, vector3_to_py, NewArgs};
+use super::convert::{matrix3_to_py, vec_to_py, vector, NewArgs};
 use super::forces::{force_from_py, PyForce, PyForceFn};
 use crate::state::State;
 use crate::{AddedMass, Vessel};
@@ -111,6 +111,34 @@ impl PyVessel {
     }
 }
 
+/// The vessel's functions of `(t, state)` that give a vector, as numpy arrays.
+macro_rules! vector_queries {
+    ($($name:ident: $doc:literal),* $(,)?) => {
+        #[pymethods]
+        impl PyVessel {$(
+            #[doc = $doc]
+            fn $name<'py>(
+                &self,
+                py: Python<'py>,
+                t: f64,
+                state: &Bound<'py, PyAny>,
+            ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+                let v = self.at(state, |s| self.vessel.$name(t, s))?;
+                Ok(vec_to_py(py, v.as_slice()))
+            }
+        )*}
+    };
+}
+vector_queries! {
+    derivative: "The time derivative of the state, body form: \
+                 (B(phi) nu, M^-1 (tau - C(nu) nu)), shape (6,).",
+    inertial_acceleration: "The inertial accelerations (xddot, yddot, phiddot) from \
+                            Lagrange's equations in inertial coordinates, \
+                            M_q qddot + G = B tau, shape (3,).",
+    generalized_force: "The sum of the generalized forces tau = (X, Y, N) in body axes, \
+                        shape (3,).",
+}
+
 #[pymethods]
 impl PyVessel {
     #[new]
@@ -155,40 +183,6 @@ impl PyVessel {
     /// The mass matrix in inertial coordinates, M_q(phi) = B M B^T, shape (3, 3).
     fn inertial_mass_matrix<'py>(&self, py: Python<'py>, phi: f64) -> Bound<'py, PyArray2<f64>> {
         matrix3_to_py(py, &self.vessel.inertial_mass_matrix(phi))
-    }
-
-    /// The time derivative of the state, body form: (B(phi) nu, M^-1 (tau - C(nu) nu)), shape (6,).
-    fn derivative<'py>(
-        &self,
-        py: Python<'py>,
-        t: f64,
-        state: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let d = self.at(state, |s| self.vessel.derivative(t, s))?;
-        Ok(vec_to_py(py, d.as_slice()))
-    }
-
-    /// The inertial accelerations (xddot, yddot, phiddot) from Lagrange's
-    /// equations in inertial coordinates, M_q qddot + G = B tau, shape (3,).
-    fn inertial_acceleration<'py>(
-        &self,
-        py: Python<'py>,
-        t: f64,
-        state: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let a = self.at(state, |s| self.vessel.inertial_acceleration(t, s))?;
-        Ok(vector3_to_py(py, &a))
-    }
-
-    /// The sum of the generalized forces tau = (X, Y, N) in body axes, shape (3,).
-    fn generalized_force<'py>(
-        &self,
-        py: Python<'py>,
-        t: f64,
-        state: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let f = self.at(state, |s| self.vessel.generalized_force(t, s))?;
-        Ok(vector3_to_py(py, &f))
     }
 
     /// Total energy E = 1/2 nu^T M nu + V(q) (J).

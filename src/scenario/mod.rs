@@ -448,6 +448,11 @@ fn output_times((t0, t_end): (f64, f64), dt: f64) -> Result<Vec<f64>> {
 mod tests {
     use super::*;
 
+    /// The error of a scenario that must be refused, as a message.
+    fn refused(text: &str) -> String {
+        Scenario::from_toml(text).unwrap_err().to_string()
+    }
+
     const MINIMAL: &str = "
         [body]
         mass = 1000.0
@@ -467,31 +472,28 @@ mod tests {
 
     #[test]
     fn unknown_keys_are_rejected_with_their_path() {
-        let e = Scenario::from_toml(&MINIMAL.replace("j_g", "jg")).unwrap_err();
-        assert!(e.to_string().contains("body"), "{e}");
-        assert!(e.to_string().contains("jg"), "{e}");
+        let e = refused(&MINIMAL.replace("j_g", "jg"));
+        assert!(e.contains("body"), "{e}");
+        assert!(e.contains("jg"), "{e}");
         let text = format!("{MINIMAL}\n[[forces]]\ntype = \"body_force\"\nx = 1.0\nz = 2.0\n");
-        let e = Scenario::from_toml(&text).unwrap_err();
-        assert!(e.to_string().contains("forces[0]"), "{e}");
-        assert!(e.to_string().contains('z'), "{e}");
+        let e = refused(&text);
+        assert!(e.contains("forces[0]"), "{e}");
+        assert!(e.contains('z'), "{e}");
         let text = format!("{MINIMAL}\n[initial]\nheading = 1.0\nheading_deg = 20.0\n");
-        let e = Scenario::from_toml(&text).unwrap_err();
-        assert!(e.to_string().contains("initial"), "{e}");
+        let e = refused(&text);
+        assert!(e.contains("initial"), "{e}");
     }
 
     #[test]
     fn bad_values_name_their_key_path() {
-        let e = Scenario::from_toml(&MINIMAL.replace("1000.0", "-1.0")).unwrap_err();
-        assert!(
-            e.to_string().starts_with("scenario: body: mass = -1"),
-            "{e}"
-        );
+        let e = refused(&MINIMAL.replace("1000.0", "-1.0"));
+        assert!(e.starts_with("scenario: body: mass = -1"), "{e}");
         let text = format!("{MINIMAL}\n[[forces]]\ntype = \"spring\"\npoint = [0, 0]\nanchor = [1, 1]\nstiffness = -5.0\n");
-        let e = Scenario::from_toml(&text).unwrap_err();
-        assert!(e.to_string().contains("forces[0]: stiffness = -5"), "{e}");
+        let e = refused(&text);
+        assert!(e.contains("forces[0]: stiffness = -5"), "{e}");
         let text = format!("{MINIMAL}\n[integrator]\nmethod = \"rk4\"\n");
-        let e = Scenario::from_toml(&text).unwrap_err();
-        assert!(e.to_string().contains("integrator: dt"), "{e}");
+        let e = refused(&text);
+        assert!(e.contains("integrator: dt"), "{e}");
     }
 
     #[test]
@@ -514,8 +516,8 @@ mod tests {
             Force::Rudder(r) => assert!((r.angle() - 10f64.to_radians()).abs() < 1e-15),
             other => panic!("{other:?}"),
         }
-        let e = Scenario::from_toml(&text.replace("area = 10.0", "area = 0.0")).unwrap_err();
-        assert!(e.to_string().contains("forces[0]: area = 0"), "{e}");
+        let e = refused(&text.replace("area = 10.0", "area = 0.0"));
+        assert!(e.contains("forces[0]: area = 0"), "{e}");
     }
 
     #[test]

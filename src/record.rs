@@ -1,6 +1,29 @@
-//! The field names of a serde struct, read from its `Deserialize`
-//! implementation: what help texts and the Python classes list as a force
-//! model's parameters, so that they are never written out a second time.
+//! Parameter records: the plain serde structs that validated types (a rigid
+//! body, each force model) are built from and give back, the conversions
+//! between the two, and the field names of a record, read from its
+//! `Deserialize` implementation (what help texts and the Python classes list
+//! as a model's parameters, so that they are never written out again).
+
+/// Implements `TryFrom<$params> for $model` by `$validate` (which checks
+/// every field, naming the one at fault) and `From<$model> for $params` by
+/// `$record`: a validated type and its parameter record.
+macro_rules! parameter_record {
+    ($model:ty, $params:ty, validate |$p:ident| $validate:expr, record |$m:ident| $record:expr $(,)?) => {
+        impl TryFrom<$params> for $model {
+            type Error = $crate::error::Error;
+            fn try_from($p: $params) -> $crate::error::Result<Self> {
+                $validate
+            }
+        }
+
+        impl From<$model> for $params {
+            fn from($m: $model) -> Self {
+                $record
+            }
+        }
+    };
+}
+pub(crate) use parameter_record;
 
 use serde::de::{self, Deserialize, Visitor};
 

@@ -8,7 +8,7 @@
 //! CI runs it longer than the default 256 cases:
 //! `PROPTEST_CASES=4000 cargo test --release --test fuzz_scenario`.
 
-use hydrobody::{Error, Scenario};
+use hydrobody::{simulate, Error, Options, Scenario};
 use proptest::prelude::*;
 
 /// The default scenario with a rudder and a spring, so that every force
@@ -51,18 +51,17 @@ fn hostile_value() -> impl Strategy<Value = String> {
 fn check(text: &str) {
     match Scenario::from_toml(text) {
         Ok(sc) => {
-            // Run what is cheap to run here (bounded work); the limits on
-            // the rest are the options' own, tested elsewhere.
+            // Run what is cheap to run here, with its steps bounded (the
+            // limits on the rest are the options' own, tested elsewhere).
             let (t0, t1) = sc.t_span;
-            let span = (t1 - t0).abs();
-            let o = &sc.options;
-            let rk4_steps = o.dt.map_or(0.0, |dt| span / dt);
-            let cheap = span <= 1.0e4
-                && rk4_steps <= 1.0e5
-                && o.max_steps.is_none_or(|n| n <= 100_000)
-                && span / o.max_step <= 1.0e5;
-            if cheap {
-                let run = sc.run().expect("a validated scenario runs");
+            let bounded = Options {
+                max_steps: Some(sc.options.max_steps.unwrap_or(usize::MAX).min(5_000)),
+                dense_output: true,
+                ..sc.options.clone()
+            };
+            if (t1 - t0).abs() <= 1.0e4 {
+                let run = simulate(&sc.vessel, sc.state0, sc.t_span, &bounded, &[])
+                    .expect("a validated scenario runs");
                 assert!(run.y.iter().all(|s| s.iter().all(|x| x.is_finite())));
                 let _ = hydrobody::scenario::summarise(&sc.vessel, &run);
             }

@@ -28,7 +28,8 @@
 //! and `qdot = B(phi) nu` with `B` the rotation by `phi`. The third entry of
 //! the added-mass part of `C(nu) nu`, `(m22 - m11) u v + m23 u r`, is the Munk
 //! moment: it destabilises a slender body moving lengthwise. See [`vessel`]
-//! for the inertial (Lagrange) form and [`Vessel`] for the `C_A` switch.
+//! for the inertial (Lagrange) form and [`AddedMassTerms`] for the added-mass
+//! conventions (full, MMG without the Munk moment, none).
 //!
 //! ## Modules
 //! * [`body`], [`added_mass`], [`frame`]: the rigid body, the added mass (with
@@ -100,7 +101,7 @@ pub use integrate::{integrate, Options, Solution, Status};
 pub use scenario::Scenario;
 pub use simulate::{simulate, Trajectory};
 pub use state::{State, STATE_NAMES};
-pub use vessel::Vessel;
+pub use vessel::{AddedMassTerms, Vessel};
 
 /// The README's Rust example, compiled and run as a doctest.
 #[cfg(doctest)]

@@ -10,7 +10,7 @@ use proptest::prelude::*;
 use hydrobody::forces::{
     BodyForce, InertialForce, LinearDamping, QuadraticDamping, Rudder, Spring,
 };
-use hydrobody::{AddedMass, Force, ForceModel, RigidBody, State, Vessel};
+use hydrobody::{AddedMass, AddedMassTerms, Force, ForceModel, RigidBody, State, Vessel};
 
 /// dB/dphi.
 fn d_rotation(phi: f64) -> Matrix3<f64> {
@@ -121,10 +121,10 @@ proptest! {
         ma in added_mass_strategy(),
         forces in forces_strategy(),
         s in state_strategy(),
-        with_ca in any::<bool>(),
+        terms in proptest::sample::select(vec![AddedMassTerms::Full, AddedMassTerms::Mmg, AddedMassTerms::None]),
     ) {
         prop_assert!(ma.m12() != 0.0 && ma.m13() != 0.0 && body.y_g() != 0.0);
-        let v = Vessel::new(body, ma).unwrap().with_forces(forces).with_added_mass_coriolis(with_ca);
+        let v = Vessel::new(body, ma).unwrap().with_forces(forces).with_added_mass_terms(terms);
         let a = qddot_from_body_form(&v, &s);
         let b = v.inertial_acceleration(0.0, &s);
         let scale = acceleration_scale(&v, &s);

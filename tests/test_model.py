@@ -19,13 +19,13 @@ def random_state(rng: np.random.Generator) -> np.ndarray:
     return rng.uniform(-1, 1, 6) * np.array([50.0, 50.0, 4.0, 5.0, 2.0, 0.5])
 
 
-@pytest.mark.parametrize("coriolis", [True, False])
-def test_body_and_inertial_forms_agree(coupled_vessel, rng, coriolis):
+@pytest.mark.parametrize("terms", ["full", "mmg", "none"])
+def test_body_and_inertial_forms_agree(coupled_vessel, rng, terms):
     v = hb.Vessel(
         body=coupled_vessel.body,
         added_mass=coupled_vessel.added_mass,
         forces=coupled_vessel.forces,
-        added_mass_coriolis=coriolis,
+        added_mass_terms=terms,
     )
     for _ in range(500):
         s = random_state(rng)
@@ -193,3 +193,28 @@ def test_errors_keep_their_structure_and_pickle():
 
 def test_the_package_has_a_version():
     assert hb.__version__.count(".") == 2
+
+
+def test_added_mass_conventions_differ_only_where_they_should():
+    body = hb.RigidBody(mass=3350.0, j_g=10260.0, x_g=0.25)
+    added = hb.AddedMass.symmetric_body(m11=278.0, m22=2820.0, m33=6810.0)
+    s = [0.0, 0.0, 0.3, 1.1, -0.1, 0.05]
+    d = {
+        t: hb.Vessel(body=body, added_mass=added, added_mass_terms=t).derivative(0.0, s)
+        for t in ["full", "mmg", "none"]
+    }
+    # MMG keeps the surge and sway terms of the full set: only the Munk
+    # moment (m_y - m_x) u v goes, so surge stays as in "full" for this
+    # decoupled surge (no CG offset sideways); "none" drops m_y v r too.
+    assert d["mmg"][3] == pytest.approx(d["full"][3], rel=1e-14)
+    assert d["none"][3] != pytest.approx(d["full"][3], rel=1e-6)
+    assert d["mmg"][5] != pytest.approx(d["full"][5], rel=1e-6)
+    v = hb.Vessel(body=body, added_mass=added, added_mass_terms="MMG")
+    assert v.added_mass_terms == "mmg"
+    assert pickle.loads(pickle.dumps(v)) == v
+    assert "added_mass_terms='mmg'" in repr(v)
+    with pytest.raises(hb.InvalidInputError) as caught:
+        hb.Vessel(body=body, added_mass_terms="munk-free")
+    assert caught.value.field == "added_mass_terms"
+    text = hb.Scenario.default_text().replace("[body]", 'added_mass_terms = "none"\n\n[body]')
+    assert hb.Scenario.from_toml(text).vessel.added_mass_terms == "none"

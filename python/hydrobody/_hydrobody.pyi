@@ -1,7 +1,7 @@
 """Type stubs of hydrobody's compiled core (checked with mypy.stubtest)."""
 
 from collections.abc import Callable, Iterable, Sequence
-from typing import Any, final
+from typing import Any, Literal, final
 
 import numpy as np
 import numpy.typing as npt
@@ -201,7 +201,7 @@ class Vessel:
         body: RigidBody,
         added_mass: AddedMass | None = None,
         forces: Iterable[_Force] | None = None,
-        added_mass_coriolis: bool = True,
+        added_mass_terms: Literal["full", "mmg", "none"] = "full",
     ) -> Vessel: ...
     @property
     def body(self) -> RigidBody: ...
@@ -210,7 +210,7 @@ class Vessel:
     @property
     def forces(self) -> tuple[_Force, ...]: ...
     @property
-    def added_mass_coriolis(self) -> bool: ...
+    def added_mass_terms(self) -> Literal["full", "mmg", "none"]: ...
     @property
     def mass_matrix(self) -> _Array: ...
     def inertial_mass_matrix(self, phi: float) -> _Array: ...

@@ -42,7 +42,8 @@ Scenario keys (SI units; angles in rad, or degrees through *_deg keys):
   [added_mass]                m11 m12 m13 m22 m23 m33 | derivatives = {x_udot = ..}
                               | shape = {kind = "ellipse"|"circle"|"flat_plate"|
                                 "prolate_spheroid", ...}; about = [x_c, y_c]
-  added_mass_coriolis         true (default) | false (MMG: derivatives hold C_A)
+  added_mass_terms            "full" (default) | "mmg" (no Munk moment: the MMG
+                              method) | "none" (Abkowitz models: no C_A at all)
   [[forces]] type = ...       @FORCES@
   [initial]                   x y heading|heading_deg u v r|r_deg
   [time]                      start end

@@ -28,7 +28,7 @@ pub fn vessel_to_py(py: Python<'_>, v: &crate::Vessel) -> PyResult<PyVessel> {
         Bound::new(py, PyRigidBody(*v.body()))?,
         Some(Bound::new(py, PyAddedMass(*v.added_mass()))?),
         forces.as_any(),
-        v.has_added_mass_coriolis(),
+        v.added_mass_terms(),
     )
 }
 

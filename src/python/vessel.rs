@@ -10,6 +10,7 @@ use super::body::{PyAddedMass, PyRigidBody};
 use super::convert::{matrix3_to_py, vec_to_py, vector, NewArgs};
 use super::forces::{force_from_py, PyForce, PyForceFn};
 use crate::state::State;
+use crate::vessel::AddedMassTerms;
 use crate::{AddedMass, Vessel};
 
 /// A rigid body with added mass and force models: the system hydrobody
@@ -21,9 +22,13 @@ use crate::{AddedMass, Vessel};
 ///     forces: built-in force models and/or callables ``f(t, state) -> (X, Y, N)``
 ///         in body axes (N, N, N m), summed. A callable's exception stops a
 ///         simulation and is raised to the caller.
-///     added_mass_coriolis: include the added-mass Coriolis and centripetal
-///         terms C_A(nu) nu, the Munk moment among them (default True). Set
-///         False when your hydrodynamic derivatives already hold them (MMG).
+///     added_mass_terms: which added-mass inertial terms C_A(nu) nu the
+///         equations carry: ``"full"`` (default: all of them, the Munk moment
+///         among them; potential-flow coefficients, ROVs, AUVs), ``"mmg"``
+///         (the surge and sway terms, no Munk moment: the MMG standard method,
+///         whose fitted N'_v holds it) or ``"none"`` (Abkowitz / Taylor-series
+///         models, whose polynomial holds them all). Coefficients are valid
+///         only in the convention they were fitted in.
 ///
 /// The state is (x, y, phi, u, v, r): position of the reference point A (m),
 /// heading (rad, counter-clockwise), surge, sway (m/s) and yaw rate (rad/s).
@@ -73,7 +78,7 @@ impl PyVessel {
         body: Bound<'_, PyRigidBody>,
         added_mass: Option<Bound<'_, PyAddedMass>>,
         forces: &Bound<'_, PyAny>,
-        added_mass_coriolis: bool,
+        added_mass_terms: AddedMassTerms,
     ) -> PyResult<Self> {
         let added_mass = match added_mass {
             Some(a) => a,
@@ -89,8 +94,8 @@ impl PyVessel {
             ))
         })?;
         let forces = PyTuple::new(py, items.collect::<PyResult<Vec<_>>>()?)?;
-        let mut vessel = Vessel::new(body.get().0, added_mass.get().0)?
-            .with_added_mass_coriolis(added_mass_coriolis);
+        let mut vessel =
+            Vessel::new(body.get().0, added_mass.get().0)?.with_added_mass_terms(added_mass_terms);
         let mut callables = Vec::new();
         for (i, f) in forces.iter().enumerate() {
             match force_from_py(&f, i)? {
@@ -142,16 +147,17 @@ vector_queries! {
 #[pymethods]
 impl PyVessel {
     #[new]
-    #[pyo3(signature = (*, body, added_mass = None, forces = None, added_mass_coriolis = true))]
+    #[pyo3(signature = (*, body, added_mass = None, forces = None, added_mass_terms = "full"))]
     fn new(
         py: Python<'_>,
         body: Bound<'_, PyRigidBody>,
         added_mass: Option<Bound<'_, PyAddedMass>>,
         forces: Option<Bound<'_, PyAny>>,
-        added_mass_coriolis: bool,
+        added_mass_terms: &str,
     ) -> PyResult<Self> {
         let forces = forces.unwrap_or_else(|| PyTuple::empty(py).into_any());
-        Self::build(py, body, added_mass, &forces, added_mass_coriolis)
+        let terms = AddedMassTerms::from_name(added_mass_terms)?;
+        Self::build(py, body, added_mass, &forces, terms)
     }
 
     /// The rigid body.
@@ -169,10 +175,10 @@ impl PyVessel {
     fn forces(&self, py: Python<'_>) -> Py<PyTuple> {
         self.forces.clone_ref(py)
     }
-    /// Whether C_A(nu) nu is in the equations.
+    /// Which added-mass terms C_A(nu) nu are in the equations: "full", "mmg" or "none".
     #[getter]
-    fn added_mass_coriolis(&self) -> bool {
-        self.vessel.has_added_mass_coriolis()
+    fn added_mass_terms(&self) -> &'static str {
+        self.vessel.added_mass_terms().name()
     }
     /// The total mass matrix M = M_RB + M_A in body axes, shape (3, 3).
     #[getter]
@@ -219,21 +225,17 @@ impl PyVessel {
     fn __eq__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<bool> {
         Ok(self.body.get() == other.body.get()
             && self.added_mass.get() == other.added_mass.get()
-            && self.added_mass_coriolis() == other.added_mass_coriolis()
+            && self.added_mass_terms() == other.added_mass_terms()
             && self.forces.bind(py).eq(other.forces.bind(py))?)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
         Ok(format!(
-            "Vessel(body={}, added_mass={}, forces={}, added_mass_coriolis={})",
+            "Vessel(body={}, added_mass={}, forces={}, added_mass_terms='{}')",
             self.body.bind(py).repr()?,
             self.added_mass.bind(py).repr()?,
             PyList::new(py, self.forces.bind(py).iter())?.repr()?,
-            if self.added_mass_coriolis() {
-                "True"
-            } else {
-                "False"
-            }
+            self.added_mass_terms()
         ))
     }
 
@@ -242,7 +244,7 @@ impl PyVessel {
         d.set_item("body", self.body.clone_ref(py))?;
         d.set_item("added_mass", self.added_mass.clone_ref(py))?;
         d.set_item("forces", PyList::new(py, self.forces.bind(py).iter())?)?;
-        d.set_item("added_mass_coriolis", self.added_mass_coriolis())?;
+        d.set_item("added_mass_terms", self.added_mass_terms())?;
         Ok((PyTuple::empty(py), d))
     }
 }

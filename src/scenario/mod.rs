@@ -48,7 +48,7 @@ use crate::forces::{Force, ForceParameters};
 use crate::integrate::{Atol, Method, Options, MAX_OUTPUT_POINTS};
 use crate::simulate::{simulate, Trajectory};
 use crate::state::State;
-use crate::vessel::Vessel;
+use crate::vessel::{AddedMassTerms, Vessel};
 
 mod summary;
 
@@ -63,8 +63,8 @@ struct File {
     body: RigidBodyParameters,
     #[serde(default)]
     added_mass: Option<AddedMassSpec>,
-    #[serde(default = "yes")]
-    added_mass_coriolis: bool,
+    #[serde(default)]
+    added_mass_terms: AddedMassTerms,
     #[serde(default)]
     forces: Vec<toml::Table>,
     #[serde(default)]
@@ -74,10 +74,6 @@ struct File {
     integrator: IntegratorSpec,
     #[serde(default)]
     output: OutputSpec,
-}
-
-const fn yes() -> bool {
-    true
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -251,7 +247,7 @@ impl Scenario {
         };
         let mut vessel = Vessel::new(body, added)
             .map_err(|e| at("added_mass", e))?
-            .with_added_mass_coriolis(f.added_mass_coriolis);
+            .with_added_mass_terms(f.added_mass_terms);
         for (i, table) in f.forces.into_iter().enumerate() {
             let spec = force_parameters(i, table)?;
             vessel = vessel

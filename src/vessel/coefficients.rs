@@ -8,8 +8,10 @@
 //! ```
 //!
 //! with `d` the summed linear damping, `q` the summed quadratic coefficients,
-//! `c` the summed constant body forces and `K` the matrix whose momentum
-//! enters `C(nu) nu` (`M`, or `M_RB` without `C_A`).
+//! `c` the summed constant body forces; the momentum in the surge and sway
+//! entries of `C(nu) nu` is `p = K nu` and in the yaw entry `p = K_N nu`, with
+//! `K` and `K_N` set by the vessel's [`AddedMassTerms`](super::AddedMassTerms)
+//! (both `M` for the full terms, `M` and `M_RB` for MMG, both `M_RB` for none).
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -22,8 +24,11 @@ pub(crate) struct Coefficients<T> {
     d: [[T; 3]; 3],
     q: [T; 3],
     c: [T; 3],
-    /// Rows 0 and 1 of `K` (only `p_x` and `p_y` enter).
+    /// Rows 0 and 1 of `K` (only `p_x` and `p_y` enter), for the surge and
+    /// sway entries of `C(nu) nu`.
     k: [[T; 3]; 2],
+    /// Rows 0 and 1 of `K_N`, for its yaw entry.
+    k_n: [[T; 3]; 2],
     m_inv: [[T; 3]; 3],
 }
 
@@ -35,6 +40,7 @@ impl Coefficients<f64> {
             q: [0.0; 3],
             c: [0.0; 3],
             k: top_rows(k),
+            k_n: top_rows(k),
             m_inv: std::array::from_fn(|i| std::array::from_fn(|j| m_inv[(i, j)])),
         }
     }
@@ -58,9 +64,11 @@ impl Coefficients<f64> {
         self.c.iter_mut().zip(c.iter()).for_each(|(x, y)| *x += y);
     }
 
-    /// Sets the matrix `K` whose momentum enters `C(nu) nu`.
-    pub(crate) fn set_coriolis_matrix(&mut self, k: &Matrix3<f64>) {
+    /// Sets the matrices whose momenta enter `C(nu) nu`: `k` in its surge
+    /// and sway entries, `k_n` in its yaw entry.
+    pub(crate) fn set_coriolis_matrices(&mut self, k: &Matrix3<f64>, k_n: &Matrix3<f64>) {
         self.k = top_rows(k);
+        self.k_n = top_rows(k_n);
     }
 }
 
@@ -75,6 +83,7 @@ impl<const L: usize> Coefficients<Lanes<L>> {
             q: v3(&|c| c.q),
             c: v3(&|c| c.c),
             k: std::array::from_fn(|i| v3(&|c| c.k[i])),
+            k_n: std::array::from_fn(|i| v3(&|c| c.k_n[i])),
             m_inv: std::array::from_fn(|i| v3(&|c| c.m_inv[i])),
         }
     }
@@ -93,10 +102,11 @@ impl<T: Real> Coefficients<T> {
         [row(0), row(1), row(2)]
     }
 
-    /// `C(nu) nu = (-r p_y, r p_x, u p_y - v p_x)` with `p = K nu` (N, N, N m).
+    /// `C(nu) nu = (-r p_y, r p_x, u q_y - v q_x)` with `p = K nu`,
+    /// `q = K_N nu` (N, N, N m).
     #[inline(always)]
     pub(crate) fn coriolis<A: MulAdd>(&self, nu: [T; 3]) -> [T; 3] {
-        momentum_cross::<A, T>(&self.k, nu)
+        momentum_cross::<A, T>(&self.k, &self.k_n, nu)
     }
 
     /// `nudot = M^-1 (tau - C(nu) nu)` (m/s^2, rad/s^2) for the total force
@@ -132,14 +142,20 @@ fn rotate<A: MulAdd, T: Real>(s: T, c: T, x: T, y: T) -> (T, T) {
     (c.mul_add::<A>(x, -(s * y)), s.mul_add::<A>(x, c * y))
 }
 
-/// `(-r p_y, r p_x, u p_y - v p_x)` with `p = K nu`, given rows 0 and 1 of
-/// `K`: the Coriolis term of the kinetic energy `1/2 nu^T K nu` in body axes.
+/// `(-r p_y, r p_x, u q_y - v q_x)` with `p = K nu` and `q = K_N nu`, given
+/// rows 0 and 1 of `K` and `K_N`: with `K = K_N` the Coriolis term of the
+/// kinetic energy `1/2 nu^T K nu` in body axes.
 #[inline(always)]
-pub(crate) fn momentum_cross<A: MulAdd, T: Real>(k: &[[T; 3]; 2], nu: [T; 3]) -> [T; 3] {
+pub(crate) fn momentum_cross<A: MulAdd, T: Real>(
+    k: &[[T; 3]; 2],
+    k_n: &[[T; 3]; 2],
+    nu: [T; 3],
+) -> [T; 3] {
     let [u, v, r] = nu;
     let p = |k: &[T; 3]| k[2].mul_add::<A>(r, k[1].mul_add::<A>(v, k[0] * u));
     let (px, py) = (p(&k[0]), p(&k[1]));
-    [-r * py, r * px, u.mul_add::<A>(py, -(v * px))]
+    let (qx, qy) = (p(&k_n[0]), p(&k_n[1]));
+    [-r * py, r * px, u.mul_add::<A>(qy, -(v * qx))]
 }
 
 /// Rows 0 and 1 of `k`.

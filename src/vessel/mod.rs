@@ -30,6 +30,55 @@ use coefficients::{momentum_cross, top_rows};
 
 mod coefficients;
 
+/// Which added-mass inertial terms `C_A(nu) nu` a vessel's equations carry
+/// (`M_A` itself is always in the inertia). For `M_A = diag(m_x, m_y, J_z)`,
+/// `C_A(nu) nu = (-m_y v r, m_x u r, (m_y - m_x) u v)`, the last entry the
+/// Munk moment. A model's hydrodynamic coefficients are only valid in the
+/// convention they were fitted in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AddedMassTerms {
+    /// All of `C_A(nu) nu` (Kirchhoff): potential-flow coefficients, ROVs,
+    /// AUVs, Fossen's models.
+    #[default]
+    Full,
+    /// The surge and sway entries (`-m_y v r`, `m_x u r` for a diagonal
+    /// `M_A`) but no yaw entry, no Munk moment: it is inside the fitted
+    /// `N'_v` (MMG standard method, Yasukawa & Yoshimura 2015, eq. 4).
+    Mmg,
+    /// None at all: every hydrodynamic term is in the fitted polynomial
+    /// (Abkowitz / Taylor-series models).
+    None,
+}
+
+impl AddedMassTerms {
+    /// The convention named `name`: `"full"`, `"mmg"` or `"none"` (any case).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `added_mass_terms` for any other name.
+    pub fn from_name(name: &str) -> Result<Self> {
+        match name.to_ascii_lowercase().as_str() {
+            "full" => Ok(Self::Full),
+            "mmg" => Ok(Self::Mmg),
+            "none" => Ok(Self::None),
+            _ => Err(Error::InvalidArgument {
+                field: "added_mass_terms".into(),
+                reason: format!("{name:?}: expected \"full\", \"mmg\" or \"none\""),
+            }),
+        }
+    }
+
+    /// The name `from_name` reads.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Full => "full",
+            Self::Mmg => "mmg",
+            Self::None => "none",
+        }
+    }
+}
+
 /// A rigid body with added mass and force models: the system the integrators
 /// advance.
 ///
@@ -37,11 +86,12 @@ mod coefficients;
 /// (Cholesky) when the vessel is built; the right-hand side then costs a
 /// matrix-vector product, with no solve and no allocation.
 ///
-/// By default the added-mass Coriolis and centripetal terms `C_A(nu) nu` (the
-/// Munk moment among them) are in the equations. Users whose hydrodynamic
-/// derivatives already hold them (the MMG convention) switch them off with
-/// [`Vessel::with_added_mass_coriolis`]`(false)`: `C(nu) nu` is then formed
-/// from `M_RB` alone, while `M_A` stays in the inertia.
+/// By default all the added-mass Coriolis and centripetal terms `C_A(nu) nu`
+/// (the Munk moment among them) are in the equations. A model whose
+/// hydrodynamic coefficients were fitted with some of them inside chooses
+/// its convention with [`Vessel::with_added_mass_terms`] (see
+/// [`AddedMassTerms`]: MMG keeps the surge and sway terms and drops only the
+/// Munk moment); `M_A` always stays in the inertia.
 ///
 /// # Example
 /// ```
@@ -63,7 +113,7 @@ pub struct Vessel {
     body: RigidBody,
     added_mass: AddedMass,
     forces: Vec<Force>,
-    added_mass_coriolis: bool,
+    added_mass_terms: AddedMassTerms,
     /// `M = M_RB + M_A`.
     m: Matrix3<f64>,
     /// The models other than the built-ins, evaluated one by one.
@@ -94,7 +144,7 @@ impl Vessel {
             body,
             added_mass,
             forces: Vec::new(),
-            added_mass_coriolis: true,
+            added_mass_terms: AddedMassTerms::Full,
             m,
             others: Vec::new(),
             coef: Coefficients::new(&m, &m_inv),
@@ -126,17 +176,18 @@ impl Vessel {
         forces.into_iter().fold(self, Self::with_force)
     }
 
-    /// Includes (`true`, the default) or leaves out (`false`, the MMG
-    /// convention) the added-mass terms `C_A(nu) nu` of the equations.
+    /// The same vessel with the added-mass terms of `C(nu) nu` that
+    /// `terms` keeps (default [`AddedMassTerms::Full`]).
     #[must_use]
-    pub fn with_added_mass_coriolis(mut self, include: bool) -> Self {
-        self.added_mass_coriolis = include;
-        let k = if include {
-            self.m
-        } else {
-            self.body.mass_matrix()
+    pub fn with_added_mass_terms(mut self, terms: AddedMassTerms) -> Self {
+        self.added_mass_terms = terms;
+        let m_rb = self.body.mass_matrix();
+        let (k, k_n) = match terms {
+            AddedMassTerms::Full => (self.m, self.m),
+            AddedMassTerms::Mmg => (self.m, m_rb),
+            AddedMassTerms::None => (m_rb, m_rb),
         };
-        self.coef.set_coriolis_matrix(&k);
+        self.coef.set_coriolis_matrices(&k, &k_n);
         self
     }
 
@@ -155,10 +206,10 @@ impl Vessel {
     pub fn forces(&self) -> &[Force] {
         &self.forces
     }
-    /// Whether `C_A(nu) nu` is in the equations.
+    /// Which added-mass terms of `C(nu) nu` are in the equations.
     #[must_use]
-    pub fn has_added_mass_coriolis(&self) -> bool {
-        self.added_mass_coriolis
+    pub fn added_mass_terms(&self) -> AddedMassTerms {
+        self.added_mass_terms
     }
 
     /// The total mass matrix in body axes, `M = M_RB + M_A` (kg, kg m, kg m^2).
@@ -241,9 +292,10 @@ impl Vessel {
     /// Written independently of the body form: `M_q(phi) qddot = B tau - G` with
     /// `G = phidot M_q' qdot - 1/2 (qdot^T M_q' qdot) e_phi`, where
     /// `M_q' = dM_q/dphi = B' M B^T + B M B'^T`, solved by a Cholesky factor of
-    /// `M_q`. Without `C_A` the removed term is taken out explicitly:
-    /// `G -= B C_A(nu) nu`. Meant for verification and for users who want
-    /// inertial quantities; the integrators use [`Vessel::derivative`].
+    /// `M_q`. The added-mass terms a convention leaves out are taken out
+    /// explicitly: `G -= B (C_A(nu) nu - kept)`. Meant for verification and
+    /// for users who want inertial quantities; the integrators use
+    /// [`Vessel::derivative`].
     #[must_use]
     pub fn inertial_acceleration(&self, t: f64, state: &State) -> Vector3<f64> {
         let phi = state[2];
@@ -256,13 +308,18 @@ impl Vessel {
         let dmq = db * self.m * b.transpose() + b * self.m * db.transpose();
         let mut g = dmq * qdot * qdot.z;
         g.z -= 0.5 * qdot.dot(&(dmq * qdot));
-        if !self.added_mass_coriolis {
-            let ca = momentum_cross::<Separate, f64>(
-                &top_rows(&self.added_mass.matrix()),
-                [nu.x, nu.y, nu.z],
-            );
-            g -= b * Vector3::from(ca);
-        }
+        let ma = top_rows(&self.added_mass.matrix());
+        let ca = Vector3::from(momentum_cross::<Separate, f64>(
+            &ma,
+            &ma,
+            [nu.x, nu.y, nu.z],
+        ));
+        let left_out = match self.added_mass_terms {
+            AddedMassTerms::Full => Vector3::zeros(),
+            AddedMassTerms::Mmg => Vector3::new(0.0, 0.0, ca.z),
+            AddedMassTerms::None => ca,
+        };
+        g -= b * left_out;
         let q = b * self.generalized_force(t, state);
         match mq.cholesky() {
             Some(ch) => ch.solve(&(q - g)),
@@ -389,8 +446,76 @@ mod tests {
             m11 * nu.x * nu.z,
             (m22 - m11) * nu.x * nu.y + m23 * nu.x * nu.z,
         );
-        let rb = v.clone().with_added_mass_coriolis(false).coriolis(&nu);
+        let rb = v
+            .clone()
+            .with_added_mass_terms(AddedMassTerms::None)
+            .coriolis(&nu);
         assert_relative_eq!(v.coriolis(&nu) - rb, expected_a, max_relative = 1e-12);
+    }
+
+    #[test]
+    fn mmg_terms_are_yasukawa_and_yoshimura_eq_4() {
+        // MMG (Yasukawa & Yoshimura 2015, eq. 4), about midship, CG at x_G:
+        //   (m + m_x) udot - (m + m_y) v r - x_G m r^2      = X
+        //   (m + m_y) vdot + (m + m_x) u r + x_G m rdot      = Y
+        //   (I_zG + x_G^2 m + J_z) rdot + x_G m (vdot + u r) = N
+        // written out here and solved for the accelerations, against the
+        // kernel's body form with the MMG terms, on pseudo-random states.
+        let (m, x_g, i_zg) = (3.27 * 1025.0, 0.25, 3.27 * 1025.0 * (0.25f64 * 7.0).powi(2));
+        let (mx, my, jz) = (
+            0.022 * 0.5 * 1025.0 * 49.0 * 0.46,
+            0.223 * 0.5 * 1025.0 * 49.0 * 0.46,
+            0.011 * 0.5 * 1025.0 * 2401.0 * 0.46,
+        );
+        let body = RigidBody::new(m, x_g, 0.0, i_zg).unwrap();
+        let added = AddedMass::symmetric_body(mx, my, 0.0, jz).unwrap();
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for _ in 0..50 {
+            let tau = Vector3::new(100.0 * next(), 300.0 * next(), 500.0 * next());
+            let v = Vessel::new(body, added)
+                .unwrap()
+                .with_added_mass_terms(AddedMassTerms::Mmg)
+                .with_force(crate::forces::BodyForce::new(tau.x, tau.y, tau.z).unwrap());
+            let s = State::from([
+                0.0,
+                0.0,
+                3.0 * next(),
+                1.2 * next(),
+                0.3 * next(),
+                0.2 * next(),
+            ]);
+            let (u, vv, r) = (s[3], s[4], s[5]);
+            let udot = (tau.x + (m + my) * vv * r + x_g * m * r * r) / (m + mx);
+            let (a, b, c) = (m + my, x_g * m, i_zg + x_g * x_g * m + jz);
+            let (f, g) = (tau.y - (m + mx) * u * r, tau.z - x_g * m * u * r);
+            let det = a * c - b * b;
+            let (vdot, rdot) = ((c * f - b * g) / det, (a * g - b * f) / det);
+            let d = v.derivative(0.0, &s);
+            let want = Vector3::new(udot, vdot, rdot);
+            let got = Vector3::new(d[3], d[4], d[5]);
+            assert_relative_eq!(got, want, max_relative = 1e-12, epsilon = 1e-12);
+            // And the inertial (Lagrange) form takes the same terms out.
+            let qdd = v.inertial_acceleration(0.0, &s);
+            let (sn, cs) = s[2].sin_cos();
+            let xdd = cs * (udot - vv * r) - sn * (vdot + u * r);
+            assert_relative_eq!(qdd.x, xdd, max_relative = 1e-9, epsilon = 1e-9);
+            assert_relative_eq!(qdd.z, rdot, max_relative = 1e-9, epsilon = 1e-9);
+        }
+        // Switching all of C_A off is not MMG: the surge and sway terms go too.
+        let s = State::from([0.0, 0.0, 0.0, 1.0, 0.2, 0.1]);
+        let none = Vessel::new(body, added)
+            .unwrap()
+            .with_added_mass_terms(AddedMassTerms::None);
+        let mmg = Vessel::new(body, added)
+            .unwrap()
+            .with_added_mass_terms(AddedMassTerms::Mmg);
+        assert!((none.derivative(0.0, &s)[3] - mmg.derivative(0.0, &s)[3]).abs() > 1e-6);
     }
 
     #[test]

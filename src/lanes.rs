@@ -16,6 +16,10 @@ use crate::mul_add::MulAdd;
 pub(crate) trait Real:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
 {
+    /// Whether these are lanes: code over them avoids data-dependent
+    /// branches (which stop the compiler vectorising it) by computing both
+    /// sides where a scalar would choose one.
+    const IS_LANES: bool;
     /// `x` in every lane.
     fn splat(x: f64) -> Self;
     /// `|x|`.
@@ -64,6 +68,7 @@ impl<const L: usize, const N: usize> StateVector for [Lanes<L>; N] {
 }
 
 impl Real for f64 {
+    const IS_LANES: bool = false;
     #[inline(always)]
     fn splat(x: f64) -> Self {
         x
@@ -124,6 +129,7 @@ impl<const L: usize> Neg for Lanes<L> {
 }
 
 impl<const L: usize> Real for Lanes<L> {
+    const IS_LANES: bool = true;
     #[inline(always)]
     fn splat(x: f64) -> Self {
         Self([x; L])

@@ -29,6 +29,9 @@ pub(crate) struct Coefficients<T> {
     k: [[T; 3]; 2],
     /// Rows 0 and 1 of `K_N`, for its yaw entry.
     k_n: [[T; 3]; 2],
+    /// Whether `K_N` differs from `K` (MMG): otherwise the momentum is
+    /// formed once. (In lanes: whether it differs in any lane.)
+    split: bool,
     m_inv: [[T; 3]; 3],
 }
 
@@ -41,6 +44,7 @@ impl Coefficients<f64> {
             c: [0.0; 3],
             k: top_rows(k),
             k_n: top_rows(k),
+            split: false,
             m_inv: std::array::from_fn(|i| std::array::from_fn(|j| m_inv[(i, j)])),
         }
     }
@@ -69,6 +73,7 @@ impl Coefficients<f64> {
     pub(crate) fn set_coriolis_matrices(&mut self, k: &Matrix3<f64>, k_n: &Matrix3<f64>) {
         self.k = top_rows(k);
         self.k_n = top_rows(k_n);
+        self.split = k != k_n;
     }
 }
 
@@ -84,6 +89,7 @@ impl<const L: usize> Coefficients<Lanes<L>> {
             c: v3(&|c| c.c),
             k: std::array::from_fn(|i| v3(&|c| c.k[i])),
             k_n: std::array::from_fn(|i| v3(&|c| c.k_n[i])),
+            split: each.iter().any(|c| c.split),
             m_inv: std::array::from_fn(|i| v3(&|c| c.m_inv[i])),
         }
     }
@@ -106,7 +112,9 @@ impl<T: Real> Coefficients<T> {
     /// `q = K_N nu` (N, N, N m).
     #[inline(always)]
     pub(crate) fn coriolis<A: MulAdd>(&self, nu: [T; 3]) -> [T; 3] {
-        momentum_cross::<A, T>(&self.k, &self.k_n, nu)
+        // One momentum when K_N = K; lanes always form both (no branch).
+        let k_n = (T::IS_LANES || self.split).then_some(&self.k_n);
+        momentum_cross::<A, T>(&self.k, k_n, nu)
     }
 
     /// `nudot = M^-1 (tau - C(nu) nu)` (m/s^2, rad/s^2) for the total force
@@ -143,18 +151,21 @@ fn rotate<A: MulAdd, T: Real>(s: T, c: T, x: T, y: T) -> (T, T) {
 }
 
 /// `(-r p_y, r p_x, u q_y - v q_x)` with `p = K nu` and `q = K_N nu`, given
-/// rows 0 and 1 of `K` and `K_N`: with `K = K_N` the Coriolis term of the
-/// kinetic energy `1/2 nu^T K nu` in body axes.
+/// rows 0 and 1 of `K` and of `K_N` (`None`: `K_N = K`, the Coriolis term of
+/// the kinetic energy `1/2 nu^T K nu` in body axes).
 #[inline(always)]
 pub(crate) fn momentum_cross<A: MulAdd, T: Real>(
     k: &[[T; 3]; 2],
-    k_n: &[[T; 3]; 2],
+    k_n: Option<&[[T; 3]; 2]>,
     nu: [T; 3],
 ) -> [T; 3] {
     let [u, v, r] = nu;
     let p = |k: &[T; 3]| k[2].mul_add::<A>(r, k[1].mul_add::<A>(v, k[0] * u));
     let (px, py) = (p(&k[0]), p(&k[1]));
-    let (qx, qy) = (p(&k_n[0]), p(&k_n[1]));
+    let (qx, qy) = match k_n {
+        Some(k_n) => (p(&k_n[0]), p(&k_n[1])),
+        None => (px, py),
+    };
     [-r * py, r * px, u.mul_add::<A>(qy, -(v * qx))]
 }
 

@@ -311,7 +311,7 @@ impl Vessel {
         let ma = top_rows(&self.added_mass.matrix());
         let ca = Vector3::from(momentum_cross::<Separate, f64>(
             &ma,
-            &ma,
+            None,
             [nu.x, nu.y, nu.z],
         ));
         let left_out = match self.added_mass_terms {

@@ -260,6 +260,31 @@ impl Scenario {
         let r = radians("r", s.r, s.r_deg)
             .map_err(|e| at("initial", e))?
             .unwrap_or(0.0);
+        // An initial heading beyond a full turn is a heading in degrees
+        // written as radians far more often than a wish: refuse it, naming
+        // the key that says degrees.
+        if let Some(h) = s.heading.filter(|h| h.abs() > std::f64::consts::TAU) {
+            return Err(at(
+                "initial",
+                Error::InvalidParameter {
+                    field: "heading".into(),
+                    value: h,
+                    rule: "is more than a full turn in radians: for degrees write \
+                           heading_deg (an initial heading is within [-2 pi, 2 pi])",
+                },
+            ));
+        }
+        if let Some(r) = s.r.filter(|r| r.abs() > std::f64::consts::PI) {
+            return Err(at(
+                "initial",
+                Error::InvalidParameter {
+                    field: "r".into(),
+                    value: r,
+                    rule: "is more than half a turn a second in radians: for degrees \
+                           a second write r_deg",
+                },
+            ));
+        }
         let state0 = State::from([s.x, s.y, heading, s.u, s.v, r]);
         Vessel::check_state(&state0).map_err(|e| at("initial", e))?;
         let t_span = (
@@ -514,6 +539,18 @@ mod tests {
         }
         let e = refused(&text.replace("area = 10.0", "area = 0.0"));
         assert!(e.contains("forces[0]: area = 0"), "{e}");
+    }
+
+    #[test]
+    fn a_heading_in_degrees_written_as_radians_is_refused() {
+        for (key, value) in [("heading", "90.0"), ("heading", "-7.0"), ("r", "5.0")] {
+            let e = refused(&format!("{MINIMAL}\n[initial]\n{key} = {value}\n"));
+            assert!(e.contains(&format!("initial: {key} = ")), "{e}");
+            assert!(e.contains(&format!("{key}_deg")), "{e}");
+        }
+        // Within a turn, radians as written.
+        let s = Scenario::from_toml(&format!("{MINIMAL}\n[initial]\nheading = -6.0\n")).unwrap();
+        assert_eq!(s.state0[2], -6.0);
     }
 
     #[test]

@@ -58,7 +58,7 @@ impl RigidBody {
     /// yaw inertia `j_g` (kg m^2) about the CG.
     ///
     /// # Errors
-    /// [`Error::InvalidParameter`] when `mass` or
+    /// [`Error::InvalidParameter`](crate::Error::InvalidParameter) when `mass` or
     /// `j_g` is not finite and > 0, or `x_g`, `y_g` is not finite.
     pub fn new(mass: f64, x_g: f64, y_g: f64, j_g: f64) -> Result<Self> {
         Ok(Self {

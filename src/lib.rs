@@ -85,6 +85,7 @@ mod mul_add;
 mod record;
 pub mod reference;
 pub mod scenario;
+pub mod ships;
 pub mod simulate;
 pub mod state;
 mod trig;

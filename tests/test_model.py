@@ -128,6 +128,7 @@ FORCE_MODELS = [
     hb.InertialForce(f_x=4.0, f_y=5.0, x_p=-6.0, y_p=0.25),
     hb.Spring(point=(1.0, 2.0), anchor=(3.0, -4.0), stiffness=5.0, tension_only=True),
     hb.Rudder(point=(-30.0, 0.5), area=10.0, rho=1025.0, lift_slope=3.0, angle_deg=5.0),
+    hb.kvlcc2().forces[0].with_controls(0.2, 10.0),
 ]
 
 
@@ -136,6 +137,7 @@ def test_every_built_in_model_has_a_class_built_from_its_parameters():
     kernel = dict(hb._hydrobody._force_models())
     # One class per kernel model, named as the scenario's type in CamelCase.
     assert {n.replace("_", "") for n in kernel} == {n.lower() for n in names}
+    assert set(names) <= set(hb.__all__)
     for f in FORCE_MODELS:
         cls = type(f)
         # The class is rebuilt from its parameters, by keyword and by its repr.
@@ -218,3 +220,28 @@ def test_added_mass_conventions_differ_only_where_they_should():
     assert caught.value.field == "added_mass_terms"
     text = hb.Scenario.default_text().replace("[body]", 'added_mass_terms = "none"\n\n[body]')
     assert hb.Scenario.from_toml(text).vessel.added_mass_terms == "none"
+
+
+def test_kvlcc2_holds_its_approach_speed_and_refuses_to_go_astern():
+    for scale in (1.0, 45.714):
+        ship = hb.kvlcc2(scale)
+        u = hb.kvlcc2_service_speed(scale)
+        assert ship.added_mass_terms == "mmg"
+        mmg = ship.forces[0]
+        assert mmg.n == pytest.approx(mmg.approach_propeller_speed(u), rel=1e-15)
+        run = hb.simulate(
+            ship, [0, 0, 0, u, 0, 0], (0.0, 100.0 * scale**0.5), rtol=1e-10, atol=1e-12
+        )
+        assert run.success
+        assert run.u[-1] == pytest.approx(u, rel=1e-9)
+        assert np.all(run.r == 0.0) and np.all(run.v == 0.0)
+        assert pickle.loads(pickle.dumps(ship)) == ship
+    # At 15.5 kn the full-scale ship is the model Froude-scaled.
+    assert hb.kvlcc2_service_speed(45.714) == pytest.approx(15.5 * 1852 / 3600, rel=1e-12)
+    assert hb.kvlcc2_service_speed(1.0) == pytest.approx(1.179, abs=1e-3)
+    astern = hb.simulate(hb.kvlcc2(), [0, 0, 0, -0.5, 0, 0], (0.0, 5.0))
+    assert astern.status == "unstable"
+    assert "valid ahead only" in astern.message
+    with pytest.raises(hb.InvalidInputError) as caught:
+        hb.kvlcc2().forces[0].with_controls(0.1, -3.0)
+    assert caught.value.field == "n"

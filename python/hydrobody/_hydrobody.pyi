@@ -12,6 +12,7 @@ __all__ = [
     "BodyForce",
     "InertialForce",
     "LinearDamping",
+    "Mmg",
     "QuadraticDamping",
     "RigidBody",
     "Rudder",
@@ -25,6 +26,8 @@ __all__ = [
     "_trajectory_from_parts",
     "body_to_inertial",
     "inertial_to_body",
+    "kvlcc2",
+    "kvlcc2_service_speed",
     "reference_v1",
     "rotation",
     "simulate",
@@ -191,7 +194,35 @@ class Rudder(_ForceModel):
         stall_angle_deg: float | None = None,
     ) -> Rudder: ...
 
-_Force = LinearDamping | QuadraticDamping | BodyForce | InertialForce | Spring | Rudder | _ForceFn
+@final
+class Mmg(_ForceModel):
+    l: float
+    d: float
+    rho: float
+    hull: dict[str, float]
+    propeller: dict[str, float]
+    rudder: dict[str, float]
+    delta: float
+    n: float
+    def __new__(
+        cls,
+        *,
+        l: float,
+        d: float,
+        rho: float,
+        hull: dict[str, float],
+        propeller: dict[str, float],
+        rudder: dict[str, float],
+        n: float,
+        delta: float | None = None,
+        delta_deg: float | None = None,
+    ) -> Mmg: ...
+    def approach_propeller_speed(self, u: float) -> float: ...
+    def with_controls(self, delta: float, n: float) -> Mmg: ...
+
+_Force = (
+    LinearDamping | QuadraticDamping | BodyForce | InertialForce | Spring | Rudder | Mmg | _ForceFn
+)
 
 @final
 class Vessel:
@@ -329,6 +360,8 @@ def _force_models() -> list[tuple[str, list[str]]]: ...
 def rotation(phi: float) -> _Array: ...
 def body_to_inertial(phi: float, v: _ArrayLike) -> _Array: ...
 def inertial_to_body(phi: float, v: _ArrayLike) -> _Array: ...
+def kvlcc2(scale: float = 1.0) -> Vessel: ...
+def kvlcc2_service_speed(scale: float = 1.0) -> float: ...
 def reference_v1(*, x: float = 300000.0, n: float = 3000000.0) -> Vessel: ...
 
 @final

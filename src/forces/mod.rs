@@ -42,6 +42,7 @@
 mod constant;
 mod custom;
 mod damping;
+mod mmg;
 mod rudder;
 mod spring;
 
@@ -57,6 +58,7 @@ pub use custom::FnForce;
 pub use damping::{
     LinearDamping, LinearDampingParameters, QuadraticDamping, QuadraticDampingParameters,
 };
+pub use mmg::{Mmg, MmgHull, MmgParameters, MmgPropeller, MmgRudder};
 pub use rudder::{Rudder, RudderParameters};
 pub use spring::{Spring, SpringParameters};
 
@@ -94,6 +96,7 @@ macro_rules! for_each_model {
             InertialForce,
             Spring,
             Rudder,
+            Mmg,
         }
     };
 }
@@ -141,6 +144,9 @@ macro_rules! force_enum {
         #[derive(Debug, Clone, Deserialize)]
         #[serde(try_from = "ForceParameters")]
         #[non_exhaustive]
+        // The MMG model holds its ~50 coefficients inline: a force is built
+        // once per vessel, and read in place by the right-hand side.
+        #[allow(clippy::large_enum_variant)]
         pub enum Force {
             $(
                 #[doc = concat!("A [`", stringify!($name), "`].")]
@@ -156,6 +162,7 @@ macro_rules! force_enum {
         #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
         #[serde(tag = "type", rename_all = "snake_case")]
         #[non_exhaustive]
+        #[allow(clippy::large_enum_variant)]
         pub enum ForceParameters {
             $(
                 #[doc = concat!("The parameters of a [`", stringify!($name), "`].")]
@@ -276,6 +283,31 @@ fn snake_case(name: &str) -> String {
     out
 }
 
+thread_local! {
+    /// Why a force model on this thread last answered outside its range of
+    /// validity, for the run's message.
+    static OUTSIDE_VALIDITY: std::cell::Cell<Option<&'static str>> =
+        const { std::cell::Cell::new(None) };
+}
+
+/// What a force model returns outside its range of validity (an MMG model
+/// astern, say): NaN, which stops the run as unstable, with `why` in the
+/// run's message (a model's answer there would be a number, not a truth).
+#[cold]
+#[must_use]
+pub fn outside_validity(why: &'static str) -> Vector3<f64> {
+    OUTSIDE_VALIDITY.with(|c| c.set(Some(why)));
+    Vector3::repeat(f64::NAN)
+}
+
+/// `"; " + why` for the last [`outside_validity`] on this thread, taken (or
+/// nothing): the end of an unstable run's message.
+pub(crate) fn validity_note() -> String {
+    OUTSIDE_VALIDITY
+        .with(std::cell::Cell::take)
+        .map_or_else(String::new, |why| format!("; {why}"))
+}
+
 /// A force `f_body = (F_x, F_y)` (N, body axes) acting at the body point
 /// `(x_p, y_p)` (m) as a generalized force about A:
 /// `(F_x, F_y, x_p F_y - y_p F_x)` (physics.md, "Generalized forces").
@@ -315,6 +347,11 @@ mod tests {
             Rudder::new((-30.0, 0.5), 10.0, 1025.0, 3.0, 0.2)
                 .unwrap()
                 .with_stall_angle(0.4)
+                .unwrap()
+                .into(),
+            Mmg::try_from(crate::ships::kvlcc2_mmg_model_scale())
+                .unwrap()
+                .with_controls(0.3, 9.5)
                 .unwrap()
                 .into(),
         ]

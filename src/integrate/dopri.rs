@@ -207,8 +207,9 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
                     format!(
                         "{} of the state or its derivative is non-finite in every step \
                          beyond t = {t_bad}; \
-                         the step size fell to {h:e}",
-                        component(sys, i)
+                         the step size fell to {h:e}{}",
+                        component(sys, i),
+                        crate::forces::validity_note()
                     ),
                 ),
                 None => (

@@ -125,6 +125,8 @@ pub(crate) fn integrate_rhs<S: Rhs<N>, const N: usize>(
     events: &[Event<'_, N>],
 ) -> Result<Solution<N>> {
     let c: Checked<N> = options::check(options, t_span, y0.as_slice())?;
+    // A note left by an earlier run on this thread is not this run's.
+    let _ = crate::forces::validity_note();
     let job = Run {
         sys,
         c: &c,

@@ -77,8 +77,9 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
             message = format!(
                 "{} of the state or its derivative turned non-finite in the step \
                  from t = {t} to t = {t_new}; \
-                 the run stops at t = {t}",
-                component(sys, i)
+                 the run stops at t = {t}{}",
+                component(sys, i),
+                crate::forces::validity_note()
             );
             break;
         }

@@ -289,6 +289,7 @@ impl ForceModel for PyForceFn {
 }
 
 /// A force given from Python: a built-in model, or a callable.
+#[allow(clippy::large_enum_variant)] // one per force given, while a vessel is built
 pub enum PyForce {
     BuiltIn(Force),
     Callable(Arc<PyForceFn>),
@@ -318,5 +319,19 @@ impl classes::LinearDamping {
     #[staticmethod]
     fn diagonal(d11: f64, d22: f64, d33: f64) -> PyResult<Self> {
         Ok(Self(crate::forces::LinearDamping::diagonal(d11, d22, d33)?))
+    }
+}
+
+#[pymethods]
+impl classes::Mmg {
+    /// The propeller speed n (1/s) that holds the surge speed ``u`` (m/s)
+    /// steady in straight motion with the rudder amidships (X_H + X_P = 0).
+    fn approach_propeller_speed(&self, u: f64) -> PyResult<f64> {
+        Ok(self.0.approach_propeller_speed(u)?)
+    }
+    /// The same model with the rudder at ``delta`` (rad, positive to
+    /// starboard) and the propeller at ``n`` (1/s).
+    fn with_controls(&self, delta: f64, n: f64) -> PyResult<Self> {
+        Ok(Self(self.0.with_controls(delta, n)?))
     }
 }

@@ -108,6 +108,25 @@ mod _hydrobody {
         })
     }
 
+    /// KVLCC2 (the MMG standard method's benchmark tanker, Yasukawa &
+    /// Yoshimura 2015) at ``scale`` times the 7 m model (1: the model;
+    /// 45.714: the 320 m ship), Froude-scaled, with the MMG added-mass terms,
+    /// the rudder amidships and the propeller at the approach speed of the
+    /// service speed (``kvlcc2_service_speed(scale)``).
+    #[pyfunction]
+    #[pyo3(signature = (scale = 1.0))]
+    fn kvlcc2(py: Python<'_>, scale: f64) -> PyResult<super::vessel::PyVessel> {
+        super::scenario::vessel_to_py(py, &crate::ships::kvlcc2(scale)?)
+    }
+
+    /// KVLCC2's service speed (m/s) at ``scale`` times the 7 m model: 15.5 kn
+    /// at full scale (scale 45.714), 1.18 m/s at model scale.
+    #[pyfunction]
+    #[pyo3(signature = (scale = 1.0))]
+    fn kvlcc2_service_speed(scale: f64) -> f64 {
+        crate::ships::kvlcc2_service_speed(scale)
+    }
+
     /// The reference vessel V1 (a 76 m supply vessel, with its damping and
     /// constant thrust; see the README), optionally with another surge force
     /// ``x`` (N) and yaw moment ``n`` (N m).

@@ -1,0 +1,386 @@
+//! The MMG standard method of ship manoeuvring (Yasukawa & Yoshimura,
+//! J. Mar. Sci. Technol. 20 (2015) 37-52): hull forces from captive-model
+//! polynomials, a propeller, and a rudder in the propeller's slipstream.
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use super::{described, outside_validity, ForceModel};
+use crate::error::{finite, positive, radians, Error, Result};
+use crate::state::State;
+
+macro_rules! doc_mmg {
+    () => {
+        "The hull, propeller and rudder forces of the MMG standard method
+(Yasukawa & Yoshimura, J. Mar. Sci. Technol. 20 (2015) 37-52), with the
+rudder at a fixed angle delta (delta in rad or delta_deg in degrees,
+positive to starboard) and the propeller at n revolutions per second.
+
+MMG's axes: x forward, y to starboard, heading clockwise seen from above,
+so that a rudder to starboard turns the ship to starboard (r > 0): the
+kernel's plane mirrored, with the same equations. The reference point is
+midship; use the vessel's `mmg` added-mass terms (no Munk moment: it is in
+the fitted N'_v).
+
+With U = sqrt(u^2 + v^2), beta = atan2(-v, u), v' = v / U, r' = r L / U
+(L = l, the length between perpendiculars; d the draught; rho the water's
+density):
+
+```text
+X_H = 1/2 rho L d U^2 (-R'_0 + X'_vv v'^2 + X'_vr v' r' + X'_rr r'^2 + X'_vvvv v'^4)
+Y_H = 1/2 rho L d U^2 (Y'_v v' + Y'_r r' + Y'_vvv v'^3 + Y'_vvr v'^2 r' + Y'_vrr v' r'^2 + Y'_rrr r'^3)
+N_H = 1/2 rho L^2 d U^2 (N'_v v' + N'_r r' + N'_vvv v'^3 + N'_vvr v'^2 r' + N'_vrr v' r'^2 + N'_rrr r'^3)
+beta_P = beta - x'_P r',  1 - w_P = (1 - w_P0) [1 + (1 - exp(-C_1 |beta_P|)) (C_2 - 1)]
+J_P = u (1 - w_P) / (n D_P),  K_T = k_0 + k_1 J_P + k_2 J_P^2,  X_P = (1 - t_P) rho n^2 D_P^4 K_T
+u_R = epsilon u (1 - w_P) sqrt(eta [1 + kappa (sqrt(1 + 8 K_T / (pi J_P^2)) - 1)]^2 + 1 - eta),  eta = D_P / H_R
+beta_R = beta - l'_R r',  v_R = U gamma_R beta_R,  U_R^2 = u_R^2 + v_R^2
+alpha_R = delta - atan2(v_R, u_R),  F_N = 1/2 rho A_R U_R^2 f_alpha sin(alpha_R)
+X_R = -(1 - t_R) F_N sin(delta),  Y_R = -(1 + a_H) F_N cos(delta)
+N_R = -(x'_R + a_H x'_H) L F_N cos(delta)
+tau = (X_H + X_P + X_R, Y_H + Y_R, N_H + N_R)
+```
+
+C_2 and gamma_R take their + value where beta_P, beta_R > 0 and their -
+value elsewhere. The model is valid ahead: with u <= 0, n <= 0, or a
+propeller load beyond its K_T curve (1 + 8 K_T / (pi J_P^2) < 0) a run
+stops as unstable with a message that says so.
+
+Keys: l, d, rho, hull = {r_0, x_vv, x_vr, x_rr, x_vvvv, y_v, y_r, y_vvv,
+y_vvr, y_vrr, y_rrr, n_v, n_r, n_vvv, n_vvr, n_vrr, n_rrr}, propeller =
+{d_p, t_p, w_p0, x_p, k_0, k_1, k_2, c_1, c_2_plus, c_2_minus}, rudder =
+{area, h_r, t_r, a_h, x_h, x_r, epsilon, kappa, l_r, gamma_plus,
+gamma_minus, f_alpha}, delta | delta_deg, n."
+    };
+}
+
+/// The hull's non-dimensional manoeuvring coefficients (primes over
+/// `1/2 rho L d U^2` for forces, `1/2 rho L^2 d U^2` for the moment).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs)]
+pub struct MmgHull {
+    /// Resistance coefficient `R'_0` in straight motion.
+    pub r_0: f64,
+    pub x_vv: f64,
+    pub x_vr: f64,
+    pub x_rr: f64,
+    pub x_vvvv: f64,
+    pub y_v: f64,
+    pub y_r: f64,
+    pub y_vvv: f64,
+    pub y_vvr: f64,
+    pub y_vrr: f64,
+    pub y_rrr: f64,
+    pub n_v: f64,
+    pub n_r: f64,
+    pub n_vvv: f64,
+    pub n_vvr: f64,
+    pub n_vrr: f64,
+    pub n_rrr: f64,
+}
+
+/// The propeller of an MMG model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MmgPropeller {
+    /// Diameter `D_P` (m), > 0.
+    pub d_p: f64,
+    /// Thrust deduction factor `t_P`.
+    pub t_p: f64,
+    /// Wake fraction at the propeller in straight motion, `w_P0`, < 1.
+    pub w_p0: f64,
+    /// Longitudinal position `x'_P` (over L, from midship).
+    pub x_p: f64,
+    /// `K_T = k_0 + k_1 J + k_2 J^2`.
+    pub k_0: f64,
+    /// See `k_0`.
+    pub k_1: f64,
+    /// See `k_0`.
+    pub k_2: f64,
+    /// Wake change with drift, `C_1`.
+    pub c_1: f64,
+    /// `C_2` for `beta_P > 0`.
+    pub c_2_plus: f64,
+    /// `C_2` for `beta_P <= 0`.
+    pub c_2_minus: f64,
+}
+
+/// The rudder of an MMG model.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MmgRudder {
+    /// Area `A_R` (m^2), > 0.
+    pub area: f64,
+    /// Span `H_R` (m), > 0.
+    pub h_r: f64,
+    /// Steering resistance deduction `t_R`.
+    pub t_r: f64,
+    /// Rudder force increase factor `a_H`.
+    pub a_h: f64,
+    /// Position of the additional lateral force `x'_H` (over L).
+    pub x_h: f64,
+    /// Position of the rudder `x'_R` (over L).
+    pub x_r: f64,
+    /// Wake ratio `epsilon = (1 - w_R) / (1 - w_P)`.
+    pub epsilon: f64,
+    /// Propeller-slipstream factor `kappa`.
+    pub kappa: f64,
+    /// Effective longitudinal coordinate `l'_R` (over L).
+    pub l_r: f64,
+    /// Flow straightening `gamma_R` for `beta_R > 0`.
+    pub gamma_plus: f64,
+    /// Flow straightening `gamma_R` for `beta_R <= 0`.
+    pub gamma_minus: f64,
+    /// Lift-gradient coefficient `f_alpha` (1/rad).
+    pub f_alpha: f64,
+}
+
+/// The parameters of an [`Mmg`] model (scenario keys, Python keywords).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MmgParameters {
+    /// Length between perpendiculars `L` (m), > 0.
+    pub l: f64,
+    /// Draught `d` (m), > 0.
+    pub d: f64,
+    /// Water density (kg/m^3), > 0.
+    pub rho: f64,
+    /// The hull's coefficients.
+    pub hull: MmgHull,
+    /// The propeller.
+    pub propeller: MmgPropeller,
+    /// The rudder.
+    pub rudder: MmgRudder,
+    /// Rudder angle (rad, positive to starboard); 0 when neither it nor
+    /// `delta_deg` is given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub delta: Option<f64>,
+    /// Rudder angle (degrees).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub delta_deg: Option<f64>,
+    /// Propeller revolutions per second, > 0.
+    pub n: f64,
+}
+
+#[doc = doc_mmg!()]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "MmgParameters", into = "MmgParameters")]
+pub struct Mmg {
+    p: MmgParameters,
+    /// The rudder angle (rad).
+    delta: f64,
+}
+
+impl TryFrom<MmgParameters> for Mmg {
+    type Error = Error;
+    fn try_from(p: MmgParameters) -> Result<Self> {
+        positive("l", p.l)?;
+        positive("d", p.d)?;
+        positive("rho", p.rho)?;
+        positive("n", p.n)?;
+        let h = &p.hull;
+        for (name, v) in [
+            ("hull.r_0", h.r_0),
+            ("hull.x_vv", h.x_vv),
+            ("hull.x_vr", h.x_vr),
+            ("hull.x_rr", h.x_rr),
+            ("hull.x_vvvv", h.x_vvvv),
+            ("hull.y_v", h.y_v),
+            ("hull.y_r", h.y_r),
+            ("hull.y_vvv", h.y_vvv),
+            ("hull.y_vvr", h.y_vvr),
+            ("hull.y_vrr", h.y_vrr),
+            ("hull.y_rrr", h.y_rrr),
+            ("hull.n_v", h.n_v),
+            ("hull.n_r", h.n_r),
+            ("hull.n_vvv", h.n_vvv),
+            ("hull.n_vvr", h.n_vvr),
+            ("hull.n_vrr", h.n_vrr),
+            ("hull.n_rrr", h.n_rrr),
+        ] {
+            finite(name, v)?;
+        }
+        let q = &p.propeller;
+        positive("propeller.d_p", q.d_p)?;
+        for (name, v) in [
+            ("propeller.t_p", q.t_p),
+            ("propeller.x_p", q.x_p),
+            ("propeller.k_0", q.k_0),
+            ("propeller.k_1", q.k_1),
+            ("propeller.k_2", q.k_2),
+            ("propeller.c_1", q.c_1),
+            ("propeller.c_2_plus", q.c_2_plus),
+            ("propeller.c_2_minus", q.c_2_minus),
+        ] {
+            finite(name, v)?;
+        }
+        if !(q.w_p0 < 1.0 && q.w_p0.is_finite()) {
+            return Err(Error::InvalidParameter {
+                field: "propeller.w_p0".into(),
+                value: q.w_p0,
+                rule: "must be finite and < 1 (a wake fraction)",
+            });
+        }
+        let r = &p.rudder;
+        positive("rudder.area", r.area)?;
+        positive("rudder.h_r", r.h_r)?;
+        for (name, v) in [
+            ("rudder.t_r", r.t_r),
+            ("rudder.a_h", r.a_h),
+            ("rudder.x_h", r.x_h),
+            ("rudder.x_r", r.x_r),
+            ("rudder.epsilon", r.epsilon),
+            ("rudder.kappa", r.kappa),
+            ("rudder.l_r", r.l_r),
+            ("rudder.gamma_plus", r.gamma_plus),
+            ("rudder.gamma_minus", r.gamma_minus),
+            ("rudder.f_alpha", r.f_alpha),
+        ] {
+            finite(name, v)?;
+        }
+        let delta = finite(
+            "delta",
+            radians("delta", p.delta, p.delta_deg)?.unwrap_or(0.0),
+        )?;
+        Ok(Self {
+            p: MmgParameters {
+                delta: Some(delta),
+                delta_deg: None,
+                ..p
+            },
+            delta,
+        })
+    }
+}
+
+impl From<Mmg> for MmgParameters {
+    fn from(m: Mmg) -> Self {
+        m.p
+    }
+}
+
+described!(Mmg, MmgParameters, doc_mmg!());
+
+impl Mmg {
+    /// The rudder angle `delta` (rad, positive to starboard).
+    #[must_use]
+    pub fn delta(&self) -> f64 {
+        self.delta
+    }
+
+    /// The same model with the rudder at `delta` (rad) and the propeller at
+    /// `n` (1/s).
+    ///
+    /// # Errors
+    /// `delta` not finite, `n` not finite and > 0.
+    pub fn with_controls(self, delta: f64, n: f64) -> Result<Self> {
+        Self::try_from(MmgParameters {
+            delta: Some(delta),
+            delta_deg: None,
+            n,
+            ..self.p
+        })
+    }
+
+    /// The propeller speed `n` (1/s) that holds the surge speed `u` (m/s)
+    /// steady in straight motion with the rudder amidships: the positive
+    /// root of `X_H + X_P = 0` at `v = r = 0`,
+    /// `(1 - t_P) rho D_P^4 (k_0 n^2 + k_1 n a + k_2 a^2) = 1/2 rho L d u^2 R'_0`
+    /// with `a = u (1 - w_P0) / D_P`.
+    ///
+    /// # Errors
+    /// `u` not finite and > 0, or a propeller whose `K_T` curve cannot give
+    /// the resistance (no positive root).
+    pub fn approach_propeller_speed(&self, u: f64) -> Result<f64> {
+        positive("u", u)?;
+        let (p, q) = (&self.p, &self.p.propeller);
+        let k = (1.0 - q.t_p) * p.rho * q.d_p.powi(4);
+        let a = u * (1.0 - q.w_p0) / q.d_p;
+        let (qa, qb, qc) = (
+            k * q.k_0,
+            k * q.k_1 * a,
+            k * q.k_2 * a * a - 0.5 * p.rho * p.l * p.d * u * u * p.hull.r_0,
+        );
+        let disc = qb * qb - 4.0 * qa * qc;
+        let n = (-qb + disc.sqrt()) / (2.0 * qa);
+        if n.is_finite() && n > 0.0 {
+            Ok(n)
+        } else {
+            Err(Error::InvalidArgument {
+                field: "u".into(),
+                reason: format!(
+                    "u = {u}: the propeller's K_T curve gives no positive n that overcomes \
+                     the resistance"
+                ),
+            })
+        }
+    }
+}
+
+impl ForceModel for Mmg {
+    fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
+        let (p, h, q, rd) = (&self.p, &self.p.hull, &self.p.propeller, &self.p.rudder);
+        let (u, v, r) = (state[3], state[4], state[5]);
+        if !(u > 0.0) {
+            return outside_validity("the MMG model is valid ahead only (u > 0)");
+        }
+        let n = p.n;
+        let speed2 = u * u + v * v;
+        let speed = speed2.sqrt();
+        let (vp, rp) = (v / speed, r * p.l / speed);
+        let beta = (-v).atan2(u);
+        // Hull.
+        let q_f = 0.5 * p.rho * p.l * p.d * speed2;
+        let x_h = q_f
+            * (-h.r_0
+                + h.x_vv * vp * vp
+                + h.x_vr * vp * rp
+                + h.x_rr * rp * rp
+                + h.x_vvvv * vp.powi(4));
+        let odd = |c1: f64, c2: f64, c3: f64, c4: f64, c5: f64, c6: f64| {
+            c1 * vp
+                + c2 * rp
+                + c3 * vp.powi(3)
+                + c4 * vp * vp * rp
+                + c5 * vp * rp * rp
+                + c6 * rp.powi(3)
+        };
+        let y_h = q_f * odd(h.y_v, h.y_r, h.y_vvv, h.y_vvr, h.y_vrr, h.y_rrr);
+        let n_h = q_f * p.l * odd(h.n_v, h.n_r, h.n_vvv, h.n_vvr, h.n_vrr, h.n_rrr);
+        // Propeller.
+        let beta_p = beta - q.x_p * rp;
+        let c_2 = if beta_p > 0.0 {
+            q.c_2_plus
+        } else {
+            q.c_2_minus
+        };
+        let one_w = (1.0 - q.w_p0) * (1.0 + (1.0 - (-q.c_1 * beta_p.abs()).exp()) * (c_2 - 1.0));
+        let j_p = u * one_w / (n * q.d_p);
+        let k_t = q.k_0 + q.k_1 * j_p + q.k_2 * j_p * j_p;
+        let x_p = (1.0 - q.t_p) * p.rho * n * n * q.d_p.powi(4) * k_t;
+        // Rudder.
+        let load = 1.0 + 8.0 * k_t / (std::f64::consts::PI * j_p * j_p);
+        if !(load >= 0.0) {
+            return outside_validity(
+                "the MMG model's propeller is loaded beyond its K_T curve (1 + 8 K_T / (pi J^2) < 0)",
+            );
+        }
+        let eta = q.d_p / rd.h_r;
+        let slip = 1.0 + rd.kappa * (load.sqrt() - 1.0);
+        let u_r = rd.epsilon * u * one_w * (eta * slip * slip + 1.0 - eta).sqrt();
+        let beta_r = beta - rd.l_r * rp;
+        let gamma = if beta_r > 0.0 {
+            rd.gamma_plus
+        } else {
+            rd.gamma_minus
+        };
+        let v_r = speed * gamma * beta_r;
+        let alpha_r = self.delta - v_r.atan2(u_r);
+        let f_n = 0.5 * p.rho * rd.area * (u_r * u_r + v_r * v_r) * rd.f_alpha * alpha_r.sin();
+        let (sd, cd) = self.delta.sin_cos();
+        let x_rud = -(1.0 - rd.t_r) * f_n * sd;
+        let y_rud = -(1.0 + rd.a_h) * f_n * cd;
+        let n_rud = -(rd.x_r + rd.a_h * rd.x_h) * p.l * f_n * cd;
+        Vector3::new(x_h + x_p + x_rud, y_h + y_rud, n_h + n_rud)
+    }
+}

@@ -1,0 +1,167 @@
+//! The MMG model and the KVLCC2 preset held to independent truths: a
+//! straight run at the approach propeller speed stays straight and steady,
+//! a symmetric ship turns to port and starboard as mirror images, the model
+//! and the full-scale ship give the same non-dimensional motion (Froude
+//! scaling), and outside its range of validity a run says so.
+
+use hydrobody::forces::{Described, Force, ForceModel, Mmg, MmgParameters};
+use hydrobody::integrate::{Options, Status};
+use hydrobody::ships::{kvlcc2, kvlcc2_mmg_model_scale, kvlcc2_service_speed, KVLCC2_FULL_SCALE};
+use hydrobody::{simulate, State, Trajectory, Vessel};
+
+/// The vessel's MMG model.
+fn mmg_of(v: &Vessel) -> Mmg {
+    v.forces()
+        .iter()
+        .find_map(|f| match f {
+            Force::Mmg(m) => Some(*m),
+            _ => None,
+        })
+        .expect("an MMG vessel")
+}
+
+/// `v` with its rudder at `delta` (rad), the propeller as it was.
+fn with_rudder(v: &Vessel, delta: f64) -> Vessel {
+    let m = mmg_of(v);
+    let n = m.parameters().n;
+    Vessel::new(*v.body(), *v.added_mass())
+        .unwrap()
+        .with_added_mass_terms(v.added_mass_terms())
+        .with_force(m.with_controls(delta, n).unwrap())
+}
+
+fn ahead(u: f64) -> State {
+    State::from([0.0, 0.0, 0.0, u, 0.0, 0.0])
+}
+
+#[test]
+fn a_straight_run_at_the_approach_propeller_speed_stays_straight_and_steady() {
+    for scale in [1.0, KVLCC2_FULL_SCALE] {
+        let v = kvlcc2(scale).unwrap();
+        let u = kvlcc2_service_speed(scale);
+        // X_H + X_P = 0 at the approach speed: no surge acceleration at all.
+        let d = v.derivative(0.0, &ahead(u));
+        assert!(d[3].abs() < 1e-12 * u, "udot = {}", d[3]);
+        assert_eq!((d[4], d[5]), (0.0, 0.0));
+        let t_end = 200.0 * scale.sqrt();
+        let run = simulate(
+            &v,
+            ahead(u),
+            (0.0, t_end),
+            &Options::rk45(1e-10, 1e-12),
+            &[],
+        )
+        .unwrap();
+        let last = run.last().unwrap();
+        assert!((last[3] - u).abs() < 1e-9 * u, "u {} vs {u}", last[3]);
+        assert_eq!((last[1], last[2], last[4], last[5]), (0.0, 0.0, 0.0, 0.0));
+        assert!((last[0] - u * t_end).abs() < 1e-6 * u * t_end);
+    }
+}
+
+#[test]
+fn a_symmetric_ship_turns_to_port_as_the_mirror_image_of_starboard() {
+    // Made symmetric: the same flow straightening and wake change on both sides.
+    let mut p: MmgParameters = kvlcc2_mmg_model_scale();
+    p.rudder.gamma_minus = p.rudder.gamma_plus;
+    p.propeller.c_2_minus = p.propeller.c_2_plus;
+    let base = kvlcc2(1.0).unwrap();
+    let n = mmg_of(&base).parameters().n;
+    let sym = Vessel::new(*base.body(), *base.added_mass())
+        .unwrap()
+        .with_added_mass_terms(base.added_mass_terms())
+        .with_force(Mmg::try_from(p).unwrap().with_controls(0.0, n).unwrap());
+    let u = kvlcc2_service_speed(1.0);
+    let opts = Options::rk4(0.01);
+    let turn = |delta: f64| {
+        simulate(&with_rudder(&sym, delta), ahead(u), (0.0, 60.0), &opts, &[]).unwrap()
+    };
+    let (stbd, port) = (turn(35f64.to_radians()), turn(-35f64.to_radians()));
+    assert_eq!(stbd.t, port.t);
+    for (a, b) in stbd.y.iter().zip(&port.y) {
+        for (i, sign) in [
+            (0, 1.0),
+            (1, -1.0),
+            (2, -1.0),
+            (3, 1.0),
+            (4, -1.0),
+            (5, -1.0),
+        ] {
+            assert!(
+                (a[i] - sign * b[i]).abs() <= 1e-10 * (1.0 + a[i].abs()),
+                "{i}: {a} vs {b}"
+            );
+        }
+    }
+    // And it did turn, to starboard (MMG's r > 0) for a rudder to starboard.
+    assert!(stbd.last().unwrap()[5] > 0.0);
+    assert!(stbd.last().unwrap()[2] > 1.0);
+}
+
+#[test]
+fn model_and_full_scale_give_the_same_non_dimensional_turn() {
+    // Froude scaling: every term of the equations scales alike, so with
+    // lengths over L and times over sqrt(L / g) the two runs coincide, up to
+    // rounding (RK4 on steps scaled alike).
+    let run = |scale: f64| -> (Trajectory, f64) {
+        let v = with_rudder(&kvlcc2(scale).unwrap(), 35f64.to_radians());
+        let u = kvlcc2_service_speed(scale);
+        let dt = 0.02 * scale.sqrt();
+        let sol = simulate(&v, ahead(u), (0.0, 3000.0 * dt), &Options::rk4(dt), &[]).unwrap();
+        (sol, 7.0 * scale)
+    };
+    let ((model, l_m), (ship, l_s)) = (run(1.0), run(KVLCC2_FULL_SCALE));
+    assert_eq!(model.y.len(), ship.y.len());
+    let speed_ratio = KVLCC2_FULL_SCALE.sqrt();
+    for (a, b) in model.y.iter().zip(&ship.y) {
+        assert!(
+            (a[0] / l_m - b[0] / l_s).abs() < 1e-9,
+            "x/L {} vs {}",
+            a[0] / l_m,
+            b[0] / l_s
+        );
+        assert!((a[1] / l_m - b[1] / l_s).abs() < 1e-9);
+        assert!((a[2] - b[2]).abs() < 1e-9, "heading {} vs {}", a[2], b[2]);
+        assert!((a[3] - b[3] / speed_ratio).abs() < 1e-9);
+        assert!((a[5] - b[5] * speed_ratio).abs() < 1e-9);
+    }
+    // It turned by more than a half circle in that time.
+    assert!(model.last().unwrap()[2] > std::f64::consts::PI);
+}
+
+#[test]
+fn outside_its_range_the_model_says_so_and_returns_no_nan() {
+    let v = kvlcc2(1.0).unwrap();
+    for s0 in [State::from([0.0, 0.0, 0.0, -0.5, 0.0, 0.0]), State::zeros()] {
+        let run = simulate(&v, s0, (0.0, 10.0), &Options::rk45(1e-8, 1e-8), &[]).unwrap();
+        assert_eq!(run.status, Status::Unstable);
+        assert!(run.message.contains("valid ahead only"), "{}", run.message);
+        assert!(run.y.iter().all(|s| s.iter().all(|x| x.is_finite())));
+    }
+    // The force itself is NaN there (never a made-up number).
+    let m = mmg_of(&v);
+    assert!(m.force(0.0, &State::zeros()).iter().all(|x| x.is_nan()));
+}
+
+#[test]
+fn bad_parameters_are_named_by_their_path() {
+    let mut p = kvlcc2_mmg_model_scale();
+    p.propeller.d_p = -1.0;
+    let e = Mmg::try_from(p).unwrap_err();
+    assert!(e.to_string().starts_with("propeller.d_p = -1"), "{e}");
+    let mut p = kvlcc2_mmg_model_scale();
+    p.hull.n_v = f64::NAN;
+    assert!(Mmg::try_from(p)
+        .unwrap_err()
+        .to_string()
+        .starts_with("hull.n_v = NaN"));
+    let mut p = kvlcc2_mmg_model_scale();
+    p.n = 0.0;
+    assert!(Mmg::try_from(p)
+        .unwrap_err()
+        .to_string()
+        .starts_with("n = 0"));
+    assert!(kvlcc2(0.0).is_err());
+    let m = Mmg::try_from(kvlcc2_mmg_model_scale()).unwrap();
+    assert!(m.approach_propeller_speed(-1.0).is_err());
+}

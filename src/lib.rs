@@ -81,6 +81,7 @@ pub mod forces;
 pub mod frame;
 pub mod integrate;
 mod lanes;
+pub mod manoeuvre;
 mod mul_add;
 mod record;
 pub mod reference;

@@ -165,3 +165,96 @@ fn bad_parameters_are_named_by_their_path() {
     let m = Mmg::try_from(kvlcc2_mmg_model_scale()).unwrap();
     assert!(m.approach_propeller_speed(-1.0).is_err());
 }
+
+#[test]
+fn turning_circle_figures_agree_with_a_brute_force_search_and_the_fitted_circle() {
+    use hydrobody::manoeuvre::turning_circle;
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let tc = turning_circle(&v, u, 35f64.to_radians(), 2000.0).unwrap();
+    // Brute force: RK4 on a much finer grid, crossings by linear
+    // interpolation between its samples.
+    let ship = hydrobody::manoeuvre::with_rudder(&v, 35f64.to_radians()).unwrap();
+    let fine = simulate(
+        &ship,
+        ahead(u),
+        (0.0, tc.time_to_180 + 5.0),
+        &Options::rk4(0.002),
+        &[],
+    )
+    .unwrap();
+    let crossing = |target: f64| -> (f64, State) {
+        let k = fine.y.iter().position(|s| s[2] >= target).unwrap();
+        let (a, b) = (&fine.y[k - 1], &fine.y[k]);
+        let w = (target - a[2]) / (b[2] - a[2]);
+        (
+            fine.t[k - 1] + w * (fine.t[k] - fine.t[k - 1]),
+            a + (b - a) * w,
+        )
+    };
+    let (t90, s90) = crossing(std::f64::consts::FRAC_PI_2);
+    let (t180, s180) = crossing(std::f64::consts::PI);
+    let l = 7.0;
+    assert!(
+        (tc.time_to_90 - t90).abs() < 1e-3,
+        "{} vs {t90}",
+        tc.time_to_90
+    );
+    assert!((tc.time_to_180 - t180).abs() < 1e-3);
+    assert!(
+        (tc.advance - s90[0]).abs() < 1e-4 * l,
+        "{} vs {}",
+        tc.advance,
+        s90[0]
+    );
+    assert!((tc.transfer - s90[1].abs()).abs() < 1e-4 * l);
+    assert!((tc.tactical_diameter - s180[1].abs()).abs() < 1e-4 * l);
+    // The steady diameter 2U/r against a circle fitted (Kasa's least
+    // squares) to the track over the last 90 deg, where the turn is steady.
+    assert!(tc.is_steady());
+    let run = &tc.trajectory;
+    let last_turn: Vec<&State> = run
+        .y
+        .iter()
+        .filter(|s| s[2] >= run.last().unwrap()[2] - std::f64::consts::FRAC_PI_2)
+        .collect();
+    assert!(last_turn.len() >= 5);
+    let fit = kasa_circle(&last_turn);
+    assert!(
+        (2.0 * fit - tc.steady_diameter).abs() < 1e-3 * tc.steady_diameter,
+        "{fit} vs {}",
+        tc.steady_diameter
+    );
+    // The IMO turning criteria for KVLCC2: well within both.
+    let [adv, td] = tc.imo_criteria();
+    assert!(adv.pass && td.pass, "{adv:?} {td:?}");
+    assert!(
+        (2.5..3.5).contains(&adv.value) && (2.5..3.8).contains(&td.value),
+        "{adv:?} {td:?}"
+    );
+}
+
+/// The radius of the least-squares circle through the points' (x, y)
+/// (Kasa 1976): solve for (a, b, c) in x^2 + y^2 = 2 a x + 2 b y + c.
+fn kasa_circle(points: &[&State]) -> f64 {
+    let mut ata = nalgebra::Matrix3::<f64>::zeros();
+    let mut atb = nalgebra::Vector3::<f64>::zeros();
+    for s in points {
+        let row = nalgebra::Vector3::new(2.0 * s[0], 2.0 * s[1], 1.0);
+        ata += row * row.transpose();
+        atb += row * (s[0] * s[0] + s[1] * s[1]);
+    }
+    let sol = ata.lu().solve(&atb).unwrap();
+    (sol.z + sol.x * sol.x + sol.y * sol.y).sqrt()
+}
+
+#[test]
+fn a_manoeuvre_needs_an_mmg_ship_and_a_rudder() {
+    use hydrobody::manoeuvre::turning_circle;
+    let v = kvlcc2(1.0).unwrap();
+    assert!(turning_circle(&hydrobody::reference::v1(), 1.0, 0.6, 100.0).is_err());
+    let e = turning_circle(&v, 1.0, 0.0, 100.0).unwrap_err();
+    assert!(e.to_string().starts_with("rudder = 0"), "{e}");
+    let e = turning_circle(&v, 1.18, 0.6, 5.0).unwrap_err();
+    assert!(e.to_string().contains("t_max"), "{e}");
+}

@@ -245,3 +245,20 @@ def test_kvlcc2_holds_its_approach_speed_and_refuses_to_go_astern():
     with pytest.raises(hb.InvalidInputError) as caught:
         hb.kvlcc2().forces[0].with_controls(0.1, -3.0)
     assert caught.value.field == "n"
+
+
+def test_turning_circle_is_the_same_over_l_at_model_and_full_scale():
+    model = hb.turning_circle(hb.kvlcc2(1.0), hb.kvlcc2_service_speed(1.0))
+    ship = hb.turning_circle(hb.kvlcc2(45.714), hb.kvlcc2_service_speed(45.714))
+    for key in ["advance_over_l", "transfer_over_l", "tactical_diameter_over_l", "drift_angle_deg"]:
+        assert model[key] == pytest.approx(ship[key], rel=1e-6), key
+    assert ship["time_to_90"] == pytest.approx(model["time_to_90"] * 45.714**0.5, rel=1e-6)
+    assert model["steady"] and all(c["pass"] for c in model["imo"])
+    # The figures are read off the trajectory returned with them.
+    run = model["trajectory"]
+    at_90 = np.interp(np.pi / 2, run.heading, run.x)
+    assert at_90 == pytest.approx(model["advance"], rel=1e-3)
+    port = hb.turning_circle(hb.kvlcc2(), hb.kvlcc2_service_speed(), rudder_deg=-35.0)
+    assert port["trajectory"].heading[-1] < 0 < run.heading[-1]
+    with pytest.raises(hb.InvalidInputError, match="MMG"):
+        hb.turning_circle(hb.reference_v1(), 2.0)

@@ -6,6 +6,7 @@ mod body;
 mod convert;
 mod errors;
 mod forces;
+mod manoeuvre;
 mod scenario;
 mod simulate;
 mod vessel;
@@ -24,6 +25,8 @@ mod _hydrobody {
     use super::batch::{_batch_result_from_parts, simulate_batch, PyBatchResult};
     #[pymodule_export]
     use super::body::{PyAddedMass, PyRigidBody};
+    #[pymodule_export]
+    use super::manoeuvre::turning_circle;
     #[pymodule_export]
     use super::scenario::PyScenario;
     #[pymodule_export]

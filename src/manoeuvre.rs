@@ -1,0 +1,230 @@
+//! Standard manoeuvres of a ship with an MMG model, and the IMO verdict
+//! on them (ITTC 7.5-04-02-01; IMO MSC.137(76)).
+//!
+//! A manoeuvre starts from steady straight motion at the approach speed
+//! (`t = 0` is the "execute" instant). Every figure is measured at the
+//! reference point (midship) and found by root-finding on the dense output
+//! (the integrator's events), never by picking the nearest output sample.
+//! Here the rudder is put over at once (no steering gear yet), so advances
+//! come out a little shorter than in trials with a rate-limited rudder.
+
+use std::f64::consts::PI;
+
+use crate::error::{finite, positive, Error, Result};
+use crate::forces::{Described, Force};
+use crate::integrate::{Event, Options, Status};
+use crate::simulate::{simulate, Trajectory};
+use crate::state::State;
+use crate::vessel::Vessel;
+
+/// What a turning circle gives (lengths in m, times in s, angles in rad).
+#[derive(Debug, Clone)]
+pub struct TurningCircle {
+    /// The rudder angle (rad, positive to starboard).
+    pub rudder: f64,
+    /// The approach speed (m/s).
+    pub approach_speed: f64,
+    /// The ship's length `L` (m), from its MMG model.
+    pub length: f64,
+    /// Distance along the original course when the heading has changed 90 deg.
+    pub advance: f64,
+    /// Distance across the original course when the heading has changed 90 deg.
+    pub transfer: f64,
+    /// Distance across the original course when the heading has changed 180 deg.
+    pub tactical_diameter: f64,
+    /// Diameter of the steady turn, `2 U / |r|` once it is steady.
+    pub steady_diameter: f64,
+    /// Time to a 90 deg heading change.
+    pub time_to_90: f64,
+    /// Time to a 180 deg heading change.
+    pub time_to_180: f64,
+    /// Speed in the steady turn (m/s).
+    pub steady_speed: f64,
+    /// Drift angle in the steady turn, `atan2(-v, u)` (rad).
+    pub drift_angle: f64,
+    /// The run, to the end of a 540 deg heading change.
+    pub trajectory: Trajectory,
+}
+
+/// `vessel` with its MMG rudder at `delta` (rad), the propeller as it was.
+///
+/// # Errors
+/// A vessel with no MMG model; `delta` not finite.
+pub fn with_rudder(vessel: &Vessel, delta: f64) -> Result<Vessel> {
+    let mut found = false;
+    let forces: Vec<Force> = vessel
+        .forces()
+        .iter()
+        .map(|f| match f {
+            Force::Mmg(m) => {
+                found = true;
+                m.with_controls(delta, m.parameters().n).map(Force::from)
+            }
+            other => Ok(other.clone()),
+        })
+        .collect::<Result<_>>()?;
+    if !found {
+        return Err(Error::InvalidArgument {
+            field: "vessel".into(),
+            reason: "has no MMG model (forces::Mmg) whose rudder a manoeuvre could move".into(),
+        });
+    }
+    Ok(Vessel::new(*vessel.body(), *vessel.added_mass())?
+        .with_added_mass_terms(vessel.added_mass_terms())
+        .with_forces(forces))
+}
+
+/// The length `L` of the vessel's MMG model (m).
+fn length(vessel: &Vessel) -> Result<f64> {
+    vessel
+        .forces()
+        .iter()
+        .find_map(|f| match f {
+            Force::Mmg(m) => Some(m.parameters().l),
+            _ => None,
+        })
+        .ok_or_else(|| Error::InvalidArgument {
+            field: "vessel".into(),
+            reason: "has no MMG model (forces::Mmg)".into(),
+        })
+}
+
+/// The turning circle of `vessel` (with an MMG model) from straight motion
+/// at `approach_speed` (m/s) with the rudder put to `rudder` (rad; positive
+/// to starboard, the usual trial is 35 deg), run to a 540 deg heading change
+/// (or `t_max` s) with RK45 at `rtol = atol = 1e-9`.
+///
+/// # Errors
+/// No MMG model; `approach_speed` or `t_max` not finite and > 0; `rudder`
+/// not finite or zero; a run that does not reach 180 deg in `t_max`.
+pub fn turning_circle(
+    vessel: &Vessel,
+    approach_speed: f64,
+    rudder: f64,
+    t_max: f64,
+) -> Result<TurningCircle> {
+    let u = positive("approach_speed", approach_speed)?;
+    let t_max = positive("t_max", t_max)?;
+    if finite("rudder", rudder)? == 0.0 {
+        return Err(Error::InvalidParameter {
+            field: "rudder".into(),
+            value: rudder,
+            rule: "must not be 0: a turning circle needs a rudder angle",
+        });
+    }
+    let l = length(vessel)?;
+    let ship = with_rudder(vessel, rudder)?;
+    let turned = |deg: f64| move |_t: f64, y: &State| y[2].abs() - deg.to_radians();
+    let events = [
+        Event::new(turned(90.0)),
+        Event::new(turned(180.0)),
+        Event::new(turned(540.0)).terminal(1),
+    ];
+    let options = Options::rk45(1e-9, 1e-9).with_dense_output();
+    let run = simulate(
+        &ship,
+        State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]),
+        (0.0, t_max),
+        &options,
+        &events,
+    )?;
+    if !run.status.is_success() {
+        return Err(Error::InvalidArgument {
+            field: "vessel".into(),
+            reason: format!(
+                "the turn did not complete: {} ({})",
+                run.message,
+                run.status.name()
+            ),
+        });
+    }
+    let first = |k: usize| -> Result<(f64, State)> {
+        let rec = &run.events[k];
+        match (rec.t.first(), rec.y.first()) {
+            (Some(&t), Some(&y)) => Ok((t, y)),
+            _ => Err(Error::InvalidArgument {
+                field: "t_max".into(),
+                reason: format!(
+                    "t_max = {t_max} s: the heading did not change by {} deg in that time",
+                    [90, 180, 540][k]
+                ),
+            }),
+        }
+    };
+    let (t90, s90) = first(0)?;
+    let (t180, s180) = first(1)?;
+    let last = *run.last().ok_or_else(|| Error::InvalidArgument {
+        field: "t_max".into(),
+        reason: "the run has no points".into(),
+    })?;
+    let speed = last[3].hypot(last[4]);
+    Ok(TurningCircle {
+        rudder,
+        approach_speed: u,
+        length: l,
+        advance: s90[0],
+        transfer: s90[1].abs(),
+        tactical_diameter: s180[1].abs(),
+        steady_diameter: 2.0 * speed / last[5].abs(),
+        time_to_90: t90,
+        time_to_180: t180,
+        steady_speed: speed,
+        drift_angle: (-last[4]).atan2(last[3]),
+        trajectory: run,
+    })
+}
+
+/// One IMO criterion checked: the figure, its limit and the verdict.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Criterion {
+    /// What is judged (`"advance"`, `"tactical diameter"`).
+    pub name: &'static str,
+    /// The figure, in the unit of `limit`.
+    pub value: f64,
+    /// The most the criterion allows.
+    pub limit: f64,
+    /// The unit of both (`"L"`, `"deg"`).
+    pub unit: &'static str,
+    /// Whether `value <= limit`.
+    pub pass: bool,
+}
+
+impl TurningCircle {
+    /// The IMO MSC.137(76) turning-ability criteria: advance <= 4.5 L and
+    /// tactical diameter <= 5 L. Both are lengths over `L`, the same at any
+    /// Froude scale, so a model-scale run is judged as its full-scale ship.
+    #[must_use]
+    pub fn imo_criteria(&self) -> [Criterion; 2] {
+        let judge = |name, value: f64, limit| Criterion {
+            name,
+            value,
+            limit,
+            unit: "L",
+            pass: value <= limit,
+        };
+        [
+            judge("advance", self.advance / self.length, 4.5),
+            judge(
+                "tactical diameter",
+                self.tactical_diameter / self.length,
+                5.0,
+            ),
+        ]
+    }
+
+    /// Whether the run's end is a steady turn (yaw rate within 0.1 % over
+    /// the last 90 deg of heading): only then is [`steady_diameter`](Self::steady_diameter) the steady one.
+    #[must_use]
+    pub fn is_steady(&self) -> bool {
+        let run = &self.trajectory;
+        let Some(last) = run.last() else {
+            return false;
+        };
+        let tail = last[2].abs() - PI / 2.0;
+        run.y
+            .iter()
+            .filter(|s| s[2].abs() >= tail)
+            .all(|s| ((s[5] - last[5]) / last[5]).abs() < 1e-3)
+            && run.status == Status::Event
+    }
+}

@@ -1,0 +1,65 @@
+//! Standard manoeuvres from Python: the kernel's figures as a dict.
+
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use super::vessel::PyVessel;
+use crate::manoeuvre::turning_circle as kernel_turning_circle;
+
+/// The turning circle of ``ship`` (a Vessel with an Mmg force) from straight
+/// motion at ``approach_speed`` (m/s), the rudder put over at once to
+/// ``rudder_deg`` (degrees, positive to starboard; the trial is 35), run to a
+/// 540 degree heading change or ``t_max`` s. Returns a dict: ``advance``,
+/// ``transfer``, ``tactical_diameter``, ``steady_diameter`` (m) and the same
+/// over L (``advance_over_l``, ...), ``time_to_90``, ``time_to_180`` (s),
+/// ``steady_speed`` (m/s), ``drift_angle_deg``, ``steady`` (whether the turn
+/// reached its steady state), ``imo`` (a list of dicts: ``criterion``,
+/// ``value``, ``limit``, ``unit``, ``pass``; IMO MSC.137(76), judged over L,
+/// the same at every Froude scale) and ``trajectory`` (the Trajectory).
+#[pyfunction]
+#[pyo3(signature = (ship, approach_speed, *, rudder_deg = 35.0, t_max = 1.0e5))]
+pub fn turning_circle<'py>(
+    py: Python<'py>,
+    ship: Bound<'py, PyVessel>,
+    approach_speed: f64,
+    rudder_deg: f64,
+    t_max: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let vessel = ship.get().vessel.clone();
+    let tc = py.detach(|| {
+        kernel_turning_circle(&vessel, approach_speed, rudder_deg.to_radians(), t_max)
+    })?;
+    let d = PyDict::new(py);
+    let l = tc.length;
+    for (name, value) in [
+        ("advance", tc.advance),
+        ("transfer", tc.transfer),
+        ("tactical_diameter", tc.tactical_diameter),
+        ("steady_diameter", tc.steady_diameter),
+    ] {
+        d.set_item(name, value)?;
+        d.set_item(format!("{name}_over_l"), value / l)?;
+    }
+    d.set_item("length", l)?;
+    d.set_item("rudder_deg", rudder_deg)?;
+    d.set_item("approach_speed", tc.approach_speed)?;
+    d.set_item("time_to_90", tc.time_to_90)?;
+    d.set_item("time_to_180", tc.time_to_180)?;
+    d.set_item("steady_speed", tc.steady_speed)?;
+    d.set_item("drift_angle_deg", tc.drift_angle.to_degrees())?;
+    d.set_item("steady", tc.is_steady())?;
+    let imo = PyList::empty(py);
+    for c in tc.imo_criteria() {
+        let row = PyDict::new(py);
+        row.set_item("criterion", c.name)?;
+        row.set_item("value", c.value)?;
+        row.set_item("limit", c.limit)?;
+        row.set_item("unit", c.unit)?;
+        row.set_item("pass", c.pass)?;
+        imo.append(row)?;
+    }
+    d.set_item("imo", imo)?;
+    let traj = super::simulate::PyTrajectory::from_solution(py, tc.trajectory, ship.unbind())?;
+    d.set_item("trajectory", Bound::new(py, traj)?)?;
+    Ok(d)
+}

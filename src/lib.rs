@@ -36,7 +36,11 @@
 //!   its potential-flow shapes and hydrodynamic derivatives), the rotation
 //!   and the reference-point shift.
 //! * [`forces`]: the force-model trait and the built-ins (damping, constant
-//!   and inertial forces, springs, rudders, closures).
+//!   and inertial forces, springs, rudders, the MMG hull-propeller-rudder
+//!   model, closures), each described once (see the module's recipe for
+//!   adding one).
+//! * [`ships`]: ships with published coefficients (KVLCC2 at any scale);
+//!   [`manoeuvre`]: standard trials (the turning circle) and the IMO verdict.
 //! * [`vessel`]: the equations of motion, both forms, and the invariants.
 //! * [`integrate`](mod@integrate): RK4 and Dormand-Prince for any system, with dense output
 //!   and events; [`simulate`](fn@simulate) runs a vessel through them.

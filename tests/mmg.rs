@@ -258,3 +258,68 @@ fn a_manoeuvre_needs_an_mmg_ship_and_a_rudder() {
     let e = turning_circle(&v, 1.18, 0.6, 5.0).unwrap_err();
     assert!(e.to_string().contains("t_max"), "{e}");
 }
+
+#[test]
+fn zigzag_reverses_exactly_at_b_and_finds_each_overshoot() {
+    use hydrobody::manoeuvre::zigzag;
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let (a, b) = (10f64.to_radians(), 10f64.to_radians());
+    let z = zigzag(&v, u, a, b, true, 3).unwrap();
+    assert_eq!(z.reversals.len(), 3);
+    assert_eq!(z.overshoots.len(), 3);
+    let run = &z.trajectory;
+    // Each reversal is at +-b exactly: the joined trajectory has a point at
+    // each reversal time, with the heading there.
+    for (k, &t) in z.reversals.iter().enumerate() {
+        let i = run.t.iter().position(|&x| x == t).unwrap();
+        let want = if k % 2 == 0 { b } else { -b };
+        assert!(
+            (run.y[i][2] - want).abs() < 1e-9,
+            "reversal {k}: {}",
+            run.y[i][2]
+        );
+    }
+    // Each extreme is the largest heading of its swing: no step end between
+    // reversals goes beyond it, and the nearest comes within a small margin.
+    for (k, &(te, he)) in z.extremes.iter().enumerate() {
+        let from = z.reversals[k];
+        let to = z.reversals.get(k + 1).copied().unwrap_or(f64::INFINITY);
+        let swing = run
+            .t
+            .iter()
+            .zip(&run.y)
+            .filter(|(t, _)| **t >= from && **t <= to);
+        let max = swing.map(|(_, s)| s[2].abs()).fold(0.0, f64::max);
+        assert!(
+            max <= he.abs() + 1e-9 && max > he.abs() - 1e-3,
+            "swing {k}: {max} vs {he}"
+        );
+        assert!(te > from && te < to);
+        assert!((z.overshoots[k] - (he.abs() - b)).abs() < 1e-15);
+        assert!(z.overshoots[k] > 0.0);
+    }
+    assert!(z.initial_turning_time() > 0.0 && z.time_to_check_yaw() > 0.0);
+    assert!(z.period().unwrap() > z.initial_turning_time());
+    // The IMO verdict, judged at full scale: KVLCC2 passes 10/10 (L/V of the
+    // full-scale ship is about 40 s: limits 20 and 40 deg).
+    let verdict = z.imo_criteria(KVLCC2_FULL_SCALE);
+    assert_eq!(verdict.len(), 2);
+    assert_eq!((verdict[0].limit, verdict[1].limit), (20.0, 40.0));
+    // Judged, wrongly, at model scale (L/V about 6 s) the limits would be 10 and 25.
+    let at_model = z.imo_criteria(1.0);
+    assert_eq!((at_model[0].limit, at_model[1].limit), (10.0, 25.0));
+    // The model and the full-scale ship overshoot alike.
+    let full = zigzag(
+        &kvlcc2(KVLCC2_FULL_SCALE).unwrap(),
+        kvlcc2_service_speed(KVLCC2_FULL_SCALE),
+        a,
+        b,
+        true,
+        3,
+    )
+    .unwrap();
+    for (m, f) in z.overshoots.iter().zip(&full.overshoots) {
+        assert!((m - f).abs() < 1e-6, "{m} vs {f}");
+    }
+}

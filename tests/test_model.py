@@ -262,3 +262,19 @@ def test_turning_circle_is_the_same_over_l_at_model_and_full_scale():
     assert port["trajectory"].heading[-1] < 0 < run.heading[-1]
     with pytest.raises(hb.InvalidInputError, match="MMG"):
         hb.turning_circle(hb.reference_v1(), 2.0)
+
+
+def test_zigzag_reports_overshoots_and_judges_them_at_full_scale():
+    model = hb.zigzag(hb.kvlcc2(), hb.kvlcc2_service_speed(), scale=45.714)
+    ship = hb.zigzag(hb.kvlcc2(45.714), hb.kvlcc2_service_speed(45.714))
+    np.testing.assert_allclose(model["overshoots_deg"], ship["overshoots_deg"], rtol=1e-5)
+    assert model["full_scale_l_over_v"] == pytest.approx(ship["full_scale_l_over_v"], rel=1e-9)
+    assert [c["limit"] for c in model["imo"]] == [c["limit"] for c in ship["imo"]] == [20.0, 40.0]
+    run = model["trajectory"]
+    # The rudder went back at +-10 degrees of heading: the first reversal's
+    # heading on the joined trajectory.
+    t0 = model["reversal_times"][0]
+    assert np.degrees(run.heading[np.searchsorted(run.t, t0)]) == pytest.approx(10.0, abs=1e-7)
+    assert all(o > 0 for o in model["overshoots_deg"])
+    with pytest.raises(hb.InvalidInputError, match="reversals"):
+        hb.zigzag(hb.kvlcc2(), 1.0, reversals=0)

@@ -33,6 +33,7 @@ __all__ = [
     "simulate",
     "simulate_batch",
     "turning_circle",
+    "zigzag",
 ]
 
 _Array = npt.NDArray[np.float64]
@@ -362,6 +363,16 @@ def rotation(phi: float) -> _Array: ...
 def body_to_inertial(phi: float, v: _ArrayLike) -> _Array: ...
 def inertial_to_body(phi: float, v: _ArrayLike) -> _Array: ...
 def kvlcc2(scale: float = 1.0) -> Vessel: ...
+def zigzag(
+    ship: Vessel,
+    approach_speed: float,
+    *,
+    a_deg: float = 10.0,
+    b_deg: float = 10.0,
+    starboard_first: bool = True,
+    reversals: int = 3,
+    scale: float = 1.0,
+) -> dict[str, Any]: ...
 def turning_circle(
     ship: Vessel, approach_speed: float, *, rudder_deg: float = 35.0, t_max: float = 100000.0
 ) -> dict[str, Any]: ...

@@ -63,3 +63,75 @@ pub fn turning_circle<'py>(
     d.set_item("trajectory", Bound::new(py, traj)?)?;
     Ok(d)
 }
+
+/// The zig-zag ``a/b`` of ``ship`` (a Vessel with an Mmg force) from
+/// straight motion at ``approach_speed`` (m/s): rudder to ``a_deg`` degrees
+/// to starboard (or port first, ``starboard_first=False``), reversed each
+/// time the heading has changed by ``b_deg`` degrees, for ``reversals``
+/// reversals; the rudder moves at once (no steering gear yet). Returns a
+/// dict: ``overshoots_deg``, ``reversal_times`` (s), ``extremes`` (time,
+/// heading in degrees), ``initial_turning_time``, ``time_to_check_yaw``,
+/// ``period`` (s, or None), ``imo`` (the 10/10 or 20/20 criteria, judged at
+/// full scale: ``scale`` is the factor from this ship to its full-scale one,
+/// by which L/V grows as its square root; 1 for a full-scale ship) and
+/// ``trajectory``.
+#[pyfunction]
+#[pyo3(signature = (ship, approach_speed, *, a_deg = 10.0, b_deg = 10.0,
+                    starboard_first = true, reversals = 3, scale = 1.0))]
+#[allow(clippy::too_many_arguments)]
+pub fn zigzag<'py>(
+    py: Python<'py>,
+    ship: Bound<'py, PyVessel>,
+    approach_speed: f64,
+    a_deg: f64,
+    b_deg: f64,
+    starboard_first: bool,
+    reversals: usize,
+    scale: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let scale = crate::error::positive("scale", scale)?;
+    let vessel = ship.get().vessel.clone();
+    let z = py.detach(|| {
+        crate::manoeuvre::zigzag(
+            &vessel,
+            approach_speed,
+            a_deg.to_radians(),
+            b_deg.to_radians(),
+            starboard_first,
+            reversals,
+        )
+    })?;
+    let d = PyDict::new(py);
+    let deg: Vec<f64> = z.overshoots.iter().map(|o| o.to_degrees()).collect();
+    d.set_item("overshoots_deg", deg)?;
+    d.set_item("reversal_times", z.reversals.clone())?;
+    let extremes: Vec<(f64, f64)> = z
+        .extremes
+        .iter()
+        .map(|&(t, h)| (t, h.to_degrees()))
+        .collect();
+    d.set_item("extremes", extremes)?;
+    d.set_item("initial_turning_time", z.initial_turning_time())?;
+    d.set_item("time_to_check_yaw", z.time_to_check_yaw())?;
+    d.set_item("period", z.period())?;
+    d.set_item("length", z.length)?;
+    d.set_item("approach_speed", z.approach_speed)?;
+    d.set_item(
+        "full_scale_l_over_v",
+        z.length / z.approach_speed * scale.sqrt(),
+    )?;
+    let imo = PyList::empty(py);
+    for c in z.imo_criteria(scale) {
+        let row = PyDict::new(py);
+        row.set_item("criterion", c.name)?;
+        row.set_item("value", c.value)?;
+        row.set_item("limit", c.limit)?;
+        row.set_item("unit", c.unit)?;
+        row.set_item("pass", c.pass)?;
+        imo.append(row)?;
+    }
+    d.set_item("imo", imo)?;
+    let traj = super::simulate::PyTrajectory::from_solution(py, z.trajectory, ship.unbind())?;
+    d.set_item("trajectory", Bound::new(py, traj)?)?;
+    Ok(d)
+}

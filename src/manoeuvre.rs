@@ -5,8 +5,9 @@
 //! (`t = 0` is the "execute" instant). Every figure is measured at the
 //! reference point (midship) and found by root-finding on the dense output
 //! (the integrator's events), never by picking the nearest output sample.
-//! Here the rudder is put over at once (no steering gear yet), so advances
-//! come out a little shorter than in trials with a rate-limited rudder.
+//! The rudder moves at its steering gear's rate (or at once); where the gear
+//! reaches its command, a kink in the right-hand side, the integration is
+//! split, so no step straddles it.
 
 use std::f64::consts::PI;
 
@@ -22,6 +23,10 @@ use crate::vessel::Vessel;
 pub struct TurningCircle {
     /// The rudder angle (rad, positive to starboard).
     pub rudder: f64,
+    /// The steering gear's rate (rad/s), or `None` for a rudder put over at once.
+    pub rudder_rate: Option<f64>,
+    /// The rudder angle at each time of the trajectory (rad).
+    pub rudder_angle: Vec<f64>,
     /// The approach speed (m/s).
     pub approach_speed: f64,
     /// The ship's length `L` (m), from its MMG model.
@@ -51,6 +56,29 @@ pub struct TurningCircle {
 /// # Errors
 /// A vessel with no MMG model; `delta` not finite.
 pub fn with_rudder(vessel: &Vessel, delta: f64) -> Result<Vessel> {
+    ordered(
+        vessel,
+        Order {
+            t0: 0.0,
+            from: delta,
+            to: delta,
+            rate: None,
+        },
+    )
+}
+
+/// A rudder order: from `from` (rad) at `t0` to the command `to` (rad),
+/// at `rate` (rad/s; `None`: at once).
+#[derive(Debug, Clone, Copy)]
+struct Order {
+    t0: f64,
+    from: f64,
+    to: f64,
+    rate: Option<f64>,
+}
+
+/// `vessel` with its MMG rudder under `order`.
+fn ordered(vessel: &Vessel, order: Order) -> Result<Vessel> {
     let mut found = false;
     let forces: Vec<Force> = vessel
         .forces()
@@ -58,7 +86,12 @@ pub fn with_rudder(vessel: &Vessel, delta: f64) -> Result<Vessel> {
         .map(|f| match f {
             Force::Mmg(m) => {
                 found = true;
-                m.with_controls(delta, m.parameters().n).map(Force::from)
+                let m = m.with_controls(order.to, m.parameters().n)?;
+                match order.rate {
+                    Some(rate) => m.with_steering(order.from, order.t0, rate),
+                    None => Ok(m),
+                }
+                .map(Force::from)
             }
             other => Ok(other.clone()),
         })
@@ -72,6 +105,71 @@ pub fn with_rudder(vessel: &Vessel, delta: f64) -> Result<Vessel> {
     Ok(Vessel::new(*vessel.body(), *vessel.added_mass())?
         .with_added_mass_terms(vessel.added_mass_terms())
         .with_forces(forces))
+}
+
+/// The rudder angle of `order` at `t`.
+fn rudder_at(order: &Order, t: f64) -> f64 {
+    match order.rate {
+        Some(rate) if (t - order.t0) * rate < (order.to - order.from).abs() => {
+            order.from + (order.to - order.from).signum() * rate * (t - order.t0).max(0.0)
+        }
+        _ => order.to,
+    }
+}
+
+/// What a commanded run gives: the joined run and the rudder angle at each
+/// of its times.
+struct Leg {
+    run: Trajectory,
+    rudder: Vec<f64>,
+}
+
+/// Runs `vessel` from `s` at `order.t0` to `t_end` under `order`, locating
+/// `events`: while the steering gear moves and after it has reached its
+/// command, as two runs split at the reach (the right-hand side's kink), so
+/// that no step straddles it. Events record across both; a terminal event
+/// in the first ends the leg there.
+fn run_leg(
+    vessel: &Vessel,
+    s: State,
+    order: Order,
+    t_end: f64,
+    options: &Options,
+    events: &[Event<'_, 6>],
+) -> Result<Leg> {
+    let ship = ordered(vessel, order)?;
+    let reach = match order.rate {
+        Some(rate) => order.t0 + (order.to - order.from).abs() / rate,
+        None => order.t0,
+    };
+    let mut run = if reach > order.t0 && reach < t_end {
+        let first = simulate(&ship, s, (order.t0, reach), options, events)?;
+        if first.status != Status::Success {
+            first
+        } else {
+            let s1 = *first.last().unwrap_or(&s);
+            let mut second = simulate(&ship, s1, (reach, t_end), options, events)?;
+            let mut joined = first;
+            joined.t.extend(second.t.drain(1..));
+            joined.y.extend(second.y.drain(1..));
+            for (a, b) in joined.events.iter_mut().zip(second.events.drain(..)) {
+                a.t.extend(b.t);
+                a.y.extend(b.y);
+            }
+            joined.counts.rhs_evaluations += second.counts.rhs_evaluations;
+            joined.counts.steps += second.counts.steps;
+            joined.counts.accepted += second.counts.accepted;
+            joined.counts.rejected += second.counts.rejected;
+            joined.status = second.status;
+            joined.message = second.message;
+            joined
+        }
+    } else {
+        simulate(&ship, s, (order.t0, t_end), options, events)?
+    };
+    run.dense = None;
+    let rudder = run.t.iter().map(|&t| rudder_at(&order, t)).collect();
+    Ok(Leg { run, rudder })
 }
 
 /// The length `L` of the vessel's MMG model (m).
@@ -91,16 +189,19 @@ fn length(vessel: &Vessel) -> Result<f64> {
 
 /// The turning circle of `vessel` (with an MMG model) from straight motion
 /// at `approach_speed` (m/s) with the rudder put to `rudder` (rad; positive
-/// to starboard, the usual trial is 35 deg), run to a 540 deg heading change
+/// to starboard, the usual trial is 35 deg) by a steering gear of
+/// `rudder_rate` (rad/s; `None`: at once), run to a 540 deg heading change
 /// (or `t_max` s) with RK45 at `rtol = atol = 1e-9`.
 ///
 /// # Errors
 /// No MMG model; `approach_speed` or `t_max` not finite and > 0; `rudder`
-/// not finite or zero; a run that does not reach 180 deg in `t_max`.
+/// not finite or zero; `rudder_rate` not finite and > 0; a run that does
+/// not reach 180 deg in `t_max`.
 pub fn turning_circle(
     vessel: &Vessel,
     approach_speed: f64,
     rudder: f64,
+    rudder_rate: Option<f64>,
     t_max: f64,
 ) -> Result<TurningCircle> {
     let u = positive("approach_speed", approach_speed)?;
@@ -113,21 +214,27 @@ pub fn turning_circle(
         });
     }
     let l = length(vessel)?;
-    let ship = with_rudder(vessel, rudder)?;
+    let rate = rudder_rate
+        .map(|r| positive("rudder_rate", r))
+        .transpose()?;
+    let order = Order {
+        t0: 0.0,
+        from: 0.0,
+        to: rudder,
+        rate,
+    };
     let turned = |deg: f64| move |_t: f64, y: &State| y[2].abs() - deg.to_radians();
     let events = [
         Event::new(turned(90.0)),
         Event::new(turned(180.0)),
         Event::new(turned(540.0)).terminal(1),
     ];
-    let options = Options::rk45(1e-9, 1e-9).with_dense_output();
-    let run = simulate(
-        &ship,
-        State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]),
-        (0.0, t_max),
-        &options,
-        &events,
-    )?;
+    let options = Options::rk45(1e-9, 1e-9);
+    let s0 = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
+    let Leg {
+        run,
+        rudder: angles,
+    } = run_leg(vessel, s0, order, t_max, &options, &events)?;
     if !run.status.is_success() {
         return Err(Error::InvalidArgument {
             field: "vessel".into(),
@@ -160,6 +267,8 @@ pub fn turning_circle(
     let speed = last[3].hypot(last[4]);
     Ok(TurningCircle {
         rudder,
+        rudder_rate: rate,
+        rudder_angle: angles,
         approach_speed: u,
         length: l,
         advance: s90[0],
@@ -234,6 +343,10 @@ impl TurningCircle {
 pub struct ZigZag {
     /// The rudder angle `a` (rad).
     pub rudder: f64,
+    /// The steering gear's rate (rad/s), or `None` for a rudder moved at once.
+    pub rudder_rate: Option<f64>,
+    /// The rudder angle at each time of the trajectory (rad).
+    pub rudder_angle: Vec<f64>,
     /// The heading change `b` at which the rudder is reversed (rad).
     pub switch_heading: f64,
     /// Whether the first rudder went to starboard.
@@ -335,9 +448,10 @@ impl ZigZag {
 /// at `approach_speed` (m/s): rudder to `a` (rad) to starboard (or port,
 /// `starboard_first = false`); when the heading has changed by `b` (rad),
 /// the rudder to `a` the other way; and so on, for `reversals` reversals
-/// (3 gives the first three overshoots). The rudder moves at once (no
-/// steering gear yet). Each reversal and each heading extreme (`r = 0`) is
-/// located on the dense output.
+/// (3 gives the first three overshoots). The rudder moves at
+/// `rudder_rate` (rad/s; `None`: at once). Each reversal and each heading
+/// extreme (`r = 0`) is located on the dense output, and each end of a
+/// rudder ramp is a step end.
 ///
 /// # Errors
 /// No MMG model; `a`, `b` or `approach_speed` not finite and > 0;
@@ -350,6 +464,7 @@ pub fn zigzag(
     b: f64,
     starboard_first: bool,
     reversals: usize,
+    rudder_rate: Option<f64>,
 ) -> Result<ZigZag> {
     let u = positive("approach_speed", approach_speed)?;
     let a = positive("a", a)?;
@@ -362,12 +477,17 @@ pub fn zigzag(
         });
     }
     let l = length(vessel)?;
+    let rate = rudder_rate
+        .map(|r| positive("rudder_rate", r))
+        .transpose()?;
     let leg_time = 100.0 * l / u;
     let options = Options::rk45(1e-9, 1e-9);
     let mut sign = if starboard_first { 1.0 } else { -1.0 };
     let (mut t0, mut s) = (0.0, State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]));
     let mut out = ZigZag {
         rudder: a,
+        rudder_rate: rate,
+        rudder_angle: vec![0.0],
         switch_heading: b,
         starboard_first,
         approach_speed: u,
@@ -389,8 +509,14 @@ pub fn zigzag(
     };
     // Legs: the first to the first reversal, then one per reversal (each
     // ends at the next reversal, the last at its heading extreme).
+    let mut from = 0.0;
     for leg in 0..=reversals {
-        let ship = with_rudder(vessel, sign * a)?;
+        let order = Order {
+            t0,
+            from,
+            to: sign * a,
+            rate,
+        };
         let target = sign * b;
         let reverse = Event::new(move |_t, y: &State| (y[2] - target) * sign).terminal(1);
         let last_leg = leg == reversals;
@@ -401,7 +527,8 @@ pub fn zigzag(
         } else {
             vec![reverse, extreme]
         };
-        let run = simulate(&ship, s, (t0, t0 + leg_time), &options, &events)?;
+        let Leg { run, rudder } = run_leg(vessel, s, order, t0 + leg_time, &options, &events)?;
+        out.rudder_angle.extend(rudder.iter().skip(1));
         out.trajectory.counts.rhs_evaluations += run.counts.rhs_evaluations;
         out.trajectory.counts.steps += run.counts.steps;
         out.trajectory.counts.accepted += run.counts.accepted;
@@ -432,6 +559,7 @@ pub fn zigzag(
         let (&t_end, &s_end) = (run.t.last().unwrap_or(&t0), run.y.last().unwrap_or(&s));
         if !last_leg {
             out.reversals.push(t_end);
+            from = rudder_at(&order, t_end);
             sign = -sign;
         }
         (t0, s) = (t_end, s_end);

@@ -127,6 +127,14 @@ pub fn kvlcc2(scale: f64) -> Result<Vessel> {
         .with_force(mmg.with_controls(0.0, n)?))
 }
 
+/// KVLCC2's steering-gear rate at `scale` times the 7 m model (rad/s): 2.32
+/// deg/s at full scale (SIMMAN 2008), 15.68 deg/s at model scale,
+/// Froude-scaled by `sqrt(45.714 / scale)`.
+#[must_use]
+pub fn kvlcc2_rudder_rate(scale: f64) -> f64 {
+    2.32f64.to_radians() * (KVLCC2_FULL_SCALE / scale).sqrt()
+}
+
 /// KVLCC2's service speed at `scale` times the 7 m model (m/s): 15.5 kn at
 /// full scale, Froude-scaled by `sqrt(scale / 45.714)`.
 #[must_use]

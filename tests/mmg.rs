@@ -171,7 +171,7 @@ fn turning_circle_figures_agree_with_a_brute_force_search_and_the_fitted_circle(
     use hydrobody::manoeuvre::turning_circle;
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
-    let tc = turning_circle(&v, u, 35f64.to_radians(), 2000.0).unwrap();
+    let tc = turning_circle(&v, u, 35f64.to_radians(), None, 2000.0).unwrap();
     // Brute force: RK4 on a much finer grid, crossings by linear
     // interpolation between its samples.
     let ship = hydrobody::manoeuvre::with_rudder(&v, 35f64.to_radians()).unwrap();
@@ -252,10 +252,10 @@ fn kasa_circle(points: &[&State]) -> f64 {
 fn a_manoeuvre_needs_an_mmg_ship_and_a_rudder() {
     use hydrobody::manoeuvre::turning_circle;
     let v = kvlcc2(1.0).unwrap();
-    assert!(turning_circle(&hydrobody::reference::v1(), 1.0, 0.6, 100.0).is_err());
-    let e = turning_circle(&v, 1.0, 0.0, 100.0).unwrap_err();
+    assert!(turning_circle(&hydrobody::reference::v1(), 1.0, 0.6, None, 100.0).is_err());
+    let e = turning_circle(&v, 1.0, 0.0, None, 100.0).unwrap_err();
     assert!(e.to_string().starts_with("rudder = 0"), "{e}");
-    let e = turning_circle(&v, 1.18, 0.6, 5.0).unwrap_err();
+    let e = turning_circle(&v, 1.18, 0.6, None, 5.0).unwrap_err();
     assert!(e.to_string().contains("t_max"), "{e}");
 }
 
@@ -265,7 +265,7 @@ fn zigzag_reverses_exactly_at_b_and_finds_each_overshoot() {
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let (a, b) = (10f64.to_radians(), 10f64.to_radians());
-    let z = zigzag(&v, u, a, b, true, 3).unwrap();
+    let z = zigzag(&v, u, a, b, true, 3, None).unwrap();
     assert_eq!(z.reversals.len(), 3);
     assert_eq!(z.overshoots.len(), 3);
     let run = &z.trajectory;
@@ -317,9 +317,62 @@ fn zigzag_reverses_exactly_at_b_and_finds_each_overshoot() {
         b,
         true,
         3,
+        None,
     )
     .unwrap();
     for (m, f) in z.overshoots.iter().zip(&full.overshoots) {
         assert!((m - f).abs() < 1e-6, "{m} vs {f}");
     }
+}
+
+#[test]
+fn the_steering_gear_reaches_its_command_in_the_change_over_the_rate() {
+    use hydrobody::manoeuvre::{turning_circle, zigzag};
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let rate = hydrobody::ships::kvlcc2_rudder_rate(1.0);
+    let cmd = 35f64.to_radians();
+    let tc = turning_circle(&v, u, cmd, Some(rate), 2000.0).unwrap();
+    let reach = cmd / rate;
+    let run = &tc.trajectory;
+    // The run is split at the reach: a step ends there, the rudder is at
+    // its command from then on, and on its ramp before.
+    let k = run
+        .t
+        .iter()
+        .position(|&t| t == reach)
+        .expect("a step end at the reach");
+    assert!((tc.rudder_angle[k] - cmd).abs() < 1e-15);
+    for (t, d) in run.t.iter().zip(&tc.rudder_angle) {
+        if *t < reach {
+            assert!((d - rate * t).abs() < 1e-12, "t {t}: {d}");
+        } else {
+            assert_eq!(*d, cmd);
+        }
+    }
+    // A rudder that takes time to go over turns later and wider.
+    let at_once = turning_circle(&v, u, cmd, None, 2000.0).unwrap();
+    assert!(tc.advance > at_once.advance && tc.time_to_90 > at_once.time_to_90);
+    assert!((tc.steady_diameter - at_once.steady_diameter).abs() < 1e-3 * at_once.steady_diameter);
+    // The zig-zag's rudder ramps between +-a, and still reverses at +-b.
+    let (a, b) = (10f64.to_radians(), 10f64.to_radians());
+    let z = zigzag(&v, u, a, b, true, 3, Some(rate)).unwrap();
+    assert_eq!(z.rudder_angle.len(), z.trajectory.t.len());
+    assert!(z.rudder_angle.iter().all(|d| d.abs() <= a + 1e-15));
+    for (k, &t) in z.reversals.iter().enumerate() {
+        let i = z.trajectory.t.iter().position(|&x| x == t).unwrap();
+        let want = if k % 2 == 0 { b } else { -b };
+        assert!((z.trajectory.y[i][2] - want).abs() < 1e-9);
+        // Right after a reversal the rudder is still on its way: it takes
+        // 2a / rate to swing from one side to the other.
+        let j = z
+            .trajectory
+            .t
+            .iter()
+            .position(|&x| x > t + 0.5 * (2.0 * a / rate))
+            .unwrap();
+        assert!(z.rudder_angle[j].abs() < a, "{}", z.rudder_angle[j]);
+    }
+    let instant = zigzag(&v, u, a, b, true, 3, None).unwrap();
+    assert!(z.overshoots[0] > instant.overshoots[0]);
 }

@@ -278,3 +278,18 @@ def test_zigzag_reports_overshoots_and_judges_them_at_full_scale():
     assert all(o > 0 for o in model["overshoots_deg"])
     with pytest.raises(hb.InvalidInputError, match="reversals"):
         hb.zigzag(hb.kvlcc2(), 1.0, reversals=0)
+
+
+def test_the_steering_gear_moves_the_rudder_at_its_rate():
+    rate = hb.kvlcc2_rudder_rate_deg()
+    assert rate == pytest.approx(2.32 * 45.714**0.5, rel=1e-12)  # 15.68 deg/s
+    tc = hb.turning_circle(hb.kvlcc2(), hb.kvlcc2_service_speed(), rudder_rate_deg=rate)
+    t, rudder = tc["trajectory"].t, tc["rudder_angle_deg"]
+    reach = 35.0 / rate
+    k = np.argmin(np.abs(t - reach))  # a step ends where the gear reaches its command
+    assert abs(t[k] - reach) < 1e-12 * reach
+    ramp = t < t[k]
+    np.testing.assert_allclose(rudder[ramp], rate * t[ramp], rtol=1e-12, atol=1e-12)
+    assert np.all(rudder[~ramp] == 35.0)
+    at_once = hb.turning_circle(hb.kvlcc2(), hb.kvlcc2_service_speed())
+    assert tc["advance"] > at_once["advance"]

@@ -27,6 +27,7 @@ __all__ = [
     "body_to_inertial",
     "inertial_to_body",
     "kvlcc2",
+    "kvlcc2_rudder_rate_deg",
     "kvlcc2_service_speed",
     "reference_v1",
     "rotation",
@@ -372,11 +373,18 @@ def zigzag(
     starboard_first: bool = True,
     reversals: int = 3,
     scale: float = 1.0,
+    rudder_rate_deg: float | None = None,
 ) -> dict[str, Any]: ...
 def turning_circle(
-    ship: Vessel, approach_speed: float, *, rudder_deg: float = 35.0, t_max: float = 100000.0
+    ship: Vessel,
+    approach_speed: float,
+    *,
+    rudder_deg: float = 35.0,
+    rudder_rate_deg: float | None = None,
+    t_max: float = 100000.0,
 ) -> dict[str, Any]: ...
 def kvlcc2_service_speed(scale: float = 1.0) -> float: ...
+def kvlcc2_rudder_rate_deg(scale: float = 1.0) -> float: ...
 def reference_v1(*, x: float = 300000.0, n: float = 3000000.0) -> Vessel: ...
 
 @final

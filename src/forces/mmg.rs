@@ -167,8 +167,19 @@ pub struct MmgParameters {
 #[serde(try_from = "MmgParameters", into = "MmgParameters")]
 pub struct Mmg {
     p: MmgParameters,
-    /// The rudder angle (rad).
+    /// The rudder angle commanded (rad).
     delta: f64,
+    /// A steering gear moving the rudder to it, if it is still on its way.
+    ramp: Option<Ramp>,
+}
+
+/// A rudder moved by its steering gear at `rate` (rad/s) from `from` (rad)
+/// at `t0` (s) toward the command.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Ramp {
+    t0: f64,
+    from: f64,
+    rate: f64,
 }
 
 impl TryFrom<MmgParameters> for Mmg {
@@ -249,6 +260,7 @@ impl TryFrom<MmgParameters> for Mmg {
                 ..p
             },
             delta,
+            ramp: None,
         })
     }
 }
@@ -262,10 +274,49 @@ impl From<Mmg> for MmgParameters {
 described!(Mmg, MmgParameters, doc_mmg!());
 
 impl Mmg {
-    /// The rudder angle `delta` (rad, positive to starboard).
+    /// The rudder angle commanded, `delta` (rad, positive to starboard).
     #[must_use]
     pub fn delta(&self) -> f64 {
         self.delta
+    }
+
+    /// The same model with its rudder moved by a steering gear: from `from`
+    /// (rad) at time `t0` (s) toward the command at `rate` (rad/s), and held
+    /// there once reached, `delta(t) = from + sign(delta - from) rate (t - t0)`
+    /// until [`command_reached_at`](Self::command_reached_at). The reach is
+    /// a kink in the right-hand side: integrate up to it and on from it (the
+    /// manoeuvres do). Its parameter record holds the command alone.
+    ///
+    /// # Errors
+    /// `from` or `t0` not finite; `rate` not finite and > 0.
+    pub fn with_steering(mut self, from: f64, t0: f64, rate: f64) -> Result<Self> {
+        self.ramp = Some(Ramp {
+            t0: finite("t0", t0)?,
+            from: finite("from", from)?,
+            rate: positive("rate", rate)?,
+        });
+        Ok(self)
+    }
+
+    /// When the steering gear reaches the command (s): `t0 + |delta - from| /
+    /// rate`, or `-inf` for a rudder that is there already.
+    #[must_use]
+    pub fn command_reached_at(&self) -> f64 {
+        self.ramp.map_or(f64::NEG_INFINITY, |r| {
+            r.t0 + (self.delta - r.from).abs() / r.rate
+        })
+    }
+
+    /// The rudder angle at time `t` (rad).
+    #[inline]
+    #[must_use]
+    pub fn rudder_angle(&self, t: f64) -> f64 {
+        match self.ramp {
+            Some(r) if t < self.command_reached_at() => {
+                r.from + (self.delta - r.from).signum() * r.rate * (t - r.t0).max(0.0)
+            }
+            _ => self.delta,
+        }
     }
 
     /// The same model with the rudder at `delta` (rad) and the propeller at
@@ -318,7 +369,7 @@ impl Mmg {
 }
 
 impl ForceModel for Mmg {
-    fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
+    fn force(&self, t: f64, state: &State) -> Vector3<f64> {
         let (p, h, q, rd) = (&self.p, &self.p.hull, &self.p.propeller, &self.p.rudder);
         let (u, v, r) = (state[3], state[4], state[5]);
         if !(u > 0.0) {
@@ -375,9 +426,10 @@ impl ForceModel for Mmg {
             rd.gamma_minus
         };
         let v_r = speed * gamma * beta_r;
-        let alpha_r = self.delta - v_r.atan2(u_r);
+        let delta = self.rudder_angle(t);
+        let alpha_r = delta - v_r.atan2(u_r);
         let f_n = 0.5 * p.rho * rd.area * (u_r * u_r + v_r * v_r) * rd.f_alpha * alpha_r.sin();
-        let (sd, cd) = self.delta.sin_cos();
+        let (sd, cd) = delta.sin_cos();
         let x_rud = -(1.0 - rd.t_r) * f_n * sd;
         let y_rud = -(1.0 + rd.a_h) * f_n * cd;
         let n_rud = -(rd.x_r + rd.a_h * rd.x_h) * p.l * f_n * cd;

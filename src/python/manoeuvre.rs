@@ -7,27 +7,38 @@ use super::vessel::PyVessel;
 use crate::manoeuvre::turning_circle as kernel_turning_circle;
 
 /// The turning circle of ``ship`` (a Vessel with an Mmg force) from straight
-/// motion at ``approach_speed`` (m/s), the rudder put over at once to
-/// ``rudder_deg`` (degrees, positive to starboard; the trial is 35), run to a
-/// 540 degree heading change or ``t_max`` s. Returns a dict: ``advance``,
+/// motion at ``approach_speed`` (m/s), the rudder put to ``rudder_deg``
+/// (degrees, positive to starboard; the trial is 35) by a steering gear of
+/// ``rudder_rate_deg`` degrees a second (None: at once), run to a 540 degree
+/// heading change or ``t_max`` s. Returns a dict: ``advance``,
 /// ``transfer``, ``tactical_diameter``, ``steady_diameter`` (m) and the same
 /// over L (``advance_over_l``, ...), ``time_to_90``, ``time_to_180`` (s),
 /// ``steady_speed`` (m/s), ``drift_angle_deg``, ``steady`` (whether the turn
 /// reached its steady state), ``imo`` (a list of dicts: ``criterion``,
 /// ``value``, ``limit``, ``unit``, ``pass``; IMO MSC.137(76), judged over L,
-/// the same at every Froude scale) and ``trajectory`` (the Trajectory).
+/// the same at every Froude scale), ``trajectory`` (the Trajectory) and
+/// ``rudder_angle_deg`` (the rudder at each of its times).
 #[pyfunction]
-#[pyo3(signature = (ship, approach_speed, *, rudder_deg = 35.0, t_max = 1.0e5))]
+#[pyo3(signature = (ship, approach_speed, *, rudder_deg = 35.0, rudder_rate_deg = None,
+                    t_max = 1.0e5))]
 pub fn turning_circle<'py>(
     py: Python<'py>,
     ship: Bound<'py, PyVessel>,
     approach_speed: f64,
     rudder_deg: f64,
+    rudder_rate_deg: Option<f64>,
     t_max: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let vessel = ship.get().vessel.clone();
+    let rate = rudder_rate_deg.map(f64::to_radians);
     let tc = py.detach(|| {
-        kernel_turning_circle(&vessel, approach_speed, rudder_deg.to_radians(), t_max)
+        kernel_turning_circle(
+            &vessel,
+            approach_speed,
+            rudder_deg.to_radians(),
+            rate,
+            t_max,
+        )
     })?;
     let d = PyDict::new(py);
     let l = tc.length;
@@ -59,6 +70,8 @@ pub fn turning_circle<'py>(
         imo.append(row)?;
     }
     d.set_item("imo", imo)?;
+    let angles: Vec<f64> = tc.rudder_angle.iter().map(|d| d.to_degrees()).collect();
+    d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
     let traj = super::simulate::PyTrajectory::from_solution(py, tc.trajectory, ship.unbind())?;
     d.set_item("trajectory", Bound::new(py, traj)?)?;
     Ok(d)
@@ -68,16 +81,18 @@ pub fn turning_circle<'py>(
 /// straight motion at ``approach_speed`` (m/s): rudder to ``a_deg`` degrees
 /// to starboard (or port first, ``starboard_first=False``), reversed each
 /// time the heading has changed by ``b_deg`` degrees, for ``reversals``
-/// reversals; the rudder moves at once (no steering gear yet). Returns a
+/// reversals; the rudder moves at ``rudder_rate_deg`` degrees a second
+/// (None: at once). Returns a
 /// dict: ``overshoots_deg``, ``reversal_times`` (s), ``extremes`` (time,
 /// heading in degrees), ``initial_turning_time``, ``time_to_check_yaw``,
 /// ``period`` (s, or None), ``imo`` (the 10/10 or 20/20 criteria, judged at
 /// full scale: ``scale`` is the factor from this ship to its full-scale one,
-/// by which L/V grows as its square root; 1 for a full-scale ship) and
-/// ``trajectory``.
+/// by which L/V grows as its square root; 1 for a full-scale ship),
+/// ``trajectory`` and ``rudder_angle_deg``.
 #[pyfunction]
 #[pyo3(signature = (ship, approach_speed, *, a_deg = 10.0, b_deg = 10.0,
-                    starboard_first = true, reversals = 3, scale = 1.0))]
+                    starboard_first = true, reversals = 3, scale = 1.0,
+                    rudder_rate_deg = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn zigzag<'py>(
     py: Python<'py>,
@@ -88,6 +103,7 @@ pub fn zigzag<'py>(
     starboard_first: bool,
     reversals: usize,
     scale: f64,
+    rudder_rate_deg: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let scale = crate::error::positive("scale", scale)?;
     let vessel = ship.get().vessel.clone();
@@ -99,6 +115,7 @@ pub fn zigzag<'py>(
             b_deg.to_radians(),
             starboard_first,
             reversals,
+            rudder_rate_deg.map(f64::to_radians),
         )
     })?;
     let d = PyDict::new(py);
@@ -131,6 +148,8 @@ pub fn zigzag<'py>(
         imo.append(row)?;
     }
     d.set_item("imo", imo)?;
+    let angles: Vec<f64> = z.rudder_angle.iter().map(|d| d.to_degrees()).collect();
+    d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
     let traj = super::simulate::PyTrajectory::from_solution(py, z.trajectory, ship.unbind())?;
     d.set_item("trajectory", Bound::new(py, traj)?)?;
     Ok(d)

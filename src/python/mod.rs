@@ -122,6 +122,14 @@ mod _hydrobody {
         super::scenario::vessel_to_py(py, &crate::ships::kvlcc2(scale)?)
     }
 
+    /// KVLCC2's steering-gear rate (degrees a second) at ``scale`` times the
+    /// 7 m model: 2.32 at full scale, 15.68 at model scale.
+    #[pyfunction]
+    #[pyo3(signature = (scale = 1.0))]
+    fn kvlcc2_rudder_rate_deg(scale: f64) -> f64 {
+        crate::ships::kvlcc2_rudder_rate(scale).to_degrees()
+    }
+
     /// KVLCC2's service speed (m/s) at ``scale`` times the 7 m model: 15.5 kn
     /// at full scale (scale 45.714), 1.18 m/s at model scale.
     #[pyfunction]

@@ -142,7 +142,7 @@ fn run_leg(
         Some(rate) => order.t0 + (order.to - order.from).abs() / rate,
         None => order.t0,
     };
-    let mut run = if reach > order.t0 && reach < t_end {
+    let run = if reach > order.t0 && reach < t_end {
         let first = simulate(&ship, s, (order.t0, reach), options, events)?;
         if first.status != Status::Success {
             first
@@ -156,6 +156,9 @@ fn run_leg(
                 a.t.extend(b.t);
                 a.y.extend(b.y);
             }
+            if let (Some(a), Some(b)) = (joined.dense.as_mut(), second.dense.take()) {
+                a.segments.extend(b.segments);
+            }
             joined.counts.rhs_evaluations += second.counts.rhs_evaluations;
             joined.counts.steps += second.counts.steps;
             joined.counts.accepted += second.counts.accepted;
@@ -167,7 +170,6 @@ fn run_leg(
     } else {
         simulate(&ship, s, (order.t0, t_end), options, events)?
     };
-    run.dense = None;
     let rudder = run.t.iter().map(|&t| rudder_at(&order, t)).collect();
     Ok(Leg { run, rudder })
 }
@@ -229,7 +231,7 @@ pub fn turning_circle(
         Event::new(turned(180.0)),
         Event::new(turned(540.0)).terminal(1),
     ];
-    let options = Options::rk45(1e-9, 1e-9);
+    let options = Options::rk45(1e-9, 1e-9).with_dense_output();
     let s0 = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
     let Leg {
         run,
@@ -481,7 +483,7 @@ pub fn zigzag(
         .map(|r| positive("rudder_rate", r))
         .transpose()?;
     let leg_time = 100.0 * l / u;
-    let options = Options::rk45(1e-9, 1e-9);
+    let options = Options::rk45(1e-9, 1e-9).with_dense_output();
     let mut sign = if starboard_first { 1.0 } else { -1.0 };
     let (mut t0, mut s) = (0.0, State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]));
     let mut out = ZigZag {
@@ -535,6 +537,11 @@ pub fn zigzag(
         out.trajectory.counts.rejected += run.counts.rejected;
         out.trajectory.t.extend(run.t.iter().skip(1));
         out.trajectory.y.extend(run.y.iter().skip(1));
+        match (&mut out.trajectory.dense, &run.dense) {
+            (Some(a), Some(b)) => a.segments.extend(b.segments.iter().cloned()),
+            (none @ None, Some(b)) => *none = Some(b.clone()),
+            _ => {}
+        }
         if run.status != Status::Event {
             return Err(Error::InvalidArgument {
                 field: "b".into(),
@@ -573,4 +580,145 @@ pub fn zigzag(
         });
     }
     Ok(out)
+}
+
+/// The distance along the original course (m) when the heading has changed
+/// by 10 deg with the rudder put to `rudder` (rad; the IMO initial-turning
+/// test uses 10 deg), from straight motion at `approach_speed`, by a
+/// steering gear of `rudder_rate` (rad/s; `None`: at once).
+///
+/// # Errors
+/// As [`turning_circle`], and a heading that does not change by 10 deg
+/// within 100 ship lengths' time.
+pub fn initial_turning(
+    vessel: &Vessel,
+    approach_speed: f64,
+    rudder: f64,
+    rudder_rate: Option<f64>,
+) -> Result<f64> {
+    let u = positive("approach_speed", approach_speed)?;
+    if finite("rudder", rudder)? == 0.0 {
+        return Err(Error::InvalidParameter {
+            field: "rudder".into(),
+            value: rudder,
+            rule: "must not be 0: initial turning needs a rudder angle",
+        });
+    }
+    let l = length(vessel)?;
+    let order = Order {
+        t0: 0.0,
+        from: 0.0,
+        to: rudder,
+        rate: rudder_rate
+            .map(|r| positive("rudder_rate", r))
+            .transpose()?,
+    };
+    let ten = Event::new(|_t, y: &State| y[2].abs() - 10f64.to_radians()).terminal(1);
+    let s0 = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
+    let leg = run_leg(
+        vessel,
+        s0,
+        order,
+        100.0 * l / u,
+        &Options::rk45(1e-9, 1e-9),
+        &[ten],
+    )?;
+    match leg.run.events[0].y.first() {
+        Some(y) => Ok(y[0]),
+        None => Err(Error::InvalidArgument {
+            field: "rudder".into(),
+            reason: format!(
+                "the heading did not change by 10 deg within {} s ({})",
+                100.0 * l / u,
+                leg.run.message
+            ),
+        }),
+    }
+}
+
+/// The IMO MSC.137(76) verdict on a ship's manoeuvrability, judged at full
+/// scale.
+#[derive(Debug, Clone)]
+pub struct Verdict {
+    /// The factor from the ship run to the full-scale ship it judges (1 for
+    /// a full-scale run).
+    pub scale: f64,
+    /// The full-scale length `L` (m).
+    pub full_scale_length: f64,
+    /// The full-scale test speed `V` (m/s).
+    pub full_scale_speed: f64,
+    /// Each criterion (both sides where the standard asks for both, the
+    /// worse one judged).
+    pub criteria: Vec<Criterion>,
+}
+
+impl Verdict {
+    /// Whether every criterion passes.
+    #[must_use]
+    pub fn passes(&self) -> bool {
+        self.criteria.iter().all(|c| c.pass)
+    }
+}
+
+/// Judges `vessel` (with an MMG model) at `approach_speed` by the IMO
+/// standards for ship manoeuvrability (MSC.137(76)): the turning ability
+/// (35 deg rudder, both sides: advance <= 4.5 L, tactical diameter <= 5 L),
+/// the initial turning ability (10 deg rudder, both sides: <= 2.5 L along
+/// the original course by a 10 deg heading change) and the yaw-checking
+/// ability (10/10 and 20/20 zig-zags to starboard). The criteria are written
+/// for full-scale ships: `scale` is the factor from this ship to the one
+/// judged (45.714 for the KVLCC2 model; 1 at full scale). Lengths over `L`
+/// and angles are the same at every scale; the 10/10 limits depend on
+/// `L / V` at full scale. Stopping (crash astern) is not judged: the MMG
+/// model is not valid astern.
+///
+/// # Errors
+/// As the manoeuvres; `scale` not finite and > 0.
+pub fn imo_verdict(
+    vessel: &Vessel,
+    approach_speed: f64,
+    rudder_rate: Option<f64>,
+    scale: f64,
+) -> Result<Verdict> {
+    let scale = positive("scale", scale)?;
+    let l = length(vessel)?;
+    let deg = f64::to_radians;
+    let worst = |a: Criterion, b: Criterion| if b.value > a.value { b } else { a };
+    let turn = |rudder| {
+        turning_circle(
+            vessel,
+            approach_speed,
+            rudder,
+            rudder_rate,
+            1.0e3 * l / approach_speed,
+        )
+    };
+    let (stbd, port) = (turn(deg(35.0))?, turn(-deg(35.0))?);
+    let [adv_s, td_s] = stbd.imo_criteria();
+    let [adv_p, td_p] = port.imo_criteria();
+    let initial = |rudder| -> Result<Criterion> {
+        let value = initial_turning(vessel, approach_speed, rudder, rudder_rate)? / l;
+        Ok(Criterion {
+            name: "initial turning distance",
+            value,
+            limit: 2.5,
+            unit: "L",
+            pass: value <= 2.5,
+        })
+    };
+    let mut criteria = vec![
+        worst(adv_s, adv_p),
+        worst(td_s, td_p),
+        worst(initial(deg(10.0))?, initial(-deg(10.0))?),
+    ];
+    for a in [10.0, 20.0] {
+        let z = zigzag(vessel, approach_speed, deg(a), deg(a), true, 2, rudder_rate)?;
+        criteria.extend(z.imo_criteria(scale));
+    }
+    Ok(Verdict {
+        scale,
+        full_scale_length: l * scale,
+        full_scale_speed: approach_speed * scale.sqrt(),
+        criteria,
+    })
 }

@@ -376,3 +376,50 @@ fn the_steering_gear_reaches_its_command_in_the_change_over_the_rate() {
     let instant = zigzag(&v, u, a, b, true, 3, None).unwrap();
     assert!(z.overshoots[0] > instant.overshoots[0]);
 }
+
+#[test]
+fn the_imo_verdict_judges_at_the_full_scale_named() {
+    use hydrobody::manoeuvre::{imo_verdict, initial_turning};
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let rate = Some(hydrobody::ships::kvlcc2_rudder_rate(1.0));
+    let verdict = imo_verdict(&v, u, rate, KVLCC2_FULL_SCALE).unwrap();
+    let names: Vec<&str> = verdict.criteria.iter().map(|c| c.name).collect();
+    assert_eq!(
+        names,
+        [
+            "advance",
+            "tactical diameter",
+            "initial turning distance",
+            "10/10 first overshoot",
+            "10/10 second overshoot",
+            "20/20 first overshoot"
+        ]
+    );
+    assert!(verdict.passes(), "{:?}", verdict.criteria);
+    assert!((verdict.full_scale_length - 320.0).abs() < 0.01);
+    assert!((verdict.full_scale_speed - 15.5 * 1852.0 / 3600.0).abs() < 1e-9);
+    // Judged (wrongly) as if the 7 m model were the ship, only the 10/10
+    // limits change (its L/V is under 10 s).
+    let naive = imo_verdict(&v, u, rate, 1.0).unwrap();
+    for (a, b) in verdict.criteria.iter().zip(&naive.criteria) {
+        assert!((a.value - b.value).abs() < 1e-12);
+        assert_eq!(
+            a.limit == b.limit,
+            !a.name.starts_with("10/10"),
+            "{a:?} {b:?}"
+        );
+    }
+    // Initial turning against a brute-force crossing of 10 deg on a fine RK4 run.
+    let d = initial_turning(&v, u, 10f64.to_radians(), None).unwrap();
+    let ship = hydrobody::manoeuvre::with_rudder(&v, 10f64.to_radians()).unwrap();
+    let fine = simulate(&ship, ahead(u), (0.0, 60.0), &Options::rk4(0.002), &[]).unwrap();
+    let k = fine
+        .y
+        .iter()
+        .position(|s| s[2] >= 10f64.to_radians())
+        .unwrap();
+    let (a, b) = (&fine.y[k - 1], &fine.y[k]);
+    let x = a[0] + (b[0] - a[0]) * (10f64.to_radians() - a[2]) / (b[2] - a[2]);
+    assert!((d - x).abs() < 1e-4 * 7.0, "{d} vs {x}");
+}

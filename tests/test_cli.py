@@ -44,8 +44,46 @@ def hydrobody(*args: str) -> subprocess.CompletedProcess:
     )
 
 
-def test_run_with_no_file_runs_the_default_v1_w1():
+def test_run_with_no_file_runs_kvlcc2s_turning_circle_and_verdict():
     out = hydrobody("run")
+    assert out.returncode == 0, out.stderr
+    assert "KVLCC2 turning circle, rudder +35 deg" in out.stdout
+    assert "IMO MSC.137(76) verdict on KVLCC2, judged at full scale" in out.stdout
+    # The printed figures are the kernel's.
+    ship, u = hb.kvlcc2(45.714), hb.kvlcc2_service_speed(45.714)
+    tc = hb.turning_circle(ship, u, rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(45.714))
+    assert f"{tc['advance']:10.2f} m" in out.stdout
+    assert f"{tc['tactical_diameter_over_l']:6.3f} L" in out.stdout
+    for c in hb.imo_verdict(ship, u, rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(45.714))["criteria"]:
+        assert f"{c['criterion']:<28} {c['value']:>7.2f}" in out.stdout
+    assert "overall            pass" in out.stdout
+
+
+def test_manoeuvre_writes_its_criteria_as_json_and_csv(tmp_path: Path):
+    import csv
+    import json
+
+    out = hydrobody(
+        "manoeuvre", "zigzag", "--a", "20", "--b", "20", "--report", str(tmp_path / "zz.json")
+    )
+    assert out.returncode == 0, out.stderr
+    data = json.loads((tmp_path / "zz.json").read_text())
+    assert [c["criterion"] for c in data["criteria"]] == ["20/20 first overshoot"]
+    assert data["criteria"][0]["limit"] == 25.0
+    out = hydrobody("manoeuvre", "verdict", "--scale", "1", "--report", str(tmp_path / "v.csv"))
+    assert out.returncode == 0, out.stderr
+    with (tmp_path / "v.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 6 and all(r["pass"] == "True" for r in rows)
+    # The model judged at full scale: the 10/10 limits of the 320 m ship.
+    assert [r["limit"] for r in rows if r["criterion"].startswith("10/10")] == ["20.0", "40.0"]
+    bad = hydrobody("manoeuvre", "turning", "--vessel", "titanic")
+    assert bad.returncode == 2 and "titanic" in bad.stderr
+
+
+def test_run_of_the_v1_w1_scenario_reports_its_figures(tmp_path: Path):
+    (tmp_path / "v1.toml").write_text(hb.Scenario.default_text())
+    out = hydrobody("run", str(tmp_path / "v1.toml"))
     assert out.returncode == 0, out.stderr
     assert "V1 / W1" in out.stdout
     assert "status            success" in out.stdout

@@ -25,6 +25,7 @@ __all__ = [
     "_kernel_median_seconds",
     "_trajectory_from_parts",
     "body_to_inertial",
+    "imo_verdict",
     "inertial_to_body",
     "kvlcc2",
     "kvlcc2_rudder_rate_deg",
@@ -364,6 +365,13 @@ def rotation(phi: float) -> _Array: ...
 def body_to_inertial(phi: float, v: _ArrayLike) -> _Array: ...
 def inertial_to_body(phi: float, v: _ArrayLike) -> _Array: ...
 def kvlcc2(scale: float = 1.0) -> Vessel: ...
+def imo_verdict(
+    ship: Vessel,
+    approach_speed: float,
+    *,
+    scale: float = 1.0,
+    rudder_rate_deg: float | None = None,
+) -> dict[str, Any]: ...
 def zigzag(
     ship: Vessel,
     approach_speed: float,

@@ -1,8 +1,9 @@
-"""The ``hydrobody`` command line: run a scenario and report on it.
+"""The ``hydrobody`` command line: trials and scenarios, and reports on them.
 
-hydrobody run                      # the built-in default: vessel V1, workload W1
+hydrobody run                      # the default: KVLCC2's 35 deg turning circle and IMO verdict
 hydrobody run my_case.toml --out track.csv --plot track.png
-hydrobody default-scenario > my_case.toml
+hydrobody manoeuvre zigzag --vessel kvlcc2 --a 20 --b 20 --report zz.json
+hydrobody default-scenario > my_case.toml   # vessel V1 in workload W1, to start from
 """
 
 from __future__ import annotations
@@ -23,16 +24,19 @@ DESCRIPTION = """\
 Simulate the planar motion (surge, sway, yaw) of a rigid body in a fluid with
 added mass, from a TOML scenario file, and report on the run.
 
-With no file, `hydrobody run` runs the built-in default scenario: the
-reference vessel V1 (a 76 m supply vessel) turning under constant thrust, side
-force and yaw moment for 600 s, with adaptive Dormand-Prince at
-rtol = atol = 1e-8 (workload W1). `hydrobody default-scenario` prints that
-file, to start your own from.
+With no file, `hydrobody run` runs a real trial: the KVLCC2 tanker at full
+scale (L = 320 m, 15.5 kn; the MMG model of Yasukawa & Yoshimura 2015) in
+its 35 degree turning circle, the rudder moved at 2.32 deg/s, and prints the
+figures (advance, transfer, tactical and steady diameters) and the IMO
+MSC.137(76) verdict (turning, initial turning, 10/10 and 20/20 zig-zags).
+`hydrobody manoeuvre` runs one trial with your choices.
 
-The report gives the final pose and speed, the turning rate, the diameter of
-the turn once it is steady, the integrator's step counts and status, and the
-energy balance: the change of energy minus the work of the forces, which is
-zero up to the integration error.
+With a scenario file it runs the scenario and reports the final pose and
+speed, the turning rate, the diameter of the turn once it is steady, the
+integrator's step counts and status, and the energy balance: the change of
+energy minus the work of the forces, which is zero up to the integration
+error. `hydrobody default-scenario` prints a scenario to start from (the
+reference vessel V1, a 76 m supply vessel, turning for 600 s: workload W1).
 """
 
 _SCENARIO_HELP = """\
@@ -73,13 +77,16 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     run = sub.add_parser(
         "run",
-        help="run a scenario (default: vessel V1 in workload W1) and print a summary",
+        help="run a scenario (default: KVLCC2's turning circle and IMO verdict) and report",
         description=DESCRIPTION,
         epilog=SCENARIO_HELP,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     run.add_argument(
-        "scenario", nargs="?", type=Path, help="a TOML scenario file (default: built-in V1/W1)"
+        "scenario",
+        nargs="?",
+        type=Path,
+        help="a TOML scenario file (default: KVLCC2's turning circle and IMO verdict)",
     )
     run.add_argument(
         "--out",
@@ -93,8 +100,82 @@ def _parser() -> argparse.ArgumentParser:
         metavar="FILE.png",
         help="draw the track with the hull outline, and the time series (needs hydrobody[plot])",
     )
-    sub.add_parser("default-scenario", help="print the built-in default scenario (TOML)")
+    man = sub.add_parser(
+        "manoeuvre",
+        help="run a standard trial (turning, zigzag) or the whole IMO verdict",
+        description="Run a standard manoeuvre of a ship with published coefficients and "
+        "report its figures and the IMO MSC.137(76) criteria. Angles in degrees; the "
+        "rudder moves at the ship's steering-gear rate unless --instant-rudder.",
+    )
+    man.add_argument("trial", choices=["turning", "zigzag", "verdict"])
+    man.add_argument("--vessel", default="kvlcc2", help="the ship (default: kvlcc2)")
+    man.add_argument(
+        "--scale",
+        type=float,
+        default=45.714,
+        help="scale against the 7 m model (default 45.714: the 320 m ship; 1: the model)",
+    )
+    man.add_argument("--speed", type=float, help="approach speed, m/s (default: service speed)")
+    man.add_argument("--rudder", type=float, default=35.0, help="turning: rudder, deg (+ stbd)")
+    man.add_argument("--a", type=float, default=10.0, help="zigzag: rudder angle a, deg")
+    man.add_argument("--b", type=float, default=10.0, help="zigzag: heading change b, deg")
+    man.add_argument("--port-first", action="store_true", help="zigzag: first rudder to port")
+    man.add_argument(
+        "--instant-rudder", action="store_true", help="put the rudder over at once (no gear)"
+    )
+    man.add_argument(
+        "--report", type=Path, metavar="FILE", help="write the criteria: .json or .csv"
+    )
+    man.add_argument(
+        "--plot", type=Path, metavar="FILE.png", help="draw the trial (needs hydrobody[plot])"
+    )
+    sub.add_parser("default-scenario", help="print a scenario to start from (V1 in W1, TOML)")
     return p
+
+
+def _manoeuvre(args: argparse.Namespace) -> int:
+    """`hydrobody manoeuvre ...`."""
+    from hydrobody import trials
+
+    try:
+        if args.report is not None and args.report.suffix.lower() not in (".json", ".csv"):
+            raise ValueError(f"--report {args.report}: expected a .json or .csv file name")
+        check_outputs(None, args.plot)
+        report, criteria, figures, raw = trials.run_trial(args)
+    except (OSError, ValueError) as e:
+        print(f"hydrobody: error: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    print(report)
+    try:
+        if args.report is not None:
+            trials.write_criteria(args.report, criteria, figures)
+            print(f"  wrote              {args.report}")
+        if args.plot is not None:
+            from hydrobody.plot import plot_trial
+
+            plot_trial(args.trial, raw, args.plot)
+            print(f"  drew               {args.plot}")
+    except (OSError, ValueError, ImportError) as e:
+        print(f"hydrobody: error: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return 0
+
+
+def _default_trial() -> int:
+    """`hydrobody run` with no file: KVLCC2's turning circle and its IMO verdict."""
+    from hydrobody import trials
+
+    for trial in ("turning", "verdict"):
+        args = argparse.Namespace(
+            trial=trial,
+            vessel="kvlcc2",
+            scale=trials.KVLCC2_FULL_SCALE,
+            speed=None,
+            rudder=35.0,
+            instant_rudder=False,
+        )
+        print(trials.run_trial(args)[0])
+    return 0
 
 
 def _load(path: Path | None) -> Scenario:
@@ -165,6 +246,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "default-scenario":
         sys.stdout.write(Scenario.default_text())
         return 0
+    if args.command == "manoeuvre":
+        return _manoeuvre(args)
+    if args.scenario is None and args.out is None and args.plot is None:
+        return _default_trial()
     try:
         check_outputs(args.out, args.plot)
         scenario = _load(args.scenario)

@@ -71,3 +71,73 @@ def plot_run(scenario: Scenario, run: Trajectory, path: Path, n_outlines: int = 
     fig.suptitle(f"status {run.status}, final heading {heading_end:.1f} deg", fontsize=9)
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def plot_trial(trial: str, result: dict, path: Path) -> None:
+    """Draws a trial as a naval architect reports it: the turning track with
+    advance, transfer and tactical diameter marked; the zig-zag's heading and
+    rudder against time with the overshoots marked. ``result`` is what
+    ``hydrobody.turning_circle`` or ``hydrobody.zigzag`` returned (the verdict
+    draws its turning circle)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    if trial in ("turning", "verdict") and "advance" in result:
+        run, length = result["trajectory"], result["length"]
+        fig, ax = plt.subplots(figsize=(7.0, 7.0), layout="constrained")
+        # The track from the dense output, finely (the steps are long).
+        track = run.sol(np.linspace(run.t[0], run.t[-1], 2000))
+        # MMG axes: y to starboard, drawn to the right; x (the original course) up.
+        ax.plot(track[:, 1] / length, track[:, 0] / length, lw=1.5, label="track of midship")
+        adv, tr, td = (result[k] / length for k in ("advance", "transfer", "tactical_diameter"))
+        ax.plot([tr], [adv], "o", color="C3")
+        ax.annotate(
+            f"advance {adv:.2f} L\ntransfer {tr:.2f} L",
+            (tr, adv),
+            xytext=(10, -30),
+            textcoords="offset points",
+        )
+        ax.axvline(td, color="C2", ls="--", lw=1)
+        ax.annotate(
+            f"tactical diameter {td:.2f} L",
+            (td, 0.0),
+            xytext=(-10, 10),
+            textcoords="offset points",
+            ha="right",
+            color="C2",
+        )
+        ax.set_xlabel("transfer  y / L  (to starboard)")
+        ax.set_ylabel("advance  x / L  (original course)")
+        ax.set_aspect("equal")
+        ax.grid(True, alpha=0.3)
+        ax.set_title(f"Turning circle, rudder {result['rudder_deg']:+.0f} deg")
+        ax.legend(loc="lower right")
+    elif trial == "zigzag":
+        run = result["trajectory"]
+        fig, ax = plt.subplots(figsize=(9.0, 4.5), layout="constrained")
+        fine = np.linspace(run.t[0], run.t[-1], 2000)
+        ax.plot(fine, np.degrees(run.sol(fine)[:, 2]), color="C0", label="heading")
+        ax.plot(run.t, result["rudder_angle_deg"], color="C1", ls="--", label="rudder")
+        for (t, h), o in zip(result["extremes"], result["overshoots_deg"], strict=True):
+            ax.plot([t], [h], "v" if h > 0 else "^", color="C3")
+            ax.annotate(
+                f"{o:.1f} deg",
+                (t, h),
+                xytext=(0, 8 if h > 0 else -16),
+                textcoords="offset points",
+                ha="center",
+                color="C3",
+            )
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("angle (deg)")
+        ax.grid(True, alpha=0.3)
+        low, high = ax.get_ylim()
+        ax.set_ylim(low - 0.15 * (high - low), high + 0.15 * (high - low))  # room for labels
+        ax.legend(loc="lower left", ncols=2)
+        ax.set_title("Zig-zag: heading and rudder, overshoots marked")
+    else:
+        raise ValueError(f"{trial}: no drawing for this trial")
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

@@ -59,16 +59,7 @@ pub fn turning_circle<'py>(
     d.set_item("steady_speed", tc.steady_speed)?;
     d.set_item("drift_angle_deg", tc.drift_angle.to_degrees())?;
     d.set_item("steady", tc.is_steady())?;
-    let imo = PyList::empty(py);
-    for c in tc.imo_criteria() {
-        let row = PyDict::new(py);
-        row.set_item("criterion", c.name)?;
-        row.set_item("value", c.value)?;
-        row.set_item("limit", c.limit)?;
-        row.set_item("unit", c.unit)?;
-        row.set_item("pass", c.pass)?;
-        imo.append(row)?;
-    }
+    let imo = criteria_to_py(py, &tc.imo_criteria())?;
     d.set_item("imo", imo)?;
     let angles: Vec<f64> = tc.rudder_angle.iter().map(|d| d.to_degrees()).collect();
     d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
@@ -137,20 +128,64 @@ pub fn zigzag<'py>(
         "full_scale_l_over_v",
         z.length / z.approach_speed * scale.sqrt(),
     )?;
-    let imo = PyList::empty(py);
-    for c in z.imo_criteria(scale) {
+    let imo = criteria_to_py(py, &z.imo_criteria(scale))?;
+    d.set_item("imo", imo)?;
+    let angles: Vec<f64> = z.rudder_angle.iter().map(|d| d.to_degrees()).collect();
+    d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
+    let traj = super::simulate::PyTrajectory::from_solution(py, z.trajectory, ship.unbind())?;
+    d.set_item("trajectory", Bound::new(py, traj)?)?;
+    Ok(d)
+}
+
+/// The criteria as a list of dicts.
+fn criteria_to_py<'py>(
+    py: Python<'py>,
+    criteria: &[crate::manoeuvre::Criterion],
+) -> PyResult<Bound<'py, PyList>> {
+    let out = PyList::empty(py);
+    for c in criteria {
         let row = PyDict::new(py);
         row.set_item("criterion", c.name)?;
         row.set_item("value", c.value)?;
         row.set_item("limit", c.limit)?;
         row.set_item("unit", c.unit)?;
         row.set_item("pass", c.pass)?;
-        imo.append(row)?;
+        out.append(row)?;
     }
-    d.set_item("imo", imo)?;
-    let angles: Vec<f64> = z.rudder_angle.iter().map(|d| d.to_degrees()).collect();
-    d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
-    let traj = super::simulate::PyTrajectory::from_solution(py, z.trajectory, ship.unbind())?;
-    d.set_item("trajectory", Bound::new(py, traj)?)?;
+    Ok(out)
+}
+
+/// The IMO MSC.137(76) verdict on ``ship`` (a Vessel with an Mmg force) at
+/// ``approach_speed`` (m/s): turning (35 degrees, both sides), initial
+/// turning (10 degrees, both sides) and the 10/10 and 20/20 zig-zags, the
+/// rudder moved at ``rudder_rate_deg`` degrees a second (None: at once).
+/// The criteria are written for full-scale ships: ``scale`` is the factor
+/// from this ship to the one judged (45.714 for the KVLCC2 model; 1 at full
+/// scale). Returns a dict: ``scale``, ``full_scale_length`` (m),
+/// ``full_scale_speed`` (m/s), ``full_scale_l_over_v`` (s), ``passes`` and
+/// ``criteria`` (a list of dicts: ``criterion``, ``value``, ``limit``,
+/// ``unit``, ``pass``; the worse side where both are judged).
+#[pyfunction]
+#[pyo3(signature = (ship, approach_speed, *, scale = 1.0, rudder_rate_deg = None))]
+pub fn imo_verdict<'py>(
+    py: Python<'py>,
+    ship: Bound<'py, PyVessel>,
+    approach_speed: f64,
+    scale: f64,
+    rudder_rate_deg: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let vessel = ship.get().vessel.clone();
+    let rate = rudder_rate_deg.map(f64::to_radians);
+    let v = py.detach(|| crate::manoeuvre::imo_verdict(&vessel, approach_speed, rate, scale))?;
+    let d = PyDict::new(py);
+    d.set_item("scale", v.scale)?;
+    d.set_item("full_scale_length", v.full_scale_length)?;
+    d.set_item("full_scale_speed", v.full_scale_speed)?;
+    d.set_item(
+        "full_scale_l_over_v",
+        v.full_scale_length / v.full_scale_speed,
+    )?;
+    d.set_item("passes", v.passes())?;
+    d.set_item("criteria", criteria_to_py(py, &v.criteria)?)?;
     Ok(d)
 }

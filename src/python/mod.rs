@@ -26,7 +26,7 @@ mod _hydrobody {
     #[pymodule_export]
     use super::body::{PyAddedMass, PyRigidBody};
     #[pymodule_export]
-    use super::manoeuvre::{turning_circle, zigzag};
+    use super::manoeuvre::{imo_verdict, turning_circle, zigzag};
     #[pymodule_export]
     use super::scenario::PyScenario;
     #[pymodule_export]

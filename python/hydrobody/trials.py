@@ -1,0 +1,142 @@
+"""Standard manoeuvres from the command line: run them (in the kernel) and
+report their figures and the IMO verdict as a table, JSON or CSV.
+
+No formula lives here: every figure comes from ``hydrobody.turning_circle``,
+``hydrobody.zigzag`` and ``hydrobody.imo_verdict``.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+from typing import Any
+
+from hydrobody._hydrobody import (
+    Vessel,
+    imo_verdict,
+    kvlcc2,
+    kvlcc2_rudder_rate_deg,
+    kvlcc2_service_speed,
+    turning_circle,
+    zigzag,
+)
+
+#: The scale of the full-scale KVLCC2 against the 7 m model.
+KVLCC2_FULL_SCALE = 45.714
+
+#: Vessels the command line knows by name: a maker taking the scale.
+VESSELS = {"kvlcc2": kvlcc2}
+
+
+def ship_and_speed(vessel: str, scale: float, speed: float | None) -> tuple[Vessel, float, float]:
+    """The ship, its approach speed (m/s) and its steering-gear rate (deg/s)."""
+    if vessel not in VESSELS:
+        raise ValueError(f"--vessel {vessel!r}: expected one of {', '.join(sorted(VESSELS))}")
+    ship = VESSELS[vessel](scale)
+    return ship, speed or kvlcc2_service_speed(scale), kvlcc2_rudder_rate_deg(scale)
+
+
+def _criteria_lines(criteria: list[dict[str, Any]]) -> list[str]:
+    lines = [f"  {'criterion':<28} {'value':>9} {'limit':>9}  verdict"]
+    for c in criteria:
+        unit = c["unit"]
+        lines.append(
+            f"  {c['criterion']:<28} {c['value']:>7.2f} {unit:<2}{c['limit']:>6.1f} {unit:<2}"
+            f"  {'pass' if c['pass'] else 'FAIL'}"
+        )
+    return lines
+
+
+def turning_report(vessel: str, scale: float, tc: dict[str, Any]) -> str:
+    """The turning circle's figures and its IMO criteria, readable."""
+    length = tc["length"]
+    lines = [
+        f"hydrobody: {vessel.upper()} turning circle, rudder {tc['rudder_deg']:+.0f} deg "
+        f"(L = {length:.1f} m, scale {scale:g}, approach {tc['approach_speed']:.3f} m/s)",
+        f"  advance            {tc['advance']:10.2f} m  {tc['advance_over_l']:6.3f} L"
+        f"   (at 90 deg heading change, t = {tc['time_to_90']:.1f} s)",
+        f"  transfer           {tc['transfer']:10.2f} m  {tc['transfer_over_l']:6.3f} L",
+        f"  tactical diameter  {tc['tactical_diameter']:10.2f} m  "
+        f"{tc['tactical_diameter_over_l']:6.3f} L   (at 180 deg, t = {tc['time_to_180']:.1f} s)",
+        f"  steady diameter    {tc['steady_diameter']:10.2f} m  "
+        f"{tc['steady_diameter_over_l']:6.3f} L   "
+        f"({'steady' if tc['steady'] else 'not yet steady'}: speed {tc['steady_speed']:.3f} m/s, "
+        f"drift {tc['drift_angle_deg']:.1f} deg)",
+        "  IMO MSC.137(76), lengths over L (the same at every scale):",
+    ]
+    return "\n".join(lines + _criteria_lines(tc["imo"]))
+
+
+def zigzag_report(vessel: str, scale: float, a: float, b: float, z: dict[str, Any]) -> str:
+    """The zig-zag's figures and its IMO criteria, readable."""
+    over = ", ".join(f"{o:.2f}" for o in z["overshoots_deg"])
+    period = "n/a" if z["period"] is None else f"{z['period']:.1f} s"
+    lines = [
+        f"hydrobody: {vessel.upper()} {a:g}/{b:g} zig-zag "
+        f"(L = {z['length']:.1f} m, scale {scale:g}, approach {z['approach_speed']:.3f} m/s)",
+        f"  overshoots         {over} deg",
+        f"  initial turning    {z['initial_turning_time']:.1f} s;  time to check yaw "
+        f"{z['time_to_check_yaw']:.1f} s;  period {period}",
+        f"  IMO MSC.137(76), judged at full scale (L/V = {z['full_scale_l_over_v']:.1f} s):",
+    ]
+    if not z["imo"]:
+        lines.append("  (the IMO criteria are for 10/10 and 20/20 zig-zags)")
+    return "\n".join(lines + _criteria_lines(z["imo"]))
+
+
+def verdict_report(vessel: str, scale: float, v: dict[str, Any]) -> str:
+    """The IMO verdict, readable."""
+    lines = [
+        f"hydrobody: IMO MSC.137(76) verdict on {vessel.upper()}, judged at full scale: "
+        f"L = {v['full_scale_length']:.1f} m, V = {v['full_scale_speed']:.3f} m/s "
+        f"(this run at scale {scale:g} of the model; lengths over L and angles are "
+        "scale-free, L/V is the full-scale one)",
+    ]
+    lines += _criteria_lines(v["criteria"])
+    lines.append(f"  overall            {'pass' if v['passes'] else 'FAIL'}")
+    return "\n".join(lines)
+
+
+def write_criteria(path: Path, criteria: list[dict[str, Any]], extra: dict[str, Any]) -> None:
+    """Writes the criteria as JSON (with ``extra``) or CSV, by the file's suffix."""
+    suffix = path.suffix.lower()
+    if suffix == ".json":
+        path.write_text(json.dumps({**extra, "criteria": criteria}, indent=2) + "\n")
+    elif suffix == ".csv":
+        with path.open("w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=["criterion", "value", "limit", "unit", "pass"])
+            w.writeheader()
+            w.writerows(criteria)
+    else:
+        raise ValueError(f"--report {path}: expected a .json or .csv file name")
+
+
+def run_trial(args: Any) -> tuple[str, list[dict[str, Any]], dict[str, Any], dict[str, Any]]:
+    """Runs the trial the arguments name: its report, criteria, scalar figures and raw result."""
+    ship, speed, rate = ship_and_speed(args.vessel, args.scale, args.speed)
+    rate_deg = None if args.instant_rudder else rate
+    judge = KVLCC2_FULL_SCALE / args.scale
+    if args.trial == "turning":
+        tc = turning_circle(ship, speed, rudder_deg=args.rudder, rudder_rate_deg=rate_deg)
+        figures = {k: v for k, v in tc.items() if isinstance(v, float | bool)}
+        return turning_report(args.vessel, args.scale, tc), tc["imo"], figures, tc
+    if args.trial == "zigzag":
+        z = zigzag(
+            ship,
+            speed,
+            a_deg=args.a,
+            b_deg=args.b,
+            starboard_first=not args.port_first,
+            scale=judge,
+            rudder_rate_deg=rate_deg,
+        )
+        figures = {
+            k: v
+            for k, v in z.items()
+            if isinstance(v, float | list) and k not in ("extremes", "imo")
+        }
+        return zigzag_report(args.vessel, args.scale, args.a, args.b, z), z["imo"], figures, z
+    v = imo_verdict(ship, speed, scale=judge, rudder_rate_deg=rate_deg)
+    figures = {k: v[k] for k in ("scale", "full_scale_length", "full_scale_speed", "passes")}
+    return verdict_report(args.vessel, args.scale, v), v["criteria"], figures, v

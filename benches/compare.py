@@ -463,6 +463,77 @@ def main() -> None:
                 f"matches hydrobody to {err:.0e} relative",
             )
     w2.show("hydrobody simulate_batch, 2 thread(s)")
+    kvlcc2_turn()
+
+
+def kvlcc2_turn() -> None:
+    """KVLCC2's 35-degree turn at model scale over 200 s (the rudder put over
+    at once, the approach propeller speed), hydrobody against shipmmg (the
+    same MMG model over scipy's solve_ivp), each checked against a tight run
+    of its own model (shipmmg's wake formula and drift angle differ a little
+    from the paper's, so the two trajectories are not the same)."""
+    try:
+        from shipmmg.mmg_3dof import simulate as shipmmg_simulate
+    except ImportError:
+        print("\nKVLCC2 turn: shipmmg is not installed (pip install shipmmg): skipped")
+        return
+    ship = hb.kvlcc2(1.0)
+    u0 = hb.kvlcc2_service_speed(1.0)
+    mmg = ship.forces[0]
+    turn = hb.Vessel(
+        body=ship.body,
+        added_mass=ship.added_mass,
+        forces=[mmg.with_controls(math.radians(35.0), mmg.n)],
+        added_mass_terms="mmg",
+    )
+    h, q, r = mmg.hull, mmg.propeller, mmg.rudder
+    length, n = mmg.l, mmg.n
+    params = dict(
+        L_pp=length, B=1.27, d=mmg.d, x_G=ship.body.x_g, D_p=q["d_p"], m=ship.body.mass,
+        I_zG=ship.body.j_g, A_R=r["area"], η=q["d_p"] / r["h_r"], m_x=ship.added_mass.m11,
+        m_y=ship.added_mass.m22, J_z=ship.added_mass.m33, f_α=r["f_alpha"], ϵ=r["epsilon"],
+        t_R=r["t_r"], x_R=r["x_r"] * length, a_H=r["a_h"], x_H=r["x_h"] * length,
+        γ_R_minus=r["gamma_minus"], γ_R_plus=r["gamma_plus"], l_R=r["l_r"], κ=r["kappa"],
+        t_P=q["t_p"], w_P0=q["w_p0"], x_P=q["x_p"], k_0=q["k_0"], k_1=q["k_1"], k_2=q["k_2"],
+        R_0_dash=h["r_0"], X_vv_dash=h["x_vv"], X_vr_dash=h["x_vr"], X_rr_dash=h["x_rr"],
+        X_vvvv_dash=h["x_vvvv"], Y_v_dash=h["y_v"], Y_r_dash=h["y_r"], Y_vvv_dash=h["y_vvv"],
+        Y_vvr_dash=h["y_vvr"], Y_vrr_dash=h["y_vrr"], Y_rrr_dash=h["y_rrr"],
+        N_v_dash=h["n_v"], N_r_dash=h["n_r"], N_vvv_dash=h["n_vvv"], N_vvr_dash=h["n_vvr"],
+        N_vrr_dash=h["n_vrr"], N_rrr_dash=h["n_rrr"],
+    )  # fmt: skip
+    times = np.linspace(0.0, 200.0, 2001)
+    delta = np.full(times.size, math.radians(35.0))
+    nps = np.full(times.size, n)
+
+    def peer(tol):
+        return shipmmg_simulate(
+            **params, time_list=times, δ_list=delta, nps_list=nps, u0=u0, rtol=tol, atol=tol
+        )
+
+    def ours(tol):
+        return hb.simulate(turn, [0, 0, 0, u0, 0, 0], (0.0, 200.0), rtol=tol, atol=tol)
+
+    # shipmmg's state is (u, v, r, x, y, psi).
+    peer_ref = peer(1e-12).y[3:5, -1]
+    our_ref = ours(1e-12).state[-1, :2]
+    table = Table("KVLCC2 35 deg turn, model scale (L = 7 m), 200 s, rudder at once", rounds=5)
+    for tol in (1e-6, 1e-8):
+        err = float(np.abs(ours(tol).state[-1, :2] - our_ref).max())
+        table.add(
+            f"hydrobody simulate, rtol = atol = {tol:.0e}",
+            lambda t=tol: ours(t),
+            f"final position error {err:.1e} m against its own rtol 1e-12 run",
+        )
+    for tol in (1e-6, 1e-8):
+        err = float(np.abs(peer(tol).y[3:5, -1] - peer_ref).max())
+        table.add(
+            f"shipmmg (solve_ivp RK45), rtol = atol = {tol:.0e}",
+            lambda t=tol: peer(t),
+            f"final position error {err:.1e} m against its own rtol 1e-12 run",
+        )
+    gap = float(np.abs(our_ref - peer_ref).max())
+    table.show("hydrobody simulate, rtol = atol = 1e-06")
+    print(f"  the two models' final positions differ by {gap:.3f} m (their own choices)")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 //! Criterion benchmarks of the kernel on the standard workloads (see
 //! `benches/README.md`): one right-hand side, one RK4 step, one RK45 step,
-//! W1 with RK4 and with RK45, and the W2 batch on 1 and 2 threads.
+//! W1 with RK4 and with RK45, the W2 batch on 1 and 2 threads, and KVLCC2's
+//! 35-degree turn (the MMG model) alone and as the whole trial.
 //!
 //!     cargo bench --bench kernel
 
@@ -70,5 +71,28 @@ fn w2(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, single_evaluations, w1, w2);
+fn kvlcc2_turning(c: &mut Criterion) {
+    use hydrobody::manoeuvre::{turning_circle, with_rudder};
+    use hydrobody::ships::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    let ship = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let turn = with_rudder(&ship, 35f64.to_radians()).unwrap();
+    let s0 = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
+    let mut g = c.benchmark_group("KVLCC2");
+    for tol in [1e-6, 1e-8] {
+        let opts = Options::rk45(tol, tol);
+        g.bench_function(
+            format!("35 deg turn, model scale, 200 s, rtol=atol={tol:e}"),
+            |b| b.iter(|| simulate(&turn, s0, (0.0, 200.0), &opts, &[]).unwrap()),
+        );
+    }
+    let rate = Some(kvlcc2_rudder_rate(1.0));
+    g.bench_function(
+        "turning circle trial to steady state (540 deg, steering gear)",
+        |b| b.iter(|| turning_circle(&ship, u, 35f64.to_radians(), rate, 1.0e4).unwrap()),
+    );
+    g.finish();
+}
+
+criterion_group!(benches, single_evaluations, w1, w2, kvlcc2_turning);
 criterion_main!(benches);

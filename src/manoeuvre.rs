@@ -722,3 +722,55 @@ pub fn imo_verdict(
         criteria,
     })
 }
+
+/// One case of a sweep: a ship, its approach speed (m/s) and its rudder
+/// angle (rad).
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// The ship (with an MMG model).
+    pub vessel: Vessel,
+    /// The approach speed (m/s).
+    pub approach_speed: f64,
+    /// The rudder angle (rad, positive to starboard).
+    pub rudder: f64,
+}
+
+/// Turning circles over a sweep of cases (rudder angles, speeds, perturbed
+/// coefficients for an uncertainty study), in parallel on `threads` threads
+/// (`None`: all cores; at most [`MAX_THREADS`](crate::batch::MAX_THREADS)),
+/// each exactly as [`turning_circle`] computes it alone, so the result does
+/// not depend on the thread count. A case that fails gets its error; the
+/// others are untouched.
+///
+/// # Errors
+/// `threads` outside `[1, MAX_THREADS]`, or the thread pool not starting.
+pub fn turning_sweep(
+    cases: &[Case],
+    rudder_rate: Option<f64>,
+    t_max: f64,
+    threads: Option<usize>,
+) -> Result<Vec<Result<TurningCircle>>> {
+    use rayon::prelude::*;
+    let run = || -> Vec<Result<TurningCircle>> {
+        cases
+            .par_iter()
+            .map(|c| turning_circle(&c.vessel, c.approach_speed, c.rudder, rudder_rate, t_max))
+            .collect()
+    };
+    match threads {
+        None => Ok(run()),
+        Some(k) if (1..=crate::batch::MAX_THREADS).contains(&k) => rayon::ThreadPoolBuilder::new()
+            .num_threads(k)
+            .build()
+            .map_err(|e| Error::InvalidArgument {
+                field: "threads".into(),
+                reason: e.to_string(),
+            })
+            .map(|pool| pool.install(run)),
+        Some(k) => Err(Error::InvalidParameter {
+            field: "threads".into(),
+            value: k as f64,
+            rule: "must be in [1, 256] (hydrobody::batch::MAX_THREADS)",
+        }),
+    }
+}

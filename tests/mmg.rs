@@ -423,3 +423,39 @@ fn the_imo_verdict_judges_at_the_full_scale_named() {
     let x = a[0] + (b[0] - a[0]) * (10f64.to_radians() - a[2]) / (b[2] - a[2]);
     assert!((d - x).abs() < 1e-4 * 7.0, "{d} vs {x}");
 }
+
+#[test]
+fn a_sweep_gives_each_case_as_alone_whatever_the_threads() {
+    use hydrobody::manoeuvre::{turning_circle, turning_sweep, Case};
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let mut cases: Vec<Case> = [15.0, 25.0, 35.0, -35.0]
+        .iter()
+        .map(|d: &f64| Case {
+            vessel: v.clone(),
+            approach_speed: u,
+            rudder: d.to_radians(),
+        })
+        .collect();
+    // A case that cannot turn: no rudder.
+    cases.push(Case {
+        vessel: v.clone(),
+        approach_speed: u,
+        rudder: 0.0,
+    });
+    let one = turning_sweep(&cases, None, 2000.0, Some(1)).unwrap();
+    let two = turning_sweep(&cases, None, 2000.0, Some(2)).unwrap();
+    for (k, c) in cases.iter().enumerate().take(4) {
+        let alone = turning_circle(&c.vessel, u, c.rudder, None, 2000.0).unwrap();
+        for r in [&one[k], &two[k]] {
+            let r = r.as_ref().unwrap();
+            assert_eq!(r.advance, alone.advance);
+            assert_eq!(r.tactical_diameter, alone.tactical_diameter);
+        }
+    }
+    assert!(one[4].is_err() && two[4].is_err());
+    // More rudder, tighter turn.
+    let td = |k: usize| one[k].as_ref().unwrap().tactical_diameter;
+    assert!(td(0) > td(1) && td(1) > td(2));
+    assert!(turning_sweep(&cases, None, 2000.0, Some(0)).is_err());
+}

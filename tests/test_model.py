@@ -293,3 +293,21 @@ def test_the_steering_gear_moves_the_rudder_at_its_rate():
     assert np.all(rudder[~ramp] == 35.0)
     at_once = hb.turning_circle(hb.kvlcc2(), hb.kvlcc2_service_speed())
     assert tc["advance"] > at_once["advance"]
+
+
+def test_a_turning_circle_sweep_gives_each_case_as_alone():
+    ship, u = hb.kvlcc2(), hb.kvlcc2_service_speed()
+    rudders = np.array([15.0, 25.0, 35.0, 0.0])
+    sweep = hb.turning_circle_sweep(ship, u, rudders, threads=2)
+    for k, d in enumerate(rudders[:3]):
+        alone = hb.turning_circle(ship, u, rudder_deg=d)
+        assert sweep["advance"][k] == alone["advance"]
+        assert sweep["tactical_diameter"][k] == alone["tactical_diameter"]
+        assert sweep["error"][k] is None
+    assert np.isnan(sweep["advance"][3]) and "rudder = 0" in sweep["error"][3]
+    # Perturbed coefficients, one ship per case (an uncertainty study).
+    ships = [hb.kvlcc2(1.0 + 0.01 * k) for k in range(3)]
+    out = hb.turning_circle_sweep(ships, [u, u, u], 35.0)
+    assert np.all(np.isfinite(out["advance"]))
+    with pytest.raises(hb.InvalidInputError, match="rudder_deg"):
+        hb.turning_circle_sweep(ships, u, [35.0, 20.0])

@@ -35,6 +35,7 @@ __all__ = [
     "simulate",
     "simulate_batch",
     "turning_circle",
+    "turning_circle_sweep",
     "zigzag",
 ]
 
@@ -371,6 +372,15 @@ def imo_verdict(
     *,
     scale: float = 1.0,
     rudder_rate_deg: float | None = None,
+) -> dict[str, Any]: ...
+def turning_circle_sweep(
+    ships: Vessel | Sequence[Vessel],
+    approach_speed: float | _ArrayLike,
+    rudder_deg: float | _ArrayLike,
+    *,
+    rudder_rate_deg: float | None = None,
+    t_max: float = 100000.0,
+    threads: int | None = None,
 ) -> dict[str, Any]: ...
 def zigzag(
     ship: Vessel,

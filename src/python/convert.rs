@@ -153,3 +153,12 @@ pub fn count(name: &str, value: Option<i64>) -> PyResult<Option<usize>> {
         .into()),
     }
 }
+
+/// A number, or a 1-D array of finite numbers: the values (one for a number).
+pub fn floats_or_scalar(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    if let Ok(x) = obj.extract::<f64>() {
+        crate::error::finite(name, x)?;
+        return Ok(vec![x]);
+    }
+    floats(obj, name)
+}

@@ -189,3 +189,104 @@ pub fn imo_verdict<'py>(
     d.set_item("criteria", criteria_to_py(py, &v.criteria)?)?;
     Ok(d)
 }
+
+/// Turning circles over a sweep, in parallel: ``ships`` (one Vessel with an
+/// Mmg force, or one per case), ``approach_speed`` (m/s) and ``rudder_deg``
+/// (degrees), each a number or one per case, broadcast to the number of
+/// cases. Each case is computed exactly as ``turning_circle`` computes it
+/// alone, whatever the thread count. Returns a dict of arrays, one entry per
+/// case: ``advance``, ``transfer``, ``tactical_diameter``,
+/// ``steady_diameter`` (m), ``time_to_90``, ``time_to_180`` (s) (NaN for a
+/// case that failed), and ``error`` (None, or the failed case's message).
+#[pyfunction]
+#[pyo3(signature = (ships, approach_speed, rudder_deg, *, rudder_rate_deg = None,
+                    t_max = 1.0e5, threads = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn turning_circle_sweep<'py>(
+    py: Python<'py>,
+    ships: &Bound<'py, PyAny>,
+    approach_speed: &Bound<'py, PyAny>,
+    rudder_deg: &Bound<'py, PyAny>,
+    rudder_rate_deg: Option<f64>,
+    t_max: f64,
+    threads: Option<i64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    use crate::manoeuvre::{turning_sweep, Case};
+    let vessels: Vec<crate::Vessel> = if let Ok(v) = ships.cast::<PyVessel>() {
+        vec![v.get().vessel.clone()]
+    } else {
+        ships
+            .try_iter()
+            .map_err(|_| {
+                pyo3::exceptions::PyTypeError::new_err(
+                    "ships: expected a Vessel or a sequence of Vessels",
+                )
+            })?
+            .enumerate()
+            .map(|(i, v)| {
+                v?.cast_into::<PyVessel>()
+                    .map(|v| v.get().vessel.clone())
+                    .map_err(|_| {
+                        pyo3::exceptions::PyTypeError::new_err(format!(
+                            "ships[{i}]: expected a Vessel"
+                        ))
+                    })
+            })
+            .collect::<PyResult<_>>()?
+    };
+    let speeds = super::convert::floats_or_scalar(approach_speed, "approach_speed")?;
+    let rudders = super::convert::floats_or_scalar(rudder_deg, "rudder_deg")?;
+    let n = [vessels.len(), speeds.len(), rudders.len()]
+        .into_iter()
+        .max()
+        .unwrap_or(0);
+    for (name, len) in [
+        ("ships", vessels.len()),
+        ("approach_speed", speeds.len()),
+        ("rudder_deg", rudders.len()),
+    ] {
+        if len != 1 && len != n {
+            return Err(super::errors::invalid(
+                name,
+                format!("{len} values for {n} cases: give one, or one per case"),
+            ));
+        }
+    }
+    let pick = |v: &[f64], k: usize| if v.len() == 1 { v[0] } else { v[k] };
+    let cases: Vec<Case> = (0..n)
+        .map(|k| Case {
+            vessel: vessels[if vessels.len() == 1 { 0 } else { k }].clone(),
+            approach_speed: pick(&speeds, k),
+            rudder: pick(&rudders, k).to_radians(),
+        })
+        .collect();
+    let threads = super::convert::count("threads", threads)?;
+    let rate = rudder_rate_deg.map(f64::to_radians);
+    let results = py.detach(|| turning_sweep(&cases, rate, t_max, threads))?;
+    let d = PyDict::new(py);
+    let column = |f: fn(&crate::manoeuvre::TurningCircle) -> f64| -> Vec<f64> {
+        results
+            .iter()
+            .map(|r| r.as_ref().map_or(f64::NAN, f))
+            .collect()
+    };
+    for (name, f) in [
+        (
+            "advance",
+            (|t| t.advance) as fn(&crate::manoeuvre::TurningCircle) -> f64,
+        ),
+        ("transfer", |t| t.transfer),
+        ("tactical_diameter", |t| t.tactical_diameter),
+        ("steady_diameter", |t| t.steady_diameter),
+        ("time_to_90", |t| t.time_to_90),
+        ("time_to_180", |t| t.time_to_180),
+    ] {
+        d.set_item(name, numpy::PyArray1::from_vec(py, column(f)))?;
+    }
+    let errors: Vec<Option<String>> = results
+        .iter()
+        .map(|r| r.as_ref().err().map(ToString::to_string))
+        .collect();
+    d.set_item("error", errors)?;
+    Ok(d)
+}

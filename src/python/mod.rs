@@ -26,7 +26,7 @@ mod _hydrobody {
     #[pymodule_export]
     use super::body::{PyAddedMass, PyRigidBody};
     #[pymodule_export]
-    use super::manoeuvre::{imo_verdict, turning_circle, zigzag};
+    use super::manoeuvre::{imo_verdict, turning_circle, turning_circle_sweep, zigzag};
     #[pymodule_export]
     use super::scenario::PyScenario;
     #[pymodule_export]

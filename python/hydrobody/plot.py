@@ -29,7 +29,8 @@ def hull_outline(length: float, beam: float) -> np.ndarray:
 
 
 def plot_run(scenario: Scenario, run: Trajectory, path: Path, n_outlines: int = 12) -> None:
-    """Draws the track with the hull every so often, and u, v, r against time."""
+    """Draws the track with the hull every so often (where outlines do not
+    overlap), and u, v, r and the heading against time."""
     try:
         import matplotlib
 
@@ -40,16 +41,50 @@ def plot_run(scenario: Scenario, run: Trajectory, path: Path, n_outlines: int = 
 
     length, beam = scenario.hull or (1.0, 0.25)
     outline = hull_outline(length, beam)
-    fig = plt.figure(figsize=(11, 6.5), layout="constrained")
-    grid = fig.add_gridspec(3, 2, width_ratios=[1.4, 1.0])
+    fig = plt.figure(figsize=(11, 7.5), layout="constrained")
+    grid = fig.add_gridspec(4, 2, width_ratios=[1.4, 1.0])
     track = fig.add_subplot(grid[:, 0])
     track.plot(run.x, run.y, color="tab:blue", lw=1.2, label="track of A")
-    idx = np.linspace(0, len(run.t) - 1, n_outlines).round().astype(int)
-    for i in np.unique(idx):
+    # Outlines (and their times) where they do not overlap: greedily, each at
+    # least 1.3 hull lengths from those already drawn.
+    drawn: list[tuple[float, float]] = []
+    for i in np.linspace(0, len(run.t) - 1, 8 * n_outlines).round().astype(int):
         x, y, phi = run.state[i, :3]
+        if any(math.hypot(x - a, y - b) < 1.3 * length for a, b in drawn):
+            continue
+        if len(drawn) >= n_outlines:
+            break
+        drawn.append((x, y))
         pts = np.array([body_to_inertial(phi, [px, py, 0.0])[:2] for px, py in outline])
         track.fill(pts[:, 0] + x, pts[:, 1] + y, alpha=0.25, color="tab:gray", lw=0.8)
-        track.annotate(f"{run.t[i]:g} s", (x, y), fontsize=7, ha="center")
+        track.annotate(
+            f"{run.t[i]:g} s",
+            (x, y),
+            xytext=(0, 0.6 * beam),
+            textcoords="offset points",
+            fontsize=7,
+            ha="center",
+            va="bottom",
+            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.7},
+        )
+    # Time marks along the track, their labels apart: at least a tenth of the
+    # drawing's span from one another and from the outlines' labels.
+    span = max(np.ptp(run.x), np.ptp(run.y), length)
+    marked = list(drawn)
+    for i in np.linspace(0, len(run.t) - 1, 60).round().astype(int):
+        x, y = run.x[i], run.y[i]
+        if any(math.hypot(x - a, y - b) < 0.1 * span for a, b in marked):
+            continue
+        marked.append((x, y))
+        track.plot([x], [y], ".", color="tab:blue", ms=4)
+        track.annotate(
+            f"{run.t[i]:g} s",
+            (x, y),
+            xytext=(4, 4),
+            textcoords="offset points",
+            fontsize=7,
+            bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.7},
+        )
     track.set_aspect("equal", adjustable="datalim")
     track.set_xlabel("X (m)")
     track.set_ylabel("Y (m)")
@@ -59,14 +94,17 @@ def plot_run(scenario: Scenario, run: Trajectory, path: Path, n_outlines: int = 
         (run.u, "u (m/s)"),
         (run.v, "v (m/s)"),
         (np.degrees(run.r), "r (deg/s)"),
+        (np.degrees(run.heading), "heading (deg)"),
     ]
     for k, (values, label) in enumerate(series):
         ax = fig.add_subplot(grid[k, 1])
         ax.plot(run.t, values, lw=1.0)
         ax.set_ylabel(label)
         ax.grid(True, lw=0.3)
-        if k == 2:
+        if k == len(series) - 1:
             ax.set_xlabel("t (s)")
+        else:
+            ax.tick_params(labelbottom=False)
     heading_end = math.degrees(run.heading[-1])
     fig.suptitle(f"status {run.status}, final heading {heading_end:.1f} deg", fontsize=9)
     fig.savefig(path, dpi=110)

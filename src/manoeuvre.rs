@@ -774,3 +774,111 @@ pub fn turning_sweep(
         }),
     }
 }
+
+/// What a pull-out gives: the yaw rates of the steady turn and after the
+/// rudder has been returned amidships (rad/s).
+#[derive(Debug, Clone)]
+pub struct PullOut {
+    /// The yaw rate of the steady turn before the pull-out.
+    pub steady_yaw_rate: f64,
+    /// The yaw rate left `100 L / U` after the rudder came back to zero.
+    pub residual_yaw_rate: f64,
+    /// The run from the rudder's return.
+    pub trajectory: Trajectory,
+}
+
+/// The pull-out of `vessel` (with an MMG model): a steady turn with the
+/// rudder at `rudder` (rad) from `approach_speed` (m/s), then the rudder
+/// back to zero at `rudder_rate` (rad/s; `None`: at once), run for `100 L/U`
+/// s. A course-stable ship's yaw rate decays to zero; an unstable one keeps
+/// a residual turn.
+///
+/// # Errors
+/// As [`turning_circle`].
+pub fn pull_out(
+    vessel: &Vessel,
+    approach_speed: f64,
+    rudder: f64,
+    rudder_rate: Option<f64>,
+) -> Result<PullOut> {
+    let l = length(vessel)?;
+    let tc = turning_circle(
+        vessel,
+        approach_speed,
+        rudder,
+        rudder_rate,
+        1.0e3 * l / approach_speed,
+    )?;
+    let (t0, s0) = match (tc.trajectory.t.last(), tc.trajectory.y.last()) {
+        (Some(&t), Some(&s)) => (t, s),
+        _ => {
+            return Err(Error::InvalidArgument {
+                field: "vessel".into(),
+                reason: "the turn gave no state to pull out from".into(),
+            })
+        }
+    };
+    let order = Order {
+        t0,
+        from: rudder,
+        to: 0.0,
+        rate: rudder_rate,
+    };
+    let t_end = t0 + 100.0 * l / tc.steady_speed.max(1e-3 * approach_speed);
+    let leg = run_leg(vessel, s0, order, t_end, &Options::rk45(1e-9, 1e-9), &[])?;
+    let residual = leg.run.last().map_or(f64::NAN, |s| s[5]);
+    if !leg.run.status.is_success() {
+        return Err(Error::InvalidArgument {
+            field: "vessel".into(),
+            reason: format!("the pull-out did not complete: {}", leg.run.message),
+        });
+    }
+    Ok(PullOut {
+        steady_yaw_rate: s0[5],
+        residual_yaw_rate: residual,
+        trajectory: leg.run,
+    })
+}
+
+/// The direct spiral of `vessel` (with an MMG model) from `approach_speed`:
+/// for each rudder angle of `rudders` (rad) in turn, held until the yaw rate
+/// is steady (it changes by less than 1e-6 rad/s over `10 L/U`), starting
+/// from the steady state of the angle before: the steady yaw rate of each
+/// (rad/s), or NaN where none was reached within `300 L/U`. A ship that is
+/// course-unstable shows a hysteresis loop when the angles are run down and
+/// back up.
+///
+/// # Errors
+/// No MMG model; `approach_speed` not finite and > 0; a rudder angle not
+/// finite.
+pub fn spiral(vessel: &Vessel, approach_speed: f64, rudders: &[f64]) -> Result<Vec<f64>> {
+    let u = positive("approach_speed", approach_speed)?;
+    let l = length(vessel)?;
+    let mut s = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
+    let mut t = 0.0;
+    let options = Options::rk45(1e-9, 1e-9);
+    let mut out = Vec::with_capacity(rudders.len());
+    for (k, &delta) in rudders.iter().enumerate() {
+        finite(&format!("rudders[{k}]"), delta)?;
+        let ship = with_rudder(vessel, delta)?;
+        let window = 10.0 * l / u;
+        let mut steady = f64::NAN;
+        for _ in 0..30 {
+            let run = simulate(&ship, s, (t, t + window), &options, &[])?;
+            let (Some(&t1), Some(&s1)) = (run.t.last(), run.y.last()) else {
+                break;
+            };
+            let change = (s1[5] - s[5]).abs();
+            (t, s) = (t1, s1);
+            if !run.status.is_success() {
+                break;
+            }
+            if change < 1e-6 {
+                steady = s1[5];
+                break;
+            }
+        }
+        out.push(steady);
+    }
+    Ok(out)
+}

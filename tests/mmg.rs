@@ -459,3 +459,28 @@ fn a_sweep_gives_each_case_as_alone_whatever_the_threads() {
     assert!(td(0) > td(1) && td(1) > td(2));
     assert!(turning_sweep(&cases, None, 2000.0, Some(0)).is_err());
 }
+
+#[test]
+fn pull_out_decays_the_turn_and_the_spiral_is_the_steady_yaw_rate() {
+    use hydrobody::manoeuvre::{pull_out, spiral};
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let p = pull_out(&v, u, 20f64.to_radians(), None).unwrap();
+    assert!(p.steady_yaw_rate > 0.0);
+    // After the rudder is back amidships the turn slows down a lot (KVLCC2's
+    // residual is what its course stability leaves).
+    assert!(p.residual_yaw_rate.abs() < 0.5 * p.steady_yaw_rate, "{p:?}");
+    let angles: Vec<f64> = [20.0, 10.0, 5.0]
+        .iter()
+        .map(|d: &f64| d.to_radians())
+        .collect();
+    let r = spiral(&v, u, &angles).unwrap();
+    assert!(r.iter().all(|x| x.is_finite() && *x > 0.0), "{r:?}");
+    // More rudder, faster steady turn.
+    assert!(r[0] > r[1] && r[1] > r[2], "{r:?}");
+    // The steady yaw rate of a turning circle's end agrees with the spiral's.
+    let tc = hydrobody::manoeuvre::turning_circle(&v, u, angles[0], None, 2000.0).unwrap();
+    let last = tc.trajectory.last().unwrap()[5];
+    // (Within the 0.1 % that makes a turning circle's end steady.)
+    assert!((last - r[0]).abs() < 1e-3 * r[0], "{last} vs {}", r[0]);
+}

@@ -311,3 +311,14 @@ def test_a_turning_circle_sweep_gives_each_case_as_alone():
     assert np.all(np.isfinite(out["advance"]))
     with pytest.raises(hb.InvalidInputError, match="rudder_deg"):
         hb.turning_circle_sweep(ships, u, [35.0, 20.0])
+
+
+def test_pull_out_and_spiral():
+    ship, u = hb.kvlcc2(), hb.kvlcc2_service_speed()
+    p = hb.pull_out(ship, u, rudder_deg=20.0)
+    assert p["steady_yaw_rate_deg"] > 0
+    assert abs(p["residual_yaw_rate_deg"]) < 0.5 * p["steady_yaw_rate_deg"]
+    r = hb.spiral(ship, u, [20.0, 10.0, 5.0])
+    assert r.shape == (3,) and np.all(np.diff(r) < 0)
+    tc = hb.turning_circle(ship, u, rudder_deg=20.0)
+    assert np.degrees(tc["trajectory"].r[-1]) == pytest.approx(r[0], rel=1e-3)

@@ -30,10 +30,12 @@ __all__ = [
     "kvlcc2",
     "kvlcc2_rudder_rate_deg",
     "kvlcc2_service_speed",
+    "pull_out",
     "reference_v1",
     "rotation",
     "simulate",
     "simulate_batch",
+    "spiral",
     "turning_circle",
     "turning_circle_sweep",
     "zigzag",
@@ -373,6 +375,14 @@ def imo_verdict(
     scale: float = 1.0,
     rudder_rate_deg: float | None = None,
 ) -> dict[str, Any]: ...
+def pull_out(
+    ship: Vessel,
+    approach_speed: float,
+    *,
+    rudder_deg: float = 20.0,
+    rudder_rate_deg: float | None = None,
+) -> dict[str, Any]: ...
+def spiral(ship: Vessel, approach_speed: float, rudders_deg: _ArrayLike) -> _Array: ...
 def turning_circle_sweep(
     ships: Vessel | Sequence[Vessel],
     approach_speed: float | _ArrayLike,

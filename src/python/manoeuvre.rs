@@ -290,3 +290,55 @@ pub fn turning_circle_sweep<'py>(
     d.set_item("error", errors)?;
     Ok(d)
 }
+
+/// The pull-out of ``ship``: a steady turn with the rudder at
+/// ``rudder_deg``, then the rudder back to zero (at ``rudder_rate_deg``
+/// degrees a second, or at once), run for 100 L/U s. Returns a dict:
+/// ``steady_yaw_rate_deg``, ``residual_yaw_rate_deg`` (deg/s: a
+/// course-stable ship's decays to zero) and ``trajectory`` (from the
+/// rudder's return).
+#[pyfunction]
+#[pyo3(signature = (ship, approach_speed, *, rudder_deg = 20.0, rudder_rate_deg = None))]
+pub fn pull_out<'py>(
+    py: Python<'py>,
+    ship: Bound<'py, PyVessel>,
+    approach_speed: f64,
+    rudder_deg: f64,
+    rudder_rate_deg: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let vessel = ship.get().vessel.clone();
+    let rate = rudder_rate_deg.map(f64::to_radians);
+    let p = py.detach(|| {
+        crate::manoeuvre::pull_out(&vessel, approach_speed, rudder_deg.to_radians(), rate)
+    })?;
+    let d = PyDict::new(py);
+    d.set_item("steady_yaw_rate_deg", p.steady_yaw_rate.to_degrees())?;
+    d.set_item("residual_yaw_rate_deg", p.residual_yaw_rate.to_degrees())?;
+    let traj = super::simulate::PyTrajectory::from_solution(py, p.trajectory, ship.unbind())?;
+    d.set_item("trajectory", Bound::new(py, traj)?)?;
+    Ok(d)
+}
+
+/// The direct spiral of ``ship``: for each rudder angle of ``rudders_deg``
+/// in turn (degrees), held until the yaw rate is steady, from the steady
+/// state of the angle before; the steady yaw rates (deg/s, NaN where none
+/// was reached), shape (n,). Run the angles down and back up to see a
+/// course-unstable ship's hysteresis loop.
+#[pyfunction]
+pub fn spiral<'py>(
+    py: Python<'py>,
+    ship: Bound<'py, PyVessel>,
+    approach_speed: f64,
+    rudders_deg: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
+    let rudders: Vec<f64> = super::convert::floats(rudders_deg, "rudders_deg")?
+        .into_iter()
+        .map(f64::to_radians)
+        .collect();
+    let vessel = ship.get().vessel.clone();
+    let r = py.detach(|| crate::manoeuvre::spiral(&vessel, approach_speed, &rudders))?;
+    Ok(numpy::PyArray1::from_vec(
+        py,
+        r.into_iter().map(f64::to_degrees).collect(),
+    ))
+}

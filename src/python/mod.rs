@@ -26,7 +26,9 @@ mod _hydrobody {
     #[pymodule_export]
     use super::body::{PyAddedMass, PyRigidBody};
     #[pymodule_export]
-    use super::manoeuvre::{imo_verdict, turning_circle, turning_circle_sweep, zigzag};
+    use super::manoeuvre::{
+        imo_verdict, pull_out, spiral, turning_circle, turning_circle_sweep, zigzag,
+    };
     #[pymodule_export]
     use super::scenario::PyScenario;
     #[pymodule_export]

@@ -174,6 +174,18 @@ fn run_leg(
     Ok(Leg { run, rudder })
 }
 
+/// Checks a rudder angle that must turn the ship: finite and not zero.
+fn turning_rudder(rudder: f64) -> Result<f64> {
+    if finite("rudder", rudder)? == 0.0 {
+        return Err(Error::InvalidParameter {
+            field: "rudder".into(),
+            value: rudder,
+            rule: "must not be 0: a turn needs a rudder angle",
+        });
+    }
+    Ok(rudder)
+}
+
 /// The length `L` of the vessel's MMG model (m).
 fn length(vessel: &Vessel) -> Result<f64> {
     vessel
@@ -208,13 +220,7 @@ pub fn turning_circle(
 ) -> Result<TurningCircle> {
     let u = positive("approach_speed", approach_speed)?;
     let t_max = positive("t_max", t_max)?;
-    if finite("rudder", rudder)? == 0.0 {
-        return Err(Error::InvalidParameter {
-            field: "rudder".into(),
-            value: rudder,
-            rule: "must not be 0: a turning circle needs a rudder angle",
-        });
-    }
+    turning_rudder(rudder)?;
     let l = length(vessel)?;
     let rate = rudder_rate
         .map(|r| positive("rudder_rate", r))
@@ -345,18 +351,18 @@ impl TurningCircle {
 pub struct ZigZag {
     /// The rudder angle `a` (rad).
     pub rudder: f64,
-    /// The steering gear's rate (rad/s), or `None` for a rudder moved at once.
-    pub rudder_rate: Option<f64>,
-    /// The rudder angle at each time of the trajectory (rad).
-    pub rudder_angle: Vec<f64>,
     /// The heading change `b` at which the rudder is reversed (rad).
     pub switch_heading: f64,
     /// Whether the first rudder went to starboard.
     pub starboard_first: bool,
-    /// The approach speed (m/s).
-    pub approach_speed: f64,
+    /// The steering gear's rate (rad/s), or `None` for a rudder moved at once.
+    pub rudder_rate: Option<f64>,
     /// The ship's length `L` (m).
     pub length: f64,
+    /// The approach speed (m/s).
+    pub approach_speed: f64,
+    /// The rudder angle at each time of the trajectory (rad).
+    pub rudder_angle: Vec<f64>,
     /// The times of the rudder reversals (the heading reached `+-b`).
     pub reversals: Vec<f64>,
     /// The heading extremes after each reversal: (time, heading).
@@ -488,12 +494,12 @@ pub fn zigzag(
     let (mut t0, mut s) = (0.0, State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]));
     let mut out = ZigZag {
         rudder: a,
-        rudder_rate: rate,
-        rudder_angle: vec![0.0],
         switch_heading: b,
         starboard_first,
-        approach_speed: u,
+        rudder_rate: rate,
         length: l,
+        approach_speed: u,
+        rudder_angle: vec![0.0],
         reversals: Vec::new(),
         extremes: Vec::new(),
         overshoots: Vec::new(),
@@ -597,13 +603,7 @@ pub fn initial_turning(
     rudder_rate: Option<f64>,
 ) -> Result<f64> {
     let u = positive("approach_speed", approach_speed)?;
-    if finite("rudder", rudder)? == 0.0 {
-        return Err(Error::InvalidParameter {
-            field: "rudder".into(),
-            value: rudder,
-            rule: "must not be 0: initial turning needs a rudder angle",
-        });
-    }
+    turning_rudder(rudder)?;
     let l = length(vessel)?;
     let order = Order {
         t0: 0.0,

@@ -43,7 +43,7 @@ pub fn simulate(
     options: &Options,
     events: &[Event<'_, 6>],
 ) -> Result<Trajectory> {
-    integrate_rhs(vessel, t_span, state0, options, events)
+    integrate_rhs(vessel, (t_span, state0), options, events)
 }
 
 /// The total energy `E = 1/2 nu^T M nu + V(q)` (J) at each output state.

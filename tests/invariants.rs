@@ -8,16 +8,17 @@
 use approx::assert_relative_eq;
 use hydrobody::forces::{BodyForce, Spring};
 use hydrobody::integrate::{integrate, OdeSystem, Options};
-use hydrobody::{simulate, AddedMass, AddedMassTerms, RigidBody, State, Vessel};
+use hydrobody::{simulate, AddedMassTerms, State, Vessel};
 use nalgebra::Vector3;
+
+mod common;
 
 /// A body with its CG off A both ways and a coupled added mass.
 fn coupled() -> Vessel {
-    Vessel::new(
-        RigidBody::new(5.0e3, 1.2, -0.3, 8.0e3).unwrap(),
-        AddedMass::new(900.0, 120.0, -300.0, 4.0e3, 1.5e3, 6.0e3).unwrap(),
+    common::vessel(
+        [5.0e3, 1.2, -0.3, 8.0e3],
+        [900.0, 120.0, -300.0, 4.0e3, 1.5e3, 6.0e3],
     )
-    .unwrap()
 }
 
 #[test]

@@ -6,6 +6,8 @@ use hydrobody::integrate::{Atol, Event, Options, Status};
 use hydrobody::{simulate, AddedMass, Force, RigidBody, State, Vessel};
 use nalgebra::Vector3;
 
+mod common;
+
 /// CG at A and a diagonal added mass, so that `M = diag(M11, M22, M33)`.
 fn diagonal_vessel(m11: f64, m22: f64, m33: f64) -> Vessel {
     let m = 1000.0;
@@ -96,11 +98,10 @@ fn coupled_vessel() -> Vessel {
 /// A bluff coupled body (surge added mass above sway): its force-free yaw
 /// motion oscillates, hundreds of periods in 2000 s.
 fn bluff_vessel() -> Vessel {
-    Vessel::new(
-        RigidBody::new(5.0e3, 0.4, -0.1, 8.0e3).unwrap(),
-        AddedMass::new(6.0e3, 120.0, -300.0, 1.0e3, 500.0, 6.0e3).unwrap(),
+    common::vessel(
+        [5.0e3, 0.4, -0.1, 8.0e3],
+        [6.0e3, 120.0, -300.0, 1.0e3, 500.0, 6.0e3],
     )
-    .unwrap()
 }
 
 #[test]

@@ -440,18 +440,7 @@ class BatchResult:
     def __len__(self) -> int: ...
     def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
 
-def _batch_result_from_parts(
-    t: _Array,
-    state: _Array,
-    t_final: _Array,
-    status: npt.NDArray[np.str_],
-    success: npt.NDArray[np.bool_],
-    message: list[str],
-    nfev: npt.NDArray[np.uint64],
-    nsteps: npt.NDArray[np.uint64],
-    naccepted: npt.NDArray[np.uint64],
-    nrejected: npt.NDArray[np.uint64],
-) -> BatchResult: ...
+def _batch_result_from_parts(*parts: Any) -> BatchResult: ...
 def simulate_batch(
     vessels: Vessel | Sequence[Vessel],
     states0: _ArrayLike,

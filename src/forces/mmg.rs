@@ -189,42 +189,10 @@ impl TryFrom<MmgParameters> for Mmg {
         positive("d", p.d)?;
         positive("rho", p.rho)?;
         positive("n", p.n)?;
-        let h = &p.hull;
-        for (name, v) in [
-            ("hull.r_0", h.r_0),
-            ("hull.x_vv", h.x_vv),
-            ("hull.x_vr", h.x_vr),
-            ("hull.x_rr", h.x_rr),
-            ("hull.x_vvvv", h.x_vvvv),
-            ("hull.y_v", h.y_v),
-            ("hull.y_r", h.y_r),
-            ("hull.y_vvv", h.y_vvv),
-            ("hull.y_vvr", h.y_vvr),
-            ("hull.y_vrr", h.y_vrr),
-            ("hull.y_rrr", h.y_rrr),
-            ("hull.n_v", h.n_v),
-            ("hull.n_r", h.n_r),
-            ("hull.n_vvv", h.n_vvv),
-            ("hull.n_vvr", h.n_vvr),
-            ("hull.n_vrr", h.n_vrr),
-            ("hull.n_rrr", h.n_rrr),
-        ] {
-            finite(name, v)?;
-        }
-        let q = &p.propeller;
+        let (h, q, r) = (&p.hull, &p.propeller, &p.rudder);
         positive("propeller.d_p", q.d_p)?;
-        for (name, v) in [
-            ("propeller.t_p", q.t_p),
-            ("propeller.x_p", q.x_p),
-            ("propeller.k_0", q.k_0),
-            ("propeller.k_1", q.k_1),
-            ("propeller.k_2", q.k_2),
-            ("propeller.c_1", q.c_1),
-            ("propeller.c_2_plus", q.c_2_plus),
-            ("propeller.c_2_minus", q.c_2_minus),
-        ] {
-            finite(name, v)?;
-        }
+        positive("rudder.area", r.area)?;
+        positive("rudder.h_r", r.h_r)?;
         if !(q.w_p0 < 1.0 && q.w_p0.is_finite()) {
             return Err(Error::InvalidParameter {
                 field: "propeller.w_p0".into(),
@@ -232,21 +200,23 @@ impl TryFrom<MmgParameters> for Mmg {
                 rule: "must be finite and < 1 (a wake fraction)",
             });
         }
-        let r = &p.rudder;
-        positive("rudder.area", r.area)?;
-        positive("rudder.h_r", r.h_r)?;
-        for (name, v) in [
-            ("rudder.t_r", r.t_r),
-            ("rudder.a_h", r.a_h),
-            ("rudder.x_h", r.x_h),
-            ("rudder.x_r", r.x_r),
-            ("rudder.epsilon", r.epsilon),
-            ("rudder.kappa", r.kappa),
-            ("rudder.l_r", r.l_r),
-            ("rudder.gamma_plus", r.gamma_plus),
-            ("rudder.gamma_minus", r.gamma_minus),
-            ("rudder.f_alpha", r.f_alpha),
-        ] {
+        #[rustfmt::skip]
+        let coefficients = [
+            ("hull.r_0", h.r_0), ("hull.x_vv", h.x_vv), ("hull.x_vr", h.x_vr),
+            ("hull.x_rr", h.x_rr), ("hull.x_vvvv", h.x_vvvv), ("hull.y_v", h.y_v),
+            ("hull.y_r", h.y_r), ("hull.y_vvv", h.y_vvv), ("hull.y_vvr", h.y_vvr),
+            ("hull.y_vrr", h.y_vrr), ("hull.y_rrr", h.y_rrr), ("hull.n_v", h.n_v),
+            ("hull.n_r", h.n_r), ("hull.n_vvv", h.n_vvv), ("hull.n_vvr", h.n_vvr),
+            ("hull.n_vrr", h.n_vrr), ("hull.n_rrr", h.n_rrr),
+            ("propeller.t_p", q.t_p), ("propeller.x_p", q.x_p), ("propeller.k_0", q.k_0),
+            ("propeller.k_1", q.k_1), ("propeller.k_2", q.k_2), ("propeller.c_1", q.c_1),
+            ("propeller.c_2_plus", q.c_2_plus), ("propeller.c_2_minus", q.c_2_minus),
+            ("rudder.t_r", r.t_r), ("rudder.a_h", r.a_h), ("rudder.x_h", r.x_h),
+            ("rudder.x_r", r.x_r), ("rudder.epsilon", r.epsilon), ("rudder.kappa", r.kappa),
+            ("rudder.l_r", r.l_r), ("rudder.gamma_plus", r.gamma_plus),
+            ("rudder.gamma_minus", r.gamma_minus), ("rudder.f_alpha", r.f_alpha),
+        ];
+        for (name, v) in coefficients {
             finite(name, v)?;
         }
         let delta = finite(

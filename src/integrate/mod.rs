@@ -112,15 +112,15 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
     options: &Options,
     events: &[Event<'_, N>],
 ) -> Result<Solution<N>> {
-    integrate_rhs(&Plain(sys), t_span, y0, options, events)
+    integrate_rhs(&Plain(sys), (t_span, y0), options, events)
 }
 
 /// [`integrate`] for any [`Rhs`]: what [`simulate`](crate::simulate()) calls
 /// with a vessel.
+/// `problem` is the span and the initial state.
 pub(crate) fn integrate_rhs<S: Rhs<N>, const N: usize>(
     sys: &S,
-    t_span: (f64, f64),
-    y0: SVector<f64, N>,
+    (t_span, y0): ((f64, f64), SVector<f64, N>),
     options: &Options,
     events: &[Event<'_, N>],
 ) -> Result<Solution<N>> {

@@ -29,27 +29,17 @@ use crate::Vessel;
 ///     success: shape (n_traj,), bool.
 ///     message: list of each trajectory's message.
 ///     nfev, nsteps, naccepted, nrejected: work counters, shape (n_traj,).
-#[pyclass(frozen, module = "hydrobody._hydrobody", name = "BatchResult")]
+#[pyclass(frozen, get_all, module = "hydrobody._hydrobody", name = "BatchResult")]
 pub struct PyBatchResult {
-    #[pyo3(get)]
     t: Py<PyArray1<f64>>,
-    #[pyo3(get)]
     state: Py<PyAny>,
-    #[pyo3(get)]
     t_final: Py<PyArray1<f64>>,
-    #[pyo3(get)]
     status: Py<PyAny>,
-    #[pyo3(get)]
     success: Py<PyArray1<bool>>,
-    #[pyo3(get)]
     message: Py<PyList>,
-    #[pyo3(get)]
     nfev: Py<PyArray1<u64>>,
-    #[pyo3(get)]
     nsteps: Py<PyArray1<u64>>,
-    #[pyo3(get)]
     naccepted: Py<PyArray1<u64>>,
-    #[pyo3(get)]
     nrejected: Py<PyArray1<u64>>,
 }
 
@@ -117,70 +107,94 @@ impl PyBatchResult {
     }
 }
 
-/// Rebuilds a BatchResult from the parts `__reduce__` gave (pickling only).
+/// Rebuilds a BatchResult from the parts `__reduce__` gave (pickling only):
+/// `t, state, t_final, status, success, message, nfev, nsteps, naccepted,
+/// nrejected`, each checked for what the result will rely on (n
+/// trajectories of 6, or of len(t) x 6, float64 states, and n of every
+/// per-trajectory field).
 #[pyfunction]
-#[allow(clippy::too_many_arguments)]
-pub fn _batch_result_from_parts(
-    t: Py<PyArray1<f64>>,
-    state: Py<PyAny>,
-    t_final: Py<PyArray1<f64>>,
-    status: Py<PyAny>,
-    success: Py<PyArray1<bool>>,
-    message: Py<PyList>,
-    nfev: Py<PyArray1<u64>>,
-    nsteps: Py<PyArray1<u64>>,
-    naccepted: Py<PyArray1<u64>>,
-    nrejected: Py<PyArray1<u64>>,
-) -> PyResult<PyBatchResult> {
-    Python::attach(|py| -> PyResult<()> {
-        // Everything the result will rely on: n trajectories of 6 (or of
-        // len(t) x 6) float64 states, and n of every per-trajectory field.
-        let shape = state
-            .bind(py)
-            .cast::<numpy::PyArrayDyn<f64>>()
-            .map_err(|_| invalid("state", "not a float64 array: not a pickled BatchResult"))?
-            .shape()
-            .to_vec();
-        let n_times = t.bind(py).len();
-        let n = match shape[..] {
-            [n, 6] => n,
-            [n, m, 6] if m == n_times => n,
-            _ => {
-                return Err(invalid(
-                    "state",
-                    format!("shape {shape:?} is not (n, 6) or (n, len(t) = {n_times}, 6)"),
-                ))
-            }
-        };
-        let lengths = [
-            ("t_final", t_final.bind(py).len()),
-            ("status", status.bind(py).len()?),
-            ("success", success.bind(py).len()),
-            ("message", message.bind(py).len()),
-            ("nfev", nfev.bind(py).len()),
-            ("nsteps", nsteps.bind(py).len()),
-            ("naccepted", naccepted.bind(py).len()),
-            ("nrejected", nrejected.bind(py).len()),
-        ];
-        for (name, len) in lengths {
-            if len != n {
-                return Err(invalid(name, format!("{len} entries for {n} trajectories")));
-            }
+#[pyo3(signature = (*parts))]
+pub fn _batch_result_from_parts(parts: &Bound<'_, PyTuple>) -> PyResult<PyBatchResult> {
+    const NAMES: [&str; 10] = [
+        "t",
+        "state",
+        "t_final",
+        "status",
+        "success",
+        "message",
+        "nfev",
+        "nsteps",
+        "naccepted",
+        "nrejected",
+    ];
+    if parts.len() != NAMES.len() {
+        return Err(invalid(
+            "parts",
+            format!(
+                "{} parts: a pickled BatchResult has {}",
+                parts.len(),
+                NAMES.len()
+            ),
+        ));
+    }
+    let part = |i: usize| parts.get_item(i);
+    let wrong =
+        |i: usize, what: &str| invalid(NAMES[i], format!("not {what}: not a pickled BatchResult"));
+    let floats = |i: usize| -> PyResult<Py<PyArray1<f64>>> {
+        Ok(part(i)?
+            .cast_into::<PyArray1<f64>>()
+            .map_err(|_| wrong(i, "a float64 array"))?
+            .unbind())
+    };
+    let counts = |i: usize| -> PyResult<Py<PyArray1<u64>>> {
+        Ok(part(i)?
+            .cast_into::<PyArray1<u64>>()
+            .map_err(|_| wrong(i, "a uint64 array"))?
+            .unbind())
+    };
+    let state = part(1)?;
+    let shape = state
+        .cast::<numpy::PyArrayDyn<f64>>()
+        .map_err(|_| wrong(1, "a float64 array"))?
+        .shape()
+        .to_vec();
+    let result = PyBatchResult {
+        t: floats(0)?,
+        state: state.unbind(),
+        t_final: floats(2)?,
+        status: part(3)?.unbind(),
+        success: part(4)?
+            .cast_into::<PyArray1<bool>>()
+            .map_err(|_| wrong(4, "a bool array"))?
+            .unbind(),
+        message: part(5)?
+            .cast_into::<PyList>()
+            .map_err(|_| wrong(5, "a list"))?
+            .unbind(),
+        nfev: counts(6)?,
+        nsteps: counts(7)?,
+        naccepted: counts(8)?,
+        nrejected: counts(9)?,
+    };
+    let py = parts.py();
+    let n_times = result.t.bind(py).len();
+    let n = match shape[..] {
+        [n, 6] => n,
+        [n, m, 6] if m == n_times => n,
+        _ => {
+            return Err(invalid(
+                "state",
+                format!("shape {shape:?} is not (n, 6) or (n, len(t) = {n_times}, 6)"),
+            ))
         }
-        Ok(())
-    })?;
-    Ok(PyBatchResult {
-        t,
-        state,
-        t_final,
-        status,
-        success,
-        message,
-        nfev,
-        nsteps,
-        naccepted,
-        nrejected,
-    })
+    };
+    for (i, name) in NAMES.iter().enumerate().skip(2) {
+        let len = part(i)?.len()?;
+        if len != n {
+            return Err(invalid(name, format!("{len} entries for {n} trajectories")));
+        }
+    }
+    Ok(result)
 }
 
 impl PyBatchResult {

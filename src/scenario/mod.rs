@@ -263,27 +263,29 @@ impl Scenario {
         // An initial heading beyond a full turn is a heading in degrees
         // written as radians far more often than a wish: refuse it, naming
         // the key that says degrees.
-        if let Some(h) = s.heading.filter(|h| h.abs() > std::f64::consts::TAU) {
-            return Err(at(
-                "initial",
-                Error::InvalidParameter {
-                    field: "heading".into(),
-                    value: h,
-                    rule: "is more than a full turn in radians: for degrees write \
-                           heading_deg (an initial heading is within [-2 pi, 2 pi])",
-                },
-            ));
-        }
-        if let Some(r) = s.r.filter(|r| r.abs() > std::f64::consts::PI) {
-            return Err(at(
-                "initial",
-                Error::InvalidParameter {
-                    field: "r".into(),
-                    value: r,
-                    rule: "is more than half a turn a second in radians: for degrees \
-                           a second write r_deg",
-                },
-            ));
+        for (field, given, bound, rule) in [
+            (
+                "heading",
+                s.heading,
+                std::f64::consts::TAU,
+                "is more than a full turn in radians: for degrees write heading_deg \
+                 (an initial heading is within [-2 pi, 2 pi])",
+            ),
+            (
+                "r",
+                s.r,
+                std::f64::consts::PI,
+                "is more than half a turn a second in radians: for degrees a second \
+                 write r_deg",
+            ),
+        ] {
+            if let Some(value) = given.filter(|v| v.abs() > bound) {
+                let field = field.into();
+                return Err(at(
+                    "initial",
+                    Error::InvalidParameter { field, value, rule },
+                ));
+            }
         }
         let state0 = State::from([s.x, s.y, heading, s.u, s.v, r]);
         Vessel::check_state(&state0).map_err(|e| at("initial", e))?;
@@ -507,14 +509,25 @@ mod tests {
 
     #[test]
     fn bad_values_name_their_key_path() {
-        let e = refused(&MINIMAL.replace("1000.0", "-1.0"));
-        assert!(e.starts_with("scenario: body: mass = -1"), "{e}");
-        let text = format!("{MINIMAL}\n[[forces]]\ntype = \"spring\"\npoint = [0, 0]\nanchor = [1, 1]\nstiffness = -5.0\n");
-        let e = refused(&text);
-        assert!(e.contains("forces[0]: stiffness = -5"), "{e}");
-        let text = format!("{MINIMAL}\n[integrator]\nmethod = \"rk4\"\n");
-        let e = refused(&text);
-        assert!(e.contains("integrator: dt"), "{e}");
+        let spring =
+            "[[forces]]\ntype = \"spring\"\npoint = [0, 0]\nanchor = [1, 1]\nstiffness = -5.0";
+        for (text, said) in [
+            (
+                MINIMAL.replace("1000.0", "-1.0"),
+                "scenario: body: mass = -1",
+            ),
+            (
+                format!("{MINIMAL}\n{spring}\n"),
+                "forces[0]: stiffness = -5",
+            ),
+            (
+                format!("{MINIMAL}\n[integrator]\nmethod = \"rk4\"\n"),
+                "integrator: dt",
+            ),
+        ] {
+            let e = refused(&text);
+            assert!(e.contains(said), "{e}");
+        }
     }
 
     #[test]

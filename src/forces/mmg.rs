@@ -171,6 +171,36 @@ pub struct Mmg {
     delta: f64,
     /// A steering gear moving the rudder to it, if it is still on its way.
     ramp: Option<Ramp>,
+    /// The products of parameters the force uses, formed once.
+    k: Derived,
+}
+
+/// Products of an MMG model's parameters, formed once when it is built.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Derived {
+    /// `1/2 rho L d` (kg/m).
+    hull: f64,
+    /// `(1 - t_P) rho D_P^4` (kg m).
+    thrust: f64,
+    /// `eta = D_P / H_R`.
+    eta: f64,
+    /// `1/2 rho A_R f_alpha` (kg/m).
+    rudder: f64,
+    /// `(sin delta, cos delta)` of the command.
+    sin_cos_delta: (f64, f64),
+}
+
+impl Derived {
+    fn of(p: &MmgParameters, delta: f64) -> Self {
+        let (q, r) = (&p.propeller, &p.rudder);
+        Self {
+            hull: 0.5 * p.rho * p.l * p.d,
+            thrust: (1.0 - q.t_p) * p.rho * q.d_p.powi(4),
+            eta: q.d_p / r.h_r,
+            rudder: 0.5 * p.rho * r.area * r.f_alpha,
+            sin_cos_delta: delta.sin_cos(),
+        }
+    }
 }
 
 /// A rudder moved by its steering gear at `rate` (rad/s) from `from` (rad)
@@ -224,6 +254,7 @@ impl TryFrom<MmgParameters> for Mmg {
             radians("delta", p.delta, p.delta_deg)?.unwrap_or(0.0),
         )?;
         Ok(Self {
+            k: Derived::of(&p, delta),
             p: MmgParameters {
                 delta: Some(delta),
                 delta_deg: None,
@@ -351,20 +382,12 @@ impl ForceModel for Mmg {
         let (vp, rp) = (v / speed, r * p.l / speed);
         let beta = (-v).atan2(u);
         // Hull.
-        let q_f = 0.5 * p.rho * p.l * p.d * speed2;
-        let x_h = q_f
-            * (-h.r_0
-                + h.x_vv * vp * vp
-                + h.x_vr * vp * rp
-                + h.x_rr * rp * rp
-                + h.x_vvvv * vp.powi(4));
+        let q_f = self.k.hull * speed2;
+        let (vp2, rp2) = (vp * vp, rp * rp);
+        let x_h =
+            q_f * (-h.r_0 + h.x_vv * vp2 + h.x_vr * vp * rp + h.x_rr * rp2 + h.x_vvvv * vp2 * vp2);
         let odd = |c1: f64, c2: f64, c3: f64, c4: f64, c5: f64, c6: f64| {
-            c1 * vp
-                + c2 * rp
-                + c3 * vp.powi(3)
-                + c4 * vp * vp * rp
-                + c5 * vp * rp * rp
-                + c6 * rp.powi(3)
+            c1 * vp + c2 * rp + c3 * vp2 * vp + c4 * vp2 * rp + c5 * vp * rp2 + c6 * rp2 * rp
         };
         let y_h = q_f * odd(h.y_v, h.y_r, h.y_vvv, h.y_vvr, h.y_vrr, h.y_rrr);
         let n_h = q_f * p.l * odd(h.n_v, h.n_r, h.n_vvv, h.n_vvr, h.n_vrr, h.n_rrr);
@@ -378,7 +401,7 @@ impl ForceModel for Mmg {
         let one_w = (1.0 - q.w_p0) * (1.0 + (1.0 - (-q.c_1 * beta_p.abs()).exp()) * (c_2 - 1.0));
         let j_p = u * one_w / (n * q.d_p);
         let k_t = q.k_0 + q.k_1 * j_p + q.k_2 * j_p * j_p;
-        let x_p = (1.0 - q.t_p) * p.rho * n * n * q.d_p.powi(4) * k_t;
+        let x_p = self.k.thrust * n * n * k_t;
         // Rudder.
         let load = 1.0 + 8.0 * k_t / (std::f64::consts::PI * j_p * j_p);
         if !(load >= 0.0) {
@@ -386,7 +409,7 @@ impl ForceModel for Mmg {
                 "the MMG model's propeller is loaded beyond its K_T curve (1 + 8 K_T / (pi J^2) < 0)",
             );
         }
-        let eta = q.d_p / rd.h_r;
+        let eta = self.k.eta;
         let slip = 1.0 + rd.kappa * (load.sqrt() - 1.0);
         let u_r = rd.epsilon * u * one_w * (eta * slip * slip + 1.0 - eta).sqrt();
         let beta_r = beta - rd.l_r * rp;
@@ -398,8 +421,12 @@ impl ForceModel for Mmg {
         let v_r = speed * gamma * beta_r;
         let delta = self.rudder_angle(t);
         let alpha_r = delta - v_r.atan2(u_r);
-        let f_n = 0.5 * p.rho * rd.area * (u_r * u_r + v_r * v_r) * rd.f_alpha * alpha_r.sin();
-        let (sd, cd) = delta.sin_cos();
+        let f_n = self.k.rudder * (u_r * u_r + v_r * v_r) * alpha_r.sin();
+        let (sd, cd) = if self.ramp.is_some() {
+            delta.sin_cos()
+        } else {
+            self.k.sin_cos_delta
+        };
         let x_rud = -(1.0 - rd.t_r) * f_n * sd;
         let y_rud = -(1.0 + rd.a_h) * f_n * cd;
         let n_rud = -(rd.x_r + rd.a_h * rd.x_h) * p.l * f_n * cd;

@@ -420,13 +420,15 @@ impl ForceModel for Mmg {
         };
         let v_r = speed * gamma * beta_r;
         let delta = self.rudder_angle(t);
-        let alpha_r = delta - v_r.atan2(u_r);
-        let f_n = self.k.rudder * (u_r * u_r + v_r * v_r) * alpha_r.sin();
         let (sd, cd) = if self.ramp.is_some() {
             delta.sin_cos()
         } else {
             self.k.sin_cos_delta
         };
+        // F_N = k U_R^2 sin(alpha_R) with alpha_R = delta - atan2(v_R, u_R):
+        // sin(alpha_R) U_R = sin(delta) u_R - cos(delta) v_R, no atan2 needed.
+        let u_rr = u_r.hypot(v_r);
+        let f_n = self.k.rudder * u_rr * (sd * u_r - cd * v_r);
         let x_rud = -(1.0 - rd.t_r) * f_n * sd;
         let y_rud = -(1.0 + rd.a_h) * f_n * cd;
         let n_rud = -(rd.x_r + rd.a_h * rd.x_h) * p.l * f_n * cd;

@@ -380,7 +380,8 @@ impl ForceModel for Mmg {
         let speed2 = u * u + v * v;
         let speed = speed2.sqrt();
         let (vp, rp) = (v / speed, r * p.l / speed);
-        let beta = (-v).atan2(u);
+        // (u > 0 here, so atan2(-v, u) = atan(-v / u), the cheaper call.)
+        let beta = (-v / u).atan();
         // Hull.
         let q_f = self.k.hull * speed2;
         let (vp2, rp2) = (vp * vp, rp * rp);
@@ -427,7 +428,7 @@ impl ForceModel for Mmg {
         };
         // F_N = k U_R^2 sin(alpha_R) with alpha_R = delta - atan2(v_R, u_R):
         // sin(alpha_R) U_R = sin(delta) u_R - cos(delta) v_R, no atan2 needed.
-        let u_rr = u_r.hypot(v_r);
+        let u_rr = (u_r * u_r + v_r * v_r).sqrt();
         let f_n = self.k.rudder * u_rr * (sd * u_r - cd * v_r);
         let x_rud = -(1.0 - rd.t_r) * f_n * sd;
         let y_rud = -(1.0 + rd.a_h) * f_n * cd;

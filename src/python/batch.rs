@@ -257,8 +257,9 @@ fn parse_states(obj: &Bound<'_, PyAny>) -> PyResult<Vec<State>> {
 ///     t_span: the shared span (t0, t_end) (s).
 ///     keep: ``"final"`` (default): the final states, shape (n_traj, 6);
 ///         ``"full"``: whole trajectories, shape (n_traj, n_times, 6), on a
-///         shared grid (give ``t_eval``, or use ``method="rk4"``).
-///     threads: worker threads (default: all cores).
+///         shared grid (give ``t_eval``, or use ``method="rk4"``); at most
+///         50 million states in all.
+///     threads: worker threads (default: all cores; at most 256).
 ///     progress: show a tqdm progress bar if tqdm is installed (updated as
 ///         trajectories finish, at most 20 times a second).
 ///     method, t_eval, dt, rtol, atol, max_step, first_step, max_steps: as

@@ -178,9 +178,12 @@ pub fn options_from(
 ///   Hairer's DOPRI5) or ``"rk4"`` (classic fixed step ``dt``, required).
 ///   With RK4, ``t_eval`` times are real step ends (the step that would pass
 ///   one is shortened).
-/// * ``max_steps`` (default 100000 for rk45, 10 million for rk4) bounds the work;
-///   the run then ends with ``status == "max_steps"`` and its partial
-///   trajectory.
+/// * ``max_steps`` (default 100000 for rk45, 10 million for rk4; at most 1e9)
+///   bounds the work; the run then ends with ``status == "max_steps"`` and
+///   its partial trajectory. A run keeps at most 10 million output points
+///   (``t_eval`` longer than that is refused; a run that keeps every step
+///   ends there with ``status == "output_limit"``) and 2 million
+///   dense-output segments.
 /// * A state that turns non-finite ends the run with ``status ==
 ///   "unstable"``, and the message names the time and the component; no NaN
 ///   is ever returned as a result.

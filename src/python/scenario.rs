@@ -34,7 +34,8 @@ pub fn vessel_to_py(py: Python<'_>, v: &crate::Vessel) -> PyResult<PyVessel> {
 
 /// A scenario: vessel, forces, initial state, time span, integrator and
 /// outputs, read from TOML (see the README for the keys). Unknown keys are
-/// rejected and every error (a ``ValueError``) names the key path.
+/// rejected and every error (a ``hydrobody.ScenarioError``, a ``ValueError``)
+/// names the key path in its ``path``.
 #[pyclass(frozen, module = "hydrobody._hydrobody", name = "Scenario")]
 pub struct PyScenario {
     inner: Scenario,

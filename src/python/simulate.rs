@@ -197,7 +197,8 @@ pub fn options_from(
 ///     events, and ``sol(t)`` when ``dense_output=True``.
 ///
 /// Raises:
-///     ValueError: an argument breaks its rule (the message names it).
+///     InvalidInputError: an argument breaks its rule (a ValueError; its
+///         ``field`` names the argument).
 ///     TypeError: an argument has the wrong type.
 ///     Exception: whatever a force callable or event raised, unchanged.
 #[pyfunction]

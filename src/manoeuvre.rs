@@ -12,7 +12,7 @@
 use std::f64::consts::PI;
 
 use crate::error::{finite, positive, Error, Result};
-use crate::forces::{Described, Force};
+use crate::forces::{Described, Force, Mmg};
 use crate::integrate::{Event, Options, Status};
 use crate::simulate::{simulate, Trajectory};
 use crate::state::State;
@@ -79,13 +79,12 @@ struct Order {
 
 /// `vessel` with its MMG rudder under `order`.
 fn ordered(vessel: &Vessel, order: Order) -> Result<Vessel> {
-    let mut found = false;
+    mmg_of(vessel)?;
     let forces: Vec<Force> = vessel
         .forces()
         .iter()
         .map(|f| match f {
             Force::Mmg(m) => {
-                found = true;
                 let m = m.with_controls(order.to, m.parameters().n)?;
                 match order.rate {
                     Some(rate) => m.with_steering(order.from, order.t0, rate),
@@ -96,25 +95,9 @@ fn ordered(vessel: &Vessel, order: Order) -> Result<Vessel> {
             other => Ok(other.clone()),
         })
         .collect::<Result<_>>()?;
-    if !found {
-        return Err(Error::InvalidArgument {
-            field: "vessel".into(),
-            reason: "has no MMG model (forces::Mmg) whose rudder a manoeuvre could move".into(),
-        });
-    }
     Ok(Vessel::new(*vessel.body(), *vessel.added_mass())?
         .with_added_mass_terms(vessel.added_mass_terms())
         .with_forces(forces))
-}
-
-/// The rudder angle of `order` at `t`.
-fn rudder_at(order: &Order, t: f64) -> f64 {
-    match order.rate {
-        Some(rate) if (t - order.t0) * rate < (order.to - order.from).abs() => {
-            order.from + (order.to - order.from).signum() * rate * (t - order.t0).max(0.0)
-        }
-        _ => order.to,
-    }
 }
 
 /// What a commanded run gives: the joined run and the rudder angle at each
@@ -138,40 +121,59 @@ fn run_leg(
     events: &[Event<'_, 6>],
 ) -> Result<Leg> {
     let ship = ordered(vessel, order)?;
-    let reach = match order.rate {
-        Some(rate) => order.t0 + (order.to - order.from).abs() / rate,
-        None => order.t0,
-    };
+    let model = mmg_of(&ship)?;
+    let reach = model.command_reached_at();
     let run = if reach > order.t0 && reach < t_end {
-        let first = simulate(&ship, s, (order.t0, reach), options, events)?;
-        if first.status != Status::Success {
-            first
-        } else {
-            let s1 = *first.last().unwrap_or(&s);
-            let mut second = simulate(&ship, s1, (reach, t_end), options, events)?;
-            let mut joined = first;
-            joined.t.extend(second.t.drain(1..));
-            joined.y.extend(second.y.drain(1..));
-            for (a, b) in joined.events.iter_mut().zip(second.events.drain(..)) {
-                a.t.extend(b.t);
-                a.y.extend(b.y);
-            }
-            if let (Some(a), Some(b)) = (joined.dense.as_mut(), second.dense.take()) {
-                a.segments.extend(b.segments);
-            }
-            joined.counts.rhs_evaluations += second.counts.rhs_evaluations;
-            joined.counts.steps += second.counts.steps;
-            joined.counts.accepted += second.counts.accepted;
-            joined.counts.rejected += second.counts.rejected;
-            joined.status = second.status;
-            joined.message = second.message;
-            joined
+        let mut run = simulate(&ship, s, (order.t0, reach), options, events)?;
+        if run.status == Status::Success {
+            let s1 = *run.last().unwrap_or(&s);
+            append(
+                &mut run,
+                simulate(&ship, s1, (reach, t_end), options, events)?,
+            );
         }
+        run
     } else {
         simulate(&ship, s, (order.t0, t_end), options, events)?
     };
-    let rudder = run.t.iter().map(|&t| rudder_at(&order, t)).collect();
+    // The rudder angle as the model steers it, at each output time.
+    let rudder = run.t.iter().map(|&t| model.rudder_angle(t)).collect();
     Ok(Leg { run, rudder })
+}
+
+/// `next`, a run that starts where `into` ends, appended to it: its points
+/// after the first, its event records (index by index), its dense output,
+/// counters, status and message.
+fn append(into: &mut Trajectory, mut next: Trajectory) {
+    into.t.extend(next.t.drain(1..));
+    into.y.extend(next.y.drain(1..));
+    for (a, b) in into.events.iter_mut().zip(next.events) {
+        a.t.extend(b.t);
+        a.y.extend(b.y);
+    }
+    match (&mut into.dense, next.dense) {
+        (Some(a), Some(b)) => a.segments.extend(b.segments),
+        (none @ None, b) => *none = b,
+        (Some(_), None) => {}
+    }
+    into.counts += next.counts;
+    into.status = next.status;
+    into.message = next.message;
+}
+
+/// The vessel's MMG model.
+fn mmg_of(vessel: &Vessel) -> Result<&Mmg> {
+    vessel
+        .forces()
+        .iter()
+        .find_map(|f| match f {
+            Force::Mmg(m) => Some(m),
+            _ => None,
+        })
+        .ok_or_else(|| Error::InvalidArgument {
+            field: "vessel".into(),
+            reason: "has no MMG model (forces::Mmg)".into(),
+        })
 }
 
 /// Checks a rudder angle that must turn the ship: finite and not zero.
@@ -188,17 +190,7 @@ fn turning_rudder(rudder: f64) -> Result<f64> {
 
 /// The length `L` of the vessel's MMG model (m).
 fn length(vessel: &Vessel) -> Result<f64> {
-    vessel
-        .forces()
-        .iter()
-        .find_map(|f| match f {
-            Force::Mmg(m) => Some(m.parameters().l),
-            _ => None,
-        })
-        .ok_or_else(|| Error::InvalidArgument {
-            field: "vessel".into(),
-            reason: "has no MMG model (forces::Mmg)".into(),
-        })
+    Ok(mmg_of(vessel)?.parameters().l)
 }
 
 /// The turning circle of `vessel` (with an MMG model) from straight motion
@@ -537,17 +529,6 @@ pub fn zigzag(
         };
         let Leg { run, rudder } = run_leg(vessel, s, order, t0 + leg_time, &options, &events)?;
         out.rudder_angle.extend(rudder.iter().skip(1));
-        out.trajectory.counts.rhs_evaluations += run.counts.rhs_evaluations;
-        out.trajectory.counts.steps += run.counts.steps;
-        out.trajectory.counts.accepted += run.counts.accepted;
-        out.trajectory.counts.rejected += run.counts.rejected;
-        out.trajectory.t.extend(run.t.iter().skip(1));
-        out.trajectory.y.extend(run.y.iter().skip(1));
-        match (&mut out.trajectory.dense, &run.dense) {
-            (Some(a), Some(b)) => a.segments.extend(b.segments.iter().cloned()),
-            (none @ None, Some(b)) => *none = Some(b.clone()),
-            _ => {}
-        }
         if run.status != Status::Event {
             return Err(Error::InvalidArgument {
                 field: "b".into(),
@@ -570,9 +551,17 @@ pub fn zigzag(
             }
         }
         let (&t_end, &s_end) = (run.t.last().unwrap_or(&t0), run.y.last().unwrap_or(&s));
+        // The joined trajectory keeps no per-leg event records.
+        append(
+            &mut out.trajectory,
+            Trajectory {
+                events: Vec::new(),
+                ..run
+            },
+        );
         if !last_leg {
             out.reversals.push(t_end);
-            from = rudder_at(&order, t_end);
+            from = *rudder.last().unwrap_or(&from);
             sign = -sign;
         }
         (t0, s) = (t_end, s_end);

@@ -22,12 +22,7 @@ fn mmg_of(v: &Vessel) -> Mmg {
 
 /// `v` with its rudder at `delta` (rad), the propeller as it was.
 fn with_rudder(v: &Vessel, delta: f64) -> Vessel {
-    let m = mmg_of(v);
-    let n = m.parameters().n;
-    Vessel::new(*v.body(), *v.added_mass())
-        .unwrap()
-        .with_added_mass_terms(v.added_mass_terms())
-        .with_force(m.with_controls(delta, n).unwrap())
+    hydrobody::manoeuvre::with_rudder(v, delta).unwrap()
 }
 
 fn ahead(u: f64) -> State {

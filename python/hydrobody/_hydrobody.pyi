@@ -7,6 +7,7 @@ import numpy as np
 import numpy.typing as npt
 
 __all__ = [
+    "KVLCC2_FULL_SCALE",
     "AddedMass",
     "BatchResult",
     "BodyForce",
@@ -40,6 +41,8 @@ __all__ = [
     "turning_circle_sweep",
     "zigzag",
 ]
+
+KVLCC2_FULL_SCALE: float
 
 _Array = npt.NDArray[np.float64]
 _ArrayLike = npt.ArrayLike

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrobody._hydrobody import Scenario, Trajectory, _force_models
+from hydrobody._hydrobody import KVLCC2_FULL_SCALE, Scenario, Trajectory, _force_models
 
 EXIT_RUN_FAILED = 1
 EXIT_BAD_INPUT = 2
@@ -112,7 +112,7 @@ def _parser() -> argparse.ArgumentParser:
     man.add_argument(
         "--scale",
         type=float,
-        default=45.714,
+        default=KVLCC2_FULL_SCALE,
         help="scale against the 7 m model (default 45.714: the 320 m ship; 1: the model)",
     )
     man.add_argument("--speed", type=float, help="approach speed, m/s (default: service speed)")

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from hydrobody._hydrobody import (
+    KVLCC2_FULL_SCALE,
     Vessel,
     imo_verdict,
     kvlcc2,
@@ -21,9 +22,6 @@ from hydrobody._hydrobody import (
     turning_circle,
     zigzag,
 )
-
-#: The scale of the full-scale KVLCC2 against the 7 m model.
-KVLCC2_FULL_SCALE = 45.714
 
 #: Vessels the command line knows by name: a maker taking the scale.
 VESSELS = {"kvlcc2": kvlcc2}

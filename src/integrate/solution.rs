@@ -93,6 +93,16 @@ pub struct Counts {
     pub rejected: usize,
 }
 
+impl std::ops::AddAssign for Counts {
+    /// The counters of two runs, one after the other.
+    fn add_assign(&mut self, other: Self) {
+        self.rhs_evaluations += other.rhs_evaluations;
+        self.steps += other.steps;
+        self.accepted += other.accepted;
+        self.rejected += other.rejected;
+    }
+}
+
 /// The record of one event function over a run.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct EventRecord<const N: usize> {

@@ -38,6 +38,8 @@ mod _hydrobody {
 
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        // The scale of the full-scale KVLCC2 against its 7 m model.
+        m.add("KVLCC2_FULL_SCALE", crate::ships::KVLCC2_FULL_SCALE)?;
         super::forces::classes::add_all(m)
     }
 

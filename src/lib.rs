@@ -77,9 +77,11 @@
 // `!(x > 0.0)` is how this crate rejects NaN along with the values a rule excludes.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod actuator;
 pub mod added_mass;
 pub mod batch;
 pub mod body;
+pub mod command;
 pub mod error;
 pub mod forces;
 pub mod frame;
@@ -90,6 +92,7 @@ mod mul_add;
 mod record;
 pub mod reference;
 pub mod scenario;
+pub mod ship;
 pub mod ships;
 pub mod simulate;
 pub mod state;

@@ -127,10 +127,7 @@ fn run_leg(
         let mut run = simulate(&ship, s, (order.t0, reach), options, events)?;
         if run.status == Status::Success {
             let s1 = *run.last().unwrap_or(&s);
-            append(
-                &mut run,
-                simulate(&ship, s1, (reach, t_end), options, events)?,
-            );
+            run.append(simulate(&ship, s1, (reach, t_end), options, events)?);
         }
         run
     } else {
@@ -139,26 +136,6 @@ fn run_leg(
     // The rudder angle as the model steers it, at each output time.
     let rudder = run.t.iter().map(|&t| model.rudder_angle(t)).collect();
     Ok(Leg { run, rudder })
-}
-
-/// `next`, a run that starts where `into` ends, appended to it: its points
-/// after the first, its event records (index by index), its dense output,
-/// counters, status and message.
-fn append(into: &mut Trajectory, mut next: Trajectory) {
-    into.t.extend(next.t.drain(1..));
-    into.y.extend(next.y.drain(1..));
-    for (a, b) in into.events.iter_mut().zip(next.events) {
-        a.t.extend(b.t);
-        a.y.extend(b.y);
-    }
-    match (&mut into.dense, next.dense) {
-        (Some(a), Some(b)) => a.segments.extend(b.segments),
-        (none @ None, b) => *none = b,
-        (Some(_), None) => {}
-    }
-    into.counts += next.counts;
-    into.status = next.status;
-    into.message = next.message;
 }
 
 /// The vessel's MMG model.
@@ -552,13 +529,10 @@ pub fn zigzag(
         }
         let (&t_end, &s_end) = (run.t.last().unwrap_or(&t0), run.y.last().unwrap_or(&s));
         // The joined trajectory keeps no per-leg event records.
-        append(
-            &mut out.trajectory,
-            Trajectory {
-                events: Vec::new(),
-                ..run
-            },
-        );
+        out.trajectory.append(Trajectory {
+            events: Vec::new(),
+            ..run
+        });
         if !last_leg {
             out.reversals.push(t_end);
             from = *rudder.last().unwrap_or(&from);

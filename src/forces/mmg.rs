@@ -371,12 +371,40 @@ impl Mmg {
 
 impl ForceModel for Mmg {
     fn force(&self, t: f64, state: &State) -> Vector3<f64> {
+        let sin_cos_delta = if self.ramp.is_some() {
+            self.rudder_angle(t).sin_cos()
+        } else {
+            self.k.sin_cos_delta
+        };
+        self.force_at(state, sin_cos_delta, self.p.n)
+    }
+}
+
+impl Mmg {
+    /// The force with the rudder at `delta` (rad) and the propeller at `n`
+    /// (1/s) instead of the model's own: what a ship whose actuators are
+    /// states feels ([`Ship`](crate::ship::Ship)). The formula of the
+    /// model's docs; `n <= 0` is outside its validity.
+    #[inline]
+    #[must_use]
+    pub fn force_with_controls(&self, state: &State, delta: f64, n: f64) -> Vector3<f64> {
+        self.force_at(state, delta.sin_cos(), n)
+    }
+
+    /// The force at `state` with the rudder at `(sin delta, cos delta)` and
+    /// the propeller at `n`.
+    #[inline]
+    fn force_at(&self, state: &State, (sd, cd): (f64, f64), n: f64) -> Vector3<f64> {
         let (p, h, q, rd) = (&self.p, &self.p.hull, &self.p.propeller, &self.p.rudder);
         let (u, v, r) = (state[3], state[4], state[5]);
         if !(u > 0.0) {
             return outside_validity("the MMG model is valid ahead only (u > 0)");
         }
-        let n = p.n;
+        if !(n > 0.0) {
+            return outside_validity(
+                "the MMG model is valid with the propeller ahead only (n > 0)",
+            );
+        }
         let speed2 = u * u + v * v;
         let speed = speed2.sqrt();
         let (vp, rp) = (v / speed, r * p.l / speed);
@@ -420,12 +448,6 @@ impl ForceModel for Mmg {
             rd.gamma_minus
         };
         let v_r = speed * gamma * beta_r;
-        let delta = self.rudder_angle(t);
-        let (sd, cd) = if self.ramp.is_some() {
-            delta.sin_cos()
-        } else {
-            self.k.sin_cos_delta
-        };
         // F_N = k U_R^2 sin(alpha_R) with alpha_R = delta - atan2(v_R, u_R):
         // sin(alpha_R) U_R = sin(delta) u_R - cos(delta) v_R, no atan2 needed.
         let u_rr = (u_r * u_r + v_r * v_r).sqrt();

@@ -69,6 +69,23 @@ impl<'e, const N: usize> Event<'e, N> {
         self
     }
 
+    /// The number of occurrences that stops the run, if it is terminal.
+    #[must_use]
+    pub fn terminal_count(&self) -> Option<usize> {
+        self.terminal
+    }
+
+    /// The same function and direction, borrowed, stopping the run at the
+    /// `count`-th occurrence (`None`: never): how a run made of several
+    /// integrations carries a user's events across them.
+    pub(crate) fn borrowed(&self, count: Option<usize>) -> Event<'_, N> {
+        Event {
+            function: Box::new(move |t, y| (self.function)(t, y)),
+            direction: self.direction,
+            terminal: count,
+        }
+    }
+
     /// The value `g(t, y)`.
     pub fn value(&self, t: f64, y: &SVector<f64, N>) -> f64 {
         (self.function)(t, y)

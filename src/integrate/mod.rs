@@ -137,6 +137,15 @@ pub(crate) fn integrate_rhs<S: Rhs<N>, const N: usize>(
     Ok(crate::mul_add::fastest(job).into_solution(c.warnings))
 }
 
+/// Checks `options` for a run over `t_span` from `y0`, as a run would.
+pub(crate) fn check_options<const N: usize>(
+    options: &Options,
+    t_span: (f64, f64),
+    y0: &SVector<f64, N>,
+) -> Result<()> {
+    options::check::<N>(options, t_span, y0.as_slice()).map(|_| ())
+}
+
 /// One run: the system, the checked options, the initial state, the options
 /// and the events; what [`fastest`](crate::mul_add::fastest) runs and the
 /// steppers take.

@@ -327,6 +327,31 @@ impl<const N: usize> Solution<N> {
     pub fn last(&self) -> Option<&SVector<f64, N>> {
         self.y.last()
     }
+
+    /// `next`, a run that starts where this one ends, appended to it: its
+    /// points after the first, its event records (index by index), its
+    /// dense output, counters, status and message.
+    pub(crate) fn append(&mut self, mut next: Self) {
+        self.t.extend(next.t.drain(1..));
+        self.y.extend(next.y.drain(1..));
+        for (a, b) in self.events.iter_mut().zip(next.events) {
+            a.t.extend(b.t);
+            a.y.extend(b.y);
+        }
+        match (&mut self.dense, next.dense) {
+            (Some(a), Some(b)) => a.segments.extend(b.segments),
+            (none @ None, b) => *none = b,
+            (Some(_), None) => {}
+        }
+        self.counts += next.counts;
+        self.status = next.status;
+        self.message = next.message;
+        for w in next.warnings {
+            if !self.warnings.contains(&w) {
+                self.warnings.push(w);
+            }
+        }
+    }
 }
 
 #[cfg(test)]

@@ -265,6 +265,22 @@ impl Vessel {
         State::from(self.coef.derivative::<A>(&y, self.tau::<A>(t, state)))
     }
 
+    /// The derivative with the force `extra` (body axes) added to the
+    /// models' own: how a [`Ship`](crate::ship::Ship) adds the MMG force
+    /// at its actuators' states.
+    #[inline(always)]
+    pub(crate) fn derivative_with<A: MulAdd>(
+        &self,
+        t: f64,
+        state: &State,
+        extra: &Vector3<f64>,
+    ) -> State {
+        let y = [state[0], state[1], state[2], state[3], state[4], state[5]];
+        let tau = self.tau::<A>(t, state);
+        let tau = [tau[0] + extra.x, tau[1] + extra.y, tau[2] + extra.z];
+        State::from(self.coef.derivative::<A>(&y, tau))
+    }
+
     /// `tau`, with `a b + c` evaluated by `A` in the built-ins.
     #[inline(always)]
     fn tau<A: MulAdd>(&self, t: f64, state: &State) -> [f64; 3] {

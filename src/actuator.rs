@@ -1,0 +1,335 @@
+//! Actuators with dynamics: a steering gear moving the rudder and a
+//! propeller shaft changing its speed, each following its command within
+//! its limits, at a bounded rate, with an optional first-order lag.
+//!
+//! An actuator at `x` with the command `c` first holds the command within
+//! its range, `c* = clamp(c, min, max)`, then moves as
+//!
+//! ```text
+//! T > 0:  xdot = clamp((c* - x) / T, -rate, rate)      (a lag whose speed is limited)
+//! T = 0:  xdot = rate sign(c* - x)  until x = c*,       (a pure rate limit, the
+//!         then x follows c* (at most at `rate`)          ITTC trials' steering gear)
+//! ```
+//!
+//! Both laws have kinks: where a lag's speed stops being limited
+//! (`|c* - x| = rate T`), and where a rate-limited actuator reaches its
+//! command. [`simulate_ship`](crate::ship::simulate_ship) locates each as
+//! an event on the dense output and starts a new integration there, so no
+//! step straddles one.
+
+use crate::error::{positive, Error, Result};
+use crate::integrate::Direction;
+
+/// An actuator: range `[min, max]`, speed limit `rate` (units of the
+/// actuated quantity per second), time constant `time_constant` (s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Actuator {
+    min: f64,
+    max: f64,
+    rate: f64,
+    time_constant: f64,
+}
+
+/// How an actuator moves over one stretch of integration: fixed at the
+/// stretch's start, so that the right-hand side is smooth within it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Regime {
+    /// `T > 0`, `|c* - x| <= rate T`: `xdot = (c* - x) / T`.
+    Lag,
+    /// `xdot = sign rate` (`sign` = +-1): a lag at its speed limit, or a
+    /// rate-limited actuator on its way to the command.
+    AtRate(f64),
+    /// `T = 0` and `x = c*`: `xdot = dc*/dt`, the command's known slope.
+    Following(f64),
+}
+
+impl Actuator {
+    /// An actuator over `[min, max]` moving at most at `rate` with the time
+    /// constant `time_constant` (s; 0 for a pure rate limit).
+    ///
+    /// # Errors
+    /// `min`, `max` not finite or `min >= max`; `rate` not > 0 (it may be
+    /// `inf` when `time_constant > 0`: a plain first-order lag);
+    /// `time_constant` not finite and >= 0.
+    pub fn new(min: f64, max: f64, rate: f64, time_constant: f64) -> Result<Self> {
+        crate::error::finite("min", min)?;
+        crate::error::finite("max", max)?;
+        if !(min < max) {
+            return Err(Error::InvalidParameter {
+                field: "max".into(),
+                value: max,
+                rule: "must be > min (the actuator's range)",
+            });
+        }
+        let time_constant = crate::error::non_negative("time_constant", time_constant)?;
+        let unlimited_lag = rate == f64::INFINITY && time_constant > 0.0;
+        if !unlimited_lag {
+            positive("rate", rate).map_err(|_| Error::InvalidParameter {
+                field: "rate".into(),
+                value: rate,
+                rule: "must be > 0, and finite unless time_constant > 0",
+            })?;
+        }
+        Ok(Self {
+            min,
+            max,
+            rate,
+            time_constant,
+        })
+    }
+
+    /// A steering gear: rudder angles within `+-max_angle` (rad, in
+    /// `(0, pi/2]`), moved at most at `rate` (rad/s), with the time
+    /// constant `time_constant` (s; 0 for the trials' pure rate limit).
+    /// IMO/ITTC trials assume 35 deg and at least 2.32 deg/s.
+    ///
+    /// # Errors
+    /// As [`Actuator::new`], and `max_angle` not in `(0, pi/2]`.
+    pub fn steering_gear(max_angle: f64, rate: f64, time_constant: f64) -> Result<Self> {
+        if !(max_angle > 0.0 && max_angle <= std::f64::consts::FRAC_PI_2) {
+            return Err(Error::InvalidParameter {
+                field: "max_angle".into(),
+                value: max_angle,
+                rule: "must be in (0, pi/2] rad",
+            });
+        }
+        Self::new(-max_angle, max_angle, rate, time_constant)
+    }
+
+    /// A propeller shaft: speeds within `[0, max_speed]` (1/s), changed at
+    /// most at `rate` (1/s^2), with the time constant `time_constant` (s).
+    ///
+    /// # Errors
+    /// As [`Actuator::new`], and `max_speed` not finite and > 0.
+    pub fn shaft(max_speed: f64, rate: f64, time_constant: f64) -> Result<Self> {
+        Self::new(0.0, positive("max_speed", max_speed)?, rate, time_constant)
+    }
+
+    /// The lower end of the range.
+    #[must_use]
+    pub fn min(&self) -> f64 {
+        self.min
+    }
+    /// The upper end of the range.
+    #[must_use]
+    pub fn max(&self) -> f64 {
+        self.max
+    }
+    /// The speed limit (per second; `inf` for an unlimited lag).
+    #[must_use]
+    pub fn rate(&self) -> f64 {
+        self.rate
+    }
+    /// The time constant (s; 0 for a pure rate limit).
+    #[must_use]
+    pub fn time_constant(&self) -> f64 {
+        self.time_constant
+    }
+
+    /// The command held within the range, `c* = clamp(c, min, max)`.
+    #[inline]
+    #[must_use]
+    pub fn limited(&self, command: f64) -> f64 {
+        command.clamp(self.min, self.max)
+    }
+
+    /// Whether `x` is within the range.
+    #[must_use]
+    pub fn contains(&self, x: f64) -> bool {
+        (self.min..=self.max).contains(&x)
+    }
+
+    /// The rate `xdot` the law gives at `x` for the held command `c` whose
+    /// slope is `slope` (`None`: unknown, a command from a controller).
+    #[inline]
+    #[must_use]
+    pub fn speed(&self, x: f64, c: f64, slope: Option<f64>) -> f64 {
+        self.speed_in(self.regime(x, c, slope), x, c)
+    }
+
+    /// The rate in `regime`.
+    #[inline]
+    pub(crate) fn speed_in(&self, regime: Regime, x: f64, c: f64) -> f64 {
+        match regime {
+            Regime::Lag => (c - x) / self.time_constant,
+            Regime::AtRate(sign) => sign * self.rate,
+            Regime::Following(slope) => slope,
+        }
+    }
+
+    /// The regime at `x` for the held command `c` (slope `slope`, if known).
+    pub(crate) fn regime(&self, x: f64, c: f64, slope: Option<f64>) -> Regime {
+        let e = c - x;
+        if self.time_constant > 0.0 {
+            if e.abs() <= self.rate * self.time_constant {
+                Regime::Lag
+            } else {
+                Regime::AtRate(e.signum())
+            }
+        } else if e == 0.0 {
+            match slope {
+                Some(s) if s.abs() <= self.rate => Regime::Following(s),
+                Some(s) => Regime::AtRate(s.signum()),
+                None => Regime::Following(0.0),
+            }
+        } else {
+            Regime::AtRate(e.signum())
+        }
+    }
+
+    /// The regime after the switch of `regime` was located: a lag leaves
+    /// or reaches its speed limit; a rate-limited actuator reaches its
+    /// command, which it follows from then on.
+    pub(crate) fn after_switch(
+        &self,
+        regime: Regime,
+        x: f64,
+        c: f64,
+        slope: Option<f64>,
+    ) -> Regime {
+        match regime {
+            Regime::Lag => Regime::AtRate((c - x).signum()),
+            Regime::AtRate(_) if self.time_constant > 0.0 => Regime::Lag,
+            _ => self.regime(c, c, slope),
+        }
+    }
+
+    /// The function whose root is where `regime` ends, and the direction
+    /// in which it crosses zero there (`None`: the regime lasts):
+    /// `|c* - x| - rate T` rising for a lag, falling for a lag at its
+    /// limit; `c* - x` toward zero for a rate-limited actuator on its way. The direction
+    /// keeps a root located a few ulp early from being found again at the
+    /// start of the next regime.
+    #[inline]
+    pub(crate) fn switch(&self, regime: Regime, x: f64, c: f64) -> Option<(f64, Direction)> {
+        match regime {
+            Regime::Following(_) => None,
+            Regime::Lag => (self.rate.is_finite()).then(|| {
+                (
+                    (c - x).abs() - self.rate * self.time_constant,
+                    Direction::Rising,
+                )
+            }),
+            Regime::AtRate(_) if self.time_constant > 0.0 => Some((
+                (c - x).abs() - self.rate * self.time_constant,
+                Direction::Falling,
+            )),
+            Regime::AtRate(sign) => Some((
+                c - x,
+                if sign > 0.0 {
+                    Direction::Falling
+                } else {
+                    Direction::Rising
+                },
+            )),
+        }
+    }
+
+    /// Whether the law can follow a command from a controller (whose slope
+    /// is unknown): only with a lag (`T > 0`).
+    #[must_use]
+    pub fn follows_controllers(&self) -> bool {
+        self.time_constant > 0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_lag_is_limited_by_its_rate_and_otherwise_linear() {
+        let a = Actuator::new(-1.0, 1.0, 0.5, 2.0).unwrap();
+        // Within rate T = 1 of the command: (c - x) / T.
+        assert_eq!(a.speed(0.0, 0.8, None), 0.4);
+        assert_eq!(a.speed(0.0, -0.8, None), -0.4);
+        // Beyond it: the rate.
+        assert_eq!(a.speed(-0.9, 0.9, None), 0.5);
+        assert_eq!(a.speed(0.9, -0.9, None), -0.5);
+        // The command is held within the range first.
+        assert_eq!(a.limited(3.0), 1.0);
+        assert_eq!(a.limited(-3.0), -1.0);
+        assert_eq!(
+            a.switch(Regime::Lag, 0.0, 0.8),
+            Some((0.8 - 1.0, Direction::Rising))
+        );
+        assert_eq!(
+            a.switch(Regime::AtRate(1.0), -0.9, 0.9),
+            Some((1.8 - 1.0, Direction::Falling))
+        );
+    }
+
+    #[test]
+    fn a_rate_limit_moves_at_its_rate_and_then_follows() {
+        let a = Actuator::steering_gear(0.6, 0.04, 0.0).unwrap();
+        assert_eq!(a.regime(0.0, 0.5, Some(0.0)), Regime::AtRate(1.0));
+        assert_eq!(a.speed(0.0, -0.5, Some(0.0)), -0.04);
+        assert_eq!(a.regime(0.5, 0.5, Some(0.01)), Regime::Following(0.01));
+        // A command moving faster than the gear leaves it behind.
+        assert_eq!(a.regime(0.5, 0.5, Some(-0.1)), Regime::AtRate(-1.0));
+        assert_eq!(
+            a.switch(Regime::AtRate(1.0), 0.1, 0.5),
+            Some((0.4, Direction::Falling))
+        );
+        assert_eq!(
+            a.switch(Regime::AtRate(-1.0), 0.1, -0.5),
+            Some((-0.6, Direction::Rising))
+        );
+        assert_eq!(a.switch(Regime::Following(0.0), 0.5, 0.5), None);
+        assert_eq!(
+            a.after_switch(Regime::AtRate(1.0), 0.5, 0.5, Some(0.0)),
+            Regime::Following(0.0)
+        );
+        assert!(!a.follows_controllers());
+    }
+
+    #[test]
+    fn an_unlimited_lag_has_no_switch() {
+        let a = Actuator::shaft(20.0, f64::INFINITY, 3.0).unwrap();
+        assert_eq!(a.regime(0.0, 20.0, None), Regime::Lag);
+        assert_eq!(a.switch(Regime::Lag, 0.0, 20.0), None);
+        assert!(a.follows_controllers());
+        let a = Actuator::new(0.0, 1.0, 1.0, 1.0).unwrap();
+        assert_eq!(
+            a.after_switch(Regime::Lag, 0.0, 1.0, None),
+            Regime::AtRate(1.0)
+        );
+        assert_eq!(
+            a.after_switch(Regime::AtRate(1.0), 0.0, 1.0, None),
+            Regime::Lag
+        );
+    }
+
+    #[test]
+    fn bad_actuators_are_refused_by_name() {
+        let field = |r: Result<Actuator>| r.unwrap_err().field().map(str::to_owned);
+        assert_eq!(
+            field(Actuator::new(1.0, 1.0, 1.0, 0.0)).as_deref(),
+            Some("max")
+        );
+        assert_eq!(
+            field(Actuator::new(f64::NAN, 1.0, 1.0, 0.0)).as_deref(),
+            Some("min")
+        );
+        assert_eq!(
+            field(Actuator::new(0.0, 1.0, f64::INFINITY, 0.0)).as_deref(),
+            Some("rate")
+        );
+        assert_eq!(
+            field(Actuator::new(0.0, 1.0, 0.0, 1.0)).as_deref(),
+            Some("rate")
+        );
+        assert_eq!(
+            field(Actuator::new(0.0, 1.0, 1.0, -1.0)).as_deref(),
+            Some("time_constant")
+        );
+        assert_eq!(
+            field(Actuator::steering_gear(2.0, 1.0, 0.0)).as_deref(),
+            Some("max_angle")
+        );
+        assert_eq!(
+            field(Actuator::shaft(-2.0, 1.0, 0.0)).as_deref(),
+            Some("max_speed")
+        );
+    }
+}

@@ -1,0 +1,391 @@
+//! Commands to a ship's actuators: a constant, a schedule in time (steps,
+//! ramps, a time series), a heading autopilot evaluated on the state, or
+//! any user function of time and state.
+
+use std::sync::Arc;
+
+use crate::error::{finite, finite_entries, non_negative, Error, Result};
+
+/// The state of a ship with actuators: `(x, y, phi, u, v, r)` as
+/// [`State`](crate::State), then the rudder angle `delta` (rad), the
+/// propeller speed `n` (1/s), and `z`, the integral of the heading error
+/// (rad s) that an [`Autopilot`] with `ki != 0` reads (0 otherwise).
+pub type ShipState = nalgebra::SVector<f64, 9>;
+
+/// The names of the [`ShipState`]'s components, in order.
+pub const SHIP_STATE_NAMES: [&str; 9] = ["x", "y", "phi", "u", "v", "r", "delta", "n", "z"];
+
+/// The most points a [`Schedule`] may hold.
+pub const MAX_SCHEDULE_POINTS: usize = 10_000_000;
+
+/// A user's command function `c(t, state)`.
+pub type CommandFn = Arc<dyn Fn(f64, &ShipState) -> f64 + Send + Sync>;
+
+/// How a [`Schedule`] fills the time between its points.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interpolation {
+    /// Straight lines between points (ramps).
+    Linear,
+    /// Each value held until the next point (steps).
+    Step,
+}
+
+/// A command given as a time series `(t_i, c_i)`: before `t_0` it is `c_0`,
+/// after the last point the last value, in between linear or stepped.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Schedule {
+    t: Vec<f64>,
+    c: Vec<f64>,
+    interpolation: Interpolation,
+}
+
+impl Schedule {
+    /// A schedule through the points `(times[i], values[i])`.
+    ///
+    /// # Errors
+    /// No points, more than [`MAX_SCHEDULE_POINTS`], lengths that differ,
+    /// non-finite entries, or times not strictly increasing.
+    pub fn new(times: Vec<f64>, values: Vec<f64>, interpolation: Interpolation) -> Result<Self> {
+        if times.is_empty() || times.len() > MAX_SCHEDULE_POINTS {
+            return Err(Error::WrongLength {
+                field: "times".into(),
+                expected: format!("1 to {MAX_SCHEDULE_POINTS} points"),
+                got: times.len(),
+            });
+        }
+        if values.len() != times.len() {
+            return Err(Error::WrongLength {
+                field: "values".into(),
+                expected: format!("{} values, one per time", times.len()),
+                got: values.len(),
+            });
+        }
+        finite_entries("times", &times)?;
+        finite_entries("values", &values)?;
+        if let Some(i) = times.windows(2).position(|w| !(w[1] > w[0])) {
+            return Err(Error::InvalidParameter {
+                field: format!("times[{}]", i + 1),
+                value: times[i + 1],
+                rule: "must be > the time before it (times strictly increasing)",
+            });
+        }
+        Ok(Self {
+            t: times,
+            c: values,
+            interpolation,
+        })
+    }
+
+    /// A ramp: `from` until `t0`, then at `rate` (> 0, per second) to `to`,
+    /// held there.
+    ///
+    /// # Errors
+    /// Non-finite `t0`, `from`, `to`; `rate` not finite and > 0.
+    pub fn ramp(t0: f64, from: f64, to: f64, rate: f64) -> Result<Self> {
+        let rate = crate::error::positive("rate", rate)?;
+        let t0 = finite("t0", t0)?;
+        let duration = (finite("to", to)? - finite("from", from)?).abs() / rate;
+        if duration == 0.0 {
+            return Self::new(vec![t0], vec![to], Interpolation::Step);
+        }
+        Self::new(
+            vec![t0, t0 + duration],
+            vec![from, to],
+            Interpolation::Linear,
+        )
+    }
+
+    /// The times.
+    #[must_use]
+    pub fn times(&self) -> &[f64] {
+        &self.t
+    }
+    /// The values.
+    #[must_use]
+    pub fn values(&self) -> &[f64] {
+        &self.c
+    }
+    /// The interpolation.
+    #[must_use]
+    pub fn interpolation(&self) -> Interpolation {
+        self.interpolation
+    }
+
+    /// The index of the stretch holding `t`: the last `i` with `t_i <= t`
+    /// (`None` before the first point).
+    fn stretch(&self, t: f64) -> Option<usize> {
+        self.t.partition_point(|&ti| ti <= t).checked_sub(1)
+    }
+
+    /// The value at `t`.
+    #[must_use]
+    pub fn value(&self, t: f64) -> f64 {
+        let Some(i) = self.stretch(t) else {
+            return self.c[0];
+        };
+        match (self.interpolation, self.t.get(i + 1)) {
+            (Interpolation::Linear, Some(&t1)) => {
+                let w = (t - self.t[i]) / (t1 - self.t[i]);
+                self.c[i] + w * (self.c[i + 1] - self.c[i])
+            }
+            _ => self.c[i],
+        }
+    }
+
+    /// The slope on the stretch that starts at or before `t` (0 outside the
+    /// points and for steps).
+    #[must_use]
+    pub fn slope(&self, t: f64) -> f64 {
+        match (self.interpolation, self.stretch(t)) {
+            (Interpolation::Linear, Some(i)) if i + 1 < self.t.len() => {
+                (self.c[i + 1] - self.c[i]) / (self.t[i + 1] - self.t[i])
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// The first point after `t` (where the slope or the value may jump).
+    #[must_use]
+    pub fn next_break(&self, t: f64) -> Option<f64> {
+        self.t.get(self.t.partition_point(|&ti| ti <= t)).copied()
+    }
+
+    /// The least and the greatest value.
+    fn range(&self) -> (f64, f64) {
+        self.c
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &c| {
+                (lo.min(c), hi.max(c))
+            })
+    }
+}
+
+/// A heading autopilot (PID with yaw-rate feedback), in the MMG axes (a
+/// rudder to starboard, `delta > 0`, turns the ship to starboard, `r > 0`):
+///
+/// ```text
+/// e = wrap(heading - phi) in (-pi, pi],   zdot = e,
+/// delta_c = kp e - kd r + ki z            (held within the steering gear's range)
+/// ```
+///
+/// `kp` (rad of rudder per rad of heading error), `kd` (s), `ki` (1/s).
+/// The integral is the state's `z`; no anti-windup is applied.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Autopilot {
+    /// The heading to hold (rad).
+    pub heading: f64,
+    /// Proportional gain.
+    pub kp: f64,
+    /// Yaw-rate gain (s).
+    pub kd: f64,
+    /// Integral gain (1/s).
+    pub ki: f64,
+}
+
+impl Autopilot {
+    /// An autopilot holding `heading` (rad) with gains `kp`, `kd` (s), `ki` (1/s).
+    ///
+    /// # Errors
+    /// A non-finite heading, or a gain that is not finite and >= 0.
+    pub fn new(heading: f64, kp: f64, kd: f64, ki: f64) -> Result<Self> {
+        Ok(Self {
+            heading: finite("heading", heading)?,
+            kp: non_negative("kp", kp)?,
+            kd: non_negative("kd", kd)?,
+            ki: non_negative("ki", ki)?,
+        })
+    }
+
+    /// The heading error `wrap(heading - phi)` (rad, in `(-pi, pi]`).
+    #[inline]
+    #[must_use]
+    pub fn error(&self, phi: f64) -> f64 {
+        use std::f64::consts::{PI, TAU};
+        let e = (self.heading - phi + PI).rem_euclid(TAU) - PI;
+        if e == -PI {
+            PI
+        } else {
+            e
+        }
+    }
+
+    /// The rudder command `kp e - kd r + ki z` (rad), before the gear's limits.
+    #[inline]
+    #[must_use]
+    pub fn command(&self, s: &ShipState) -> f64 {
+        self.kp * self.error(s[2]) - self.kd * s[5] + self.ki * s[8]
+    }
+}
+
+/// A command to one actuator.
+#[derive(Clone)]
+pub enum Command {
+    /// A constant value.
+    Constant(f64),
+    /// A time series.
+    Schedule(Schedule),
+    /// A heading autopilot (rudder only).
+    Autopilot(Autopilot),
+    /// A user function of time and state (evaluated at every right-hand
+    /// side; it must be smooth in the state for the error control to work).
+    Function(CommandFn),
+}
+
+impl std::fmt::Debug for Command {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Constant(c) => f.debug_tuple("Constant").field(c).finish(),
+            Self::Schedule(s) => f.debug_tuple("Schedule").field(s).finish(),
+            Self::Autopilot(a) => f.debug_tuple("Autopilot").field(a).finish(),
+            Self::Function(_) => f.write_str("Function(..)"),
+        }
+    }
+}
+
+impl Command {
+    /// The command at `(t, s)`.
+    #[inline]
+    #[must_use]
+    pub fn value(&self, t: f64, s: &ShipState) -> f64 {
+        match self {
+            Self::Constant(c) => *c,
+            Self::Schedule(sc) => sc.value(t),
+            Self::Autopilot(a) => a.command(s),
+            Self::Function(f) => f(t, s),
+        }
+    }
+
+    /// The command's slope at `t`, when it is known in advance (`None` for
+    /// one evaluated on the state).
+    #[must_use]
+    pub fn slope(&self, t: f64) -> Option<f64> {
+        match self {
+            Self::Constant(_) => Some(0.0),
+            Self::Schedule(sc) => Some(sc.slope(t)),
+            Self::Autopilot(_) | Self::Function(_) => None,
+        }
+    }
+
+    /// The next time after `t` at which the command jumps or bends.
+    #[must_use]
+    pub fn next_break(&self, t: f64) -> Option<f64> {
+        match self {
+            Self::Schedule(sc) => sc.next_break(t),
+            _ => None,
+        }
+    }
+
+    /// The contribution to `zdot`: the heading error of an autopilot.
+    #[inline]
+    pub(crate) fn integrand(&self, s: &ShipState) -> f64 {
+        match self {
+            Self::Autopilot(a) if a.ki != 0.0 => a.error(s[2]),
+            _ => 0.0,
+        }
+    }
+
+    /// The least and the greatest value of a command known in advance.
+    pub(crate) fn range(&self) -> Option<(f64, f64)> {
+        match self {
+            Self::Constant(c) => Some((*c, *c)),
+            Self::Schedule(s) => Some(s.range()),
+            _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_linear_schedule_interpolates_and_holds_its_ends() {
+        let s = Schedule::new(
+            vec![1.0, 3.0, 4.0],
+            vec![0.0, 2.0, -1.0],
+            Interpolation::Linear,
+        )
+        .unwrap();
+        assert_eq!(s.value(0.0), 0.0);
+        assert_eq!(s.value(2.0), 1.0);
+        assert_eq!(s.value(3.5), 0.5);
+        assert_eq!(s.value(9.0), -1.0);
+        assert_eq!(s.slope(0.5), 0.0);
+        assert_eq!(s.slope(1.0), 1.0);
+        assert_eq!(s.slope(3.0), -3.0);
+        assert_eq!(s.slope(4.0), 0.0);
+        assert_eq!(s.next_break(0.0), Some(1.0));
+        assert_eq!(s.next_break(1.0), Some(3.0));
+        assert_eq!(s.next_break(4.0), None);
+        assert_eq!(s.range(), (-1.0, 2.0));
+    }
+
+    #[test]
+    fn a_step_schedule_holds_each_value() {
+        let s = Schedule::new(vec![0.0, 10.0], vec![0.3, -0.3], Interpolation::Step).unwrap();
+        assert_eq!(s.value(9.999), 0.3);
+        assert_eq!(s.value(10.0), -0.3);
+        assert_eq!(s.slope(5.0), 0.0);
+    }
+
+    #[test]
+    fn a_ramp_reaches_its_value_in_distance_over_rate() {
+        let s = Schedule::ramp(2.0, 0.0, 0.6, 0.04).unwrap();
+        assert_eq!(s.times(), &[2.0, 17.0]);
+        assert!((s.value(9.5) - 0.3).abs() < 1e-15);
+        assert_eq!(Schedule::ramp(2.0, 0.5, 0.5, 1.0).unwrap().value(0.0), 0.5);
+    }
+
+    #[test]
+    fn bad_schedules_are_refused_by_name() {
+        let field = |r: Result<Schedule>| r.unwrap_err().field().map(str::to_owned);
+        let lin = Interpolation::Linear;
+        assert_eq!(
+            field(Schedule::new(vec![], vec![], lin)).as_deref(),
+            Some("times")
+        );
+        assert_eq!(
+            field(Schedule::new(vec![0.0], vec![], lin)).as_deref(),
+            Some("values")
+        );
+        assert_eq!(
+            field(Schedule::new(vec![0.0, 0.0], vec![1.0, 2.0], lin)).as_deref(),
+            Some("times[1]")
+        );
+        assert_eq!(
+            field(Schedule::new(vec![0.0, f64::NAN], vec![1.0, 2.0], lin)).as_deref(),
+            Some("times[1]")
+        );
+        assert_eq!(
+            field(Schedule::ramp(0.0, 0.0, 1.0, 0.0)).as_deref(),
+            Some("rate")
+        );
+        assert_eq!(
+            Autopilot::new(0.0, -1.0, 0.0, 0.0).unwrap_err().field(),
+            Some("kp")
+        );
+    }
+
+    #[test]
+    fn the_autopilot_steers_toward_its_heading_the_short_way() {
+        let a = Autopilot::new(0.1, 2.0, 10.0, 0.5).unwrap();
+        let mut s = ShipState::zeros();
+        // Heading 0, wanted 0.1: rudder to starboard, 2 * 0.1.
+        assert!((a.command(&s) - 0.2).abs() < 1e-15);
+        // Turning to starboard at r = 0.01: the yaw-rate feedback eases it.
+        s[5] = 0.01;
+        assert!((a.command(&s) - (0.2 - 0.1)).abs() < 1e-15);
+        s[8] = 0.4;
+        assert!((a.command(&s) - (0.1 + 0.2)).abs() < 1e-15);
+        // 350 deg from a wanted 10 deg: 20 deg to starboard, not 340 to port.
+        let a = Autopilot::new(10f64.to_radians(), 1.0, 0.0, 0.0).unwrap();
+        assert!((a.error(350f64.to_radians()) - 20f64.to_radians()).abs() < 1e-12);
+        assert!((a.error(10f64.to_radians() + 7.0 * std::f64::consts::TAU)).abs() < 1e-12);
+        assert_eq!(
+            Autopilot::new(0.0, 1.0, 0.0, 0.0)
+                .unwrap()
+                .error(std::f64::consts::PI),
+            std::f64::consts::PI
+        );
+    }
+}

@@ -1,0 +1,440 @@
+//! A ship whose rudder and propeller are states: an MMG vessel with a
+//! steering gear and a propeller shaft ([`Actuator`]s) following their
+//! [`Command`]s, integrated with the body.
+//!
+//! The state is a [`ShipState`], `(x, y, phi, u, v, r, delta, n, z)`:
+//!
+//! ```text
+//! (x, y, phi, u, v, r)'  = the vessel's derivative with the MMG force at (delta, n)
+//! delta' = the steering gear's law for the rudder command   (crate::actuator)
+//! n'     = the shaft's law for the propeller command
+//! z'     = the heading error, for an autopilot with integral action (else 0)
+//! ```
+//!
+//! [`simulate_ship`] integrates it in stretches over which each actuator's
+//! regime is fixed (a lag, at its rate limit, following its command): a
+//! regime's end, where the right-hand side has a kink, is located as an
+//! event on the dense output, and a schedule's points are stretch ends, so
+//! that no step straddles a kink. The stretches are joined into one
+//! trajectory; the user's events are carried across them.
+
+use nalgebra::Vector3;
+
+use crate::actuator::{Actuator, Regime};
+use crate::command::{Command, ShipState, SHIP_STATE_NAMES};
+use crate::error::{Error, Result};
+use crate::forces::{Force, Mmg};
+use crate::integrate::{integrate_rhs, Event, OdeSystem, Options, Rhs, Solution, Status};
+use crate::mul_add::{MulAdd, Separate};
+use crate::state::State;
+use crate::vessel::Vessel;
+
+/// A ship's trajectory: times (s) and [`ShipState`]s.
+pub type ShipTrajectory = Solution<9>;
+
+/// The most stretches (regime changes and schedule points) one run may
+/// take; a run that needs more stops with [`Status::MaxSteps`].
+pub const MAX_STRETCHES: usize = 1_000_000;
+
+/// Stretches in a row that may end where they began before a run stops.
+const MAX_STALLED: usize = 100;
+
+/// An MMG vessel with a steering gear and a propeller shaft.
+#[derive(Debug, Clone)]
+pub struct Ship {
+    /// The vessel without its MMG model: the other forces, the masses.
+    vessel: Vessel,
+    mmg: Mmg,
+    steering: Actuator,
+    shaft: Actuator,
+    rudder: Command,
+    propeller: Command,
+}
+
+impl Ship {
+    /// `vessel` (with one MMG model) whose rudder is moved by `steering`
+    /// and whose propeller by `shaft`. The commands hold the MMG model's
+    /// rudder angle and propeller speed until others are given (a steering
+    /// ramp on the model, [`Mmg::with_steering`], is not read: the gear
+    /// moves the rudder).
+    ///
+    /// # Errors
+    /// No MMG model or more than one; the model's rudder angle or propeller
+    /// speed outside the actuator's range.
+    pub fn new(vessel: &Vessel, steering: Actuator, shaft: Actuator) -> Result<Self> {
+        let mut mmg = None;
+        let mut others = Vec::new();
+        for f in vessel.forces() {
+            match f {
+                Force::Mmg(m) if mmg.is_none() => mmg = Some(*m),
+                Force::Mmg(_) => {
+                    return Err(Error::InvalidArgument {
+                        field: "vessel".into(),
+                        reason: "has more than one MMG model".into(),
+                    })
+                }
+                other => others.push(other.clone()),
+            }
+        }
+        let mmg = mmg.ok_or_else(|| Error::InvalidArgument {
+            field: "vessel".into(),
+            reason: "has no MMG model (forces::Mmg)".into(),
+        })?;
+        let n = crate::forces::Described::parameters(&mmg).n;
+        let ship = Self {
+            vessel: Vessel::new(*vessel.body(), *vessel.added_mass())?
+                .with_added_mass_terms(vessel.added_mass_terms())
+                .with_forces(others),
+            mmg,
+            steering,
+            shaft,
+            rudder: Command::Constant(mmg.delta()),
+            propeller: Command::Constant(n),
+        };
+        ship.with_rudder_command(Command::Constant(mmg.delta()))?
+            .with_propeller_command(Command::Constant(n))
+    }
+
+    /// The same ship with the rudder commanded by `command` (rad).
+    ///
+    /// # Errors
+    /// A command known in advance (constant, schedule) outside the steering
+    /// gear's range; a command evaluated on the state (autopilot, function)
+    /// with a gear that has no time constant (a pure rate limit cannot
+    /// follow a command whose slope it does not know).
+    pub fn with_rudder_command(mut self, command: Command) -> Result<Self> {
+        check_command("rudder", &command, &self.steering)?;
+        self.rudder = command;
+        Ok(self)
+    }
+
+    /// The same ship with the propeller commanded by `command` (1/s).
+    ///
+    /// # Errors
+    /// As [`with_rudder_command`](Self::with_rudder_command) for the shaft,
+    /// and an autopilot (it commands rudders).
+    pub fn with_propeller_command(mut self, command: Command) -> Result<Self> {
+        if matches!(command, Command::Autopilot(_)) {
+            return Err(Error::InvalidArgument {
+                field: "propeller".into(),
+                reason: "an autopilot commands the rudder, not the propeller".into(),
+            });
+        }
+        check_command("propeller", &command, &self.shaft)?;
+        self.propeller = command;
+        Ok(self)
+    }
+
+    /// The vessel without its MMG model.
+    #[must_use]
+    pub fn vessel(&self) -> &Vessel {
+        &self.vessel
+    }
+    /// The MMG model (its own rudder angle and propeller speed are the
+    /// initial ones of [`state`](Self::state)).
+    #[must_use]
+    pub fn mmg(&self) -> &Mmg {
+        &self.mmg
+    }
+    /// The steering gear.
+    #[must_use]
+    pub fn steering(&self) -> &Actuator {
+        &self.steering
+    }
+    /// The propeller shaft.
+    #[must_use]
+    pub fn shaft(&self) -> &Actuator {
+        &self.shaft
+    }
+    /// The rudder command.
+    #[must_use]
+    pub fn rudder_command(&self) -> &Command {
+        &self.rudder
+    }
+    /// The propeller command.
+    #[must_use]
+    pub fn propeller_command(&self) -> &Command {
+        &self.propeller
+    }
+
+    /// The ship's state for the body state `body`, the rudder and the
+    /// propeller as the MMG model has them, and `z = 0`.
+    #[must_use]
+    pub fn state(&self, body: &State) -> ShipState {
+        let n = crate::forces::Described::parameters(&self.mmg).n;
+        let mut s = ShipState::zeros();
+        s.fixed_rows_mut::<6>(0).copy_from(body);
+        s[6] = self.mmg.delta();
+        s[7] = n;
+        s
+    }
+
+    /// The derivative of the state, each actuator in the regime its state
+    /// and command give (see the [module docs](self)).
+    #[must_use]
+    pub fn derivative(&self, t: f64, s: &ShipState) -> ShipState {
+        self.eval::<Separate>(t, s, None)
+    }
+
+    /// The held commands `[delta_c*, n_c*]` at `(t, s)`.
+    #[inline]
+    fn commands(&self, t: f64, s: &ShipState) -> [f64; 2] {
+        [
+            self.steering.limited(self.rudder.value(t, s)),
+            self.shaft.limited(self.propeller.value(t, s)),
+        ]
+    }
+
+    /// The regimes of both actuators at `(t, s)`.
+    fn regimes(&self, t: f64, s: &ShipState) -> [Regime; 2] {
+        let [cd, cn] = self.commands(t, s);
+        [
+            self.steering.regime(s[6], cd, self.rudder.slope(t)),
+            self.shaft.regime(s[7], cn, self.propeller.slope(t)),
+        ]
+    }
+
+    /// The derivative, in `regimes` if given.
+    #[inline(always)]
+    fn eval<A: MulAdd>(&self, t: f64, s: &ShipState, regimes: Option<[Regime; 2]>) -> ShipState {
+        let body = State::from(s.fixed_rows::<6>(0));
+        let extra: Vector3<f64> = self.mmg.force_with_controls(&body, s[6], s[7]);
+        let d = self.vessel.derivative_with::<A>(t, &body, &extra);
+        let [cd, cn] = self.commands(t, s);
+        let [rd, rn] = regimes.unwrap_or_else(|| self.regimes(t, s));
+        let mut out = ShipState::zeros();
+        out.fixed_rows_mut::<6>(0).copy_from(&d);
+        out[6] = self.steering.speed_in(rd, s[6], cd);
+        out[7] = self.shaft.speed_in(rn, s[7], cn);
+        out[8] = self.rudder.integrand(s);
+        out
+    }
+}
+
+/// Checks `command` against `actuator`: a command known in advance within
+/// its range, one evaluated on the state only with a lag.
+fn check_command(field: &str, command: &Command, actuator: &Actuator) -> Result<()> {
+    match command.range() {
+        Some((lo, hi)) => {
+            for v in [lo, hi] {
+                if !(v.is_finite() && actuator.contains(v)) {
+                    return Err(Error::InvalidParameter {
+                        field: field.into(),
+                        value: v,
+                        rule: "must be within the actuator's range [min, max]",
+                    });
+                }
+            }
+        }
+        None if !actuator.follows_controllers() => {
+            return Err(Error::InvalidArgument {
+                field: field.into(),
+                reason: "a command evaluated on the state needs an actuator with \
+                         time_constant > 0 (a pure rate limit cannot follow a command \
+                         whose slope it does not know)"
+                    .into(),
+            })
+        }
+        None => {}
+    }
+    Ok(())
+}
+
+impl OdeSystem<9> for Ship {
+    fn rhs(&self, t: f64, y: &ShipState) -> ShipState {
+        self.derivative(t, y)
+    }
+    fn component_name(&self, i: usize) -> Option<&'static str> {
+        SHIP_STATE_NAMES.get(i).copied()
+    }
+}
+
+/// The ship with its actuators' regimes fixed: what one stretch integrates.
+struct Stretch<'a> {
+    ship: &'a Ship,
+    regimes: [Regime; 2],
+}
+
+impl Rhs<9> for Stretch<'_> {
+    #[inline(always)]
+    fn eval<A: MulAdd>(&self, t: f64, y: &ShipState) -> ShipState {
+        self.ship.eval::<A>(t, y, Some(self.regimes))
+    }
+    fn name(&self, i: usize) -> Option<&'static str> {
+        SHIP_STATE_NAMES.get(i).copied()
+    }
+}
+
+/// Simulates `ship` from `state0` over `t_span` (s, forward) with
+/// `options`, locating the roots of `events` (carried across the
+/// stretches: a terminal count counts over the whole run). The kinks of
+/// the actuators' laws and a schedule's points end stretches (see the
+/// [module docs](self)); `t_eval`, if given, is sampled on the joined dense
+/// output.
+///
+/// # Errors
+/// A span that does not run forward; a `state0` whose `delta` or `n` is
+/// outside its actuator's range; as [`integrate`](crate::integrate()).
+pub fn simulate_ship(
+    ship: &Ship,
+    state0: ShipState,
+    t_span: (f64, f64),
+    options: &Options,
+    events: &[Event<'_, 9>],
+) -> Result<ShipTrajectory> {
+    let (t0, t_end) = t_span;
+    if !(t_end > t0) {
+        return Err(Error::InvalidArgument {
+            field: "t_span".into(),
+            reason: format!("({t0}, {t_end}): a ship is simulated forward, t_end > t0"),
+        });
+    }
+    for (i, actuator) in [(6, &ship.steering), (7, &ship.shaft)] {
+        if !actuator.contains(state0[i]) {
+            return Err(Error::InvalidParameter {
+                field: format!("state0[{i}]"),
+                value: state0[i],
+                rule: "must be within its actuator's range [min, max]",
+            });
+        }
+    }
+    crate::integrate::check_options(options, t_span, &state0)?;
+    let mut stretch_options = options.clone();
+    stretch_options.t_eval = None;
+    stretch_options.dense_output |= options.t_eval.is_some();
+    let mut fired = vec![0usize; events.len()];
+    let (mut t, mut y) = (t0, state0);
+    let mut regimes = ship.regimes(t, &y);
+    let mut out: Option<ShipTrajectory> = None;
+    let mut stalled = 0;
+    for _ in 0..MAX_STRETCHES {
+        snap(ship, t, &mut y, &regimes);
+        let stop = [ship.rudder.next_break(t), ship.propeller.next_break(t)]
+            .into_iter()
+            .flatten()
+            .fold(t_end, f64::min);
+        // The user's events with what is left of their terminal counts,
+        // then the end of each actuator's regime.
+        let mut list: Vec<Event<'_, 9>> = events
+            .iter()
+            .zip(&fired)
+            .map(|(e, &k)| e.borrowed(e.terminal_count().map(|c| c - k)))
+            .collect();
+        let mut switches = [None; 2];
+        let c = ship.commands(t, &y);
+        for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
+            let regime = regimes[a];
+            if let Some((_, direction)) = actuator.switch(regime, y[6 + a], c[a]) {
+                switches[a] = Some(list.len());
+                list.push(
+                    Event::new(move |t, y: &ShipState| {
+                        let c = ship.commands(t, y)[a];
+                        actuator.switch(regime, y[6 + a], c).map_or(1.0, |s| s.0)
+                    })
+                    .direction(direction)
+                    .terminal(1),
+                );
+            }
+        }
+        if let (Some(max), Some(o)) = (options.max_steps, &out) {
+            stretch_options.max_steps = Some(max.saturating_sub(o.counts.steps).max(1));
+        }
+        let mut run = integrate_rhs(
+            &Stretch { ship, regimes },
+            ((t, stop), y),
+            &stretch_options,
+            &list,
+        )?;
+        let (t1, y1) = (*run.t.last().unwrap_or(&t), *run.y.last().unwrap_or(&y));
+        let switched = switches.map(|i| {
+            i.is_some_and(|i| run.status == Status::Event && run.events[i].t.last() == Some(&t1))
+        });
+        let mut user_stop = false;
+        for ((k, e), rec) in fired.iter_mut().zip(events).zip(&run.events) {
+            *k += rec.t.len();
+            user_stop |= e.terminal_count().is_some_and(|c| *k >= c);
+        }
+        run.events.truncate(events.len());
+        let status = run.status;
+        match &mut out {
+            None => out = Some(run),
+            Some(o) => o.append(run),
+        }
+        let out = out.as_mut().expect("set above");
+        stalled = if t1 > t { 0 } else { stalled + 1 };
+        if stalled > MAX_STALLED {
+            out.status = Status::StepTooSmall;
+            out.message = format!(
+                "the actuators' regimes switched {MAX_STALLED} times at t = {t1} without the \
+                 run advancing"
+            );
+            return Ok(sampled(out.clone(), options));
+        }
+        let go_on = if user_stop || !(status == Status::Success || switched.contains(&true)) {
+            false
+        } else if t1 >= t_end {
+            out.status = Status::Success;
+            out.message = crate::integrate::REACHED_END.into();
+            false
+        } else {
+            true
+        };
+        if !go_on {
+            return Ok(sampled(out.clone(), options));
+        }
+        (t, y) = (t1, y1);
+        let fresh = ship.regimes(t, &y);
+        let c = ship.commands(t, &y);
+        let slopes = [ship.rudder.slope(t), ship.propeller.slope(t)];
+        for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
+            regimes[a] = if switched[a] {
+                actuator.after_switch(regimes[a], y[6 + a], c[a], slopes[a])
+            } else if status == Status::Success {
+                // A schedule's point: the command's slope or value changed.
+                near_command(actuator, y[6 + a], c[a], slopes[a]).unwrap_or(fresh[a])
+            } else {
+                regimes[a]
+            };
+        }
+    }
+    let mut out = out.expect("MAX_STRETCHES > 0");
+    out.status = Status::MaxSteps;
+    out.message = format!(
+        "more than {MAX_STRETCHES} stretches (actuator regime changes and schedule points) \
+         needed; stopped at t = {t}"
+    );
+    Ok(sampled(out, options))
+}
+
+/// A rate-limited actuator that follows its command at a schedule's point
+/// keeps following it (at the new slope, if it can): its state and the
+/// command differ there only by rounding.
+fn near_command(actuator: &Actuator, x: f64, c: f64, slope: Option<f64>) -> Option<Regime> {
+    let close = (c - x).abs() <= 1e-12 * (1.0 + c.abs());
+    (close && !actuator.follows_controllers()).then(|| actuator.regime(c, c, slope))
+}
+
+/// An actuator that follows its command is put exactly on it.
+fn snap(ship: &Ship, t: f64, y: &mut ShipState, regimes: &[Regime; 2]) {
+    let c = ship.commands(t, y);
+    for (a, c) in c.into_iter().enumerate() {
+        if matches!(regimes[a], Regime::Following(_)) {
+            y[6 + a] = c;
+        }
+    }
+}
+
+/// The joined run at `options.t_eval`, if given (from its dense output).
+fn sampled(mut run: ShipTrajectory, options: &Options) -> ShipTrajectory {
+    if let Some(times) = &options.t_eval {
+        let keep: Vec<(f64, ShipState)> = times
+            .iter()
+            .filter_map(|&t| Some((t, run.sol(t)?)))
+            .collect();
+        (run.t, run.y) = keep.into_iter().unzip();
+        if !options.dense_output {
+            run.dense = None;
+        }
+    }
+    run
+}

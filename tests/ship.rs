@@ -1,0 +1,456 @@
+//! A ship whose rudder and propeller are states, held to independent
+//! truths: the actuators' laws solved by hand (a ramp at the gear's rate, a
+//! first-order lag, a lag at its speed limit), the same ship with its
+//! controls fixed is the plain MMG vessel, the integrated ramp is the
+//! analytic ramp of `Mmg::with_steering`, and an autopilot with integral
+//! action holds its heading against a steady yaw moment where one without
+//! it cannot.
+
+use hydrobody::actuator::Actuator;
+use hydrobody::command::{Autopilot, Command, Interpolation, Schedule, ShipState};
+use hydrobody::forces::{BodyForce, Described, Force, Mmg};
+use hydrobody::integrate::{Direction, Event, Options, Status};
+use hydrobody::ship::{simulate_ship, Ship, ShipTrajectory};
+use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+use hydrobody::{simulate, State, Vessel};
+use std::sync::Arc;
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+fn ahead(u: f64) -> State {
+    State::from([0.0, 0.0, 0.0, u, 0.0, 0.0])
+}
+
+/// KVLCC2 at model scale with a gear of 35 deg at `rate` (deg/s) and lag
+/// `t_gear` (s), and a shaft with rate 1 /s^2 and lag `t_shaft`.
+fn ship(rate_deg: f64, t_gear: f64, t_shaft: f64) -> Ship {
+    Ship::new(
+        &kvlcc2(1.0).unwrap(),
+        Actuator::steering_gear(35.0 * DEG, rate_deg * DEG, t_gear).unwrap(),
+        Actuator::shaft(40.0, 1.0, t_shaft).unwrap(),
+    )
+    .unwrap()
+}
+
+fn start(ship: &Ship) -> ShipState {
+    ship.state(&ahead(kvlcc2_service_speed(1.0)))
+}
+
+fn run(ship: &Ship, t_end: f64) -> ShipTrajectory {
+    let r = simulate_ship(
+        ship,
+        start(ship),
+        (0.0, t_end),
+        &Options::rk45(1e-10, 1e-10).with_dense_output(),
+        &[],
+    )
+    .unwrap();
+    assert_eq!(r.status, Status::Success, "{}", r.message);
+    r
+}
+
+fn n0() -> f64 {
+    let v = kvlcc2(1.0).unwrap();
+    v.forces()
+        .iter()
+        .find_map(|f| match f {
+            Force::Mmg(m) => Some(m.parameters().n),
+            _ => None,
+        })
+        .unwrap()
+}
+
+#[test]
+fn a_ship_holding_its_controls_moves_as_the_vessel_with_its_mmg_model() {
+    let v = hydrobody::manoeuvre::with_rudder(&kvlcc2(1.0).unwrap(), 10.0 * DEG).unwrap();
+    let s = Ship::new(
+        &v,
+        Actuator::steering_gear(35.0 * DEG, 2.32 * DEG, 0.0).unwrap(),
+        Actuator::shaft(40.0, 1.0, 0.0).unwrap(),
+    )
+    .unwrap();
+    let s0 = s.state(&ahead(kvlcc2_service_speed(1.0)));
+    assert_eq!((s0[6], s0[7]), (10.0 * DEG, n0()));
+    let opts = Options::rk45(1e-10, 1e-10);
+    let a = simulate_ship(&s, s0, (0.0, 100.0), &opts, &[]).unwrap();
+    let b = simulate(
+        &v,
+        ahead(kvlcc2_service_speed(1.0)),
+        (0.0, 100.0),
+        &opts,
+        &[],
+    )
+    .unwrap();
+    let (ya, yb) = (a.last().unwrap(), b.last().unwrap());
+    for i in 0..6 {
+        assert!(
+            (ya[i] - yb[i]).abs() < 1e-9 * (1.0 + yb[i].abs()),
+            "{i}: {ya} vs {yb}"
+        );
+    }
+    // The rudder and the propeller stayed where they were, exactly.
+    assert!(a.y.iter().all(|y| y[6] == 10.0 * DEG && y[7] == n0()));
+    assert!(yb[2] > 1.0, "it turned: {yb}");
+}
+
+#[test]
+fn the_steering_gear_reaches_its_command_in_the_angle_over_its_rate() {
+    let rate = 2.32 * DEG;
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Constant(35.0 * DEG))
+        .unwrap();
+    let r = run(&s, 40.0);
+    let reach = 35.0 / 2.32;
+    // The reach is a step end, located to rounding.
+    assert!(
+        r.t.iter().any(|&t| (t - reach).abs() < 1e-9),
+        "no step ends at {reach}"
+    );
+    for (&t, y) in r.t.iter().zip(&r.y) {
+        let expected = if t < reach { rate * t } else { 35.0 * DEG };
+        assert!(
+            (y[6] - expected).abs() < 1e-9,
+            "t {t}: {} vs {expected}",
+            y[6]
+        );
+    }
+    assert_eq!(r.last().unwrap()[6], 35.0 * DEG);
+}
+
+#[test]
+fn the_integrated_ramp_is_the_analytic_ramp_of_the_mmg_model() {
+    // Mmg::with_steering writes delta(t) as a formula; the ship integrates
+    // delta' = rate. The same turn, to the tolerance.
+    let rate = 2.32 * DEG;
+    let v = kvlcc2(1.0).unwrap();
+    let ramped: Vec<Force> = v
+        .forces()
+        .iter()
+        .map(|f| match f {
+            Force::Mmg(m) => Force::from(
+                m.with_controls(35.0 * DEG, m.parameters().n)
+                    .unwrap()
+                    .with_steering(0.0, 0.0, rate)
+                    .unwrap(),
+            ),
+            other => other.clone(),
+        })
+        .collect();
+    let analytic = Vessel::new(*v.body(), *v.added_mass())
+        .unwrap()
+        .with_added_mass_terms(v.added_mass_terms())
+        .with_forces(ramped);
+    let opts = Options::rk45(1e-11, 1e-11);
+    let u = kvlcc2_service_speed(1.0);
+    let reach = 35.0 / 2.32;
+    let a = simulate(&analytic, ahead(u), (0.0, reach), &opts, &[]).unwrap();
+    let b = simulate(&analytic, *a.last().unwrap(), (reach, 120.0), &opts, &[]).unwrap();
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Constant(35.0 * DEG))
+        .unwrap();
+    let r = simulate_ship(&s, start(&s), (0.0, 120.0), &opts, &[]).unwrap();
+    let (ys, yv) = (r.last().unwrap(), b.last().unwrap());
+    for i in 0..6 {
+        assert!(
+            (ys[i] - yv[i]).abs() < 1e-7 * (1.0 + yv[i].abs()),
+            "{i}: {ys} vs {yv}"
+        );
+    }
+    assert!(yv[2] > 2.0, "it turned: {yv}");
+}
+
+#[test]
+fn a_lag_without_a_rate_limit_is_a_first_order_response() {
+    // delta' = (c - delta) / T: delta = c (1 - exp(-t / T)).
+    let (t_gear, c) = (3.0, 20.0 * DEG);
+    let s = Ship::new(
+        &kvlcc2(1.0).unwrap(),
+        Actuator::steering_gear(35.0 * DEG, f64::INFINITY, t_gear).unwrap(),
+        Actuator::shaft(40.0, f64::INFINITY, 4.0).unwrap(),
+    )
+    .unwrap()
+    .with_rudder_command(Command::Constant(c))
+    .unwrap()
+    .with_propeller_command(Command::Constant(0.8 * n0()))
+    .unwrap();
+    let r = run(&s, 30.0);
+    for (&t, y) in r.t.iter().zip(&r.y) {
+        let delta = c * (1.0 - (-t / t_gear).exp());
+        let n = 0.8 * n0() + 0.2 * n0() * (-t / 4.0).exp();
+        assert!((y[6] - delta).abs() < 1e-8, "t {t}: {} vs {delta}", y[6]);
+        assert!((y[7] - n).abs() < 1e-8 * n, "t {t}: {} vs {n}", y[7]);
+    }
+    // The slower propeller slowed the ship.
+    assert!(r.last().unwrap()[3].hypot(r.last().unwrap()[4]) < 0.97 * kvlcc2_service_speed(1.0));
+}
+
+#[test]
+fn a_lag_at_its_speed_limit_moves_at_the_rate_then_exponentially() {
+    // T = 2 s, rate 2 deg/s, command 20 deg from 0: at the rate until the
+    // error is rate T = 4 deg (delta = 16 deg at t1 = 8 s), then
+    // delta = 20 - 4 exp(-(t - t1) / T) deg.
+    let s = ship(2.0, 2.0, 0.0)
+        .with_rudder_command(Command::Constant(20.0 * DEG))
+        .unwrap();
+    let r = run(&s, 30.0);
+    let t1 = 8.0;
+    assert!(
+        r.t.iter().any(|&t| (t - t1).abs() < 1e-9),
+        "no step ends at {t1}"
+    );
+    for (&t, y) in r.t.iter().zip(&r.y) {
+        let deg = if t <= t1 {
+            2.0 * t
+        } else {
+            20.0 - 4.0 * (-(t - t1) / 2.0).exp()
+        };
+        assert!(
+            (y[6] - deg * DEG).abs() < 1e-9,
+            "t {t}: {} vs {deg} deg",
+            y[6] / DEG
+        );
+    }
+}
+
+#[test]
+fn a_schedule_is_followed_where_the_gear_can_and_chased_where_it_cannot() {
+    // A ramp at 1 deg/s to 10 deg (the gear does 2.32 deg/s: followed
+    // exactly), then a step to -10 deg at 20 s (chased at 2.32 deg/s).
+    let sched = Schedule::new(
+        vec![0.0, 10.0, 20.0],
+        vec![0.0, 10.0 * DEG, -10.0 * DEG],
+        Interpolation::Step,
+    )
+    .unwrap();
+    let ramp = Schedule::new(
+        vec![0.0, 10.0],
+        vec![0.0, 10.0 * DEG],
+        Interpolation::Linear,
+    )
+    .unwrap();
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Schedule(ramp))
+        .unwrap();
+    let r = run(&s, 15.0);
+    for (&t, y) in r.t.iter().zip(&r.y) {
+        let expected = t.min(10.0) * DEG;
+        assert!(
+            (y[6] - expected).abs() < 1e-12,
+            "t {t}: {} vs {expected}",
+            y[6]
+        );
+    }
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Schedule(sched))
+        .unwrap();
+    let r = run(&s, 40.0);
+    let reach_1 = 10.0 / 2.32;
+    let reach_2 = 20.0 + 20.0 / 2.32;
+    for (&t, y) in r.t.iter().zip(&r.y) {
+        let expected = if t < 10.0 {
+            0.0
+        } else if t < 20.0 {
+            (2.32 * (t - 10.0)).min(10.0)
+        } else {
+            (10.0 - 2.32 * (t - 20.0)).max(-10.0)
+        };
+        assert!(
+            (y[6] - expected * DEG).abs() < 1e-9,
+            "t {t}: {} vs {expected} deg",
+            y[6] / DEG
+        );
+    }
+    for kink in [10.0, 10.0 + reach_1, 20.0, reach_2] {
+        assert!(
+            r.t.iter().any(|&t| (t - kink).abs() < 1e-9),
+            "no step ends at {kink}"
+        );
+    }
+}
+
+#[test]
+fn an_autopilot_with_integral_action_holds_its_heading_against_a_yaw_moment() {
+    let v = kvlcc2(1.0).unwrap();
+    // A steady yaw moment of the order of what 3 deg of rudder gives.
+    let disturbed = v.clone().with_force(BodyForce::new(0.0, 0.0, 8.0).unwrap());
+    let gear = Actuator::steering_gear(35.0 * DEG, 2.32 * DEG, 1.0).unwrap();
+    let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
+    let heading = 10.0 * DEG;
+    let steady_error = |ki: f64| {
+        let s = Ship::new(&disturbed, gear, shaft)
+            .unwrap()
+            .with_rudder_command(Command::Autopilot(
+                Autopilot::new(heading, 3.0, 20.0, ki).unwrap(),
+            ))
+            .unwrap();
+        let r = run(&s, 600.0);
+        let y = *r.last().unwrap();
+        (y[2] - heading, y[5], y[6])
+    };
+    let (e_p, r_p, delta_p) = steady_error(0.0);
+    let (e_i, r_i, delta_i) = steady_error(0.05);
+    // Without integral action the rudder needs an error to hold against the
+    // moment: delta = kp (heading - phi), to the settling.
+    assert!(e_p.abs() > 0.05 * DEG, "error {} deg", e_p / DEG);
+    assert!(
+        (delta_p - 3.0 * -e_p).abs() < 1e-3 * DEG,
+        "{delta_p} vs {}",
+        -3.0 * e_p
+    );
+    // With it, the heading is held and the rudder alone carries the moment.
+    assert!(e_i.abs() < 1e-3 * DEG, "error {} deg", e_i / DEG);
+    assert!((delta_i - delta_p).abs() < 0.1 * delta_p.abs());
+    assert!(r_p.abs() < 1e-6 && r_i.abs() < 1e-6);
+}
+
+#[test]
+fn a_function_command_is_the_constant_it_returns() {
+    let lag = |c: Command| {
+        let s = ship(2.32, 1.5, 0.0).with_rudder_command(c).unwrap();
+        run(&s, 20.0).last().copied().unwrap()
+    };
+    let f = lag(Command::Function(Arc::new(|_t, _s| 15.0 * DEG)));
+    let c = lag(Command::Constant(15.0 * DEG));
+    assert!((f - c).abs().max() < 1e-12, "{f} vs {c}");
+    assert!(f[6] > 10.0 * DEG);
+}
+
+#[test]
+fn the_users_events_count_across_stretches() {
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Constant(35.0 * DEG))
+        .unwrap();
+    let opts = Options::rk45(1e-10, 1e-10);
+    // The rudder passes 20 deg at 20 / 2.32 s, before the reach (a stretch
+    // end); the heading passes 30 and 60 deg after it. Stop at the second.
+    let events = [
+        Event::new(|_t, y: &ShipState| y[6] - 20.0 * DEG).direction(Direction::Rising),
+        Event::new(|_t, y: &ShipState| (y[2] - 30.0 * DEG) * (y[2] - 60.0 * DEG)).terminal(2),
+    ];
+    let r = simulate_ship(&s, start(&s), (0.0, 500.0), &opts, &events).unwrap();
+    assert_eq!(r.status, Status::Event, "{}", r.message);
+    assert!((r.events[0].t[0] - 20.0 / 2.32).abs() < 1e-8);
+    assert_eq!(r.events[1].t.len(), 2);
+    assert!((r.last().unwrap()[2] - 60.0 * DEG).abs() < 1e-9);
+    assert!(r.events[1].t[0] > 35.0 / 2.32);
+}
+
+#[test]
+fn t_eval_samples_the_joined_run() {
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Constant(35.0 * DEG))
+        .unwrap();
+    let times: Vec<f64> = (0..=40).map(|i| i as f64).collect();
+    let opts = Options::rk45(1e-10, 1e-10).with_t_eval(times.clone());
+    let r = simulate_ship(&s, start(&s), (0.0, 40.0), &opts, &[]).unwrap();
+    assert_eq!(r.t, times);
+    assert!(r.dense.is_none());
+    for (&t, y) in r.t.iter().zip(&r.y) {
+        assert!((y[6] - (2.32 * t).min(35.0) * DEG).abs() < 1e-9, "t {t}");
+    }
+}
+
+#[test]
+fn the_plain_rhs_of_a_lagged_ship_integrates_to_the_same_run() {
+    // Through `integrate` (OdeSystem::rhs, regimes re-read at each call):
+    // with an unlimited lag there is no kink, so the same run to tolerance.
+    let s = Ship::new(
+        &kvlcc2(1.0).unwrap(),
+        Actuator::steering_gear(35.0 * DEG, f64::INFINITY, 2.0).unwrap(),
+        Actuator::shaft(40.0, f64::INFINITY, 2.0).unwrap(),
+    )
+    .unwrap()
+    .with_rudder_command(Command::Constant(-20.0 * DEG))
+    .unwrap();
+    let opts = Options::rk45(1e-10, 1e-10);
+    let a = hydrobody::integrate(&s, (0.0, 60.0), start(&s), &opts, &[]).unwrap();
+    let b = simulate_ship(&s, start(&s), (0.0, 60.0), &opts, &[]).unwrap();
+    let (ya, yb) = (a.last().unwrap(), b.last().unwrap());
+    assert!((ya - yb).abs().max() < 1e-7, "{ya} vs {yb}");
+    assert!(yb[2] < -0.3, "it turned to port: {yb}");
+}
+
+#[test]
+fn bad_ships_and_runs_are_refused_by_name() {
+    let v = kvlcc2(1.0).unwrap();
+    let gear0 = Actuator::steering_gear(35.0 * DEG, 2.32 * DEG, 0.0).unwrap();
+    let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
+    let field = |e: hydrobody::Error| e.field().map(str::to_owned).unwrap();
+    let s = Ship::new(&v, gear0, shaft).unwrap();
+    let pilot = Command::Autopilot(Autopilot::new(0.0, 1.0, 1.0, 0.0).unwrap());
+    assert_eq!(
+        field(s.clone().with_rudder_command(pilot.clone()).unwrap_err()),
+        "rudder"
+    );
+    assert_eq!(
+        field(
+            s.clone()
+                .with_rudder_command(Command::Function(Arc::new(|_, _| 0.0)))
+                .unwrap_err()
+        ),
+        "rudder"
+    );
+    assert_eq!(
+        field(
+            s.clone()
+                .with_rudder_command(Command::Constant(40.0 * DEG))
+                .unwrap_err()
+        ),
+        "rudder"
+    );
+    assert_eq!(
+        field(s.clone().with_propeller_command(pilot).unwrap_err()),
+        "propeller"
+    );
+    assert_eq!(
+        field(
+            s.clone()
+                .with_propeller_command(Command::Constant(50.0))
+                .unwrap_err()
+        ),
+        "propeller"
+    );
+    let mut bad = start(&s);
+    bad[6] = 1.0;
+    let opts = Options::rk45(1e-8, 1e-8);
+    assert_eq!(
+        field(simulate_ship(&s, bad, (0.0, 1.0), &opts, &[]).unwrap_err()),
+        "state0[6]"
+    );
+    assert_eq!(
+        field(simulate_ship(&s, start(&s), (1.0, 0.0), &opts, &[]).unwrap_err()),
+        "t_span"
+    );
+    let mut nan = start(&s);
+    nan[3] = f64::NAN;
+    assert_eq!(
+        field(simulate_ship(&s, nan, (0.0, 1.0), &opts, &[]).unwrap_err()),
+        "state0[3]"
+    );
+    let plain = hydrobody::reference::v1();
+    assert_eq!(
+        field(Ship::new(&plain, gear0, shaft).unwrap_err()),
+        "vessel"
+    );
+    let mmg: Mmg = match &v.forces()[0] {
+        Force::Mmg(m) => *m,
+        _ => unreachable!(),
+    };
+    let twice = v.clone().with_force(mmg);
+    assert_eq!(
+        field(Ship::new(&twice, gear0, shaft).unwrap_err()),
+        "vessel"
+    );
+}
+
+#[test]
+fn a_propeller_stopped_by_its_command_ends_the_run_with_a_clear_status() {
+    // n -> 0 is outside the MMG model: the run says so, never NaN.
+    let s = ship(2.32, 0.0, 0.0)
+        .with_propeller_command(Command::Constant(0.0))
+        .unwrap();
+    let r = simulate_ship(&s, start(&s), (0.0, 100.0), &Options::rk45(1e-8, 1e-8), &[]).unwrap();
+    assert!(!r.success(), "{}", r.message);
+    assert!(r.message.contains("MMG model is valid"), "{}", r.message);
+    assert!(r.y.iter().all(|y| y.iter().all(|x| x.is_finite())));
+}

@@ -8,7 +8,9 @@ import numpy.typing as npt
 
 __all__ = [
     "KVLCC2_FULL_SCALE",
+    "Actuator",
     "AddedMass",
+    "Autopilot",
     "BatchResult",
     "BodyForce",
     "InertialForce",
@@ -18,6 +20,9 @@ __all__ = [
     "RigidBody",
     "Rudder",
     "Scenario",
+    "Schedule",
+    "Ship",
+    "ShipTrajectory",
     "Spring",
     "Trajectory",
     "Vessel",
@@ -36,6 +41,7 @@ __all__ = [
     "rotation",
     "simulate",
     "simulate_batch",
+    "simulate_ship",
     "spiral",
     "turning_circle",
     "turning_circle_sweep",
@@ -48,6 +54,7 @@ _Array = npt.NDArray[np.float64]
 _ArrayLike = npt.ArrayLike
 _ForceFn = Callable[[float, _Array], Sequence[float] | _Array]
 _EventFn = Callable[[float, _Array], float]
+_CommandFn = Callable[[float, _Array], float]
 
 @final
 class RigidBody:
@@ -461,3 +468,144 @@ def simulate_batch(
     first_step: float | None = None,
     max_steps: int | None = None,
 ) -> BatchResult: ...
+
+@final
+class Actuator:
+    def __new__(
+        cls, min: float, max: float, rate: float, time_constant: float = 0.0
+    ) -> Actuator: ...
+    @staticmethod
+    def steering_gear(
+        max_angle_deg: float = 35.0, rate_deg: float = 2.32, time_constant: float = 0.0
+    ) -> Actuator: ...
+    @staticmethod
+    def shaft(max_speed: float, rate: float, time_constant: float = 0.0) -> Actuator: ...
+    @property
+    def min(self) -> float: ...
+    @property
+    def max(self) -> float: ...
+    @property
+    def rate(self) -> float: ...
+    @property
+    def time_constant(self) -> float: ...
+
+@final
+class Schedule:
+    def __new__(
+        cls,
+        times: _ArrayLike,
+        values: _ArrayLike | None = None,
+        *,
+        values_deg: _ArrayLike | None = None,
+        interpolation: str = "linear",
+    ) -> Schedule: ...
+    @property
+    def times(self) -> _Array: ...
+    @property
+    def values(self) -> _Array: ...
+    @property
+    def interpolation(self) -> str: ...
+    def value(self, t: float) -> float: ...
+    def __len__(self) -> int: ...
+
+@final
+class Autopilot:
+    def __new__(
+        cls,
+        *,
+        heading: float | None = None,
+        heading_deg: float | None = None,
+        kp: float,
+        kd: float = 0.0,
+        ki: float = 0.0,
+    ) -> Autopilot: ...
+    @property
+    def heading(self) -> float: ...
+    @property
+    def kp(self) -> float: ...
+    @property
+    def kd(self) -> float: ...
+    @property
+    def ki(self) -> float: ...
+
+@final
+class Ship:
+    def __new__(
+        cls,
+        vessel: Vessel,
+        steering: Actuator,
+        shaft: Actuator,
+        *,
+        rudder: float | Schedule | Autopilot | _CommandFn | None = None,
+        propeller: float | Schedule | _CommandFn | None = None,
+    ) -> Ship: ...
+    def state(self, body: _ArrayLike) -> _Array: ...
+    def derivative(self, t: float, state: _ArrayLike) -> _Array: ...
+    @property
+    def vessel(self) -> Vessel: ...
+    @property
+    def steering(self) -> Actuator: ...
+    @property
+    def shaft(self) -> Actuator: ...
+
+@final
+class ShipTrajectory:
+    @property
+    def t(self) -> _Array: ...
+    @property
+    def state(self) -> _Array: ...
+    @property
+    def x(self) -> _Array: ...
+    @property
+    def y(self) -> _Array: ...
+    @property
+    def heading(self) -> _Array: ...
+    @property
+    def u(self) -> _Array: ...
+    @property
+    def v(self) -> _Array: ...
+    @property
+    def r(self) -> _Array: ...
+    @property
+    def delta(self) -> _Array: ...
+    @property
+    def n(self) -> _Array: ...
+    @property
+    def z(self) -> _Array: ...
+    @property
+    def status(self) -> str: ...
+    @property
+    def success(self) -> bool: ...
+    @property
+    def message(self) -> str: ...
+    @property
+    def nfev(self) -> int: ...
+    @property
+    def nsteps(self) -> int: ...
+    @property
+    def naccepted(self) -> int: ...
+    @property
+    def nrejected(self) -> int: ...
+    @property
+    def t_events(self) -> list[_Array]: ...
+    @property
+    def state_events(self) -> list[_Array]: ...
+    def sol(self, t: float | _ArrayLike) -> _Array: ...
+    def __len__(self) -> int: ...
+
+def simulate_ship(
+    ship: Ship,
+    state0: _ArrayLike,
+    t_span: _ArrayLike,
+    *,
+    method: str = "rk45",
+    t_eval: _ArrayLike | None = None,
+    dt: float | None = None,
+    rtol: float = 1e-6,
+    atol: float | _ArrayLike | None = None,
+    max_step: float | None = None,
+    first_step: float | None = None,
+    max_steps: int | None = None,
+    events: _EventFn | Sequence[_EventFn] | None = None,
+    dense_output: bool = False,
+) -> ShipTrajectory: ...

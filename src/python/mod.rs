@@ -8,6 +8,7 @@ mod errors;
 mod forces;
 mod manoeuvre;
 mod scenario;
+mod ship;
 mod simulate;
 mod vessel;
 
@@ -31,6 +32,10 @@ mod _hydrobody {
     };
     #[pymodule_export]
     use super::scenario::PyScenario;
+    #[pymodule_export]
+    use super::ship::{
+        simulate_ship, PyActuator, PyAutopilot, PySchedule, PyShip, PyShipTrajectory,
+    };
     #[pymodule_export]
     use super::simulate::{_trajectory_from_parts, simulate, PyTrajectory};
     #[pymodule_export]

@@ -14,11 +14,12 @@ use crate::integrate::{Atol, Direction, Event, EventRecord, Method, Options, Sol
 use crate::simulate::{energy_along, work_of_forces};
 use crate::state::State;
 use crate::Vessel;
+use nalgebra::SVector;
 
 /// A Python event callable `g(t, state) -> float`, with the solve_ivp
 /// attributes `terminal` (bool, or the number of occurrences after which to
 /// stop) and `direction` (> 0 rising, < 0 falling, 0 both).
-struct PyEvent {
+pub struct PyEvent {
     func: Py<PyAny>,
     terminal: usize,
     direction: Direction,
@@ -73,7 +74,7 @@ impl PyEvent {
         })
     }
 
-    fn value(&self, t: f64, y: &State) -> f64 {
+    fn value<const N: usize>(&self, t: f64, y: &SVector<f64, N>) -> f64 {
         if self.error.borrow().is_some() {
             return f64::NAN;
         }
@@ -97,6 +98,94 @@ impl PyEvent {
             })
         })
     }
+}
+
+/// The Python event callables of `events` (None, one callable, or a
+/// sequence of them).
+pub fn events_from(events: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<PyEvent>> {
+    match events {
+        None => Ok(Vec::new()),
+        Some(e) if e.is_callable() => Ok(vec![PyEvent::new(e, 0)?]),
+        Some(e) => e
+            .try_iter()
+            .map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "events: expected a callable or a sequence of callables, got {}",
+                    e.get_type()
+                        .name()
+                        .map_or_else(|_| "?".into(), |n| n.to_string())
+                ))
+            })?
+            .enumerate()
+            .map(|(i, ev)| PyEvent::new(&ev?, i))
+            .collect(),
+    }
+}
+
+/// The kernel's events calling `py_events`.
+pub fn kernel_events<const N: usize>(py_events: &[PyEvent]) -> Vec<Event<'_, N>> {
+    py_events
+        .iter()
+        .map(|e| {
+            Event::new(move |t, y: &SVector<f64, N>| e.value(t, y))
+                .direction(e.direction)
+                .terminal(e.terminal)
+        })
+        .collect()
+}
+
+/// After a run: the first exception an event raised, if any; else each of
+/// the run's `warnings` as a Python warning.
+pub fn raise_or_warn(py: Python<'_>, py_events: &[PyEvent], warnings: &[String]) -> PyResult<()> {
+    for e in py_events {
+        if let Some(err) = e.error.borrow_mut().take() {
+            return Err(err);
+        }
+    }
+    for w in warnings {
+        PyErr::warn(
+            py,
+            &py.get_type::<PyUserWarning>(),
+            &std::ffi::CString::new(w.as_str())?,
+            1,
+        )?;
+    }
+    Ok(())
+}
+
+/// A run's dense output at `t` (a number: shape (N,); an array: (n, N)).
+pub fn dense_at<'py, const N: usize>(
+    py: Python<'py>,
+    sol: &Solution<N>,
+    t: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let dense = sol
+        .dense
+        .as_ref()
+        .ok_or_else(|| invalid("sol", "the run was made without dense_output=True"))?;
+    let at = |t: f64| {
+        dense.eval(t).ok_or_else(|| {
+            let (a, b) = dense.span().unwrap_or((f64::NAN, f64::NAN));
+            invalid("sol", format!("t = {t} is outside the run [{a}, {b}]"))
+        })
+    };
+    if let Ok(t) = t.extract::<f64>() {
+        return Ok(vec_to_py(py, at(t)?.as_slice()).into_any());
+    }
+    let times = floats(t, "t")?;
+    let rows = times.iter().map(|&t| at(t)).collect::<PyResult<Vec<_>>>()?;
+    Ok(rows_to_py(py, &rows).into_any())
+}
+
+/// Per event of `sol`: the times of its roots, and the states there.
+pub fn event_lists<'py, const N: usize>(
+    py: Python<'py>,
+    sol: &Solution<N>,
+) -> PyResult<(Bound<'py, PyList>, Bound<'py, PyList>)> {
+    Ok((
+        PyList::new(py, sol.events.iter().map(|e| vec_to_py(py, &e.t)))?,
+        PyList::new(py, sol.events.iter().map(|e| rows_to_py(py, &e.y)))?,
+    ))
 }
 
 fn method_from(name: &str) -> PyResult<Method> {
@@ -235,31 +324,8 @@ pub fn simulate(
         max_steps,
         dense_output,
     )?;
-    let py_events: Vec<PyEvent> = match events {
-        None => Vec::new(),
-        Some(e) if e.is_callable() => vec![PyEvent::new(e, 0)?],
-        Some(e) => e
-            .try_iter()
-            .map_err(|_| {
-                PyTypeError::new_err(format!(
-                    "events: expected a callable or a sequence of callables, got {}",
-                    e.get_type()
-                        .name()
-                        .map_or_else(|_| "?".into(), |n| n.to_string())
-                ))
-            })?
-            .enumerate()
-            .map(|(i, ev)| PyEvent::new(&ev?, i))
-            .collect::<PyResult<_>>()?,
-    };
-    let events: Vec<Event<'_, 6>> = py_events
-        .iter()
-        .map(|e| {
-            Event::new(move |t, y: &State| e.value(t, y))
-                .direction(e.direction)
-                .terminal(e.terminal)
-        })
-        .collect();
+    let py_events = events_from(events)?;
+    let events = kernel_events::<6>(&py_events);
     let v = vessel.get();
     v.clear_errors();
     let sol = if v.has_callables() || !events.is_empty() {
@@ -271,19 +337,7 @@ pub fn simulate(
     if let Some(e) = v.take_error() {
         return Err(e);
     }
-    for e in &py_events {
-        if let Some(err) = e.error.borrow_mut().take() {
-            return Err(err);
-        }
-    }
-    for w in &sol.warnings {
-        PyErr::warn(
-            py,
-            &py.get_type::<PyUserWarning>(),
-            &std::ffi::CString::new(w.as_str())?,
-            1,
-        )?;
-    }
+    raise_or_warn(py, &py_events, &sol.warnings)?;
     PyTrajectory::new(py, sol, vessel.unbind())
 }
 
@@ -339,9 +393,9 @@ impl PyTrajectory {
 
 /// The state's columns as read-only views, named as the state's components.
 macro_rules! state_columns {
-    ($($name:ident = $i:literal: $doc:literal),* $(,)?) => {
+    ($ty:ty; $($name:ident = $i:literal: $doc:literal),* $(,)?) => {
         #[pymethods]
-        impl PyTrajectory {$(
+        impl $ty {$(
             #[doc = $doc]
             #[getter]
             fn $name<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
@@ -353,9 +407,17 @@ macro_rules! state_columns {
 
 /// The work counters, under scipy's names.
 macro_rules! counters {
-    ($($name:ident = $field:ident: $doc:literal),* $(,)?) => {
+    ($ty:ty) => {
+        counters! { $ty;
+            nfev = rhs_evaluations: "Right-hand-side evaluations.",
+            nsteps = steps: "Steps attempted.",
+            naccepted = accepted: "Steps accepted.",
+            nrejected = rejected: "Steps rejected.",
+        }
+    };
+    ($ty:ty; $($name:ident = $field:ident: $doc:literal),* $(,)?) => {
         #[pymethods]
-        impl PyTrajectory {$(
+        impl $ty {$(
             #[doc = $doc]
             #[getter]
             fn $name(&self) -> usize {
@@ -364,13 +426,9 @@ macro_rules! counters {
         )*}
     };
 }
-counters! {
-    nfev = rhs_evaluations: "Right-hand-side evaluations.",
-    nsteps = steps: "Steps attempted.",
-    naccepted = accepted: "Steps accepted.",
-    nrejected = rejected: "Steps rejected.",
-}
-state_columns! {
+pub(crate) use {counters, state_columns};
+counters!(PyTrajectory);
+state_columns! { PyTrajectory;
     x = 0: "x (m): inertial position of A, view of state[:, 0].",
     y = 1: "y (m), view of state[:, 1].",
     heading = 2: "Heading phi (rad, counter-clockwise, not wrapped), view of state[:, 2].",
@@ -414,12 +472,12 @@ impl PyTrajectory {
     /// Per event: the times of its roots, shape (k,).
     #[getter]
     fn t_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        PyList::new(py, self.sol.events.iter().map(|e| vec_to_py(py, &e.t)))
+        Ok(event_lists(py, &self.sol)?.0)
     }
     /// Per event: the states at its roots, shape (k, 6).
     #[getter]
     fn state_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        PyList::new(py, self.sol.events.iter().map(|e| rows_to_py(py, &e.y)))
+        Ok(event_lists(py, &self.sol)?.1)
     }
     /// The vessel simulated.
     #[getter]
@@ -430,23 +488,7 @@ impl PyTrajectory {
     /// The dense output: the state at time ``t`` (shape (6,)) or at each of an
     /// array of times (shape (n, 6)). Needs ``dense_output=True``.
     fn sol<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        let dense = self
-            .sol
-            .dense
-            .as_ref()
-            .ok_or_else(|| invalid("sol", "the run was made without dense_output=True"))?;
-        let at = |t: f64| {
-            dense.eval(t).ok_or_else(|| {
-                let (a, b) = dense.span().unwrap_or((f64::NAN, f64::NAN));
-                invalid("sol", format!("t = {t} is outside the run [{a}, {b}]"))
-            })
-        };
-        if let Ok(t) = t.extract::<f64>() {
-            return Ok(vec_to_py(py, at(t)?.as_slice()).into_any());
-        }
-        let times = floats(t, "t")?;
-        let rows = times.iter().map(|&t| at(t)).collect::<PyResult<Vec<_>>>()?;
-        Ok(rows_to_py(py, &rows).into_any())
+        dense_at(py, &self.sol, t)
     }
 
     /// The total energy E = 1/2 nu^T M nu + V(q) (J) at each output time, shape (n,).

@@ -1,0 +1,626 @@
+//! `Actuator`, `Schedule`, `Autopilot`, `Ship`, `simulate_ship` and the
+//! `ShipTrajectory` it returns: conversions around `crate::ship`.
+
+use std::sync::{Arc, Mutex};
+
+use numpy::{PyArray1, PyArray2};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyList, PySlice};
+
+use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
+use super::errors::invalid;
+use super::simulate::{
+    counters, dense_at, event_lists, events_from, kernel_events, options_from, raise_or_warn,
+    state_columns,
+};
+use super::vessel::PyVessel;
+use crate::actuator::Actuator;
+use crate::command::{Autopilot, Command, Interpolation, Schedule, ShipState};
+use crate::error::radians;
+use crate::integrate::Solution;
+use crate::ship::{simulate_ship as kernel_simulate_ship, Ship};
+use crate::state::State;
+
+/// An actuator: a range ``[min, max]``, a speed limit ``rate`` (per second;
+/// ``inf`` for a plain lag) and a time constant ``time_constant`` (s; 0 for
+/// a pure rate limit). With ``T > 0`` it moves as ``xdot = clamp((c - x) /
+/// T, -rate, rate)``; with ``T = 0`` at ``rate`` toward the command ``c``
+/// (held within the range) until it gets there, then with it.
+///
+/// ``Actuator.steering_gear(35, 2.32)`` is the trials' steering gear (angles
+/// in degrees there; the actuator itself works in rad);
+/// ``Actuator.shaft(max_speed, rate, time_constant)`` a propeller shaft (1/s).
+#[pyclass(frozen, eq, module = "hydrobody._hydrobody", name = "Actuator")]
+#[derive(Clone, PartialEq)]
+pub struct PyActuator {
+    inner: Actuator,
+}
+
+#[pymethods]
+impl PyActuator {
+    #[new]
+    #[pyo3(signature = (min, max, rate, time_constant = 0.0))]
+    fn new(min: f64, max: f64, rate: f64, time_constant: f64) -> PyResult<Self> {
+        Ok(Self {
+            inner: Actuator::new(min, max, rate, time_constant)?,
+        })
+    }
+
+    /// A steering gear: rudder angles within ``+-max_angle_deg`` (degrees,
+    /// at most 90), moved at most at ``rate_deg`` (deg/s), with the time
+    /// constant ``time_constant`` (s).
+    #[staticmethod]
+    #[pyo3(signature = (max_angle_deg = 35.0, rate_deg = 2.32, time_constant = 0.0))]
+    fn steering_gear(max_angle_deg: f64, rate_deg: f64, time_constant: f64) -> PyResult<Self> {
+        Ok(Self {
+            inner: Actuator::steering_gear(
+                max_angle_deg.to_radians(),
+                rate_deg.to_radians(),
+                time_constant,
+            )
+            .map_err(|e| degrees(e, &[("max_angle", "max_angle_deg"), ("rate", "rate_deg")]))?,
+        })
+    }
+
+    /// A propeller shaft: speeds within ``[0, max_speed]`` (1/s), changed at
+    /// most at ``rate`` (1/s^2), with the time constant ``time_constant`` (s).
+    #[staticmethod]
+    #[pyo3(signature = (max_speed, rate, time_constant = 0.0))]
+    fn shaft(max_speed: f64, rate: f64, time_constant: f64) -> PyResult<Self> {
+        Ok(Self {
+            inner: Actuator::shaft(max_speed, rate, time_constant)?,
+        })
+    }
+
+    /// Lower end of the range.
+    #[getter]
+    fn min(&self) -> f64 {
+        self.inner.min()
+    }
+    /// Upper end of the range.
+    #[getter]
+    fn max(&self) -> f64 {
+        self.inner.max()
+    }
+    /// Speed limit (per second).
+    #[getter]
+    fn rate(&self) -> f64 {
+        self.inner.rate()
+    }
+    /// Time constant (s).
+    #[getter]
+    fn time_constant(&self) -> f64 {
+        self.inner.time_constant()
+    }
+
+    fn __repr__(&self) -> String {
+        let a = &self.inner;
+        format!(
+            "Actuator(min={}, max={}, rate={}, time_constant={})",
+            a.min(),
+            a.max(),
+            a.rate(),
+            a.time_constant()
+        )
+    }
+}
+
+/// A kernel error on a field the user gave in degrees, renamed to the
+/// keyword the user spelled (the value stays the kernel's, in rad).
+fn degrees(e: crate::Error, names: &[(&str, &str)]) -> PyErr {
+    match e {
+        crate::Error::InvalidParameter { field, value, rule } => {
+            let field = names
+                .iter()
+                .find(|(k, _)| *k == field)
+                .map_or(field.clone(), |(_, user)| (*user).to_string());
+            crate::Error::InvalidParameter {
+                field,
+                value: value.to_degrees(),
+                rule,
+            }
+            .into()
+        }
+        other => other.into(),
+    }
+}
+
+/// A command given as a time series: ``times`` (s, strictly increasing) and
+/// ``values`` (in the actuator's unit: rad for a rudder, 1/s for a shaft)
+/// or ``values_deg`` (degrees, for a rudder); ``interpolation="linear"``
+/// (ramps between the points) or ``"step"`` (each value held to the next
+/// point). Before the first point it is the first value, after the last the
+/// last.
+#[pyclass(frozen, module = "hydrobody._hydrobody", name = "Schedule")]
+#[derive(Clone)]
+pub struct PySchedule {
+    inner: Schedule,
+}
+
+#[pymethods]
+impl PySchedule {
+    #[new]
+    #[pyo3(signature = (times, values = None, *, values_deg = None, interpolation = "linear"))]
+    fn new(
+        times: &Bound<'_, PyAny>,
+        values: Option<&Bound<'_, PyAny>>,
+        values_deg: Option<&Bound<'_, PyAny>>,
+        interpolation: &str,
+    ) -> PyResult<Self> {
+        let interpolation = match interpolation {
+            "linear" => Interpolation::Linear,
+            "step" => Interpolation::Step,
+            other => {
+                return Err(invalid(
+                    "interpolation",
+                    format!("{other:?}: expected \"linear\" or \"step\""),
+                ))
+            }
+        };
+        let values = match (values, values_deg) {
+            (Some(v), None) => floats(v, "values")?,
+            (None, Some(v)) => floats(v, "values_deg")?
+                .into_iter()
+                .map(f64::to_radians)
+                .collect(),
+            _ => {
+                return Err(invalid(
+                    "values",
+                    "give exactly one of values (the actuator's unit) and values_deg (degrees)",
+                ))
+            }
+        };
+        Ok(Self {
+            inner: Schedule::new(floats(times, "times")?, values, interpolation)?,
+        })
+    }
+
+    /// The times (s).
+    #[getter]
+    fn times<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_to_py(py, self.inner.times())
+    }
+    /// The values (the actuator's unit).
+    #[getter]
+    fn values<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        vec_to_py(py, self.inner.values())
+    }
+    /// ``"linear"`` or ``"step"``.
+    #[getter]
+    fn interpolation(&self) -> &'static str {
+        match self.inner.interpolation() {
+            Interpolation::Linear => "linear",
+            Interpolation::Step => "step",
+        }
+    }
+    /// The value at time ``t`` (s).
+    fn value(&self, t: f64) -> f64 {
+        self.inner.value(t)
+    }
+    fn __len__(&self) -> usize {
+        self.inner.times().len()
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "Schedule(<{} points>, interpolation={:?})",
+            self.inner.times().len(),
+            self.interpolation()
+        )
+    }
+}
+
+/// A heading autopilot for a ship's rudder (PID with yaw-rate feedback), in
+/// the MMG axes (a rudder to starboard, positive, turns the ship to
+/// starboard): ``e = wrap(heading - phi)``, ``zdot = e``, ``delta_c = kp e
+/// - kd r + ki z``, held within the steering gear's range. ``heading`` in rad
+/// or ``heading_deg`` in degrees; ``kp`` (rad/rad), ``kd`` (s), ``ki`` (1/s),
+/// each >= 0. The steering gear needs a time constant > 0.
+#[pyclass(frozen, eq, module = "hydrobody._hydrobody", name = "Autopilot")]
+#[derive(Clone, PartialEq)]
+pub struct PyAutopilot {
+    inner: Autopilot,
+}
+
+#[pymethods]
+impl PyAutopilot {
+    #[new]
+    #[pyo3(signature = (*, heading = None, heading_deg = None, kp, kd = 0.0, ki = 0.0))]
+    fn new(
+        heading: Option<f64>,
+        heading_deg: Option<f64>,
+        kp: f64,
+        kd: f64,
+        ki: f64,
+    ) -> PyResult<Self> {
+        let heading = radians("heading", heading, heading_deg)?
+            .ok_or_else(|| invalid("heading", "give heading (rad) or heading_deg"))?;
+        Ok(Self {
+            inner: Autopilot::new(heading, kp, kd, ki)?,
+        })
+    }
+    /// The heading held (rad).
+    #[getter]
+    fn heading(&self) -> f64 {
+        self.inner.heading
+    }
+    /// Proportional gain.
+    #[getter]
+    fn kp(&self) -> f64 {
+        self.inner.kp
+    }
+    /// Yaw-rate gain (s).
+    #[getter]
+    fn kd(&self) -> f64 {
+        self.inner.kd
+    }
+    /// Integral gain (1/s).
+    #[getter]
+    fn ki(&self) -> f64 {
+        self.inner.ki
+    }
+    fn __repr__(&self) -> String {
+        let a = &self.inner;
+        format!(
+            "Autopilot(heading={}, kp={}, kd={}, ki={})",
+            a.heading, a.kp, a.kd, a.ki
+        )
+    }
+}
+
+/// A Python command callable `c(t, state) -> float`; the first exception it
+/// raises is kept and the run stopped (the command turns NaN).
+struct PyCommand {
+    func: Py<PyAny>,
+    error: Mutex<Option<PyErr>>,
+}
+
+impl PyCommand {
+    fn call(&self, t: f64, s: &ShipState) -> f64 {
+        if self.lock().is_some() {
+            return f64::NAN;
+        }
+        // (No lock is held while Python runs: a callable may do anything.)
+        let r = Python::attach(|py| {
+            self.func
+                .bind(py)
+                .call1((t, PyArray1::from_slice(py, s.as_slice())))
+                .and_then(|v| {
+                    v.extract::<f64>().map_err(|_| {
+                        PyTypeError::new_err(format!(
+                            "a command must return a number, got {}",
+                            v.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+                        ))
+                    })
+                })
+        });
+        r.unwrap_or_else(|e| {
+            self.lock().get_or_insert(e);
+            f64::NAN
+        })
+    }
+
+    fn lock(&self) -> std::sync::MutexGuard<'_, Option<PyErr>> {
+        self.error
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    fn take_error(&self) -> Option<PyErr> {
+        self.lock().take()
+    }
+}
+
+/// An MMG vessel whose rudder and propeller are states (see the kernel's
+/// ``ship`` module): ``vessel`` (with one MMG model), the ``steering`` gear
+/// and the propeller ``shaft`` (``Actuator``s), and the commands ``rudder``
+/// (rad: a number, a ``Schedule``, an ``Autopilot`` or a callable ``c(t,
+/// state) -> float``) and ``propeller`` (1/s: a number, a ``Schedule`` or a
+/// callable); by default each holds the MMG model's own value. A command
+/// evaluated on the state (autopilot, callable) needs an actuator with a
+/// time constant > 0.
+///
+/// The state is ``(x, y, phi, u, v, r, delta, n, z)``: the body's, then the
+/// rudder angle (rad), the propeller speed (1/s) and the autopilot's
+/// heading-error integral (rad s).
+#[pyclass(frozen, module = "hydrobody._hydrobody", name = "Ship")]
+pub struct PyShip {
+    inner: Ship,
+    vessel: Py<PyVessel>,
+    callables: Vec<Arc<PyCommand>>,
+}
+
+/// A kernel command from a Python value (`field` names it in errors).
+fn command_from(
+    obj: &Bound<'_, PyAny>,
+    field: &str,
+    callables: &mut Vec<Arc<PyCommand>>,
+) -> PyResult<Command> {
+    if let Ok(c) = obj.extract::<f64>() {
+        return Ok(Command::Constant(c));
+    }
+    if let Ok(s) = obj.cast::<PySchedule>() {
+        return Ok(Command::Schedule(s.get().inner.clone()));
+    }
+    if let Ok(a) = obj.cast::<PyAutopilot>() {
+        return Ok(Command::Autopilot(a.get().inner));
+    }
+    if obj.is_callable() {
+        let c = Arc::new(PyCommand {
+            func: obj.clone().unbind(),
+            error: Mutex::new(None),
+        });
+        callables.push(Arc::clone(&c));
+        return Ok(Command::Function(Arc::new(move |t, s| c.call(t, s))));
+    }
+    Err(PyTypeError::new_err(format!(
+        "{field}: expected a number, a Schedule, an Autopilot or a callable c(t, state), got {}",
+        obj.get_type()
+            .name()
+            .map_or_else(|_| "?".into(), |n| n.to_string())
+    )))
+}
+
+#[pymethods]
+impl PyShip {
+    #[new]
+    #[pyo3(signature = (vessel, steering, shaft, *, rudder = None, propeller = None))]
+    fn new(
+        vessel: Bound<'_, PyVessel>,
+        steering: PyRef<'_, PyActuator>,
+        shaft: PyRef<'_, PyActuator>,
+        rudder: Option<&Bound<'_, PyAny>>,
+        propeller: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<Self> {
+        let mut ship = Ship::new(&vessel.get().vessel, steering.inner, shaft.inner)?;
+        let mut callables = Vec::new();
+        if let Some(r) = rudder {
+            ship = ship.with_rudder_command(command_from(r, "rudder", &mut callables)?)?;
+        }
+        if let Some(p) = propeller {
+            ship = ship.with_propeller_command(command_from(p, "propeller", &mut callables)?)?;
+        }
+        Ok(Self {
+            inner: ship,
+            vessel: vessel.unbind(),
+            callables,
+        })
+    }
+
+    /// The ship's state for the body state ``body`` (x, y, phi, u, v, r):
+    /// with the MMG model's rudder angle and propeller speed, z = 0; shape (9,).
+    fn state<'py>(
+        &self,
+        py: Python<'py>,
+        body: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let body: State = vector(body, "body")?;
+        Ok(vec_to_py(py, self.inner.state(&body).as_slice()))
+    }
+
+    /// The derivative of the state at time ``t``, shape (9,).
+    fn derivative<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        state: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let s: ShipState = vector(state, "state")?;
+        let d = self.inner.derivative(t, &s);
+        self.raise()?;
+        Ok(vec_to_py(py, d.as_slice()))
+    }
+
+    /// The vessel given (with its MMG model).
+    #[getter]
+    fn vessel(&self, py: Python<'_>) -> Py<PyVessel> {
+        self.vessel.clone_ref(py)
+    }
+    /// The steering gear.
+    #[getter]
+    fn steering(&self) -> PyActuator {
+        PyActuator {
+            inner: *self.inner.steering(),
+        }
+    }
+    /// The propeller shaft.
+    #[getter]
+    fn shaft(&self) -> PyActuator {
+        PyActuator {
+            inner: *self.inner.shaft(),
+        }
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "<Ship rudder={:?} propeller={:?}>",
+            self.inner.rudder_command(),
+            self.inner.propeller_command()
+        )
+    }
+}
+
+impl PyShip {
+    /// The first exception a command callable raised, if any (every
+    /// callable's is taken, so none is left for the next run).
+    fn raise(&self) -> PyResult<()> {
+        let errors: Vec<PyErr> = self
+            .callables
+            .iter()
+            .filter_map(|c| c.take_error())
+            .collect();
+        match errors.into_iter().next() {
+            Some(e) => Err(e),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Integrates a ``Ship`` from ``state0`` (shape (9,); ``ship.state(body)``
+/// makes one) over ``t_span = (t0, t_end)`` (s, forward), with the options
+/// of ``simulate``. Each actuator's kink (a gear reaching its command, a lag
+/// at or off its rate limit) and each point of a schedule is located and
+/// made a step end; events and ``t_eval`` span the whole run.
+///
+/// Returns:
+///     ShipTrajectory: ``t``, ``state`` (n, 9) with the columns ``x, y,
+///     heading, u, v, r, delta, n, z``, status, events, ``sol(t)``.
+///
+/// Raises:
+///     InvalidInputError: an argument breaks its rule (``state0[6]``: a
+///         rudder angle outside the gear's range, ``t_span`` backwards, ...).
+///     TypeError: an argument has the wrong type.
+///     Exception: whatever a command or an event callable raised.
+#[pyfunction]
+#[pyo3(signature = (ship, state0, t_span, *, method = "rk45", t_eval = None, dt = None,
+                    rtol = 1e-6, atol = None, max_step = None, first_step = None,
+                    max_steps = None, events = None, dense_output = false))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_ship(
+    py: Python<'_>,
+    ship: PyRef<'_, PyShip>,
+    state0: &Bound<'_, PyAny>,
+    t_span: &Bound<'_, PyAny>,
+    method: &str,
+    t_eval: Option<&Bound<'_, PyAny>>,
+    dt: Option<f64>,
+    rtol: f64,
+    atol: Option<&Bound<'_, PyAny>>,
+    max_step: Option<f64>,
+    first_step: Option<f64>,
+    max_steps: Option<i64>,
+    events: Option<&Bound<'_, PyAny>>,
+    dense_output: bool,
+) -> PyResult<PyShipTrajectory> {
+    let state0: ShipState = vector(state0, "state0")?;
+    let (options, t_span) = options_from(
+        t_span,
+        method,
+        t_eval,
+        dt,
+        rtol,
+        atol,
+        max_step,
+        first_step,
+        max_steps,
+        dense_output,
+    )?;
+    let py_events = events_from(events)?;
+    let events = kernel_events::<9>(&py_events);
+    let vessel = ship.vessel.bind(py).get();
+    vessel.clear_errors();
+    let sol = if vessel.has_callables() || !events.is_empty() || !ship.callables.is_empty() {
+        kernel_simulate_ship(&ship.inner, state0, t_span, &options, &events)?
+    } else {
+        let inner = &ship.inner;
+        py.detach(|| kernel_simulate_ship(inner, state0, t_span, &options, &[]))?
+    };
+    if let Some(e) = vessel.take_error() {
+        return Err(e);
+    }
+    ship.raise()?;
+    raise_or_warn(py, &py_events, &sol.warnings)?;
+    PyShipTrajectory::new(py, sol)
+}
+
+/// The result of ``simulate_ship``.
+///
+/// Attributes:
+///     t: output times (s), shape (n,).
+///     state: states (x, y, phi, u, v, r, delta, n, z), shape (n, 9),
+///         read-only; ``x, y, heading, u, v, r, delta, n, z`` are views of
+///         its columns.
+///     status, success, message: how the run ended (as ``Trajectory``).
+///     nfev, nsteps, naccepted, nrejected: work counters.
+///     t_events, state_events: per event, the times (k,) and states (k, 9).
+#[pyclass(frozen, module = "hydrobody._hydrobody", name = "ShipTrajectory")]
+pub struct PyShipTrajectory {
+    sol: Solution<9>,
+    t: Py<PyArray1<f64>>,
+    state: Py<PyArray2<f64>>,
+}
+
+impl PyShipTrajectory {
+    fn new(py: Python<'_>, sol: Solution<9>) -> PyResult<Self> {
+        Ok(Self {
+            t: read_only(vec_to_py(py, &sol.t))?.unbind(),
+            state: read_only(rows_to_py(py, &sol.y))?.unbind(),
+            sol,
+        })
+    }
+
+    fn column<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyAny>> {
+        self.state
+            .bind(py)
+            .as_any()
+            .get_item((PySlice::full(py), i))
+    }
+}
+
+counters!(PyShipTrajectory);
+state_columns! { PyShipTrajectory;
+    x = 0: "x (m), view of state[:, 0].",
+    y = 1: "y (m), view of state[:, 1].",
+    heading = 2: "Heading phi (rad, MMG axes: clockwise from above), view of state[:, 2].",
+    u = 3: "Surge u (m/s), view of state[:, 3].",
+    v = 4: "Sway v (m/s), view of state[:, 4].",
+    r = 5: "Yaw rate r (rad/s), view of state[:, 5].",
+    delta = 6: "Rudder angle delta (rad, positive to starboard), view of state[:, 6].",
+    n = 7: "Propeller speed n (1/s), view of state[:, 7].",
+    z = 8: "The autopilot's heading-error integral z (rad s), view of state[:, 8].",
+}
+
+#[pymethods]
+impl PyShipTrajectory {
+    /// Output times (s), shape (n,).
+    #[getter]
+    fn t(&self, py: Python<'_>) -> Py<PyArray1<f64>> {
+        self.t.clone_ref(py)
+    }
+    /// States, shape (n, 9).
+    #[getter]
+    fn state(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
+        self.state.clone_ref(py)
+    }
+    /// How the run ended.
+    #[getter]
+    fn status(&self) -> &'static str {
+        self.sol.status.name()
+    }
+    /// True when the run reached its end or a terminal event.
+    #[getter]
+    fn success(&self) -> bool {
+        self.sol.success()
+    }
+    /// A readable account of the end.
+    #[getter]
+    fn message(&self) -> &str {
+        &self.sol.message
+    }
+    /// Per event: the times of its roots, shape (k,).
+    #[getter]
+    fn t_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        Ok(event_lists(py, &self.sol)?.0)
+    }
+    /// Per event: the states at its roots, shape (k, 9).
+    #[getter]
+    fn state_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        Ok(event_lists(py, &self.sol)?.1)
+    }
+    /// The dense output at ``t`` (shape (9,)) or at each of an array of
+    /// times (shape (n, 9)). Needs ``dense_output=True``.
+    fn sol<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        dense_at(py, &self.sol, t)
+    }
+    fn __len__(&self) -> usize {
+        self.sol.t.len()
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "<ShipTrajectory status={:?} n={} nfev={}>",
+            self.sol.status.name(),
+            self.sol.t.len(),
+            self.sol.counts.rhs_evaluations
+        )
+    }
+}

@@ -1,0 +1,133 @@
+"""A ship whose rudder and propeller are states, from Python: the steering
+gear's ramp and lag solved by hand, an autopilot holding its heading, a
+Python command callable equal to the constant it returns, and bad input
+refused by name."""
+
+import math
+
+import numpy as np
+import pytest
+
+import hydrobody as hb
+
+
+def ship(**commands):
+    gear = hb.Actuator.steering_gear(35.0, 2.32, 0.0)
+    shaft = hb.Actuator.shaft(40.0, 1.0)
+    return hb.Ship(hb.kvlcc2(), gear, shaft, **commands)
+
+
+def body():
+    return [0.0, 0.0, 0.0, hb.kvlcc2_service_speed(), 0.0, 0.0]
+
+
+def test_the_gear_reaches_its_command_in_the_angle_over_its_rate():
+    s = ship(rudder=math.radians(35.0))
+    run = hb.simulate_ship(s, s.state(body()), (0.0, 40.0), rtol=1e-10, atol=1e-10)
+    assert run.success, run.message
+    assert run.state.shape == (len(run.t), 9)
+    expected = np.radians(np.minimum(2.32 * run.t, 35.0))
+    np.testing.assert_allclose(run.delta, expected, atol=1e-9)
+    # The reach, 35 / 2.32 s, is a step end.
+    assert np.min(np.abs(run.t - 35.0 / 2.32)) < 1e-9
+    assert run.heading[-1] > 0.5
+
+
+def test_a_ramp_schedule_in_degrees_is_followed_and_a_lag_is_exponential():
+    ramp = hb.Schedule([0.0, 10.0], values_deg=[0.0, 10.0])
+    s = ship(rudder=ramp)
+    run = hb.simulate_ship(s, s.state(body()), (0.0, 15.0), rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(run.delta, np.radians(np.minimum(run.t, 10.0)), atol=1e-12)
+    lag = hb.Actuator.steering_gear(35.0, math.inf, 3.0)
+    s = hb.Ship(hb.kvlcc2(), lag, hb.Actuator.shaft(40.0, 1.0), rudder=0.2)
+    run = hb.simulate_ship(s, s.state(body()), (0.0, 20.0), rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(run.delta, 0.2 * (1 - np.exp(-run.t / 3.0)), atol=1e-8)
+
+
+def test_a_command_callable_is_the_constant_it_returns_and_its_errors_come_through():
+    lag = hb.Actuator.steering_gear(35.0, 2.32, 1.5)
+    shaft = hb.Actuator.shaft(40.0, 1.0)
+    a = hb.Ship(hb.kvlcc2(), lag, shaft, rudder=lambda t, s: 0.25)
+    b = hb.Ship(hb.kvlcc2(), lag, shaft, rudder=0.25)
+    ra = hb.simulate_ship(a, a.state(body()), (0.0, 20.0), rtol=1e-10, atol=1e-10)
+    rb = hb.simulate_ship(b, b.state(body()), (0.0, 20.0), rtol=1e-10, atol=1e-10)
+    np.testing.assert_allclose(ra.state[-1], rb.state[-1], rtol=1e-12, atol=1e-14)
+
+    def broken(t, s):
+        raise RuntimeError("the user's command failed")
+
+    c = hb.Ship(hb.kvlcc2(), lag, shaft, rudder=broken)
+    with pytest.raises(RuntimeError, match="the user's command failed"):
+        hb.simulate_ship(c, c.state(body()), (0.0, 20.0))
+    d = hb.Ship(hb.kvlcc2(), lag, shaft, rudder=lambda t, s: "port")
+    with pytest.raises(TypeError, match="must return a number"):
+        hb.simulate_ship(d, d.state(body()), (0.0, 20.0))
+
+
+def test_an_autopilot_turns_the_ship_to_its_heading_and_holds_it():
+    lag = hb.Actuator.steering_gear(35.0, 2.32, 1.0)
+    pilot = hb.Autopilot(heading_deg=20.0, kp=3.0, kd=20.0, ki=0.02)
+    s = hb.Ship(hb.kvlcc2(), lag, hb.Actuator.shaft(40.0, 1.0), rudder=pilot)
+    run = hb.simulate_ship(s, s.state(body()), (0.0, 1500.0), rtol=1e-9, atol=1e-9)
+    assert run.success, run.message
+    assert math.degrees(run.heading[-1]) == pytest.approx(20.0, abs=1e-3)
+    assert abs(run.r[-1]) < 1e-6
+    # The rudder stayed within the gear's range and moved no faster than its rate.
+    assert np.max(np.abs(run.delta)) <= math.radians(35.0) + 1e-12
+    rates = np.diff(run.delta) / np.diff(run.t)
+    assert np.max(np.abs(rates)) <= math.radians(2.32) * (1 + 1e-6)
+
+
+def test_events_and_t_eval_span_the_whole_run():
+    s = ship(rudder=math.radians(35.0))
+
+    def heading_60(t, y):
+        return y[2] - math.radians(60.0)
+
+    heading_60.terminal = True
+    times = np.linspace(0.0, 30.0, 31)
+    run = hb.simulate_ship(s, s.state(body()), (0.0, 30.0), t_eval=times, rtol=1e-10, atol=1e-10)
+    np.testing.assert_array_equal(run.t, times)
+    run = hb.simulate_ship(s, s.state(body()), (0.0, 500.0), events=heading_60, rtol=1e-10)
+    assert run.status == "event"
+    assert run.heading[-1] == pytest.approx(math.radians(60.0), abs=1e-8)
+    assert run.state_events[0].shape == (1, 9)
+
+
+def test_bad_ships_and_runs_are_refused_by_name():
+    gear = hb.Actuator.steering_gear(35.0, 2.32)
+    shaft = hb.Actuator.shaft(40.0, 1.0)
+    cases = [
+        (lambda: hb.Actuator.steering_gear(120.0, 2.32), "max_angle_deg"),
+        (lambda: hb.Actuator.steering_gear(35.0, -1.0), "rate_deg"),
+        (lambda: hb.Actuator.shaft(-1.0, 1.0), "max_speed"),
+        (lambda: hb.Actuator(1.0, 0.0, 1.0), "max"),
+        (lambda: hb.Schedule([0.0, 0.0], [1.0, 2.0]), "times[1]"),
+        (lambda: hb.Schedule([0.0], [1.0], interpolation="cubic"), "interpolation"),
+        (lambda: hb.Schedule([0.0]), "values"),
+        (lambda: hb.Autopilot(kp=1.0), "heading"),
+        (lambda: hb.Autopilot(heading=0.0, kp=-1.0), "kp"),
+        (lambda: hb.Ship(hb.kvlcc2(), gear, shaft, rudder=math.radians(40.0)), "rudder"),
+        (
+            lambda: hb.Ship(hb.kvlcc2(), gear, shaft, rudder=hb.Autopilot(heading=0.0, kp=1.0)),
+            "rudder",
+        ),
+        (lambda: hb.Ship(hb.reference_v1(), gear, shaft), "vessel"),
+    ]
+    for make, field in cases:
+        with pytest.raises(hb.InvalidInputError) as e:
+            make()
+        assert e.value.field == field, (field, e.value)
+    with pytest.raises(TypeError, match="rudder"):
+        hb.Ship(hb.kvlcc2(), gear, shaft, rudder="hard a-port")
+    s = hb.Ship(hb.kvlcc2(), gear, shaft)
+    bad = s.state(body())
+    bad[6] = 1.0
+    with pytest.raises(hb.InvalidInputError) as e:
+        hb.simulate_ship(s, bad, (0.0, 1.0))
+    assert e.value.field == "state0[6]"
+    with pytest.raises(hb.InvalidInputError) as e:
+        hb.simulate_ship(s, s.state(body()), (1.0, 0.0))
+    assert e.value.field == "t_span"
+    with pytest.raises(hb.InvalidInputError):
+        hb.simulate_ship(s, [0.0] * 6, (0.0, 1.0))

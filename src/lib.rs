@@ -40,7 +40,12 @@
 //!   model, closures), each described once (see the module's recipe for
 //!   adding one).
 //! * [`ships`]: ships with published coefficients (KVLCC2 at any scale);
-//!   [`manoeuvre`]: standard trials (the turning circle) and the IMO verdict.
+//!   [`manoeuvre`]: standard trials (turning circle, zig-zag, initial
+//!   turning, pull-out, spiral) and the IMO verdict.
+//! * [`ship`]: an MMG ship whose rudder angle and propeller speed are
+//!   states, moved by [`actuator`]s (steering gear, shaft: range, rate
+//!   limit, time constant) following [`command`]s (constants, schedules, a
+//!   PID heading autopilot, user functions).
 //! * [`vessel`]: the equations of motion, both forms, and the invariants.
 //! * [`integrate`](mod@integrate): RK4 and Dormand-Prince for any system, with dense output
 //!   and events; [`simulate`](fn@simulate) runs a vessel through them.

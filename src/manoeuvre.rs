@@ -5,16 +5,23 @@
 //! (`t = 0` is the "execute" instant). Every figure is measured at the
 //! reference point (midship) and found by root-finding on the dense output
 //! (the integrator's events), never by picking the nearest output sample.
-//! The rudder moves at its steering gear's rate (or at once); where the gear
-//! reaches its command, a kink in the right-hand side, the integration is
-//! split, so no step straddles it.
+//! Each manoeuvre runs the vessel as a [`Ship`] whose rudder angle is a
+//! state, moved by a steering gear at its rate (or put over at once); where
+//! the gear reaches its command, a kink in the right-hand side, the
+//! integration is split ([`simulate_ship`]), so no step straddles it, and
+//! the trajectory's `delta` column shows what the gear did.
 
 use std::f64::consts::PI;
 
+use std::f64::consts::FRAC_PI_2;
+
+use crate::actuator::Actuator;
+use crate::command::{Command, ShipState};
 use crate::error::{finite, positive, Error, Result};
 use crate::forces::{Described, Force, Mmg};
 use crate::integrate::{Event, Options, Status};
-use crate::simulate::{simulate, Trajectory};
+use crate::ship::{simulate_ship, Ship, ShipTrajectory};
+use crate::simulate::simulate;
 use crate::state::State;
 use crate::vessel::Vessel;
 
@@ -25,8 +32,6 @@ pub struct TurningCircle {
     pub rudder: f64,
     /// The steering gear's rate (rad/s), or `None` for a rudder put over at once.
     pub rudder_rate: Option<f64>,
-    /// The rudder angle at each time of the trajectory (rad).
-    pub rudder_angle: Vec<f64>,
     /// The approach speed (m/s).
     pub approach_speed: f64,
     /// The ship's length `L` (m), from its MMG model.
@@ -47,8 +52,9 @@ pub struct TurningCircle {
     pub steady_speed: f64,
     /// Drift angle in the steady turn, `atan2(-v, u)` (rad).
     pub drift_angle: f64,
-    /// The run, to the end of a 540 deg heading change.
-    pub trajectory: Trajectory,
+    /// The run, to the end of a 540 deg heading change, with the rudder
+    /// angle (`delta`) and the propeller speed as its states.
+    pub trajectory: ShipTrajectory,
 }
 
 /// `vessel` with its MMG rudder at `delta` (rad), the propeller as it was.
@@ -56,42 +62,12 @@ pub struct TurningCircle {
 /// # Errors
 /// A vessel with no MMG model; `delta` not finite.
 pub fn with_rudder(vessel: &Vessel, delta: f64) -> Result<Vessel> {
-    ordered(
-        vessel,
-        Order {
-            t0: 0.0,
-            from: delta,
-            to: delta,
-            rate: None,
-        },
-    )
-}
-
-/// A rudder order: from `from` (rad) at `t0` to the command `to` (rad),
-/// at `rate` (rad/s; `None`: at once).
-#[derive(Debug, Clone, Copy)]
-struct Order {
-    t0: f64,
-    from: f64,
-    to: f64,
-    rate: Option<f64>,
-}
-
-/// `vessel` with its MMG rudder under `order`.
-fn ordered(vessel: &Vessel, order: Order) -> Result<Vessel> {
     mmg_of(vessel)?;
     let forces: Vec<Force> = vessel
         .forces()
         .iter()
         .map(|f| match f {
-            Force::Mmg(m) => {
-                let m = m.with_controls(order.to, m.parameters().n)?;
-                match order.rate {
-                    Some(rate) => m.with_steering(order.from, order.t0, rate),
-                    None => Ok(m),
-                }
-                .map(Force::from)
-            }
+            Force::Mmg(m) => m.with_controls(delta, m.parameters().n).map(Force::from),
             other => Ok(other.clone()),
         })
         .collect::<Result<_>>()?;
@@ -100,42 +76,57 @@ fn ordered(vessel: &Vessel, order: Order) -> Result<Vessel> {
         .with_forces(forces))
 }
 
-/// What a commanded run gives: the joined run and the rudder angle at each
-/// of its times.
-struct Leg {
-    run: Trajectory,
-    rudder: Vec<f64>,
+/// The ship a manoeuvre runs: `vessel` with a steering gear of `rate`
+/// (rad/s, a pure rate limit, over the MMG model's +-90 deg; `None`: a
+/// rudder put over at once, which each order sets in the state), the
+/// propeller held at its speed.
+fn ship_of(vessel: &Vessel, rate: Option<f64>) -> Result<Ship> {
+    let n = mmg_of(vessel)?.parameters().n;
+    let rate = rate.map(|r| positive("rudder_rate", r)).transpose()?;
+    Ship::new(
+        vessel,
+        Actuator::steering_gear(FRAC_PI_2, rate.unwrap_or(1.0), 0.0)?,
+        Actuator::shaft(2.0 * n, 1.0, 0.0)?,
+    )
 }
 
-/// Runs `vessel` from `s` at `order.t0` to `t_end` under `order`, locating
-/// `events`: while the steering gear moves and after it has reached its
-/// command, as two runs split at the reach (the right-hand side's kink), so
-/// that no step straddles it. Events record across both; a terminal event
-/// in the first ends the leg there.
+/// The ship's state of the body state `body` with the rudder at `delta`.
+fn ship_state(ship: &Ship, body: &State, delta: f64) -> ShipState {
+    let mut s = ship.state(body);
+    s[6] = delta;
+    s
+}
+
+/// The straight approach at `u` (m/s), rudder amidships.
+fn approach(ship: &Ship, u: f64) -> ShipState {
+    ship_state(ship, &State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]), 0.0)
+}
+
+/// One order of a manoeuvre: from `(t0, s)`, the rudder commanded to `to`
+/// (rad), put over by the ship's gear (or at once, `at_once`), run to
+/// `t_end` locating `events`.
+#[allow(clippy::too_many_arguments)]
 fn run_leg(
-    vessel: &Vessel,
-    s: State,
-    order: Order,
+    ship: &Ship,
+    at_once: bool,
+    (t0, s): (f64, ShipState),
+    to: f64,
     t_end: f64,
     options: &Options,
-    events: &[Event<'_, 6>],
-) -> Result<Leg> {
-    let ship = ordered(vessel, order)?;
-    let model = mmg_of(&ship)?;
-    let reach = model.command_reached_at();
-    let run = if reach > order.t0 && reach < t_end {
-        let mut run = simulate(&ship, s, (order.t0, reach), options, events)?;
-        if run.status == Status::Success {
-            let s1 = *run.last().unwrap_or(&s);
-            run.append(simulate(&ship, s1, (reach, t_end), options, events)?);
-        }
-        run
+    events: &[Event<'_, 9>],
+) -> Result<ShipTrajectory> {
+    let ship = ship.clone().with_rudder_command(Command::Constant(to))?;
+    let s = if at_once {
+        ship_state(&ship, &body_of(&s), to)
     } else {
-        simulate(&ship, s, (order.t0, t_end), options, events)?
+        s
     };
-    // The rudder angle as the model steers it, at each output time.
-    let rudder = run.t.iter().map(|&t| model.rudder_angle(t)).collect();
-    Ok(Leg { run, rudder })
+    simulate_ship(&ship, s, (t0, t_end), options, events)
+}
+
+/// The body part `(x, y, phi, u, v, r)` of a ship's state.
+fn body_of(s: &ShipState) -> State {
+    State::from(s.fixed_rows::<6>(0))
 }
 
 /// The vessel's MMG model.
@@ -194,24 +185,24 @@ pub fn turning_circle(
     let rate = rudder_rate
         .map(|r| positive("rudder_rate", r))
         .transpose()?;
-    let order = Order {
-        t0: 0.0,
-        from: 0.0,
-        to: rudder,
-        rate,
-    };
-    let turned = |deg: f64| move |_t: f64, y: &State| y[2].abs() - deg.to_radians();
+    let turned = |deg: f64| move |_t: f64, y: &ShipState| y[2].abs() - deg.to_radians();
     let events = [
         Event::new(turned(90.0)),
         Event::new(turned(180.0)),
         Event::new(turned(540.0)).terminal(1),
     ];
     let options = Options::rk45(1e-9, 1e-9).with_dense_output();
-    let s0 = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
-    let Leg {
-        run,
-        rudder: angles,
-    } = run_leg(vessel, s0, order, t_max, &options, &events)?;
+    let ship = ship_of(vessel, rate)?;
+    let s0 = approach(&ship, u);
+    let run = run_leg(
+        &ship,
+        rate.is_none(),
+        (0.0, s0),
+        rudder,
+        t_max,
+        &options,
+        &events,
+    )?;
     if !run.status.is_success() {
         return Err(Error::InvalidArgument {
             field: "vessel".into(),
@@ -222,7 +213,7 @@ pub fn turning_circle(
             ),
         });
     }
-    let first = |k: usize| -> Result<(f64, State)> {
+    let first = |k: usize| -> Result<(f64, ShipState)> {
         let rec = &run.events[k];
         match (rec.t.first(), rec.y.first()) {
             (Some(&t), Some(&y)) => Ok((t, y)),
@@ -245,7 +236,6 @@ pub fn turning_circle(
     Ok(TurningCircle {
         rudder,
         rudder_rate: rate,
-        rudder_angle: angles,
         approach_speed: u,
         length: l,
         advance: s90[0],
@@ -330,16 +320,15 @@ pub struct ZigZag {
     pub length: f64,
     /// The approach speed (m/s).
     pub approach_speed: f64,
-    /// The rudder angle at each time of the trajectory (rad).
-    pub rudder_angle: Vec<f64>,
     /// The times of the rudder reversals (the heading reached `+-b`).
     pub reversals: Vec<f64>,
     /// The heading extremes after each reversal: (time, heading).
     pub extremes: Vec<(f64, f64)>,
     /// The overshoot angles: each extreme's excess beyond `b` (rad).
     pub overshoots: Vec<f64>,
-    /// The run, segments joined.
-    pub trajectory: Trajectory,
+    /// The run, legs joined, with the rudder angle (`delta`) and the
+    /// propeller speed as its states.
+    pub trajectory: ShipTrajectory,
 }
 
 impl ZigZag {
@@ -428,7 +417,7 @@ impl ZigZag {
 /// (3 gives the first three overshoots). The rudder moves at
 /// `rudder_rate` (rad/s; `None`: at once). Each reversal and each heading
 /// extreme (`r = 0`) is located on the dense output, and each end of a
-/// rudder ramp is a step end.
+/// rudder ramp is a step end (see [`simulate_ship`]).
 ///
 /// # Errors
 /// No MMG model; `a`, `b` or `approach_speed` not finite and > 0;
@@ -460,7 +449,8 @@ pub fn zigzag(
     let leg_time = 100.0 * l / u;
     let options = Options::rk45(1e-9, 1e-9).with_dense_output();
     let mut sign = if starboard_first { 1.0 } else { -1.0 };
-    let (mut t0, mut s) = (0.0, State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]));
+    let ship = ship_of(vessel, rate)?;
+    let (mut t0, mut s) = (0.0, approach(&ship, u));
     let mut out = ZigZag {
         rudder: a,
         switch_heading: b,
@@ -468,11 +458,10 @@ pub fn zigzag(
         rudder_rate: rate,
         length: l,
         approach_speed: u,
-        rudder_angle: vec![0.0],
         reversals: Vec::new(),
         extremes: Vec::new(),
         overshoots: Vec::new(),
-        trajectory: Trajectory {
+        trajectory: ShipTrajectory {
             t: vec![0.0],
             y: vec![s],
             status: Status::Success,
@@ -486,26 +475,26 @@ pub fn zigzag(
     };
     // Legs: the first to the first reversal, then one per reversal (each
     // ends at the next reversal, the last at its heading extreme).
-    let mut from = 0.0;
     for leg in 0..=reversals {
-        let order = Order {
-            t0,
-            from,
-            to: sign * a,
-            rate,
-        };
         let target = sign * b;
-        let reverse = Event::new(move |_t, y: &State| (y[2] - target) * sign).terminal(1);
+        let reverse = Event::new(move |_t, y: &ShipState| (y[2] - target) * sign).terminal(1);
         let last_leg = leg == reversals;
         // The heading's extreme (r = 0) ends only the last leg.
-        let extreme = Event::new(|_t, y: &State| y[5]).terminal(usize::from(last_leg));
+        let extreme = Event::new(|_t, y: &ShipState| y[5]).terminal(usize::from(last_leg));
         let events = if last_leg {
             vec![extreme]
         } else {
             vec![reverse, extreme]
         };
-        let Leg { run, rudder } = run_leg(vessel, s, order, t0 + leg_time, &options, &events)?;
-        out.rudder_angle.extend(rudder.iter().skip(1));
+        let run = run_leg(
+            &ship,
+            rate.is_none(),
+            (t0, s),
+            sign * a,
+            t0 + leg_time,
+            &options,
+            &events,
+        )?;
         if run.status != Status::Event {
             return Err(Error::InvalidArgument {
                 field: "b".into(),
@@ -529,13 +518,12 @@ pub fn zigzag(
         }
         let (&t_end, &s_end) = (run.t.last().unwrap_or(&t0), run.y.last().unwrap_or(&s));
         // The joined trajectory keeps no per-leg event records.
-        out.trajectory.append(Trajectory {
+        out.trajectory.append(ShipTrajectory {
             events: Vec::new(),
             ..run
         });
         if !last_leg {
             out.reversals.push(t_end);
-            from = *rudder.last().unwrap_or(&from);
             sign = -sign;
         }
         (t0, s) = (t_end, s_end);
@@ -568,32 +556,25 @@ pub fn initial_turning(
     let u = positive("approach_speed", approach_speed)?;
     turning_rudder(rudder)?;
     let l = length(vessel)?;
-    let order = Order {
-        t0: 0.0,
-        from: 0.0,
-        to: rudder,
-        rate: rudder_rate
-            .map(|r| positive("rudder_rate", r))
-            .transpose()?,
-    };
-    let ten = Event::new(|_t, y: &State| y[2].abs() - 10f64.to_radians()).terminal(1);
-    let s0 = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
-    let leg = run_leg(
-        vessel,
-        s0,
-        order,
+    let ship = ship_of(vessel, rudder_rate)?;
+    let ten = Event::new(|_t, y: &ShipState| y[2].abs() - 10f64.to_radians()).terminal(1);
+    let run = run_leg(
+        &ship,
+        rudder_rate.is_none(),
+        (0.0, approach(&ship, u)),
+        rudder,
         100.0 * l / u,
         &Options::rk45(1e-9, 1e-9),
         &[ten],
     )?;
-    match leg.run.events[0].y.first() {
+    match run.events[0].y.first() {
         Some(y) => Ok(y[0]),
         None => Err(Error::InvalidArgument {
             field: "rudder".into(),
             reason: format!(
                 "the heading did not change by 10 deg within {} s ({})",
                 100.0 * l / u,
-                leg.run.message
+                run.message
             ),
         }),
     }
@@ -746,8 +727,8 @@ pub struct PullOut {
     pub steady_yaw_rate: f64,
     /// The yaw rate left `100 L / U` after the rudder came back to zero.
     pub residual_yaw_rate: f64,
-    /// The run from the rudder's return.
-    pub trajectory: Trajectory,
+    /// The run from the rudder's return (with the rudder angle as a state).
+    pub trajectory: ShipTrajectory,
 }
 
 /// The pull-out of `vessel` (with an MMG model): a steady turn with the
@@ -781,25 +762,28 @@ pub fn pull_out(
             })
         }
     };
-    let order = Order {
-        t0,
-        from: rudder,
-        to: 0.0,
-        rate: rudder_rate,
-    };
     let t_end = t0 + 100.0 * l / tc.steady_speed.max(1e-3 * approach_speed);
-    let leg = run_leg(vessel, s0, order, t_end, &Options::rk45(1e-9, 1e-9), &[])?;
-    let residual = leg.run.last().map_or(f64::NAN, |s| s[5]);
-    if !leg.run.status.is_success() {
+    let ship = ship_of(vessel, rudder_rate)?;
+    let run = run_leg(
+        &ship,
+        rudder_rate.is_none(),
+        (t0, s0),
+        0.0,
+        t_end,
+        &Options::rk45(1e-9, 1e-9),
+        &[],
+    )?;
+    let residual = run.last().map_or(f64::NAN, |s| s[5]);
+    if !run.status.is_success() {
         return Err(Error::InvalidArgument {
             field: "vessel".into(),
-            reason: format!("the pull-out did not complete: {}", leg.run.message),
+            reason: format!("the pull-out did not complete: {}", run.message),
         });
     }
     Ok(PullOut {
         steady_yaw_rate: s0[5],
         residual_yaw_rate: residual,
-        trajectory: leg.run,
+        trajectory: run,
     })
 }
 

@@ -54,9 +54,7 @@ pub struct Ship {
 impl Ship {
     /// `vessel` (with one MMG model) whose rudder is moved by `steering`
     /// and whose propeller by `shaft`. The commands hold the MMG model's
-    /// rudder angle and propeller speed until others are given (a steering
-    /// ramp on the model, [`Mmg::with_steering`], is not read: the gear
-    /// moves the rudder).
+    /// rudder angle and propeller speed until others are given.
     ///
     /// # Errors
     /// No MMG model or more than one; the model's rudder angle or propeller

@@ -208,10 +208,11 @@ fn turning_circle_figures_agree_with_a_brute_force_search_and_the_fitted_circle(
     // squares) to the track over the last 90 deg, where the turn is steady.
     assert!(tc.is_steady());
     let run = &tc.trajectory;
-    let last_turn: Vec<&State> = run
+    let last_turn: Vec<(f64, f64)> = run
         .y
         .iter()
         .filter(|s| s[2] >= run.last().unwrap()[2] - std::f64::consts::FRAC_PI_2)
+        .map(|s| (s[0], s[1]))
         .collect();
     assert!(last_turn.len() >= 5);
     let fit = kasa_circle(&last_turn);
@@ -231,13 +232,13 @@ fn turning_circle_figures_agree_with_a_brute_force_search_and_the_fitted_circle(
 
 /// The radius of the least-squares circle through the points' (x, y)
 /// (Kasa 1976): solve for (a, b, c) in x^2 + y^2 = 2 a x + 2 b y + c.
-fn kasa_circle(points: &[&State]) -> f64 {
+fn kasa_circle(points: &[(f64, f64)]) -> f64 {
     let mut ata = nalgebra::Matrix3::<f64>::zeros();
     let mut atb = nalgebra::Vector3::<f64>::zeros();
-    for s in points {
-        let row = nalgebra::Vector3::new(2.0 * s[0], 2.0 * s[1], 1.0);
+    for &(x, y) in points {
+        let row = nalgebra::Vector3::new(2.0 * x, 2.0 * y, 1.0);
         ata += row * row.transpose();
-        atb += row * (s[0] * s[0] + s[1] * s[1]);
+        atb += row * (x * x + y * y);
     }
     let sol = ata.lu().solve(&atb).unwrap();
     (sol.z + sol.x * sol.x + sol.y * sol.y).sqrt()
@@ -335,14 +336,15 @@ fn the_steering_gear_reaches_its_command_in_the_change_over_the_rate() {
     let k = run
         .t
         .iter()
-        .position(|&t| t == reach)
+        .position(|&t| (t - reach).abs() < 1e-9)
         .expect("a step end at the reach");
-    assert!((tc.rudder_angle[k] - cmd).abs() < 1e-15);
-    for (t, d) in run.t.iter().zip(&tc.rudder_angle) {
+    assert!((run.y[k][6] - cmd).abs() < 1e-12);
+    for (t, s) in run.t.iter().zip(&run.y) {
+        let d = s[6];
         if *t < reach {
-            assert!((d - rate * t).abs() < 1e-12, "t {t}: {d}");
+            assert!((d - rate * t).abs() < 1e-9, "t {t}: {d}");
         } else {
-            assert_eq!(*d, cmd);
+            assert!((d - cmd).abs() < 1e-12, "t {t}: {d}");
         }
     }
     // A rudder that takes time to go over turns later and wider.
@@ -352,8 +354,7 @@ fn the_steering_gear_reaches_its_command_in_the_change_over_the_rate() {
     // The zig-zag's rudder ramps between +-a, and still reverses at +-b.
     let (a, b) = (10f64.to_radians(), 10f64.to_radians());
     let z = zigzag(&v, u, a, b, true, 3, Some(rate)).unwrap();
-    assert_eq!(z.rudder_angle.len(), z.trajectory.t.len());
-    assert!(z.rudder_angle.iter().all(|d| d.abs() <= a + 1e-15));
+    assert!(z.trajectory.y.iter().all(|s| s[6].abs() <= a + 1e-12));
     for (k, &t) in z.reversals.iter().enumerate() {
         let i = z.trajectory.t.iter().position(|&x| x == t).unwrap();
         let want = if k % 2 == 0 { b } else { -b };
@@ -366,7 +367,7 @@ fn the_steering_gear_reaches_its_command_in_the_change_over_the_rate() {
             .iter()
             .position(|&x| x > t + 0.5 * (2.0 * a / rate))
             .unwrap();
-        assert!(z.rudder_angle[j].abs() < a, "{}", z.rudder_angle[j]);
+        assert!(z.trajectory.y[j][6].abs() < a, "{}", z.trajectory.y[j][6]);
     }
     let instant = zigzag(&v, u, a, b, true, 3, None).unwrap();
     assert!(z.overshoots[0] > instant.overshoots[0]);

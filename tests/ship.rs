@@ -2,7 +2,7 @@
 //! truths: the actuators' laws solved by hand (a ramp at the gear's rate, a
 //! first-order lag, a lag at its speed limit), the same ship with its
 //! controls fixed is the plain MMG vessel, the integrated ramp is the
-//! analytic ramp of `Mmg::with_steering`, and an autopilot with integral
+//! ramp written by hand as a function of time, and an autopilot with integral
 //! action holds its heading against a steady yaw moment where one without
 //! it cannot.
 
@@ -118,33 +118,28 @@ fn the_steering_gear_reaches_its_command_in_the_angle_over_its_rate() {
 }
 
 #[test]
-fn the_integrated_ramp_is_the_analytic_ramp_of_the_mmg_model() {
-    // Mmg::with_steering writes delta(t) as a formula; the ship integrates
-    // delta' = rate. The same turn, to the tolerance.
+fn the_integrated_ramp_is_the_ramp_written_as_a_function_of_time() {
+    // Here the ramp delta(t) = min(rate t, 35 deg) is written by hand into
+    // a user force (the MMG force at delta(t)), the run split at the reach;
+    // the ship integrates delta' = rate. The same turn, to the tolerance.
     let rate = 2.32 * DEG;
+    let reach = 35.0 / 2.32;
     let v = kvlcc2(1.0).unwrap();
-    let ramped: Vec<Force> = v
-        .forces()
-        .iter()
-        .map(|f| match f {
-            Force::Mmg(m) => Force::from(
-                m.with_controls(35.0 * DEG, m.parameters().n)
-                    .unwrap()
-                    .with_steering(0.0, 0.0, rate)
-                    .unwrap(),
-            ),
-            other => other.clone(),
-        })
-        .collect();
-    let analytic = Vessel::new(*v.body(), *v.added_mass())
+    let mmg = match v.forces() {
+        [Force::Mmg(m)] => *m,
+        other => panic!("KVLCC2 is one MMG model: {other:?}"),
+    };
+    let n = mmg.parameters().n;
+    let by_hand = Vessel::new(*v.body(), *v.added_mass())
         .unwrap()
         .with_added_mass_terms(v.added_mass_terms())
-        .with_forces(ramped);
+        .with_force(Force::from_fn(move |t: f64, s: &State| {
+            mmg.force_with_controls(s, (rate * t).min(35.0 * DEG), n)
+        }));
     let opts = Options::rk45(1e-11, 1e-11);
     let u = kvlcc2_service_speed(1.0);
-    let reach = 35.0 / 2.32;
-    let a = simulate(&analytic, ahead(u), (0.0, reach), &opts, &[]).unwrap();
-    let b = simulate(&analytic, *a.last().unwrap(), (reach, 120.0), &opts, &[]).unwrap();
+    let a = simulate(&by_hand, ahead(u), (0.0, reach), &opts, &[]).unwrap();
+    let b = simulate(&by_hand, *a.last().unwrap(), (reach, 120.0), &opts, &[]).unwrap();
     let s = ship(2.32, 0.0, 0.0)
         .with_rudder_command(Command::Constant(35.0 * DEG))
         .unwrap();

@@ -167,10 +167,8 @@ pub struct MmgParameters {
 #[serde(try_from = "MmgParameters", into = "MmgParameters")]
 pub struct Mmg {
     p: MmgParameters,
-    /// The rudder angle commanded (rad).
+    /// The rudder angle (rad).
     delta: f64,
-    /// A steering gear moving the rudder to it, if it is still on its way.
-    ramp: Option<Ramp>,
     /// The products of parameters the force uses, formed once.
     k: Derived,
 }
@@ -186,7 +184,7 @@ struct Derived {
     eta: f64,
     /// `1/2 rho A_R f_alpha` (kg/m).
     rudder: f64,
-    /// `(sin delta, cos delta)` of the command.
+    /// `(sin delta, cos delta)` of the rudder angle.
     sin_cos_delta: (f64, f64),
 }
 
@@ -201,15 +199,6 @@ impl Derived {
             sin_cos_delta: delta.sin_cos(),
         }
     }
-}
-
-/// A rudder moved by its steering gear at `rate` (rad/s) from `from` (rad)
-/// at `t0` (s) toward the command.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Ramp {
-    t0: f64,
-    from: f64,
-    rate: f64,
 }
 
 impl TryFrom<MmgParameters> for Mmg {
@@ -261,7 +250,6 @@ impl TryFrom<MmgParameters> for Mmg {
                 ..p
             },
             delta,
-            ramp: None,
         })
     }
 }
@@ -275,49 +263,11 @@ impl From<Mmg> for MmgParameters {
 described!(Mmg, MmgParameters, doc_mmg!());
 
 impl Mmg {
-    /// The rudder angle commanded, `delta` (rad, positive to starboard).
+    /// The rudder angle, `delta` (rad, positive to starboard). A rudder
+    /// that moves is a state: see [`Ship`](crate::ship::Ship).
     #[must_use]
     pub fn delta(&self) -> f64 {
         self.delta
-    }
-
-    /// The same model with its rudder moved by a steering gear: from `from`
-    /// (rad) at time `t0` (s) toward the command at `rate` (rad/s), and held
-    /// there once reached, `delta(t) = from + sign(delta - from) rate (t - t0)`
-    /// until [`command_reached_at`](Self::command_reached_at). The reach is
-    /// a kink in the right-hand side: integrate up to it and on from it (the
-    /// manoeuvres do). Its parameter record holds the command alone.
-    ///
-    /// # Errors
-    /// `from` or `t0` not finite; `rate` not finite and > 0.
-    pub fn with_steering(mut self, from: f64, t0: f64, rate: f64) -> Result<Self> {
-        self.ramp = Some(Ramp {
-            t0: finite("t0", t0)?,
-            from: finite("from", from)?,
-            rate: positive("rate", rate)?,
-        });
-        Ok(self)
-    }
-
-    /// When the steering gear reaches the command (s): `t0 + |delta - from| /
-    /// rate`, or `-inf` for a rudder that is there already.
-    #[must_use]
-    pub fn command_reached_at(&self) -> f64 {
-        self.ramp.map_or(f64::NEG_INFINITY, |r| {
-            r.t0 + (self.delta - r.from).abs() / r.rate
-        })
-    }
-
-    /// The rudder angle at time `t` (rad).
-    #[inline]
-    #[must_use]
-    pub fn rudder_angle(&self, t: f64) -> f64 {
-        match self.ramp {
-            Some(r) if t < self.command_reached_at() => {
-                r.from + (self.delta - r.from).signum() * r.rate * (t - r.t0).max(0.0)
-            }
-            _ => self.delta,
-        }
     }
 
     /// The same model with the rudder at `delta` (rad) and the propeller at
@@ -370,13 +320,8 @@ impl Mmg {
 }
 
 impl ForceModel for Mmg {
-    fn force(&self, t: f64, state: &State) -> Vector3<f64> {
-        let sin_cos_delta = if self.ramp.is_some() {
-            self.rudder_angle(t).sin_cos()
-        } else {
-            self.k.sin_cos_delta
-        };
-        self.force_at(state, sin_cos_delta, self.p.n)
+    fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
+        self.force_at(state, self.k.sin_cos_delta, self.p.n)
     }
 }
 

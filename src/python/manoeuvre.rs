@@ -16,8 +16,9 @@ use crate::manoeuvre::turning_circle as kernel_turning_circle;
 /// ``steady_speed`` (m/s), ``drift_angle_deg``, ``steady`` (whether the turn
 /// reached its steady state), ``imo`` (a list of dicts: ``criterion``,
 /// ``value``, ``limit``, ``unit``, ``pass``; IMO MSC.137(76), judged over L,
-/// the same at every Froude scale), ``trajectory`` (the Trajectory) and
-/// ``rudder_angle_deg`` (the rudder at each of its times).
+/// the same at every Froude scale), ``trajectory`` (a ShipTrajectory: the
+/// rudder angle is its ``delta`` column) and ``rudder_angle_deg`` (that
+/// column in degrees).
 #[pyfunction]
 #[pyo3(signature = (ship, approach_speed, *, rudder_deg = 35.0, rudder_rate_deg = None,
                     t_max = 1.0e5))]
@@ -61,10 +62,7 @@ pub fn turning_circle<'py>(
     d.set_item("steady", tc.is_steady())?;
     let imo = criteria_to_py(py, &tc.imo_criteria())?;
     d.set_item("imo", imo)?;
-    let angles: Vec<f64> = tc.rudder_angle.iter().map(|d| d.to_degrees()).collect();
-    d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
-    let traj = super::simulate::PyTrajectory::from_solution(py, tc.trajectory, ship.unbind())?;
-    d.set_item("trajectory", Bound::new(py, traj)?)?;
+    put_run(py, &d, tc.trajectory)?;
     Ok(d)
 }
 
@@ -130,11 +128,22 @@ pub fn zigzag<'py>(
     )?;
     let imo = criteria_to_py(py, &z.imo_criteria(scale))?;
     d.set_item("imo", imo)?;
-    let angles: Vec<f64> = z.rudder_angle.iter().map(|d| d.to_degrees()).collect();
-    d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
-    let traj = super::simulate::PyTrajectory::from_solution(py, z.trajectory, ship.unbind())?;
-    d.set_item("trajectory", Bound::new(py, traj)?)?;
+    put_run(py, &d, z.trajectory)?;
     Ok(d)
+}
+
+/// A manoeuvre's run into `d`: ``trajectory`` (a ShipTrajectory, with the
+/// rudder angle and the propeller speed as states) and ``rudder_angle_deg``
+/// (its rudder column in degrees).
+fn put_run(
+    py: Python<'_>,
+    d: &Bound<'_, PyDict>,
+    run: crate::ship::ShipTrajectory,
+) -> PyResult<()> {
+    let angles: Vec<f64> = run.y.iter().map(|s| s[6].to_degrees()).collect();
+    d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
+    let traj = super::ship::PyShipTrajectory::from_solution(py, run)?;
+    d.set_item("trajectory", Bound::new(py, traj)?)
 }
 
 /// The criteria as a list of dicts.
@@ -314,8 +323,7 @@ pub fn pull_out<'py>(
     let d = PyDict::new(py);
     d.set_item("steady_yaw_rate_deg", p.steady_yaw_rate.to_degrees())?;
     d.set_item("residual_yaw_rate_deg", p.residual_yaw_rate.to_degrees())?;
-    let traj = super::simulate::PyTrajectory::from_solution(py, p.trajectory, ship.unbind())?;
-    d.set_item("trajectory", Bound::new(py, traj)?)?;
+    put_run(py, &d, p.trajectory)?;
     Ok(d)
 }
 

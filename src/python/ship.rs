@@ -541,6 +541,11 @@ pub struct PyShipTrajectory {
 }
 
 impl PyShipTrajectory {
+    /// Wraps a kernel solution.
+    pub fn from_solution(py: Python<'_>, sol: Solution<9>) -> PyResult<Self> {
+        Self::new(py, sol)
+    }
+
     fn new(py: Python<'_>, sol: Solution<9>) -> PyResult<Self> {
         Ok(Self {
             t: read_only(vec_to_py(py, &sol.t))?.unbind(),

@@ -380,6 +380,56 @@ impl SpheroidFactors {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_prolate_spheroids_added_mass_is_its_k_factors_times_the_displaced_fluid() {
+        // a/b = 2 with b != 1, so that every factor of m_f = rho 4/3 pi a b^2
+        // and I_f = m_f (a^2 + b^2) / 5 shows.
+        let (a, b, rho) = (3.0, 1.5, 1025.0);
+        let k = SpheroidFactors::new(a, b).unwrap();
+        let m_f = rho * 4.0 / 3.0 * PI * a * b * b;
+        let s = AddedMass::prolate_spheroid(a, b, rho).unwrap();
+        assert!((s.m11() - k.k1 * m_f).abs() < 1e-12 * m_f);
+        assert!((s.m22() - k.k2 * m_f).abs() < 1e-12 * m_f);
+        let i_f = m_f * (a * a + b * b) / 5.0;
+        assert!((s.m33() - k.k_prime * i_f).abs() < 1e-12 * i_f);
+    }
+
+    #[test]
+    fn a_derivative_is_reported_as_the_user_wrote_it() {
+        // M_A = -derivatives: an X_udot of +inf is named with +inf, not -inf.
+        let d = HydroDerivatives {
+            x_udot: f64::INFINITY,
+            ..HydroDerivatives::default()
+        };
+        match AddedMass::from_derivatives(&d).unwrap_err() {
+            Error::InvalidParameter { field, value, .. } => {
+                assert_eq!((field.as_str(), value), ("X_udot", f64::INFINITY));
+            }
+            other => panic!("{other}"),
+        }
+    }
+
+    #[test]
+    fn asymmetry_at_rounding_level_is_accepted_relative_to_the_entries() {
+        // Entries of 1e6 kg: an asymmetry of 1e-9 kg is rounding, 1 kg is not.
+        let m = |e: f64| [[1.0e6, 2.0e5 + e, 0.0], [2.0e5, 3.0e6, 0.0], [0.0, 0.0, 4.0e6]];
+        assert!(AddedMass::try_from(m(1.0e-9)).is_ok());
+        assert!(matches!(
+            AddedMass::try_from(m(1.0)),
+            Err(Error::NotSymmetric { .. })
+        ));
+    }
+
+    #[test]
+    fn an_added_mass_converts_to_rows_and_back() {
+        let a = AddedMass::symmetric_body(1.0, 2.0, 0.5, 3.0).unwrap();
+        let rows: [[f64; 3]; 3] = a.into();
+        assert_eq!(rows[1][2], a.m23());
+        assert_eq!(rows[2][1], a.m23());
+        assert_eq!(rows[0][0], 1.0);
+        assert_eq!(AddedMass::try_from(rows).unwrap(), a);
+    }
     use approx::assert_relative_eq;
 
     #[test]

@@ -413,7 +413,13 @@ mod tests {
     #[test]
     fn asymmetry_at_rounding_level_is_accepted_relative_to_the_entries() {
         // Entries of 1e6 kg: an asymmetry of 1e-9 kg is rounding, 1 kg is not.
-        let m = |e: f64| [[1.0e6, 2.0e5 + e, 0.0], [2.0e5, 3.0e6, 0.0], [0.0, 0.0, 4.0e6]];
+        let m = |e: f64| {
+            [
+                [1.0e6, 2.0e5 + e, 0.0],
+                [2.0e5, 3.0e6, 0.0],
+                [0.0, 0.0, 4.0e6],
+            ]
+        };
         assert!(AddedMass::try_from(m(1.0e-9)).is_ok());
         assert!(matches!(
             AddedMass::try_from(m(1.0)),

@@ -273,6 +273,27 @@ impl Rhs<9> for Stretch<'_> {
 /// # Errors
 /// A span that does not run forward; a `state0` whose `delta` or `n` is
 /// outside its actuator's range; as [`integrate`](crate::integrate()).
+///
+/// # Example
+/// ```
+/// use hydrobody::actuator::Actuator;
+/// use hydrobody::command::Command;
+/// use hydrobody::ship::{simulate_ship, Ship};
+/// use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+/// use hydrobody::{Options, State};
+/// let deg = f64::to_radians;
+/// let gear = Actuator::steering_gear(deg(35.0), deg(2.32), 0.0)?;
+/// let shaft = Actuator::shaft(20.0, 1.0, 0.0)?;
+/// let ship = Ship::new(&kvlcc2(1.0)?, gear, shaft)?
+///     .with_rudder_command(Command::Constant(deg(35.0)))?;
+/// let u = kvlcc2_service_speed(1.0);
+/// let s0 = ship.state(&State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]));
+/// let run = simulate_ship(&ship, s0, (0.0, 60.0), &Options::rk45(1e-8, 1e-8), &[])?;
+/// // The gear reached 35 deg after 35 / 2.32 s (a step end) and held it.
+/// assert!(run.t.iter().any(|&t| (t - 35.0 / 2.32).abs() < 1e-9));
+/// assert_eq!(run.last().unwrap()[6], deg(35.0));
+/// # Ok::<(), hydrobody::Error>(())
+/// ```
 pub fn simulate_ship(
     ship: &Ship,
     state0: ShipState,

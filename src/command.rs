@@ -161,19 +161,24 @@ impl Schedule {
 }
 
 /// A heading autopilot (PID with yaw-rate feedback), in the MMG axes (a
-/// rudder to starboard, `delta > 0`, turns the ship to starboard, `r > 0`):
+/// rudder to starboard, `delta > 0`, turns the ship to starboard, `r > 0`),
+/// whose heading reference may turn at a constant `yaw_rate`:
 ///
 /// ```text
-/// e = wrap(heading - phi) in (-pi, pi],   zdot = e,
-/// delta_c = kp e - kd r + ki z            (held within the steering gear's range)
+/// phi_d(t) = heading + yaw_rate t,  e = wrap(phi_d - phi) in (-pi, pi],  zdot = e,
+/// delta_c = kp e + kd (yaw_rate - r) + ki z        (held within the steering gear's range)
 /// ```
 ///
 /// `kp` (rad of rudder per rad of heading error), `kd` (s), `ki` (1/s).
-/// The integral is the state's `z`; no anti-windup is applied.
+/// The integral is the state's `z`; no anti-windup is applied. With
+/// `yaw_rate = 0` it holds a course; with `yaw_rate != 0` it holds a
+/// steady turn (the reverse spiral's controller).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Autopilot {
-    /// The heading to hold (rad).
+    /// The heading reference at `t = 0` (rad).
     pub heading: f64,
+    /// The rate at which the reference turns (rad/s; 0 to hold a course).
+    pub yaw_rate: f64,
     /// Proportional gain.
     pub kp: f64,
     /// Yaw-rate gain (s).
@@ -190,18 +195,28 @@ impl Autopilot {
     pub fn new(heading: f64, kp: f64, kd: f64, ki: f64) -> Result<Self> {
         Ok(Self {
             heading: finite("heading", heading)?,
+            yaw_rate: 0.0,
             kp: non_negative("kp", kp)?,
             kd: non_negative("kd", kd)?,
             ki: non_negative("ki", ki)?,
         })
     }
 
-    /// The heading error `wrap(heading - phi)` (rad, in `(-pi, pi]`).
+    /// The same autopilot with its reference turning at `yaw_rate` (rad/s).
+    ///
+    /// # Errors
+    /// A non-finite `yaw_rate`.
+    pub fn turning(mut self, yaw_rate: f64) -> Result<Self> {
+        self.yaw_rate = finite("yaw_rate", yaw_rate)?;
+        Ok(self)
+    }
+
+    /// The heading error `wrap(heading + yaw_rate t - phi)` (rad, in `(-pi, pi]`).
     #[inline]
     #[must_use]
-    pub fn error(&self, phi: f64) -> f64 {
+    pub fn error(&self, t: f64, phi: f64) -> f64 {
         use std::f64::consts::{PI, TAU};
-        let e = (self.heading - phi + PI).rem_euclid(TAU) - PI;
+        let e = (self.heading + self.yaw_rate * t - phi + PI).rem_euclid(TAU) - PI;
         if e == -PI {
             PI
         } else {
@@ -209,11 +224,12 @@ impl Autopilot {
         }
     }
 
-    /// The rudder command `kp e - kd r + ki z` (rad), before the gear's limits.
+    /// The rudder command `kp e + kd (yaw_rate - r) + ki z` (rad), before
+    /// the gear's limits.
     #[inline]
     #[must_use]
-    pub fn command(&self, s: &ShipState) -> f64 {
-        self.kp * self.error(s[2]) - self.kd * s[5] + self.ki * s[8]
+    pub fn command(&self, t: f64, s: &ShipState) -> f64 {
+        self.kp * self.error(t, s[2]) + self.kd * (self.yaw_rate - s[5]) + self.ki * s[8]
     }
 }
 
@@ -250,7 +266,7 @@ impl Command {
         match self {
             Self::Constant(c) => *c,
             Self::Schedule(sc) => sc.value(t),
-            Self::Autopilot(a) => a.command(s),
+            Self::Autopilot(a) => a.command(t, s),
             Self::Function(f) => f(t, s),
         }
     }
@@ -277,9 +293,9 @@ impl Command {
 
     /// The contribution to `zdot`: the heading error of an autopilot.
     #[inline]
-    pub(crate) fn integrand(&self, s: &ShipState) -> f64 {
+    pub(crate) fn integrand(&self, t: f64, s: &ShipState) -> f64 {
         match self {
-            Self::Autopilot(a) if a.ki != 0.0 => a.error(s[2]),
+            Self::Autopilot(a) if a.ki != 0.0 => a.error(t, s[2]),
             _ => 0.0,
         }
     }
@@ -371,21 +387,37 @@ mod tests {
         let a = Autopilot::new(0.1, 2.0, 10.0, 0.5).unwrap();
         let mut s = ShipState::zeros();
         // Heading 0, wanted 0.1: rudder to starboard, 2 * 0.1.
-        assert!((a.command(&s) - 0.2).abs() < 1e-15);
+        assert!((a.command(0.0, &s) - 0.2).abs() < 1e-15);
         // Turning to starboard at r = 0.01: the yaw-rate feedback eases it.
         s[5] = 0.01;
-        assert!((a.command(&s) - (0.2 - 0.1)).abs() < 1e-15);
+        assert!((a.command(0.0, &s) - (0.2 - 0.1)).abs() < 1e-15);
         s[8] = 0.4;
-        assert!((a.command(&s) - (0.1 + 0.2)).abs() < 1e-15);
+        assert!((a.command(0.0, &s) - (0.1 + 0.2)).abs() < 1e-15);
         // 350 deg from a wanted 10 deg: 20 deg to starboard, not 340 to port.
         let a = Autopilot::new(10f64.to_radians(), 1.0, 0.0, 0.0).unwrap();
-        assert!((a.error(350f64.to_radians()) - 20f64.to_radians()).abs() < 1e-12);
-        assert!((a.error(10f64.to_radians() + 7.0 * std::f64::consts::TAU)).abs() < 1e-12);
+        assert!((a.error(0.0, 350f64.to_radians()) - 20f64.to_radians()).abs() < 1e-12);
+        assert!((a.error(0.0, 10f64.to_radians() + 7.0 * std::f64::consts::TAU)).abs() < 1e-12);
         assert_eq!(
             Autopilot::new(0.0, 1.0, 0.0, 0.0)
                 .unwrap()
-                .error(std::f64::consts::PI),
+                .error(0.0, std::f64::consts::PI),
             std::f64::consts::PI
         );
+        // A turning reference: at t = 10 s and 0.01 rad/s it is 0.1 rad
+        // ahead; on it at r = 0.01, only the integral acts.
+        let a = Autopilot::new(0.0, 2.0, 10.0, 0.5)
+            .unwrap()
+            .turning(0.01)
+            .unwrap();
+        let mut s = ShipState::zeros();
+        s[2] = 0.1;
+        s[5] = 0.01;
+        s[8] = 0.4;
+        assert!(a.error(10.0, 0.1).abs() < 1e-15);
+        assert!((a.command(10.0, &s) - 0.2).abs() < 1e-15);
+        // Turning slower than the reference: the yaw-rate term adds rudder.
+        s[5] = 0.0;
+        assert!((a.command(10.0, &s) - 0.3).abs() < 1e-15);
+        assert_eq!(a.turning(f64::NAN).unwrap_err().field(), Some("yaw_rate"));
     }
 }

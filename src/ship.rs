@@ -204,7 +204,7 @@ impl Ship {
         out.fixed_rows_mut::<6>(0).copy_from(&d);
         out[6] = self.steering.speed_in(rd, s[6], cd);
         out[7] = self.shaft.speed_in(rn, s[7], cn);
-        out[8] = self.rudder.integrand(s);
+        out[8] = self.rudder.integrand(t, s);
         out
     }
 }

@@ -480,3 +480,49 @@ fn pull_out_decays_the_turn_and_the_spiral_is_the_steady_yaw_rate() {
     // (Within the 0.1 % that makes a turning circle's end steady.)
     assert!((last - r[0]).abs() < 1e-3 * r[0], "{last} vs {}", r[0]);
 }
+
+#[test]
+fn the_reverse_spiral_finds_steady_turns_of_the_equations_and_the_unstable_branch() {
+    use hydrobody::manoeuvre::{reverse_spiral, spiral, with_rudder};
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let r35 = spiral(&v, u, &[35f64.to_radians()]).unwrap()[0];
+    let rates: Vec<f64> = [-0.6, -0.3, -0.1, -0.02, 0.02, 0.1, 0.3, 0.6]
+        .iter()
+        .map(|k| k * r35)
+        .collect();
+    let turns = reverse_spiral(&v, u, &rates).unwrap();
+    for (&r, turn) in rates.iter().zip(&turns) {
+        let turn = turn.unwrap_or_else(|| panic!("no steady turn at r = {r}"));
+        assert!((turn.r - r).abs() < 1e-6);
+        // A steady turn of the equations of motion: with its rudder held,
+        // at its (u, v, r), no acceleration at all.
+        let held = with_rudder(&v, turn.rudder).unwrap();
+        let d = held.derivative(0.0, &State::from([0.0, 0.0, 0.0, turn.u, turn.v, turn.r]));
+        let scale = u * u / 7.0;
+        assert!(
+            d[3].abs() < 1e-5 * scale && d[4].abs() < 1e-5 * scale,
+            "r {r}: {d}"
+        );
+        assert!(d[5].abs() < 1e-5 * scale / 7.0, "r {r}: {d}");
+    }
+    // The fast turns are stable: the direct spiral with the same rudder,
+    // from straight ahead, settles on the same yaw rate.
+    for k in [0, 7] {
+        let t = turns[k].unwrap();
+        let direct = spiral(&v, u, &[t.rudder]).unwrap()[0];
+        assert!(
+            (direct - t.r).abs() < 1e-4 * r35.abs(),
+            "{direct} vs {}",
+            t.r
+        );
+    }
+    // KVLCC2 is course-unstable: slow turns are held with the rudder to
+    // the other side (the S of Bech's spiral), which no direct spiral reaches.
+    assert!(
+        turns
+            .iter()
+            .any(|t| t.is_some_and(|t| t.rudder * t.r < 0.0)),
+        "{turns:?}"
+    );
+}

@@ -131,3 +131,27 @@ def test_bad_ships_and_runs_are_refused_by_name():
     assert e.value.field == "t_span"
     with pytest.raises(hb.InvalidInputError):
         hb.simulate_ship(s, [0.0] * 6, (0.0, 1.0))
+
+
+def test_the_reverse_spiral_reaches_the_branch_the_direct_one_cannot():
+    ship, u = hb.kvlcc2(), hb.kvlcc2_service_speed()
+    r35 = hb.spiral(ship, u, [35.0])[0]
+    rates = np.array([-0.6, -0.1, 0.1, 0.6]) * r35
+    rs = hb.reverse_spiral(ship, u, rates)
+    np.testing.assert_allclose(rs["yaw_rate_deg"], rates, atol=1e-4)
+    assert np.all(np.abs(rs["rudder_deg"]) < 35.0)
+    # The fast turns are stable: the direct spiral with the same rudder
+    # settles on the same yaw rate.
+    direct = hb.spiral(ship, u, rs["rudder_deg"][[0, 3]])
+    np.testing.assert_allclose(direct, rs["yaw_rate_deg"][[0, 3]], rtol=1e-3)
+    # A slow turn held with the rudder to the other side: course instability.
+    assert np.any(rs["rudder_deg"] * rs["yaw_rate_deg"] < 0)
+
+
+def test_an_autopilot_with_a_turning_reference_holds_the_turn():
+    lag = hb.Actuator.steering_gear(35.0, 2.32, 0.5)
+    pilot = hb.Autopilot(heading=0.0, yaw_rate_deg=0.5, kp=1.0, kd=6.0, ki=0.02)
+    assert pilot.yaw_rate == pytest.approx(math.radians(0.5))
+    s = hb.Ship(hb.kvlcc2(), lag, hb.Actuator.shaft(40.0, 1.0), rudder=pilot)
+    run = hb.simulate_ship(s, s.state(body()), (0.0, 1500.0), rtol=1e-9, atol=1e-9)
+    assert math.degrees(run.r[-1]) == pytest.approx(0.5, abs=1e-5)

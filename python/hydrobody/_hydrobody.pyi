@@ -38,6 +38,7 @@ __all__ = [
     "kvlcc2_service_speed",
     "pull_out",
     "reference_v1",
+    "reverse_spiral",
     "rotation",
     "simulate",
     "simulate_batch",
@@ -393,6 +394,9 @@ def pull_out(
     rudder_rate_deg: float | None = None,
 ) -> dict[str, Any]: ...
 def spiral(ship: Vessel, approach_speed: float, rudders_deg: _ArrayLike) -> _Array: ...
+def reverse_spiral(
+    ship: Vessel, approach_speed: float, yaw_rates_deg: _ArrayLike
+) -> dict[str, _Array]: ...
 def turning_circle_sweep(
     ships: Vessel | Sequence[Vessel],
     approach_speed: float | _ArrayLike,
@@ -518,9 +522,13 @@ class Autopilot:
         kp: float,
         kd: float = 0.0,
         ki: float = 0.0,
+        yaw_rate: float | None = None,
+        yaw_rate_deg: float | None = None,
     ) -> Autopilot: ...
     @property
     def heading(self) -> float: ...
+    @property
+    def yaw_rate(self) -> float: ...
     @property
     def kp(self) -> float: ...
     @property

@@ -350,3 +350,41 @@ pub fn spiral<'py>(
         r.into_iter().map(f64::to_degrees).collect(),
     ))
 }
+
+/// The reverse spiral (Bech's) of ``ship``: for each yaw rate of
+/// ``yaw_rates_deg`` in turn (deg/s), an autopilot holds the ship in a turn
+/// at that rate until it is steady; returns a dict of arrays, shape (n,):
+/// ``rudder_deg`` (the rudder that holds each turn), ``u``, ``v`` (m/s) and
+/// ``yaw_rate_deg``, NaN where no steady turn was reached. It reaches the
+/// unstable branch of a course-unstable ship, which the direct spiral
+/// cannot.
+#[pyfunction]
+pub fn reverse_spiral<'py>(
+    py: Python<'py>,
+    ship: Bound<'py, PyVessel>,
+    approach_speed: f64,
+    yaw_rates_deg: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let rates: Vec<f64> = super::convert::floats(yaw_rates_deg, "yaw_rates_deg")?
+        .into_iter()
+        .map(f64::to_radians)
+        .collect();
+    let vessel = ship.get().vessel.clone();
+    let turns = py.detach(|| crate::manoeuvre::reverse_spiral(&vessel, approach_speed, &rates))?;
+    let column = |f: fn(&crate::manoeuvre::SteadyTurn) -> f64| -> Vec<f64> {
+        turns
+            .iter()
+            .map(|t| t.as_ref().map_or(f64::NAN, f))
+            .collect()
+    };
+    let d = PyDict::new(py);
+    for (name, values) in [
+        ("rudder_deg", column(|t| t.rudder.to_degrees())),
+        ("u", column(|t| t.u)),
+        ("v", column(|t| t.v)),
+        ("yaw_rate_deg", column(|t| t.r.to_degrees())),
+    ] {
+        d.set_item(name, numpy::PyArray1::from_vec(py, values))?;
+    }
+    Ok(d)
+}

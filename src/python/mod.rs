@@ -28,7 +28,7 @@ mod _hydrobody {
     use super::body::{PyAddedMass, PyRigidBody};
     #[pymodule_export]
     use super::manoeuvre::{
-        imo_verdict, pull_out, spiral, turning_circle, turning_circle_sweep, zigzag,
+        imo_verdict, pull_out, reverse_spiral, spiral, turning_circle, turning_circle_sweep, zigzag,
     };
     #[pymodule_export]
     use super::scenario::PyScenario;

@@ -212,10 +212,13 @@ impl PySchedule {
 
 /// A heading autopilot for a ship's rudder (PID with yaw-rate feedback), in
 /// the MMG axes (a rudder to starboard, positive, turns the ship to
-/// starboard): ``e = wrap(heading - phi)``, ``zdot = e``, ``delta_c = kp e
-/// - kd r + ki z``, held within the steering gear's range. ``heading`` in rad
-/// or ``heading_deg`` in degrees; ``kp`` (rad/rad), ``kd`` (s), ``ki`` (1/s),
-/// each >= 0. The steering gear needs a time constant > 0.
+/// starboard), its reference turning at ``yaw_rate`` (0 by default):
+/// ``phi_d = heading + yaw_rate t``, ``e = wrap(phi_d - phi)``, ``zdot = e``,
+/// ``delta_c = kp e + kd (yaw_rate - r) + ki z``, held within the steering
+/// gear's range. ``heading`` in rad or ``heading_deg`` in degrees,
+/// ``yaw_rate`` in rad/s or ``yaw_rate_deg`` in deg/s; ``kp`` (rad/rad),
+/// ``kd`` (s), ``ki`` (1/s), each >= 0. The steering gear needs a time
+/// constant > 0.
 #[pyclass(frozen, eq, module = "hydrobody._hydrobody", name = "Autopilot")]
 #[derive(Clone, PartialEq)]
 pub struct PyAutopilot {
@@ -225,19 +228,29 @@ pub struct PyAutopilot {
 #[pymethods]
 impl PyAutopilot {
     #[new]
-    #[pyo3(signature = (*, heading = None, heading_deg = None, kp, kd = 0.0, ki = 0.0))]
+    #[pyo3(signature = (*, heading = None, heading_deg = None, kp, kd = 0.0, ki = 0.0,
+                        yaw_rate = None, yaw_rate_deg = None))]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         heading: Option<f64>,
         heading_deg: Option<f64>,
         kp: f64,
         kd: f64,
         ki: f64,
+        yaw_rate: Option<f64>,
+        yaw_rate_deg: Option<f64>,
     ) -> PyResult<Self> {
         let heading = radians("heading", heading, heading_deg)?
             .ok_or_else(|| invalid("heading", "give heading (rad) or heading_deg"))?;
+        let yaw_rate = radians("yaw_rate", yaw_rate, yaw_rate_deg)?.unwrap_or(0.0);
         Ok(Self {
-            inner: Autopilot::new(heading, kp, kd, ki)?,
+            inner: Autopilot::new(heading, kp, kd, ki)?.turning(yaw_rate)?,
         })
+    }
+    /// The rate at which the heading reference turns (rad/s).
+    #[getter]
+    fn yaw_rate(&self) -> f64 {
+        self.inner.yaw_rate
     }
     /// The heading held (rad).
     #[getter]
@@ -262,8 +275,8 @@ impl PyAutopilot {
     fn __repr__(&self) -> String {
         let a = &self.inner;
         format!(
-            "Autopilot(heading={}, kp={}, kd={}, ki={})",
-            a.heading, a.kp, a.kd, a.ki
+            "Autopilot(heading={}, yaw_rate={}, kp={}, kd={}, ki={})",
+            a.heading, a.yaw_rate, a.kp, a.kd, a.ki
         )
     }
 }

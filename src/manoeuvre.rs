@@ -157,7 +157,7 @@ fn turning_rudder(rudder: f64) -> Result<f64> {
 }
 
 /// The length `L` of the vessel's MMG model (m).
-fn length(vessel: &Vessel) -> Result<f64> {
+pub(crate) fn length(vessel: &Vessel) -> Result<f64> {
     Ok(mmg_of(vessel)?.parameters().l)
 }
 

@@ -205,3 +205,53 @@ def test_bad_output_names_are_refused_before_the_run(tmp_path, capsys):
     captured = capsys.readouterr()
     assert "expected a .csv or .npz" in captured.err
     assert "hydrobody:" not in captured.out  # no report: nothing ran
+
+
+ZIGZAG = """
+name = "KVLCC2 20/20 at full scale"
+[vessel]
+preset = "kvlcc2"
+scale = 45.714
+[manoeuvre]
+trial = "zigzag"
+a_deg = 20.0
+b_deg = 20.0
+"""
+
+
+def test_a_scenario_with_a_manoeuvre_runs_that_trial(tmp_path):
+    path = tmp_path / "zz.toml"
+    path.write_text(ZIGZAG)
+    csv = tmp_path / "zz.csv"
+    out = hydrobody("run", str(path), "--out", str(csv))
+    assert out.returncode == 0, out.stderr
+    # The figures are those of the trial run by hand on the same ship.
+    ship, u = hb.kvlcc2(45.714), hb.kvlcc2_service_speed(45.714)
+    z = hb.zigzag(ship, u, a_deg=20, b_deg=20, rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(45.714))
+    assert ", ".join(f"{o:.2f}" for o in z["overshoots_deg"]) in out.stdout
+    assert "20/20 first overshoot" in out.stdout
+    scenario = hb.Scenario.from_toml(ZIGZAG)
+    m = scenario.manoeuvre
+    assert m["trial"] == "zigzag" and m["full_scale"] == pytest.approx(1.0)
+    assert m["rudder_rate_deg"] == pytest.approx(hb.kvlcc2_rudder_rate_deg(45.714))
+    # The trajectory written has the rudder as a column, within +-a.
+    header = csv.read_text().splitlines()[0]
+    assert header == "t,x,y,heading,u,v,r,delta,n,z"
+    delta = np.loadtxt(csv, delimiter=",", skiprows=1)[:, 7]
+    assert np.max(np.abs(delta)) == pytest.approx(math.radians(20.0), abs=1e-9)
+
+
+def test_a_bad_manoeuvre_exits_2_naming_its_key(tmp_path):
+    for text, key in [
+        (ZIGZAG.replace('"zigzag"', '"crash_stop"'), "manoeuvre.trial"),
+        (ZIGZAG + "rudder_dg = 3\n", "manoeuvre.rudder_dg"),
+        (ZIGZAG.replace('preset = "kvlcc2"', 'preset = "titanic"'), "vessel.preset"),
+    ]:
+        path = tmp_path / "bad.toml"
+        path.write_text(text)
+        out = hydrobody("run", str(path))
+        assert out.returncode == 2, out.stdout
+        assert key in out.stderr, out.stderr
+    with pytest.raises(hb.InvalidInputError, match="manoeuvre"):
+        hb.Scenario.from_toml(SURGE).run_manoeuvre()
+    assert hb.Scenario.from_toml(SURGE).manoeuvre is None

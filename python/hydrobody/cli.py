@@ -15,7 +15,13 @@ from pathlib import Path
 
 import numpy as np
 
-from hydrobody._hydrobody import KVLCC2_FULL_SCALE, Scenario, Trajectory, _force_models
+from hydrobody._hydrobody import (
+    KVLCC2_FULL_SCALE,
+    Scenario,
+    ShipTrajectory,
+    Trajectory,
+    _force_models,
+)
 
 EXIT_RUN_FAILED = 1
 EXIT_BAD_INPUT = 2
@@ -31,9 +37,11 @@ figures (advance, transfer, tactical and steady diameters) and the IMO
 MSC.137(76) verdict (turning, initial turning, 10/10 and 20/20 zig-zags).
 `hydrobody manoeuvre` runs one trial with your choices.
 
-With a scenario file it runs the scenario and reports the final pose and
-speed, the turning rate, the diameter of the turn once it is steady, the
-integrator's step counts and status, and the energy balance: the change of
+A scenario file with a [manoeuvre] runs that trial on its vessel and reports
+it as `hydrobody manoeuvre` does. Otherwise it runs the scenario and reports
+the final pose and speed, the turning rate, the diameter of the turn once it
+is steady, the integrator's step counts and status, and the energy balance:
+the change of
 energy minus the work of the forces, which is zero up to the integration
 error. `hydrobody default-scenario` prints a scenario to start from (the
 reference vessel V1, a 76 m supply vessel, turning for 600 s: workload W1).
@@ -54,6 +62,14 @@ Scenario keys (SI units; angles in rad, or degrees through *_deg keys):
   [integrator]                method = "rk45"|"rk4", dt, rtol, atol, max_step,
                               first_step, max_steps
   [output]                    interval (s), hull_length, hull_beam (for --plot)
+  [vessel]                    preset = "kvlcc2", scale (times the 7 m model):
+                              instead of [body] and [added_mass]; [[forces]] add to it
+  [manoeuvre]                 a trial instead of the plain run: trial =
+                              "turning"|"zigzag"|"verdict", approach_speed,
+                              rudder_deg, a_deg, b_deg, port_first, reversals,
+                              rudder_rate_deg | instant_rudder = true, full_scale
+                              (the factor to the full-scale ship judged), t_max;
+                              a preset brings its speed, gear and full_scale
 Unknown keys are errors. A bad scenario exits with code 2.
 """
 
@@ -161,6 +177,30 @@ def _manoeuvre(args: argparse.Namespace) -> int:
     return 0
 
 
+def _scenario_trial(scenario: Scenario, args: argparse.Namespace) -> int:
+    """`hydrobody run FILE` for a scenario with a [manoeuvre]: the trial, its
+    report, and the trajectory (--out) and drawing (--plot) of it."""
+    from hydrobody import trials
+
+    trial, report, _criteria, _figures, raw = trials.run_scenario_trial(scenario)
+    print(report)
+    try:
+        if args.out is not None:
+            if "trajectory" not in raw:
+                raise ValueError(f"--out {args.out}: the {trial} trial keeps no one trajectory")
+            write_output(args.out, raw["trajectory"])
+            print(f"  wrote              {args.out}")
+        if args.plot is not None:
+            from hydrobody.plot import plot_trial
+
+            plot_trial(trial, raw, args.plot)
+            print(f"  drew               {args.plot}")
+    except (OSError, ValueError, ImportError) as e:
+        print(f"hydrobody: error: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return 0
+
+
 def _default_trial() -> int:
     """`hydrobody run` with no file: KVLCC2's turning circle and its IMO verdict."""
     from hydrobody import trials
@@ -226,14 +266,15 @@ def check_outputs(out: Path | None, plot: Path | None) -> None:
             raise ValueError(f"{path}: the folder {path.parent} does not exist")
 
 
-def write_output(path: Path, run: Trajectory) -> None:
-    """Writes the trajectory as CSV or NPZ, chosen by the file's suffix."""
+def write_output(path: Path, run: Trajectory | ShipTrajectory) -> None:
+    """Writes the trajectory as CSV or NPZ, chosen by the file's suffix (a
+    ship's with its rudder, propeller and autopilot-integral columns)."""
     suffix = path.suffix.lower()
     if suffix == ".csv":
         table = np.column_stack([run.t, run.state])
-        np.savetxt(
-            path, table, delimiter=",", header="t,x,y,heading,u,v,r", comments="", fmt="%.17g"
-        )
+        names = ["t", "x", "y", "heading", "u", "v", "r", "delta", "n", "z"]
+        header = ",".join(names[: table.shape[1]])
+        np.savetxt(path, table, delimiter=",", header=header, comments="", fmt="%.17g")
     elif suffix == ".npz":
         np.savez(path, t=run.t, state=run.state)
     else:
@@ -256,6 +297,8 @@ def main(argv: list[str] | None = None) -> int:
     except (OSError, ValueError) as e:
         print(f"hydrobody: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    if scenario.manoeuvre is not None:
+        return _scenario_trial(scenario, args)
     run = scenario.run()
     print(format_summary(scenario, run))
     try:

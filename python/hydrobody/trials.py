@@ -14,6 +14,7 @@ from typing import Any
 
 from hydrobody._hydrobody import (
     KVLCC2_FULL_SCALE,
+    Scenario,
     Vessel,
     imo_verdict,
     kvlcc2,
@@ -46,12 +47,12 @@ def _criteria_lines(criteria: list[dict[str, Any]]) -> list[str]:
     return lines
 
 
-def turning_report(vessel: str, scale: float, tc: dict[str, Any]) -> str:
+def turning_report(vessel: str, scale: str, tc: dict[str, Any]) -> str:
     """The turning circle's figures and its IMO criteria, readable."""
     length = tc["length"]
     lines = [
-        f"hydrobody: {vessel.upper()} turning circle, rudder {tc['rudder_deg']:+.0f} deg "
-        f"(L = {length:.1f} m, scale {scale:g}, approach {tc['approach_speed']:.3f} m/s)",
+        f"hydrobody: {vessel} turning circle, rudder {tc['rudder_deg']:+.0f} deg "
+        f"(L = {length:.1f} m, {scale}, approach {tc['approach_speed']:.3f} m/s)",
         f"  advance            {tc['advance']:10.2f} m  {tc['advance_over_l']:6.3f} L"
         f"   (at 90 deg heading change, t = {tc['time_to_90']:.1f} s)",
         f"  transfer           {tc['transfer']:10.2f} m  {tc['transfer_over_l']:6.3f} L",
@@ -66,13 +67,13 @@ def turning_report(vessel: str, scale: float, tc: dict[str, Any]) -> str:
     return "\n".join(lines + _criteria_lines(tc["imo"]))
 
 
-def zigzag_report(vessel: str, scale: float, a: float, b: float, z: dict[str, Any]) -> str:
+def zigzag_report(vessel: str, scale: str, a: float, b: float, z: dict[str, Any]) -> str:
     """The zig-zag's figures and its IMO criteria, readable."""
     over = ", ".join(f"{o:.2f}" for o in z["overshoots_deg"])
     period = "n/a" if z["period"] is None else f"{z['period']:.1f} s"
     lines = [
-        f"hydrobody: {vessel.upper()} {a:g}/{b:g} zig-zag "
-        f"(L = {z['length']:.1f} m, scale {scale:g}, approach {z['approach_speed']:.3f} m/s)",
+        f"hydrobody: {vessel} {a:g}/{b:g} zig-zag "
+        f"(L = {z['length']:.1f} m, {scale}, approach {z['approach_speed']:.3f} m/s)",
         f"  overshoots         {over} deg",
         f"  initial turning    {z['initial_turning_time']:.1f} s;  time to check yaw "
         f"{z['time_to_check_yaw']:.1f} s;  period {period}",
@@ -83,12 +84,12 @@ def zigzag_report(vessel: str, scale: float, a: float, b: float, z: dict[str, An
     return "\n".join(lines + _criteria_lines(z["imo"]))
 
 
-def verdict_report(vessel: str, scale: float, v: dict[str, Any]) -> str:
+def verdict_report(vessel: str, scale: str, v: dict[str, Any]) -> str:
     """The IMO verdict, readable."""
     lines = [
-        f"hydrobody: IMO MSC.137(76) verdict on {vessel.upper()}, judged at full scale: "
+        f"hydrobody: IMO MSC.137(76) verdict on {vessel}, judged at full scale: "
         f"L = {v['full_scale_length']:.1f} m, V = {v['full_scale_speed']:.3f} m/s "
-        f"(this run at scale {scale:g} of the model; lengths over L and angles are "
+        f"(this run at {scale}; lengths over L and angles are "
         "scale-free, L/V is the full-scale one)",
     ]
     lines += _criteria_lines(v["criteria"])
@@ -110,31 +111,67 @@ def write_criteria(path: Path, criteria: list[dict[str, Any]], extra: dict[str, 
         raise ValueError(f"--report {path}: expected a .json or .csv file name")
 
 
+def _figures(trial: str, raw: dict[str, Any]) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+    """A trial's criteria and its scalar figures (for JSON and CSV reports)."""
+    if trial == "turning":
+        return raw["imo"], {k: v for k, v in raw.items() if isinstance(v, float | bool)}
+    if trial == "zigzag":
+        figures = {
+            k: v
+            for k, v in raw.items()
+            if isinstance(v, float | list) and k not in ("extremes", "imo")
+        }
+        return raw["imo"], figures
+    keys = ("scale", "full_scale_length", "full_scale_speed", "passes")
+    return raw["criteria"], {k: raw[k] for k in keys}
+
+
+def _report(trial: str, name: str, scale: str, raw: dict[str, Any], a: float, b: float) -> str:
+    if trial == "turning":
+        return turning_report(name, scale, raw)
+    if trial == "zigzag":
+        return zigzag_report(name, scale, a, b, raw)
+    return verdict_report(name, scale, raw)
+
+
 def run_trial(args: Any) -> tuple[str, list[dict[str, Any]], dict[str, Any], dict[str, Any]]:
     """Runs the trial the arguments name: its report, criteria, scalar figures and raw result."""
     ship, speed, rate = ship_and_speed(args.vessel, args.scale, args.speed)
     rate_deg = None if args.instant_rudder else rate
     judge = KVLCC2_FULL_SCALE / args.scale
     if args.trial == "turning":
-        tc = turning_circle(ship, speed, rudder_deg=args.rudder, rudder_rate_deg=rate_deg)
-        figures = {k: v for k, v in tc.items() if isinstance(v, float | bool)}
-        return turning_report(args.vessel, args.scale, tc), tc["imo"], figures, tc
-    if args.trial == "zigzag":
-        z = zigzag(
+        raw = turning_circle(ship, speed, rudder_deg=args.rudder, rudder_rate_deg=rate_deg)
+        a = b = 0.0
+    elif args.trial == "zigzag":
+        a, b = args.a, args.b
+        raw = zigzag(
             ship,
             speed,
-            a_deg=args.a,
-            b_deg=args.b,
+            a_deg=a,
+            b_deg=b,
             starboard_first=not args.port_first,
             scale=judge,
             rudder_rate_deg=rate_deg,
         )
-        figures = {
-            k: v
-            for k, v in z.items()
-            if isinstance(v, float | list) and k not in ("extremes", "imo")
-        }
-        return zigzag_report(args.vessel, args.scale, args.a, args.b, z), z["imo"], figures, z
-    v = imo_verdict(ship, speed, scale=judge, rudder_rate_deg=rate_deg)
-    figures = {k: v[k] for k in ("scale", "full_scale_length", "full_scale_speed", "passes")}
-    return verdict_report(args.vessel, args.scale, v), v["criteria"], figures, v
+    else:
+        a = b = 0.0
+        raw = imo_verdict(ship, speed, scale=judge, rudder_rate_deg=rate_deg)
+    criteria, figures = _figures(args.trial, raw)
+    report = _report(args.trial, args.vessel.upper(), f"scale {args.scale:g}", raw, a, b)
+    return report, criteria, figures, raw
+
+
+def run_scenario_trial(
+    scenario: Scenario,
+) -> tuple[str, str, list[dict[str, Any]], dict[str, Any], dict[str, Any]]:
+    """Runs a scenario's ``[manoeuvre]`` (in the kernel): the trial's name,
+    its report, criteria, scalar figures and raw result."""
+    m = scenario.manoeuvre
+    if m is None:
+        raise ValueError("the scenario has no [manoeuvre] section")
+    raw = scenario.run_manoeuvre()
+    criteria, figures = _figures(m["trial"], raw)
+    scale = f"judged x{m['full_scale']:g} to full scale"
+    name = repr(scenario.name) if scenario.name else "the scenario's ship"
+    report = _report(m["trial"], name, scale, raw, m.get("a_deg", 0.0), m.get("b_deg", 0.0))
+    return m["trial"], report, criteria, figures, raw

@@ -41,6 +41,14 @@ pub fn turning_circle<'py>(
             t_max,
         )
     })?;
+    turning_to_py(py, tc)
+}
+
+/// A turning circle as the dict ``turning_circle`` returns.
+pub fn turning_to_py(
+    py: Python<'_>,
+    tc: crate::manoeuvre::TurningCircle,
+) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
     let l = tc.length;
     for (name, value) in [
@@ -53,7 +61,7 @@ pub fn turning_circle<'py>(
         d.set_item(format!("{name}_over_l"), value / l)?;
     }
     d.set_item("length", l)?;
-    d.set_item("rudder_deg", rudder_deg)?;
+    d.set_item("rudder_deg", tc.rudder.to_degrees())?;
     d.set_item("approach_speed", tc.approach_speed)?;
     d.set_item("time_to_90", tc.time_to_90)?;
     d.set_item("time_to_180", tc.time_to_180)?;
@@ -107,6 +115,15 @@ pub fn zigzag<'py>(
             rudder_rate_deg.map(f64::to_radians),
         )
     })?;
+    zigzag_to_py(py, z, scale)
+}
+
+/// A zig-zag, judged at `scale` to full scale, as the dict ``zigzag`` returns.
+pub fn zigzag_to_py(
+    py: Python<'_>,
+    z: crate::manoeuvre::ZigZag,
+    scale: f64,
+) -> PyResult<Bound<'_, PyDict>> {
     let d = PyDict::new(py);
     let deg: Vec<f64> = z.overshoots.iter().map(|o| o.to_degrees()).collect();
     d.set_item("overshoots_deg", deg)?;
@@ -186,6 +203,14 @@ pub fn imo_verdict<'py>(
     let vessel = ship.get().vessel.clone();
     let rate = rudder_rate_deg.map(f64::to_radians);
     let v = py.detach(|| crate::manoeuvre::imo_verdict(&vessel, approach_speed, rate, scale))?;
+    verdict_to_py(py, &v)
+}
+
+/// An IMO verdict as the dict ``imo_verdict`` returns.
+pub fn verdict_to_py<'py>(
+    py: Python<'py>,
+    v: &crate::manoeuvre::Verdict,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("scale", v.scale)?;
     d.set_item("full_scale_length", v.full_scale_length)?;

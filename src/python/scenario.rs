@@ -101,6 +101,61 @@ impl PyScenario {
     }
 
     /// Runs the scenario (with dense output) and returns its Trajectory.
+    /// The standard trial the file's ``[manoeuvre]`` asks for, as a dict
+    /// (``trial``: ``"turning"``, ``"zigzag"`` or ``"verdict"``;
+    /// ``approach_speed`` m/s; ``rudder_rate_deg``, None for a rudder put
+    /// over at once; ``full_scale``, the factor to the full-scale ship
+    /// judged; and the trial's angles in degrees), or None.
+    #[getter]
+    fn manoeuvre<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+        use crate::scenario::Trial;
+        let Some(m) = self.inner.manoeuvre else {
+            return Ok(None);
+        };
+        let d = PyDict::new(py);
+        d.set_item("approach_speed", m.approach_speed)?;
+        d.set_item("rudder_rate_deg", m.rudder_rate.map(f64::to_degrees))?;
+        d.set_item("full_scale", m.full_scale)?;
+        d.set_item("t_max", m.t_max)?;
+        match m.trial {
+            Trial::Turning { rudder } => {
+                d.set_item("trial", "turning")?;
+                d.set_item("rudder_deg", rudder.to_degrees())?;
+            }
+            Trial::ZigZag {
+                a,
+                b,
+                starboard_first,
+                reversals,
+            } => {
+                d.set_item("trial", "zigzag")?;
+                d.set_item("a_deg", a.to_degrees())?;
+                d.set_item("b_deg", b.to_degrees())?;
+                d.set_item("starboard_first", starboard_first)?;
+                d.set_item("reversals", reversals)?;
+            }
+            Trial::Verdict => d.set_item("trial", "verdict")?,
+        }
+        Ok(Some(d))
+    }
+
+    /// Runs the file's ``[manoeuvre]`` on its vessel: the dict that
+    /// ``turning_circle``, ``zigzag`` or ``imo_verdict`` returns for it.
+    fn run_manoeuvre<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        use super::manoeuvre::{turning_to_py, verdict_to_py, zigzag_to_py};
+        use crate::scenario::TrialResult;
+        let sc = &self.inner;
+        match py.detach(|| sc.run_manoeuvre())? {
+            None => Err(super::errors::invalid(
+                "manoeuvre",
+                "the scenario has no [manoeuvre] section",
+            )),
+            Some(TrialResult::Turning(tc)) => turning_to_py(py, tc),
+            Some(TrialResult::ZigZag(z, scale)) => zigzag_to_py(py, z, scale),
+            Some(TrialResult::Verdict(v)) => verdict_to_py(py, &v),
+        }
+    }
+
     fn run(&self, py: Python<'_>) -> PyResult<PyTrajectory> {
         let sc = &self.inner;
         let sol = py.detach(|| sc.run())?;

@@ -51,8 +51,10 @@ use crate::state::State;
 use crate::vessel::{AddedMassTerms, Vessel};
 
 mod summary;
+mod trial;
 
 pub use summary::{summarise, Summary};
+pub use trial::{Manoeuvre, Trial, TrialResult};
 
 /// A scenario as read from TOML, before validation.
 #[derive(Debug, Clone, Deserialize)]
@@ -60,7 +62,10 @@ pub use summary::{summarise, Summary};
 struct File {
     #[serde(default)]
     name: Option<String>,
-    body: RigidBodyParameters,
+    #[serde(default)]
+    vessel: Option<trial::VesselSpec>,
+    #[serde(default)]
+    body: Option<RigidBodyParameters>,
     #[serde(default)]
     added_mass: Option<AddedMassSpec>,
     #[serde(default)]
@@ -68,12 +73,15 @@ struct File {
     #[serde(default)]
     forces: Vec<toml::Table>,
     #[serde(default)]
-    initial: InitialSpec,
-    time: TimeSpec,
+    initial: Option<InitialSpec>,
+    #[serde(default)]
+    time: Option<TimeSpec>,
     #[serde(default)]
     integrator: IntegratorSpec,
     #[serde(default)]
     output: OutputSpec,
+    #[serde(default)]
+    manoeuvre: Option<trial::ManoeuvreSpec>,
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -218,6 +226,8 @@ pub struct Scenario {
     pub options: Options,
     /// Hull length and beam (m) for drawings, if given.
     pub hull: Option<(f64, f64)>,
+    /// The standard trial the file asks for, if any (`[manoeuvre]`).
+    pub manoeuvre: Option<Manoeuvre>,
 }
 
 fn at(path: &str, e: Error) -> Error {
@@ -240,20 +250,59 @@ impl Scenario {
     }
 
     fn from_file(f: File) -> Result<Self> {
-        let body = RigidBody::try_from(f.body).map_err(|e| at("body", e))?;
-        let added = match &f.added_mass {
-            None => AddedMass::zero(),
-            Some(a) => added_mass(a)?,
-        };
-        let mut vessel = Vessel::new(body, added)
-            .map_err(|e| at("added_mass", e))?
-            .with_added_mass_terms(f.added_mass_terms);
+        let preset = f
+            .vessel
+            .as_ref()
+            .map(trial::VesselSpec::build)
+            .transpose()?;
+        let mut vessel =
+            match (&preset, f.body) {
+                (Some(_), _) if f.added_mass.is_some() => return Err(Error::scenario(
+                    "added_mass",
+                    "a [vessel] preset has its own added mass: give a preset or a body, not both",
+                )),
+                (Some(_), Some(_)) => {
+                    return Err(Error::scenario(
+                        "body",
+                        "a [vessel] preset has its own body: give a preset or a body, not both",
+                    ))
+                }
+                (Some(p), None) => p.vessel.clone(),
+                (None, Some(body)) => {
+                    let body = RigidBody::try_from(body).map_err(|e| at("body", e))?;
+                    let added = match &f.added_mass {
+                        None => AddedMass::zero(),
+                        Some(a) => added_mass(a)?,
+                    };
+                    Vessel::new(body, added)
+                        .map_err(|e| at("added_mass", e))?
+                        .with_added_mass_terms(f.added_mass_terms)
+                }
+                (None, None) => {
+                    return Err(Error::scenario(
+                        "",
+                        "missing field `body` (or a [vessel] preset)",
+                    ))
+                }
+            };
         for (i, table) in f.forces.into_iter().enumerate() {
             let spec = force_parameters(i, table)?;
             vessel = vessel
                 .with_force(Force::try_from(spec).map_err(|e| at(&format!("forces[{i}]"), e))?);
         }
-        let s = &f.initial;
+        let manoeuvre = match &f.manoeuvre {
+            None => None,
+            Some(m) => {
+                crate::manoeuvre::length(&vessel).map_err(|e| at("manoeuvre", e))?;
+                Some(m.build(preset.as_ref())?)
+            }
+        };
+        // A manoeuvre starts from its straight approach; a plain run from
+        // `[initial]` (at rest by default).
+        let s = &f.initial.unwrap_or(InitialSpec {
+            u: manoeuvre.map_or(0.0, |m| m.approach_speed),
+            ..InitialSpec::default()
+        });
         let heading = radians("heading", s.heading, s.heading_deg)
             .map_err(|e| at("initial", e))?
             .unwrap_or(0.0);
@@ -289,9 +338,18 @@ impl Scenario {
         }
         let state0 = State::from([s.x, s.y, heading, s.u, s.v, r]);
         Vessel::check_state(&state0).map_err(|e| at("initial", e))?;
+        let time = match (f.time, &manoeuvre) {
+            (Some(t), _) => t,
+            // A manoeuvre's own plain run: a hundred ship lengths.
+            (None, Some(m)) => TimeSpec {
+                start: 0.0,
+                end: 100.0 * crate::manoeuvre::length(&vessel)? / m.approach_speed,
+            },
+            (None, None) => return Err(Error::scenario("", "missing field `time`")),
+        };
         let t_span = (
-            finite("start", f.time.start).map_err(|e| at("time", e))?,
-            finite("end", f.time.end).map_err(|e| at("time", e))?,
+            finite("start", time.start).map_err(|e| at("time", e))?,
+            finite("end", time.end).map_err(|e| at("time", e))?,
         );
         let options = options(&f.integrator, &f.output, t_span)?;
         options
@@ -317,6 +375,7 @@ impl Scenario {
             t_span,
             options,
             hull,
+            manoeuvre,
         })
     }
 
@@ -327,6 +386,14 @@ impl Scenario {
     #[must_use]
     pub fn default_scenario() -> Self {
         Self::from_toml(DEFAULT_SCENARIO).expect("the default scenario is valid")
+    }
+
+    /// Runs the scenario's manoeuvre, if it has one.
+    ///
+    /// # Errors
+    /// As the trial's function in [`crate::manoeuvre`].
+    pub fn run_manoeuvre(&self) -> Result<Option<TrialResult>> {
+        self.manoeuvre.map(|m| m.run(&self.vessel)).transpose()
     }
 
     /// Runs the scenario (with dense output, for the energy balance).

@@ -248,3 +248,54 @@ fn counts_beyond_their_limits_are_refused_before_any_work() {
     let e = simulate(&vessels[0], states[0], (0.0, 1.0), &greedy, &[]).unwrap_err();
     assert!(e.to_string().starts_with("max_steps = "), "{e}");
 }
+
+#[test]
+fn validation_reads_every_trajectorys_options_and_the_limits_at_their_edge() {
+    use hydrobody::batch::MAX_BATCH_STATES;
+    let v = reference::v1();
+    let s = State::from([0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+    // Per-trajectory options with a shared span: the second one is bad, and
+    // it is the second one that is named.
+    let opts = [Options::rk4(0.1), Options::rk4(-1.0)];
+    let states = [s, s];
+    let batch = Batch {
+        vessels: PerTrajectory::Shared(&v),
+        states0: &states,
+        t_span: PerTrajectory::Shared(&(0.0, 1.0)),
+        options: PerTrajectory::Each(&opts),
+        keep: Keep::Final,
+    };
+    let e = batch.validate().unwrap_err();
+    assert_eq!(e.field(), Some("trajectory 1"), "{e}");
+    // keep = full: exactly MAX_BATCH_STATES states is allowed, one more is not.
+    let n = 50;
+    let states = vec![s; n];
+    let per = MAX_BATCH_STATES / n;
+    let full = |opts: &Options, span: &(f64, f64)| {
+        Batch {
+            vessels: PerTrajectory::Shared(&v),
+            states0: &states,
+            t_span: PerTrajectory::Shared(span),
+            options: PerTrajectory::Shared(opts),
+            keep: Keep::Full,
+        }
+        .validate()
+    };
+    let t_eval =
+        |k: usize| Options::rk45(1e-6, 1e-6).with_t_eval((0..k).map(|i| i as f64).collect());
+    let span = (0.0, per as f64);
+    assert_eq!(full(&t_eval(per), &span).unwrap().unwrap().len(), per);
+    assert_eq!(
+        full(&t_eval(per + 1), &span).unwrap_err().field(),
+        Some("keep")
+    );
+    // An RK4 grid of `per` times over a span that does not start at 0.
+    let dt = 0.5;
+    let span = (10.0, 10.0 + dt * (per - 1) as f64);
+    assert_eq!(full(&Options::rk4(dt), &span).unwrap().unwrap().len(), per);
+    let longer = (10.0, 10.0 + dt * per as f64);
+    assert_eq!(
+        full(&Options::rk4(dt), &longer).unwrap_err().field(),
+        Some("keep")
+    );
+}

@@ -701,22 +701,7 @@ pub fn turning_sweep(
             .map(|c| turning_circle(&c.vessel, c.approach_speed, c.rudder, rudder_rate, t_max))
             .collect()
     };
-    match threads {
-        None => Ok(run()),
-        Some(k) if (1..=crate::batch::MAX_THREADS).contains(&k) => rayon::ThreadPoolBuilder::new()
-            .num_threads(k)
-            .build()
-            .map_err(|e| Error::InvalidArgument {
-                field: "threads".into(),
-                reason: e.to_string(),
-            })
-            .map(|pool| pool.install(run)),
-        Some(k) => Err(Error::InvalidParameter {
-            field: "threads".into(),
-            value: k as f64,
-            rule: "must be in [1, 256] (hydrobody::batch::MAX_THREADS)",
-        }),
-    }
+    crate::batch::in_pool(threads, run)
 }
 
 /// What a pull-out gives: the yaw rates of the steady turn and after the

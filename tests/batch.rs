@@ -299,3 +299,141 @@ fn validation_reads_every_trajectorys_options_and_the_limits_at_their_edge() {
         Some("keep")
     );
 }
+
+mod ships {
+    use hydrobody::actuator::Actuator;
+    use hydrobody::batch::{simulate_ships, Control, Keep, PerTrajectory, ShipBatch};
+    use hydrobody::command::{Command, ShipState};
+    use hydrobody::integrate::Options;
+    use hydrobody::ship::{simulate_ship, Ship};
+    use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::State;
+    use std::sync::Arc;
+
+    fn fleet() -> (Vec<Ship>, Vec<ShipState>) {
+        let gear = Actuator::steering_gear(35f64.to_radians(), 2.32f64.to_radians(), 0.5).unwrap();
+        let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
+        let base = Ship::new(&kvlcc2(1.0).unwrap(), gear, shaft).unwrap();
+        let ships: Vec<Ship> = (0..7)
+            .map(|i| {
+                let delta = (-15.0 + 5.0 * i as f64).to_radians();
+                base.clone()
+                    .with_rudder_command(Command::Constant(delta))
+                    .unwrap()
+            })
+            .collect();
+        let u = kvlcc2_service_speed(1.0);
+        let states = ships
+            .iter()
+            .map(|s| s.state(&State::from([0.0, 0.0, 0.0, u, 0.0, 0.0])))
+            .collect();
+        (ships, states)
+    }
+
+    #[test]
+    fn a_batch_of_ships_is_each_ship_alone_whatever_the_threads() {
+        let (ships, states) = fleet();
+        let opts = Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 10.0, 60.0]);
+        let batch = ShipBatch {
+            ships: PerTrajectory::Each(&ships),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 60.0)),
+            options: PerTrajectory::Shared(&opts),
+            keep: Keep::Full,
+        };
+        let with = |k| {
+            let c = Control {
+                threads: Some(k),
+                ..Control::default()
+            };
+            simulate_ships(&batch, &c).unwrap()
+        };
+        let (one, two) = (with(1), with(2));
+        for (i, (a, b)) in one.iter().zip(&two).enumerate() {
+            let solo = simulate_ship(&ships[i], states[i], (0.0, 60.0), &opts, &[]).unwrap();
+            assert_eq!(a.as_ref().unwrap(), &solo);
+            assert_eq!(b.as_ref().unwrap(), &solo);
+        }
+        // Final states only: the last state of the same runs.
+        let finals = simulate_ships(
+            &ShipBatch {
+                keep: Keep::Final,
+                options: PerTrajectory::Shared(&Options::rk45(1e-8, 1e-8)),
+                ..batch
+            },
+            &Control::default(),
+        )
+        .unwrap();
+        for (i, f) in finals.iter().enumerate() {
+            let f = f.as_ref().unwrap();
+            let solo = simulate_ship(
+                &ships[i],
+                states[i],
+                (0.0, 60.0),
+                &Options::rk45(1e-8, 1e-8),
+                &[],
+            )
+            .unwrap();
+            assert_eq!(f.y, vec![*solo.last().unwrap()]);
+        }
+    }
+
+    #[test]
+    fn a_bad_or_panicking_run_keeps_its_error_and_a_bad_batch_runs_nothing() {
+        let (mut ships, mut states) = fleet();
+        states[2][6] = 1.0; // a rudder beyond the gear's range
+        ships[4] = ships[4]
+            .clone()
+            .with_rudder_command(Command::Function(Arc::new(|t, _| {
+                assert!(t < 5.0, "the user's command gave up");
+                0.1
+            })))
+            .unwrap();
+        let opts = Options::rk45(1e-8, 1e-8);
+        let batch = ShipBatch {
+            ships: PerTrajectory::Each(&ships),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&(0.0, 20.0)),
+            options: PerTrajectory::Shared(&opts),
+            keep: Keep::Final,
+        };
+        let runs = simulate_ships(&batch, &Control::default()).unwrap();
+        assert_eq!(runs[2].as_ref().unwrap_err().field(), Some("state0[6]"));
+        let e = runs[4].as_ref().unwrap_err().to_string();
+        assert!(e.contains("panicked") && e.contains("gave up"), "{e}");
+        assert!(runs
+            .iter()
+            .enumerate()
+            .all(|(i, r)| i == 2 || i == 4 || r.is_ok()));
+        let field = |b: ShipBatch<'_>| {
+            simulate_ships(&b, &Control::default())
+                .unwrap_err()
+                .field()
+                .map(str::to_owned)
+        };
+        assert_eq!(
+            field(ShipBatch {
+                keep: Keep::Full,
+                ..batch
+            })
+            .as_deref(),
+            Some("keep")
+        );
+        assert_eq!(
+            field(ShipBatch {
+                ships: PerTrajectory::Each(&ships[..3]),
+                ..batch
+            })
+            .as_deref(),
+            Some("ships")
+        );
+        let c = Control {
+            threads: Some(0),
+            ..Control::default()
+        };
+        assert_eq!(
+            simulate_ships(&batch, &c).unwrap_err().field(),
+            Some("threads")
+        );
+    }
+}

@@ -155,3 +155,33 @@ def test_an_autopilot_with_a_turning_reference_holds_the_turn():
     s = hb.Ship(hb.kvlcc2(), lag, hb.Actuator.shaft(40.0, 1.0), rudder=pilot)
     run = hb.simulate_ship(s, s.state(body()), (0.0, 1500.0), rtol=1e-9, atol=1e-9)
     assert math.degrees(run.r[-1]) == pytest.approx(0.5, abs=1e-5)
+
+
+def test_a_batch_of_ships_is_each_ship_alone():
+    lag = hb.Actuator.steering_gear(35.0, 2.32, 0.5)
+    shaft = hb.Actuator.shaft(40.0, 1.0)
+    rudders = np.radians([-20.0, -5.0, 5.0, 20.0])
+    ships = [hb.Ship(hb.kvlcc2(), lag, shaft, rudder=d) for d in rudders]
+    states = np.array([s.state(body()) for s in ships])
+    out = hb.simulate_ship_batch(ships, states, (0.0, 60.0), rtol=1e-8, atol=1e-8, threads=2)
+    assert out["states"].shape == (4, 9)
+    assert out["status"] == ["success"] * 4
+    for s, final, d in zip(ships, out["states"], rudders, strict=True):
+        solo = hb.simulate_ship(s, s.state(body()), (0.0, 60.0), rtol=1e-8, atol=1e-8)
+        np.testing.assert_array_equal(final, solo.state[-1])
+        assert final[6] == pytest.approx(d, abs=1e-7)
+    times = [0.0, 30.0, 60.0]
+    full = hb.simulate_ship_batch(ships[0], states, (0.0, 60.0), t_eval=times, keep="full")
+    assert full["states"].shape == (4, 3, 9)
+    np.testing.assert_array_equal(full["t"], times)
+    bad = states.copy()
+    bad[1, 6] = 1.0
+    out = hb.simulate_ship_batch(ships, bad, (0.0, 10.0))
+    assert out["status"][1] == "error" and "state0[6]" in out["message"][1]
+    assert out["status"][0] == "success"
+    with pytest.raises(hb.InvalidInputError) as e:
+        hb.simulate_ship_batch(ships, states, (0.0, 10.0), keep="full")
+    assert e.value.field == "keep"
+    with pytest.raises(hb.InvalidInputError) as e:
+        hb.simulate_ship_batch(ships, states[:, :6], (0.0, 10.0))
+    assert e.value.field == "states0"

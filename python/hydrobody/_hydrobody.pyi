@@ -43,6 +43,7 @@ __all__ = [
     "simulate",
     "simulate_batch",
     "simulate_ship",
+    "simulate_ship_batch",
     "spiral",
     "turning_circle",
     "turning_circle_sweep",
@@ -620,3 +621,19 @@ def simulate_ship(
     events: _EventFn | Sequence[_EventFn] | None = None,
     dense_output: bool = False,
 ) -> ShipTrajectory: ...
+def simulate_ship_batch(
+    ships: Ship | Sequence[Ship],
+    states0: _ArrayLike,
+    t_span: _ArrayLike,
+    *,
+    method: str = "rk45",
+    t_eval: _ArrayLike | None = None,
+    dt: float | None = None,
+    rtol: float = 1e-6,
+    atol: float | _ArrayLike | None = None,
+    max_step: float | None = None,
+    first_step: float | None = None,
+    max_steps: int | None = None,
+    keep: str = "final",
+    threads: int | None = None,
+) -> dict[str, Any]: ...

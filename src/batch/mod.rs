@@ -18,6 +18,7 @@
 //! runs one by one.
 
 mod lanes;
+mod ships;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -31,6 +32,7 @@ use crate::state::State;
 use crate::vessel::Coefficients;
 use crate::Vessel;
 use lanes::LANES;
+pub use ships::{simulate_ships, ShipBatch};
 
 /// The most threads a batch may ask for: far more than any machine's cores,
 /// and few enough that starting them costs no noticeable time.
@@ -222,6 +224,51 @@ impl<'a> Batch<'a> {
     }
 }
 
+/// Checks a thread count: `None` (all cores) or in `[1, MAX_THREADS]`.
+pub(crate) fn check_threads(threads: Option<usize>) -> Result<()> {
+    match threads {
+        Some(k) if k == 0 || k > MAX_THREADS => Err(Error::InvalidParameter {
+            field: "threads".into(),
+            value: k as f64,
+            rule: "must be in [1, 256] (hydrobody::batch::MAX_THREADS)",
+        }),
+        _ => Ok(()),
+    }
+}
+
+/// Runs `work` on `threads` threads (`None`: rayon's global pool, all
+/// cores; the global pool too when it has the size asked for, so no
+/// threads are spawned).
+///
+/// # Errors
+/// `threads` outside `[1, MAX_THREADS]`, or a pool that does not start.
+pub(crate) fn in_pool<R: Send>(
+    threads: Option<usize>,
+    work: impl FnOnce() -> R + Send,
+) -> Result<R> {
+    check_threads(threads)?;
+    match threads {
+        Some(k) if k != rayon::current_num_threads() => Ok(rayon::ThreadPoolBuilder::new()
+            .num_threads(k)
+            .build()
+            .map_err(|e| Error::InvalidArgument {
+                field: "threads".into(),
+                reason: e.to_string(),
+            })?
+            .install(work)),
+        _ => Ok(work()),
+    }
+}
+
+/// What a caught panic says.
+pub(crate) fn panic_message(panic: &(dyn std::any::Any + Send)) -> String {
+    panic
+        .downcast_ref::<&str>()
+        .map(ToString::to_string)
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "a panic".into())
+}
+
 /// What one trajectory gives.
 struct Part {
     /// Its kept states (the last one, or all on the shared grid).
@@ -297,15 +344,7 @@ fn run_in_lanes(
 /// # Errors
 /// Invalid input (see [`Batch::validate`]); nothing runs then.
 pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResult> {
-    if let Some(k) = control.threads {
-        if k == 0 || k > MAX_THREADS {
-            return Err(Error::InvalidParameter {
-                field: "threads".into(),
-                value: k as f64,
-                rule: "must be in [1, 256] (hydrobody::batch::MAX_THREADS)",
-            });
-        }
-    }
+    check_threads(control.threads)?;
     let grid = batch.validate()?;
     let n = batch.states0.len();
     let run_one = |i: usize| -> Part {
@@ -343,19 +382,12 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
                 }
             }
             Ok(Err(e)) => Part::stopped(y0, span.0, Status::Unstable, e.to_string()),
-            Err(panic) => {
-                let what = panic
-                    .downcast_ref::<&str>()
-                    .map(ToString::to_string)
-                    .or_else(|| panic.downcast_ref::<String>().cloned())
-                    .unwrap_or_else(|| "a panic".into());
-                Part::stopped(
-                    y0,
-                    span.0,
-                    Status::Panicked,
-                    format!("a force panicked: {what}"),
-                )
-            }
+            Err(panic) => Part::stopped(
+                y0,
+                span.0,
+                Status::Panicked,
+                format!("a force panicked: {}", panic_message(panic.as_ref())),
+            ),
         }
     };
     let lane_plan = lane_plan(batch);
@@ -380,19 +412,7 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
             .flat_map_iter(run_group)
             .collect()
     };
-    let parts: Vec<Part> = match control.threads {
-        // The global pool when it has the size asked for: no threads to spawn.
-        Some(k) if k == rayon::current_num_threads() => run_all(),
-        Some(k) => rayon::ThreadPoolBuilder::new()
-            .num_threads(k)
-            .build()
-            .map_err(|e| Error::InvalidArgument {
-                field: "threads".into(),
-                reason: e.to_string(),
-            })?
-            .install(run_all),
-        None => run_all(),
-    };
+    let parts: Vec<Part> = in_pool(control.threads, run_all)?;
     let n_times = grid.as_ref().map_or(1, Vec::len);
     let mut out = BatchResult {
         t: grid.unwrap_or_default(),

@@ -13,7 +13,6 @@ use super::errors::invalid;
 use super::simulate::options_from;
 use super::vessel::PyVessel;
 use crate::batch::{simulate_batch as run_batch, Batch, BatchResult, Control, Keep, PerTrajectory};
-use crate::state::State;
 use crate::Vessel;
 
 /// The result of ``simulate_batch``.
@@ -238,15 +237,32 @@ impl PyBatchResult {
     }
 }
 
-fn parse_states(obj: &Bound<'_, PyAny>) -> PyResult<Vec<State>> {
+/// Initial states of shape (n, N).
+pub fn parse_states<const N: usize>(
+    obj: &Bound<'_, PyAny>,
+) -> PyResult<Vec<nalgebra::SVector<f64, N>>> {
     let (v, shape) = array(obj, "states0")?;
-    if shape.len() != 2 || shape[1] != 6 {
+    if shape.len() != 2 || shape[1] != N {
         return Err(invalid(
             "states0",
-            format!("expected shape (n, 6), got {shape:?}"),
+            format!("expected shape (n, {N}), got {shape:?}"),
         ));
     }
-    Ok(v.chunks_exact(6).map(State::from_column_slice).collect())
+    Ok(v.chunks_exact(N)
+        .map(nalgebra::SVector::<f64, N>::from_column_slice)
+        .collect())
+}
+
+/// `keep="final"` or `"full"`.
+pub fn keep_from(keep: &str) -> PyResult<Keep> {
+    match keep {
+        "final" => Ok(Keep::Final),
+        "full" => Ok(Keep::Full),
+        other => Err(invalid(
+            "keep",
+            format!("{other:?}: expected \"final\" or \"full\""),
+        )),
+    }
 }
 
 /// Runs many independent trajectories in parallel.
@@ -298,20 +314,11 @@ pub fn simulate_batch(
     first_step: Option<f64>,
     max_steps: Option<i64>,
 ) -> PyResult<PyBatchResult> {
-    let states = parse_states(states0)?;
+    let states = parse_states::<6>(states0)?;
     let (options, span) = options_from(
         t_span, method, t_eval, dt, rtol, atol, max_step, first_step, max_steps, false,
     )?;
-    let keep = match keep {
-        "final" => Keep::Final,
-        "full" => Keep::Full,
-        other => {
-            return Err(invalid(
-                "keep",
-                format!("{other:?}: expected \"final\" or \"full\""),
-            ))
-        }
-    };
+    let keep = keep_from(keep)?;
     let threads = super::convert::count("threads", threads)?;
     // The vessels: one shared, or one per trajectory.
     let py_vessels: Vec<Bound<'_, PyVessel>> = if let Ok(v) = vessels.cast::<PyVessel>() {

@@ -34,7 +34,8 @@ mod _hydrobody {
     use super::scenario::PyScenario;
     #[pymodule_export]
     use super::ship::{
-        simulate_ship, PyActuator, PyAutopilot, PySchedule, PyShip, PyShipTrajectory,
+        simulate_ship, simulate_ship_batch, PyActuator, PyAutopilot, PySchedule, PyShip,
+        PyShipTrajectory,
     };
     #[pymodule_export]
     use super::simulate::{_trajectory_from_parts, simulate, PyTrajectory};

@@ -3,7 +3,7 @@
 
 use std::sync::{Arc, Mutex};
 
-use numpy::{PyArray1, PyArray2};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PySlice};
@@ -641,4 +641,152 @@ impl PyShipTrajectory {
             self.sol.counts.rhs_evaluations
         )
     }
+}
+
+/// Runs many ships in parallel: ``ships`` (one ``Ship``, or one per run),
+/// ``states0`` (shape (n, 9)), a shared ``t_span`` and the integrator
+/// options of ``simulate``; each run exactly as ``simulate_ship`` runs it
+/// alone, whatever the thread count. ``keep="final"`` keeps each run's last
+/// state, ``"full"`` its states at ``t_eval`` (required then). Ships with
+/// Python command callables run one at a time, holding the interpreter.
+///
+/// Returns:
+///     dict: ``states`` (n, 9), or (n, len(t_eval), 9) with NaN rows past a
+///     run that stopped early; ``t`` (the kept times, for ``"full"``);
+///     ``t_final`` (n,); ``status`` and ``message`` (lists of str; status
+///     ``"error"`` for a run whose input was refused or that raised);
+///     ``nfev`` (n,).
+///
+/// Raises:
+///     InvalidInputError: the batch's shape (``states0``, ``ships``,
+///         ``keep``, ``threads``) or options; nothing runs then.
+#[pyfunction]
+#[pyo3(signature = (ships, states0, t_span, *, method = "rk45", t_eval = None, dt = None,
+                    rtol = 1e-6, atol = None, max_step = None, first_step = None,
+                    max_steps = None, keep = "final", threads = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_ship_batch<'py>(
+    py: Python<'py>,
+    ships: &Bound<'py, PyAny>,
+    states0: &Bound<'py, PyAny>,
+    t_span: &Bound<'py, PyAny>,
+    method: &str,
+    t_eval: Option<&Bound<'py, PyAny>>,
+    dt: Option<f64>,
+    rtol: f64,
+    atol: Option<&Bound<'py, PyAny>>,
+    max_step: Option<f64>,
+    first_step: Option<f64>,
+    max_steps: Option<i64>,
+    keep: &str,
+    threads: Option<i64>,
+) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    use crate::batch::{simulate_ships, Control, Keep, PerTrajectory, ShipBatch};
+    let states = super::batch::parse_states::<9>(states0)?;
+    let (options, span) = options_from(
+        t_span, method, t_eval, dt, rtol, atol, max_step, first_step, max_steps, false,
+    )?;
+    let keep = super::batch::keep_from(keep)?;
+    let threads = super::convert::count("threads", threads)?;
+    let py_ships: Vec<Bound<'py, PyShip>> = if let Ok(s) = ships.cast::<PyShip>() {
+        vec![s.clone()]
+    } else {
+        ships
+            .try_iter()
+            .map_err(|_| PyTypeError::new_err("ships: expected a Ship or a sequence of Ships"))?
+            .enumerate()
+            .map(|(i, s)| {
+                s?.cast_into::<PyShip>().map_err(|e| {
+                    PyTypeError::new_err(format!(
+                        "ships[{i}]: expected a Ship, got {}",
+                        e.into_inner().get_type()
+                    ))
+                })
+            })
+            .collect::<PyResult<_>>()?
+    };
+    let models: Vec<Ship> = py_ships.iter().map(|s| s.get().inner.clone()).collect();
+    let callables = py_ships.iter().any(|s| {
+        let s = s.get();
+        !s.callables.is_empty() || s.vessel.bind(py).get().has_callables()
+    });
+    let batch = ShipBatch {
+        ships: if ships.cast::<PyShip>().is_ok() {
+            PerTrajectory::Shared(&models[0])
+        } else {
+            PerTrajectory::Each(&models)
+        },
+        states0: &states,
+        t_span: PerTrajectory::Shared(&span),
+        options: PerTrajectory::Shared(&options),
+        keep,
+    };
+    let runs = if callables {
+        let control = Control {
+            threads: Some(1),
+            ..Control::default()
+        };
+        simulate_ships(&batch, &control)?
+    } else {
+        let control = Control {
+            threads,
+            ..Control::default()
+        };
+        py.detach(|| simulate_ships(&batch, &control))?
+    };
+    for s in &py_ships {
+        s.get().raise()?;
+    }
+    let n_times = match keep {
+        Keep::Final => 1,
+        Keep::Full => options.t_eval.as_ref().map_or(1, Vec::len),
+    };
+    let mut flat: Vec<f64> = Vec::with_capacity(runs.len() * n_times * 9);
+    let (mut t_final, mut status, mut message, mut nfev) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for (run, s0) in runs.iter().zip(&states) {
+        match run {
+            Ok(r) => {
+                for k in 0..n_times {
+                    let row = r.y.get(k).copied().unwrap_or(ShipState::repeat(f64::NAN));
+                    flat.extend(row.iter());
+                }
+                t_final.push(r.t.last().copied().unwrap_or(span.0));
+                status.push(r.status.name().to_string());
+                message.push(r.message.clone());
+                nfev.push(r.counts.rhs_evaluations as f64);
+            }
+            Err(e) => {
+                for _ in 0..n_times {
+                    flat.extend(
+                        if keep == Keep::Final {
+                            *s0
+                        } else {
+                            ShipState::repeat(f64::NAN)
+                        }
+                        .iter(),
+                    );
+                }
+                t_final.push(span.0);
+                status.push("error".to_string());
+                message.push(e.to_string());
+                nfev.push(0.0);
+            }
+        }
+    }
+    let d = pyo3::types::PyDict::new(py);
+    let arr = numpy::PyArray1::from_vec(py, flat);
+    let shape: Vec<usize> = match keep {
+        Keep::Final => vec![runs.len(), 9],
+        Keep::Full => vec![runs.len(), n_times, 9],
+    };
+    d.set_item("states", arr.reshape(shape)?)?;
+    if keep == Keep::Full {
+        d.set_item("t", vec_to_py(py, options.t_eval.as_deref().unwrap_or(&[])))?;
+    }
+    d.set_item("t_final", vec_to_py(py, &t_final))?;
+    d.set_item("status", status)?;
+    d.set_item("message", message)?;
+    d.set_item("nfev", vec_to_py(py, &nfev))?;
+    Ok(d)
 }

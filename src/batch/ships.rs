@@ -1,0 +1,127 @@
+//! Batches of ships with actuators ([`Ship`]): Monte Carlo over commands,
+//! gear settings or perturbed coefficients, run in parallel.
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::Ordering;
+
+use rayon::prelude::*;
+
+use super::{in_pool, panic_message, Control, Keep, PerTrajectory, MAX_BATCH_STATES};
+use crate::command::ShipState;
+use crate::error::{Error, Result};
+use crate::integrate::Options;
+use crate::ship::{simulate_ship, Ship, ShipTrajectory};
+
+/// A batch of ships to run.
+#[derive(Debug, Clone, Copy)]
+pub struct ShipBatch<'a> {
+    /// The ships.
+    pub ships: PerTrajectory<'a, Ship>,
+    /// The initial states, one per run; their number is the batch's size.
+    pub states0: &'a [ShipState],
+    /// The time spans (s).
+    pub t_span: PerTrajectory<'a, (f64, f64)>,
+    /// The integrator options.
+    pub options: PerTrajectory<'a, Options>,
+    /// What to keep of each run: its final state, or its whole trajectory
+    /// at the times of its options' `t_eval` (required then, at most
+    /// [`MAX_BATCH_STATES`] states in all).
+    pub keep: Keep,
+}
+
+impl ShipBatch<'_> {
+    /// Checks the batch's shape before any work: lengths, the state count,
+    /// and `t_eval` for [`Keep::Full`]. Each run's own input is checked by
+    /// [`simulate_ship`] and its error stays with it.
+    ///
+    /// # Errors
+    /// The first problem found.
+    pub fn validate(&self) -> Result<()> {
+        let n = self.states0.len();
+        self.ships.check_len("ships", n)?;
+        self.t_span.check_len("t_span", n)?;
+        self.options.check_len("options", n)?;
+        let mut states = 0usize;
+        for i in 0..n {
+            states = states.saturating_add(match self.keep {
+                Keep::Final => 1,
+                Keep::Full => match &self.options.get(i).t_eval {
+                    Some(t) => t.len(),
+                    None => {
+                        return Err(Error::InvalidArgument {
+                            field: "keep".into(),
+                            reason: format!(
+                                "\"full\" needs t_eval in the options of every run (run {i} \
+                                 has none): a ship's steps differ from run to run"
+                            ),
+                        })
+                    }
+                },
+            });
+        }
+        if states > MAX_BATCH_STATES {
+            return Err(Error::InvalidArgument {
+                field: "keep".into(),
+                reason: format!(
+                    "the batch would keep {states} states, more than {MAX_BATCH_STATES} \
+                     (hydrobody::batch::MAX_BATCH_STATES): keep final states, or split it"
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Runs every ship of `batch` in parallel on `control.threads` threads,
+/// each exactly as [`simulate_ship`] runs it alone (the results do not
+/// depend on the thread count). A run whose input is bad gets its error,
+/// one that panics (a user's command, say) an error saying so; the others
+/// are untouched. With [`Keep::Final`] each trajectory holds its last state
+/// only (and its events).
+///
+/// # Errors
+/// The batch's shape (see [`ShipBatch::validate`]) or `threads` outside
+/// `[1, MAX_THREADS]`; nothing runs then.
+pub fn simulate_ships(
+    batch: &ShipBatch<'_>,
+    control: &Control,
+) -> Result<Vec<Result<ShipTrajectory>>> {
+    super::check_threads(control.threads)?;
+    batch.validate()?;
+    let run_one = |i: usize| -> Result<ShipTrajectory> {
+        let span = *batch.t_span.get(i);
+        if control.cancel.load(Ordering::Relaxed) {
+            return Err(Error::InvalidArgument {
+                field: format!("run {i}"),
+                reason: "cancelled".into(),
+            });
+        }
+        let opts = batch.options.get(i);
+        let outcome = catch_unwind(AssertUnwindSafe(|| {
+            if batch.keep == Keep::Final && opts.t_eval.is_none() && opts.keep_steps {
+                let last_only = Options {
+                    keep_steps: false,
+                    ..opts.clone()
+                };
+                simulate_ship(batch.ships.get(i), batch.states0[i], span, &last_only, &[])
+            } else {
+                simulate_ship(batch.ships.get(i), batch.states0[i], span, opts, &[])
+            }
+        }));
+        control.finished.fetch_add(1, Ordering::Relaxed);
+        let mut run = outcome.map_err(|panic| Error::InvalidArgument {
+            field: format!("run {i}"),
+            reason: format!("panicked: {}", panic_message(panic.as_ref())),
+        })??;
+        if batch.keep == Keep::Final {
+            let keep = run.t.len().saturating_sub(1);
+            run.t.drain(..keep);
+            run.y.drain(..keep);
+        }
+        Ok(run)
+    };
+    let n = batch.states0.len();
+    in_pool(control.threads, || {
+        (0..n).into_par_iter().map(run_one).collect()
+    })
+}

@@ -16,6 +16,10 @@
 //! runs about 1.6 times faster that way). A group of four in which one
 //! trajectory would fail, and every trajectory with another force model,
 //! runs one by one.
+//!
+//! Ships whose rudder and propeller are states ([`Ship`](crate::ship::Ship))
+//! batch through [`simulate_ships`], each run as [`simulate_ship`](crate::ship::simulate_ship)
+//! runs it alone.
 
 mod lanes;
 mod ships;

@@ -129,6 +129,20 @@ FORCE_MODELS = [
     hb.Spring(point=(1.0, 2.0), anchor=(3.0, -4.0), stiffness=5.0, tension_only=True),
     hb.Rudder(point=(-30.0, 0.5), area=10.0, rho=1025.0, lift_slope=3.0, angle_deg=5.0),
     hb.kvlcc2().forces[0].with_controls(0.2, 10.0),
+    hb.Wind(
+        speed=12.0,
+        coming_from_deg=30.0,
+        frontal_area=300.0,
+        lateral_area=1200.0,
+        length=80.0,
+        coefficients={
+            "kind": "table",
+            "angles_deg": [-180.0, -90.0, 0.0, 90.0],
+            "c_x": [0.6, 0.0, -0.7, 0.0],
+            "c_y": [0.0, -0.8, 0.0, 0.8],
+            "c_n": [0.0, 0.05, 0.0, -0.05],
+        },
+    ),
 ]
 
 

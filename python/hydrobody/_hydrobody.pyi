@@ -26,6 +26,7 @@ __all__ = [
     "Spring",
     "Trajectory",
     "Vessel",
+    "Wind",
     "_batch_result_from_parts",
     "_force_models",
     "_kernel_median_seconds",
@@ -239,8 +240,38 @@ class Mmg(_ForceModel):
     def approach_propeller_speed(self, u: float) -> float: ...
     def with_controls(self, delta: float, n: float) -> Mmg: ...
 
+@final
+class Wind(_ForceModel):
+    speed: float
+    coming_from: float
+    frontal_area: float
+    lateral_area: float
+    length: float
+    rho_air: float
+    coefficients: dict[str, Any]
+    def __new__(
+        cls,
+        *,
+        speed: float,
+        frontal_area: float,
+        lateral_area: float,
+        length: float,
+        coefficients: dict[str, Any],
+        rho_air: float | None = None,
+        coming_from: float | None = None,
+        coming_from_deg: float | None = None,
+    ) -> Wind: ...
+
 _Force = (
-    LinearDamping | QuadraticDamping | BodyForce | InertialForce | Spring | Rudder | Mmg | _ForceFn
+    LinearDamping
+    | QuadraticDamping
+    | BodyForce
+    | InertialForce
+    | Spring
+    | Rudder
+    | Mmg
+    | Wind
+    | _ForceFn
 )
 
 @final

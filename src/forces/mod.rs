@@ -45,6 +45,7 @@ mod damping;
 mod mmg;
 mod rudder;
 mod spring;
+mod wind;
 
 use std::fmt;
 use std::sync::Arc;
@@ -61,6 +62,7 @@ pub use damping::{
 pub use mmg::{Mmg, MmgHull, MmgParameters, MmgPropeller, MmgRudder};
 pub use rudder::{Rudder, RudderParameters};
 pub use spring::{Spring, SpringParameters};
+pub use wind::{BlendermannShip, Wind, WindCoefficients, WindParameters, RHO_AIR};
 
 use crate::error::Error;
 use crate::state::State;
@@ -97,6 +99,7 @@ macro_rules! for_each_model {
             Spring,
             Rudder,
             Mmg,
+            Wind,
         }
     };
 }
@@ -127,7 +130,7 @@ macro_rules! described {
             type Parameters = $params;
             const DOC: &'static str = $doc;
             fn parameters(&self) -> $params {
-                <$params>::from(*self)
+                <$params>::from(self.clone())
             }
         }
     };
@@ -354,6 +357,21 @@ mod tests {
                 .with_controls(0.3, 9.5)
                 .unwrap()
                 .into(),
+            Wind::try_from(WindParameters {
+                speed: 12.0,
+                coming_from: Some(0.5),
+                coming_from_deg: None,
+                frontal_area: 300.0,
+                lateral_area: 1200.0,
+                length: 80.0,
+                rho_air: Some(1.2),
+                coefficients: WindCoefficients::Blendermann {
+                    ship: BlendermannShip::Ferry,
+                    s_l: -3.0,
+                },
+            })
+            .unwrap()
+            .into(),
         ]
     }
 

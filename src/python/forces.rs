@@ -196,7 +196,7 @@ pub mod classes {
             /// A built-in model given from Python, if `obj` is one.
             pub fn built_in(obj: &Bound<'_, PyAny>) -> Option<Force> {
                 $(if let Ok(f) = obj.cast::<$name>() {
-                    return Some(f.get().0.into());
+                    return Some(f.get().0.clone().into());
                 })*
                 None
             }
@@ -204,7 +204,7 @@ pub mod classes {
             /// The Python object of a built-in model (`None` for a user model).
             pub fn to_py<'py>(py: Python<'py>, f: &Force) -> PyResult<Option<Bound<'py, PyAny>>> {
                 Ok(match f {
-                    $(Force::$name(m) => Some(Bound::new(py, $name(*m))?.into_any()),)*
+                    $(Force::$name(m) => Some(Bound::new(py, $name(m.clone()))?.into_any()),)*
                     _ => None,
                 })
             }

@@ -1,0 +1,574 @@
+//! Wind loads on the hull and superstructure above water, from the wind
+//! relative to the ship: coefficients from Blendermann's (1994) ship-type
+//! table, or a table of the user's own over the full circle.
+
+#[cfg(test)]
+use std::f64::consts::FRAC_PI_4;
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use super::{described, ForceModel};
+use crate::error::{finite, finite_entries, non_negative, positive, radians, Error, Result};
+use crate::state::State;
+
+macro_rules! doc_wind {
+    () => {
+        "Wind loads from the relative wind (Fossen, Handbook of Marine Craft
+Hydrodynamics and Motion Control, 2nd ed., 2021, ch. 10.1). The true wind
+blows at speed (m/s) coming from the direction coming_from (rad, or
+coming_from_deg in degrees; the meteorological convention: where the wind
+comes from, not where it goes), measured in the inertial axes as the
+heading is: coming_from = 0 is a wind from the x axis' direction, blowing
+toward -x. With the
+ship's velocity over ground (u, v) and heading phi:
+
+```text
+(u_w, v_w) = -speed (cos(coming_from - phi), sin(coming_from - phi))   the air's velocity, body axes
+u_rw = u - u_w,  v_rw = v - v_w,  V_rw^2 = u_rw^2 + v_rw^2
+gamma = -atan2(v_rw, u_rw)     relative wind angle: 0 from ahead, pi/2 on the -y side
+X = 1/2 rho_air V_rw^2 C_X(gamma) frontal_area
+Y = 1/2 rho_air V_rw^2 C_Y(gamma) lateral_area
+N = 1/2 rho_air V_rw^2 C_N(gamma) lateral_area length
+```
+
+coefficients = { kind = \"blendermann\", ship = ..., s_l = ... } takes
+the coefficients of W. Blendermann, Parameter identification of wind
+loads on ships, J. Wind Eng. Ind. Aerodyn. 51 (1994) 339-351, as in
+Fossen (2021) ch. 10.1.2, with the ship type's CD_t, CD_l,AF (bow, |gamma|
+<= pi/2; stern otherwise) and delta; s_l is the centroid of the lateral
+area ahead of midship (m):
+
+```text
+CD_l = CD_l,AF frontal_area / lateral_area
+den  = 1 - delta/2 (1 - CD_l / CD_t) sin^2(2 gamma)
+C_X  = -CD_l,AF cos(gamma) / den,   C_Y = CD_t sin(gamma) / den
+C_N  = (s_l / length - 0.18 (|gamma| - pi/2)) C_Y
+```
+
+(Blendermann's C_N is written for gamma in [0, pi]; |gamma| extends it to
+the other side as the mirror image.) Ship types: car_carrier,
+cargo_loaded, cargo_container_on_deck, container_ship_loaded, destroyer,
+diving_support, drilling, ferry, fishing, lng_tanker, offshore_supply,
+passenger_liner, research, speed_boat, tanker_loaded, tanker_ballast,
+tender.
+
+coefficients = { kind = \"table\", angles_deg = [...], c_x = [...], c_y
+= [...], c_n = [...] } takes measured coefficients at angles covering the
+full circle (at least 4, strictly increasing, spanning less than 360
+degrees), interpolated periodically by cubic Hermite segments with
+centred slopes (continuous, with continuous slope).
+
+rho_air (kg/m^3) is 1.224 (air at 20 C) when not given. The relative wind
+sees the velocity over ground, current or not.
+
+Keys: speed, coming_from | coming_from_deg, frontal_area, lateral_area, length,
+rho_air, coefficients."
+    };
+}
+
+/// Blendermann's (1994) ship types, with his `CD_t`, `CD_l,AF` at the bow
+/// and the stern, and `delta` (Fossen 2021, table in ch. 10.1.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+#[allow(missing_docs)]
+pub enum BlendermannShip {
+    CarCarrier,
+    CargoLoaded,
+    CargoContainerOnDeck,
+    ContainerShipLoaded,
+    Destroyer,
+    DivingSupport,
+    Drilling,
+    Ferry,
+    Fishing,
+    LngTanker,
+    OffshoreSupply,
+    PassengerLiner,
+    Research,
+    SpeedBoat,
+    TankerLoaded,
+    TankerBallast,
+    Tender,
+}
+
+impl BlendermannShip {
+    /// `(CD_t, CD_l,AF bow, CD_l,AF stern, delta)`. The drilling vessel's
+    /// `CD_l,AF` are the middles of Blendermann's ranges (0.70-1.00,
+    /// 0.75-1.10).
+    #[must_use]
+    pub fn coefficients(self) -> (f64, f64, f64, f64) {
+        use BlendermannShip::*;
+        match self {
+            CarCarrier => (0.95, 0.55, 0.60, 0.80),
+            CargoLoaded => (0.85, 0.65, 0.55, 0.40),
+            CargoContainerOnDeck => (0.85, 0.55, 0.50, 0.40),
+            ContainerShipLoaded => (0.90, 0.55, 0.55, 0.40),
+            Destroyer => (0.85, 0.60, 0.65, 0.65),
+            DivingSupport => (0.90, 0.60, 0.80, 0.55),
+            Drilling => (1.00, 0.85, 0.925, 0.10),
+            Ferry => (0.90, 0.45, 0.50, 0.80),
+            Fishing => (0.95, 0.70, 0.70, 0.40),
+            LngTanker => (0.70, 0.60, 0.65, 0.50),
+            OffshoreSupply => (0.90, 0.55, 0.80, 0.55),
+            PassengerLiner => (0.90, 0.40, 0.40, 0.80),
+            Research => (0.85, 0.55, 0.65, 0.60),
+            SpeedBoat => (0.90, 0.55, 0.60, 0.60),
+            TankerLoaded => (0.70, 0.90, 0.55, 0.40),
+            TankerBallast => (0.70, 0.75, 0.55, 0.40),
+            Tender => (0.85, 0.55, 0.55, 0.65),
+        }
+    }
+}
+
+/// Where a [`Wind`] model's coefficients come from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum WindCoefficients {
+    /// Blendermann's parametric model for a ship type.
+    Blendermann {
+        /// The ship type.
+        ship: BlendermannShip,
+        /// Centroid of the lateral area ahead of midship (m).
+        s_l: f64,
+    },
+    /// A table over the full circle.
+    Table {
+        /// Relative wind angles (degrees), strictly increasing, spanning
+        /// less than 360 degrees.
+        angles_deg: Vec<f64>,
+        /// `C_X` at each angle.
+        c_x: Vec<f64>,
+        /// `C_Y` at each angle.
+        c_y: Vec<f64>,
+        /// `C_N` at each angle.
+        c_n: Vec<f64>,
+    },
+}
+
+/// The most points a coefficient table may hold.
+pub const MAX_TABLE_POINTS: usize = 100_000;
+
+/// The parameters of a [`Wind`] model (scenario keys, Python keywords).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WindParameters {
+    /// True wind speed (m/s), >= 0.
+    pub speed: f64,
+    /// Direction the wind comes from (rad), as the heading is measured; 0
+    /// when neither it nor `coming_from_deg` is given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coming_from: Option<f64>,
+    /// Direction the wind comes from (degrees).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub coming_from_deg: Option<f64>,
+    /// Frontal projected area `A_F` (m^2), > 0.
+    pub frontal_area: f64,
+    /// Lateral projected area `A_L` (m^2), > 0.
+    pub lateral_area: f64,
+    /// Length overall `L_oa` (m), > 0.
+    pub length: f64,
+    /// Air density (kg/m^3); 1.224 when not given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rho_air: Option<f64>,
+    /// The coefficients.
+    pub coefficients: WindCoefficients,
+}
+
+/// Density of air at 20 C (kg/m^3), Fossen (2021).
+pub const RHO_AIR: f64 = 1.224;
+
+#[doc = doc_wind!()]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "WindParameters", into = "WindParameters")]
+pub struct Wind {
+    p: WindParameters,
+    from: f64,
+    rho_air: f64,
+    /// Where the coefficients come from, ready to evaluate.
+    source: Source,
+}
+
+/// A [`WindCoefficients`] ready to evaluate.
+#[derive(Debug, Clone, PartialEq)]
+enum Source {
+    /// Blendermann's `(CD_t, CD_l,AF bow, CD_l,AF stern, delta)` and `s_l`.
+    Blendermann([f64; 4], f64),
+    /// The table's angles (rad) and `[C_X, C_Y, C_N]` at each, with the
+    /// Hermite slopes.
+    Table(Periodic),
+}
+
+/// A periodic cubic Hermite interpolant of three coefficient rows.
+#[derive(Debug, Clone, PartialEq)]
+struct Periodic {
+    x: Vec<f64>,
+    y: Vec<[f64; 3]>,
+    slope: Vec<[f64; 3]>,
+}
+
+impl Periodic {
+    /// Through `(x_i, y_i)` (x in rad, strictly increasing, spanning less
+    /// than 2 pi), with slopes of the centred differences across each point
+    /// (the neighbours taken around the circle).
+    fn new(x: Vec<f64>, y: Vec<[f64; 3]>) -> Self {
+        let n = x.len();
+        let at = |i: isize| -> (f64, [f64; 3]) {
+            let k = i.rem_euclid(n as isize) as usize;
+            let turns = i.div_euclid(n as isize) as f64;
+            (x[k] + turns * TAU, y[k])
+        };
+        let slope = (0..n as isize)
+            .map(|i| {
+                let ((xa, ya), (xb, yb)) = (at(i - 1), at(i + 1));
+                std::array::from_fn(|c| (yb[c] - ya[c]) / (xb - xa))
+            })
+            .collect();
+        Self { x, y, slope }
+    }
+
+    /// The three coefficients at `g` (rad, any turn).
+    fn eval(&self, g: f64) -> [f64; 3] {
+        let n = self.x.len();
+        let x0 = self.x[0];
+        let g = x0 + (g - x0).rem_euclid(TAU);
+        // The segment [x_i, x_{i+1}] holding g (the last wraps to x_0 + 2 pi).
+        let i = self.x.partition_point(|&xi| xi <= g).saturating_sub(1);
+        let (j, xb) = if i + 1 < n {
+            (i + 1, self.x[i + 1])
+        } else {
+            (0, x0 + TAU)
+        };
+        let h = xb - self.x[i];
+        let s = (g - self.x[i]) / h;
+        let (h00, h10) = (
+            (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s),
+            s * (1.0 - s) * (1.0 - s),
+        );
+        let (h01, h11) = (s * s * (3.0 - 2.0 * s), s * s * (s - 1.0));
+        std::array::from_fn(|c| {
+            h00 * self.y[i][c]
+                + h10 * h * self.slope[i][c]
+                + h01 * self.y[j][c]
+                + h11 * h * self.slope[j][c]
+        })
+    }
+}
+
+impl TryFrom<WindParameters> for Wind {
+    type Error = Error;
+    fn try_from(p: WindParameters) -> Result<Self> {
+        non_negative("speed", p.speed)?;
+        let from = finite(
+            "coming_from",
+            radians("coming_from", p.coming_from, p.coming_from_deg)?.unwrap_or(0.0),
+        )?;
+        positive("frontal_area", p.frontal_area)?;
+        positive("lateral_area", p.lateral_area)?;
+        positive("length", p.length)?;
+        let rho_air = positive("rho_air", p.rho_air.unwrap_or(RHO_AIR))?;
+        let source = match &p.coefficients {
+            WindCoefficients::Blendermann { ship, s_l } => {
+                let (cd_t, bow, stern, delta) = ship.coefficients();
+                Source::Blendermann([cd_t, bow, stern, delta], finite("coefficients.s_l", *s_l)?)
+            }
+            WindCoefficients::Table {
+                angles_deg,
+                c_x,
+                c_y,
+                c_n,
+            } => Source::Table(table(angles_deg, c_x, c_y, c_n)?),
+        };
+        Ok(Self {
+            p: WindParameters {
+                coming_from: Some(from),
+                coming_from_deg: None,
+                rho_air: Some(rho_air),
+                ..p
+            },
+            from,
+            rho_air,
+            source,
+        })
+    }
+}
+
+/// A validated coefficient table.
+fn table(angles_deg: &[f64], c_x: &[f64], c_y: &[f64], c_n: &[f64]) -> Result<Periodic> {
+    let n = angles_deg.len();
+    if !(4..=MAX_TABLE_POINTS).contains(&n) {
+        return Err(Error::WrongLength {
+            field: "coefficients.angles_deg".into(),
+            expected: format!("4 to {MAX_TABLE_POINTS} angles over the full circle"),
+            got: n,
+        });
+    }
+    for (name, column) in [("c_x", c_x), ("c_y", c_y), ("c_n", c_n)] {
+        if column.len() != n {
+            return Err(Error::WrongLength {
+                field: format!("coefficients.{name}"),
+                expected: format!("{n} values, one per angle"),
+                got: column.len(),
+            });
+        }
+        finite_entries(&format!("coefficients.{name}"), column)?;
+    }
+    finite_entries("coefficients.angles_deg", angles_deg)?;
+    if let Some(i) = angles_deg.windows(2).position(|w| !(w[1] > w[0])) {
+        return Err(Error::InvalidParameter {
+            field: format!("coefficients.angles_deg[{}]", i + 1),
+            value: angles_deg[i + 1],
+            rule: "must be > the angle before it (angles strictly increasing)",
+        });
+    }
+    if !(angles_deg[n - 1] - angles_deg[0] < 360.0) {
+        return Err(Error::InvalidParameter {
+            field: format!("coefficients.angles_deg[{}]", n - 1),
+            value: angles_deg[n - 1],
+            rule:
+                "must be less than 360 degrees from the first angle (the circle closes by itself)",
+        });
+    }
+    let x = angles_deg.iter().map(|a| a.to_radians()).collect();
+    let y = (0..n).map(|i| [c_x[i], c_y[i], c_n[i]]).collect();
+    Ok(Periodic::new(x, y))
+}
+
+impl From<Wind> for WindParameters {
+    fn from(w: Wind) -> Self {
+        w.p
+    }
+}
+
+described!(Wind, WindParameters, doc_wind!());
+
+impl Wind {
+    /// The coefficients `(C_X, C_Y, C_N)` at the relative wind angle `gamma` (rad).
+    #[must_use]
+    pub fn coefficients(&self, gamma: f64) -> (f64, f64, f64) {
+        match &self.source {
+            Source::Table(t) => {
+                let [cx, cy, cn] = t.eval(gamma);
+                (cx, cy, cn)
+            }
+            &Source::Blendermann([cd_t, bow, stern, delta], s_l) => {
+                // gamma within [-pi, pi].
+                let g = (gamma + PI).rem_euclid(TAU) - PI;
+                let cd_l_af = if g.abs() <= FRAC_PI_2 { bow } else { stern };
+                let cd_l = cd_l_af * self.p.frontal_area / self.p.lateral_area;
+                let s2 = (2.0 * g).sin();
+                let den = 1.0 - 0.5 * delta * (1.0 - cd_l / cd_t) * s2 * s2;
+                let c_x = -cd_l_af * g.cos() / den;
+                let c_y = cd_t * g.sin() / den;
+                let c_n = (s_l / self.p.length - 0.18 * (g.abs() - FRAC_PI_2)) * c_y;
+                (c_x, c_y, c_n)
+            }
+        }
+    }
+
+    /// The relative wind `(V_rw, gamma)` (m/s, rad) at `state`.
+    #[must_use]
+    pub fn relative_wind(&self, state: &State) -> (f64, f64) {
+        let (s, c) = (self.from - state[2]).sin_cos();
+        let (u_rw, v_rw) = (state[3] + self.p.speed * c, state[4] + self.p.speed * s);
+        (u_rw.hypot(v_rw), -v_rw.atan2(u_rw))
+    }
+}
+
+impl ForceModel for Wind {
+    fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
+        let (v_rw, gamma) = self.relative_wind(state);
+        let (c_x, c_y, c_n) = self.coefficients(gamma);
+        let q = 0.5 * self.rho_air * v_rw * v_rw;
+        let a_l = self.p.lateral_area;
+        Vector3::new(
+            q * c_x * self.p.frontal_area,
+            q * c_y * a_l,
+            q * c_n * a_l * self.p.length,
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::forces::Described;
+
+    const RHO: f64 = 1.224;
+
+    fn tanker(coming_from: f64) -> Wind {
+        Wind::try_from(WindParameters {
+            speed: 20.0,
+            coming_from: Some(coming_from),
+            coming_from_deg: None,
+            frontal_area: 1000.0,
+            lateral_area: 4000.0,
+            length: 300.0,
+            rho_air: None,
+            coefficients: WindCoefficients::Blendermann {
+                ship: BlendermannShip::TankerLoaded,
+                s_l: 10.0,
+            },
+        })
+        .unwrap()
+    }
+
+    fn at_rest() -> State {
+        State::zeros()
+    }
+
+    #[test]
+    fn blendermanns_loads_worked_by_hand_at_four_angles() {
+        // Tanker, loaded: CD_t = 0.70, CD_l,AF = 0.90 (bow) and 0.55
+        // (stern), delta = 0.40. q = 1/2 rho V^2 with V = 20 m/s.
+        let q = 0.5 * RHO * 400.0;
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
+        // Head wind: gamma = 0, C_X = -0.90, no side force.
+        let f = tanker(0.0).force(0.0, &at_rest());
+        assert!(close(f.x, q * -0.90 * 1000.0), "{f}");
+        assert!(f.y.abs() < 1e-9 && f.z.abs() < 1e-6, "{f}");
+        // From the +y side: gamma = -pi/2, C_Y = -0.70 (pushed to -y),
+        // C_N = (10/300 - 0) C_Y.
+        let f = tanker(FRAC_PI_2).force(0.0, &at_rest());
+        assert!(f.x.abs() < 1e-6, "{f}");
+        assert!(close(f.y, q * -0.70 * 4000.0), "{f}");
+        assert!(
+            close(f.z, q * (10.0 / 300.0) * -0.70 * 4000.0 * 300.0),
+            "{f}"
+        );
+        // From the bow quarter on the -y side: gamma = pi/4, sin^2(2 gamma)
+        // = 1: den = 1 - 0.2 (1 - 0.225 / 0.70), CD_l = 0.90 * 1000 / 4000.
+        let den = 1.0 - 0.2 * (1.0 - 0.225 / 0.70);
+        let (c, s) = (FRAC_PI_4.cos(), FRAC_PI_4.sin());
+        let f = tanker(-FRAC_PI_4).force(0.0, &at_rest());
+        assert!(close(f.x, q * (-0.90 * c / den) * 1000.0), "{f}");
+        let c_y = 0.70 * s / den;
+        assert!(close(f.y, q * c_y * 4000.0), "{f}");
+        let c_n = (10.0 / 300.0 - 0.18 * (FRAC_PI_4 - FRAC_PI_2)) * c_y;
+        assert!(close(f.z, q * c_n * 4000.0 * 300.0), "{f}");
+        // From astern: the stern's CD_l,AF, pushed ahead.
+        let f = tanker(PI).force(0.0, &at_rest());
+        assert!(close(f.x, q * 0.55 * 1000.0), "{f}");
+    }
+
+    #[test]
+    fn the_relative_wind_is_the_air_seen_from_the_moving_ship() {
+        // Calm air, the ship at 5 m/s ahead: a head wind of 5 m/s.
+        let mut w = tanker(0.0);
+        w.p.speed = 0.0;
+        let s = State::from([0.0, 0.0, 0.3, 5.0, 0.0, 0.0]);
+        assert_eq!(w.relative_wind(&s), (5.0, -0.0));
+        // A true wind from the heading's direction, on a ship at rest
+        // turned to it: a head wind too.
+        let w = tanker(0.3);
+        let (v, g) = w.relative_wind(&State::from([0.0, 0.0, 0.3, 0.0, 0.0, 0.0]));
+        assert!((v - 20.0).abs() < 1e-12 && g.abs() < 1e-12);
+        // The moment is odd in gamma: mirror images from either side.
+        let (a, b) = (
+            tanker(1.0).force(0.0, &at_rest()),
+            tanker(-1.0).force(0.0, &at_rest()),
+        );
+        assert!((a.x - b.x).abs() < 1e-6 && (a.y + b.y).abs() < 1e-6 && (a.z + b.z).abs() < 1e-3);
+    }
+
+    fn table_of(f: impl Fn(f64) -> f64, n: usize) -> Wind {
+        let angles: Vec<f64> = (0..n)
+            .map(|i| -180.0 + 360.0 * i as f64 / n as f64)
+            .collect();
+        let c: Vec<f64> = angles.iter().map(|a| f(a.to_radians())).collect();
+        Wind::try_from(WindParameters {
+            coefficients: WindCoefficients::Table {
+                angles_deg: angles,
+                c_x: c.clone(),
+                c_y: c.iter().map(|v| 2.0 * v).collect(),
+                c_n: c.iter().map(|v| -v).collect(),
+            },
+            ..tanker(0.0).parameters()
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn a_table_is_met_at_its_angles_and_closes_smoothly_around_the_circle() {
+        let w = table_of(|g| (g).cos() + 0.3 * (2.0 * g).sin(), 36);
+        // At each node, the node's values.
+        for i in 0..36 {
+            let g = (-180.0 + 10.0 * i as f64).to_radians();
+            let (cx, cy, cn) = w.coefficients(g);
+            let want = g.cos() + 0.3 * (2.0 * g).sin();
+            assert!((cx - want).abs() < 1e-12 && (cy - 2.0 * want).abs() < 1e-12);
+            assert!((cn + want).abs() < 1e-12);
+            // Periodic: a turn later, the same.
+            assert!((w.coefficients(g + TAU).0 - cx).abs() < 1e-12);
+        }
+        // Between nodes, within the cubic's error of the smooth function,
+        // across the wrap (175 to 185 deg) as anywhere.
+        for deg in [5.0, 93.0, 177.5, 182.5, -177.5, 359.0] {
+            let g = f64::to_radians(deg);
+            let want = g.cos() + 0.3 * (2.0 * g).sin();
+            assert!(
+                (w.coefficients(g).0 - want).abs() < 2e-3,
+                "{deg}: {}",
+                w.coefficients(g).0
+            );
+        }
+        let (l, r) = (w.coefficients(PI - 1e-9).0, w.coefficients(-PI + 1e-9).0);
+        assert!((l - r).abs() < 1e-6, "{l} vs {r}");
+    }
+
+    #[test]
+    fn bad_wind_is_refused_by_name() {
+        let field = |p: WindParameters| Wind::try_from(p).unwrap_err().field().map(str::to_owned);
+        let base = tanker(0.0).parameters();
+        assert_eq!(
+            field(WindParameters {
+                speed: -1.0,
+                ..base.clone()
+            })
+            .as_deref(),
+            Some("speed")
+        );
+        assert_eq!(
+            field(WindParameters {
+                length: 0.0,
+                ..base.clone()
+            })
+            .as_deref(),
+            Some("length")
+        );
+        assert_eq!(
+            field(WindParameters {
+                coming_from: Some(f64::NAN),
+                ..base.clone()
+            })
+            .as_deref(),
+            Some("coming_from")
+        );
+        let table = |angles: Vec<f64>, n: usize| WindParameters {
+            coefficients: WindCoefficients::Table {
+                angles_deg: angles,
+                c_x: vec![0.0; n],
+                c_y: vec![0.0; n],
+                c_n: vec![0.0; n],
+            },
+            ..base.clone()
+        };
+        assert_eq!(
+            field(table(vec![0.0, 90.0, 180.0], 3)).as_deref(),
+            Some("coefficients.angles_deg")
+        );
+        assert_eq!(
+            field(table(vec![0.0, 90.0, 90.0, 180.0], 4)).as_deref(),
+            Some("coefficients.angles_deg[2]")
+        );
+        assert_eq!(
+            field(table(vec![0.0, 90.0, 180.0, 360.0], 4)).as_deref(),
+            Some("coefficients.angles_deg[3]")
+        );
+        assert_eq!(
+            field(table(vec![0.0, 90.0, 180.0, 270.0], 3)).as_deref(),
+            Some("coefficients.c_x")
+        );
+    }
+}

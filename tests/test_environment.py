@@ -1,0 +1,91 @@
+"""Wind loads from Python and scenario files: the kernel's model, its
+parameters as given, worked values, and bad input refused by name."""
+
+import math
+
+import numpy as np
+import pytest
+
+import hydrobody as hb
+
+BLENDERMANN = {"kind": "blendermann", "ship": "tanker_loaded", "s_l": 10.0}
+
+
+def wind(**kw):
+    args = dict(
+        speed=20.0,
+        frontal_area=1000.0,
+        lateral_area=4000.0,
+        length=300.0,
+        coefficients=BLENDERMANN,
+    )
+    args.update(kw)
+    return hb.Wind(**args)
+
+
+def test_a_beam_wind_pushes_the_ship_away_from_where_it_comes():
+    q = 0.5 * 1.224 * 20.0**2
+    # From the +y side: Y = q C_Y A_L with C_Y = -CD_t = -0.70 (tanker, loaded).
+    x, y, n = wind(coming_from_deg=90.0).force(0.0, np.zeros(6))
+    assert y == pytest.approx(-0.70 * q * 4000.0, rel=1e-12)
+    assert n == pytest.approx(10.0 / 300.0 * -0.70 * q * 4000.0 * 300.0, rel=1e-12)
+    assert abs(x) < 1e-6
+    # Head wind: resistance, C_X = -CD_l,AF(bow) = -0.90.
+    assert wind().force(0.0, np.zeros(6))[0] == pytest.approx(-0.90 * q * 1000.0)
+    assert wind(coming_from_deg=90.0).coming_from == pytest.approx(math.pi / 2)
+
+
+def test_a_wind_in_a_scenario_is_the_same_model():
+    text = """
+[body]
+mass = 2.0e6
+j_g = 1.0e9
+[added_mass]
+m11 = 1.0e5
+m22 = 1.5e6
+m33 = 4.0e8
+[[forces]]
+type = "linear_damping"
+d = [[3.0e4, 0, 0], [0, 4.0e4, 0], [0, 0, 1.0e7]]
+[[forces]]
+type = "wind"
+speed = 15.0
+coming_from_deg = -90.0
+frontal_area = 500.0
+lateral_area = 2000.0
+length = 100.0
+coefficients = { kind = "blendermann", ship = "offshore_supply", s_l = 0.0 }
+[time]
+end = 10.0
+"""
+    sc = hb.Scenario.from_toml(text)
+    w = sc.vessel.forces[1]
+    assert isinstance(w, hb.Wind)
+    assert w.coefficients == {"kind": "blendermann", "ship": "offshore_supply", "s_l": 0.0}
+    run = sc.run()
+    assert run.success and run.v[-1] > 0.0  # blown toward +y
+
+
+def test_bad_wind_is_refused_by_name():
+    for kw, field in [
+        ({"speed": -1.0}, "speed"),
+        ({"length": 0.0}, "length"),
+        ({"coming_from": math.nan}, "coming_from"),
+        (
+            {
+                "coefficients": {
+                    "kind": "table",
+                    "angles_deg": [0, 90],
+                    "c_x": [0, 0],
+                    "c_y": [0, 0],
+                    "c_n": [0, 0],
+                }
+            },
+            "coefficients.angles_deg",
+        ),
+    ]:
+        with pytest.raises(hb.InvalidInputError) as e:
+            wind(**kw)
+        assert e.value.field == field, (field, e.value)
+    with pytest.raises((ValueError, TypeError)):
+        wind(coefficients={"kind": "blendermann", "ship": "galleon", "s_l": 0.0})

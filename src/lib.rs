@@ -87,6 +87,7 @@ pub mod added_mass;
 pub mod batch;
 pub mod body;
 pub mod command;
+pub mod current;
 pub mod error;
 pub mod forces;
 pub mod frame;

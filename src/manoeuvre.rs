@@ -2,7 +2,10 @@
 //! on them (ITTC 7.5-04-02-01; IMO MSC.137(76)).
 //!
 //! A manoeuvre starts from steady straight motion at the approach speed
-//! (`t = 0` is the "execute" instant). Every figure is measured at the
+//! through the water (`t = 0` is the "execute" instant). In a current
+//! (see [`Vessel::with_current`]) the positions (advance, transfer, tactical
+//! diameter, the track) are over ground, and drift with the water; the
+//! steady turn's speed, drift angle and diameter are through the water. Every figure is measured at the
 //! reference point (midship) and found by root-finding on the dense output
 //! (the integrator's events), never by picking the nearest output sample.
 //! Each manoeuvre runs the vessel as a [`Ship`] whose rudder angle is a
@@ -14,6 +17,8 @@
 use std::f64::consts::PI;
 
 use std::f64::consts::FRAC_PI_2;
+
+use nalgebra::Vector3;
 
 use crate::actuator::Actuator;
 use crate::command::{Autopilot, Command, ShipState};
@@ -42,15 +47,17 @@ pub struct TurningCircle {
     pub transfer: f64,
     /// Distance across the original course when the heading has changed 180 deg.
     pub tactical_diameter: f64,
-    /// Diameter of the steady turn, `2 U / |r|` once it is steady.
+    /// Diameter of the steady turn through the water, `2 U / |r|` once it
+    /// is steady (`U` through the water).
     pub steady_diameter: f64,
     /// Time to a 90 deg heading change.
     pub time_to_90: f64,
     /// Time to a 180 deg heading change.
     pub time_to_180: f64,
-    /// Speed in the steady turn (m/s).
+    /// Speed through the water in the steady turn (m/s).
     pub steady_speed: f64,
-    /// Drift angle in the steady turn, `atan2(-v, u)` (rad).
+    /// Drift angle in the steady turn, `atan2(-v_r, u_r)` (rad), through the
+    /// water.
     pub drift_angle: f64,
     /// The run, to the end of a 540 deg heading change, with the rudder
     /// angle (`delta`) and the propeller speed as its states.
@@ -71,9 +78,7 @@ pub fn with_rudder(vessel: &Vessel, delta: f64) -> Result<Vessel> {
             other => Ok(other.clone()),
         })
         .collect::<Result<_>>()?;
-    Ok(Vessel::new(*vessel.body(), *vessel.added_mass())?
-        .with_added_mass_terms(vessel.added_mass_terms())
-        .with_forces(forces))
+    Ok(vessel.with_forces_replaced(forces))
 }
 
 /// The ship a manoeuvre runs: `vessel` with a steering gear of `rate`
@@ -97,9 +102,14 @@ fn ship_state(ship: &Ship, body: &State, delta: f64) -> ShipState {
     s
 }
 
-/// The straight approach at `u` (m/s), rudder amidships.
+/// The straight approach at `u` (m/s) through the water (over ground as
+/// well, with no current), heading 0, rudder amidships.
 fn approach(ship: &Ship, u: f64) -> ShipState {
-    ship_state(ship, &State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]), 0.0)
+    let through = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
+    // nu = nu_r + nu_c: the current's body components, read off nu - nu_r.
+    let nu_c = Vector3::new(u, 0.0, 0.0) - ship.vessel().water_velocity(0.0, &through);
+    let over = State::from([0.0, 0.0, 0.0, u + nu_c.x, nu_c.y, 0.0]);
+    ship_state(ship, &over, 0.0)
 }
 
 /// One order of a manoeuvre: from `(t0, s)`, the rudder commanded to `to`
@@ -232,7 +242,12 @@ pub fn turning_circle(
         field: "t_max".into(),
         reason: "the run has no points".into(),
     })?;
-    let speed = last[3].hypot(last[4]);
+    // The steady turn through the water (over ground too, with no current).
+    let t_last = *run.t.last().unwrap_or(&0.0);
+    let nu_r = ship
+        .vessel()
+        .water_velocity(t_last, &State::from(last.fixed_rows::<6>(0)));
+    let speed = nu_r.x.hypot(nu_r.y);
     Ok(TurningCircle {
         rudder,
         rudder_rate: rate,
@@ -245,7 +260,7 @@ pub fn turning_circle(
         time_to_90: t90,
         time_to_180: t180,
         steady_speed: speed,
-        drift_angle: (-last[4]).atan2(last[3]),
+        drift_angle: (-nu_r.y).atan2(nu_r.x),
         trajectory: run,
     })
 }

@@ -80,9 +80,7 @@ impl Ship {
         })?;
         let n = crate::forces::Described::parameters(&mmg).n;
         let ship = Self {
-            vessel: Vessel::new(*vessel.body(), *vessel.added_mass())?
-                .with_added_mass_terms(vessel.added_mass_terms())
-                .with_forces(others),
+            vessel: vessel.with_forces_replaced(others),
             mmg,
             steering,
             shaft,
@@ -196,7 +194,9 @@ impl Ship {
     #[inline(always)]
     fn eval<A: MulAdd>(&self, t: f64, s: &ShipState, regimes: Option<[Regime; 2]>) -> ShipState {
         let body = State::from(s.fixed_rows::<6>(0));
-        let extra: Vector3<f64> = self.mmg.force_with_controls(&body, s[6], s[7]);
+        // (In a current the MMG model sees the velocity through the water.)
+        let water = self.vessel.water_state(t, &body);
+        let extra: Vector3<f64> = self.mmg.force_with_controls(&water, s[6], s[7]);
         let d = self.vessel.derivative_with::<A>(t, &body, &extra);
         let [cd, cn] = self.commands(t, s);
         let [rd, rn] = regimes.unwrap_or_else(|| self.regimes(t, s));

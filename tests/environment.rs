@@ -58,3 +58,165 @@ fn a_ship_in_a_beam_wind_drifts_to_where_the_wind_balances_the_damping() {
     // Pure drift: no surge, no yaw.
     assert!(last[3].abs() < 1e-12 && last[2].abs() < 1e-12 && last[5].abs() < 1e-12);
 }
+
+mod current {
+    use hydrobody::actuator::Actuator;
+    use hydrobody::command::Command;
+    use hydrobody::current::Current;
+    use hydrobody::forces::{BodyForce, LinearDamping, QuadraticDamping, Rudder};
+    use hydrobody::integrate::Options;
+    use hydrobody::ship::{simulate_ship, Ship};
+    use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::{simulate, AddedMass, RigidBody, State, Vessel};
+    use nalgebra::Vector3;
+
+    const V_C: [f64; 2] = [0.7, -0.4];
+
+    /// A vessel whose every force depends on the velocity through the
+    /// water only (or on nothing): damping, a rudder, a constant thrust.
+    fn vessel() -> Vessel {
+        Vessel::new(
+            RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).unwrap(),
+            AddedMass::new(3.0e5, 2.0e4, -1.0e5, 4.8e6, 9.12e6, 1.386e9).unwrap(),
+        )
+        .unwrap()
+        .with_force(LinearDamping::diagonal(6.3e4, 5.4e5, 1.78e8).unwrap())
+        .with_force(QuadraticDamping::new(2.0e4, 3.0e5, 1.0e9).unwrap())
+        .with_force(Rudder::new((-35.0, 0.0), 20.0, 1025.0, 3.0, 0.3).unwrap())
+        .with_force(BodyForce::new(3.0e5, 0.0, 0.0).unwrap())
+    }
+
+    /// The state over ground whose velocity through the water is `nu_r`.
+    fn over_ground(v: &Vessel, t: f64, s_r: &State) -> State {
+        let mut s = *s_r;
+        let nu_c = v.water_velocity(t, s_r) - Vector3::new(s_r[3], s_r[4], s_r[5]);
+        s[3] -= nu_c.x;
+        s[4] -= nu_c.y;
+        s
+    }
+
+    #[test]
+    fn a_run_in_a_current_is_the_still_water_run_carried_by_the_water() {
+        // Galilean invariance: the same velocity through the water and the
+        // same heading at every time, the track moved by V_c t.
+        let still = vessel();
+        let moving = vessel().with_current(Current::velocity(V_C[0], V_C[1]).unwrap());
+        let s_r = State::from([10.0, -5.0, 0.4, 3.0, 0.2, 0.01]);
+        let times: Vec<f64> = (0..=30).map(|i| 20.0 * i as f64).collect();
+        let opts = Options::rk45(1e-11, 1e-11).with_t_eval(times.clone());
+        let a = simulate(
+            &moving,
+            over_ground(&moving, 0.0, &s_r),
+            (0.0, 600.0),
+            &opts,
+            &[],
+        )
+        .unwrap();
+        let b = simulate(&still, s_r, (0.0, 600.0), &opts, &[]).unwrap();
+        for ((t, ya), yb) in times.iter().zip(&a.y).zip(&b.y) {
+            let nu_r = moving.water_velocity(*t, ya);
+            assert!(
+                (nu_r - Vector3::new(yb[3], yb[4], yb[5])).amax() < 1e-8,
+                "t {t}"
+            );
+            assert!((ya[2] - yb[2]).abs() < 1e-9, "t {t}");
+            assert!((ya[0] - (yb[0] + V_C[0] * t)).abs() < 1e-6, "t {t}");
+            assert!((ya[1] - (yb[1] + V_C[1] * t)).abs() < 1e-6, "t {t}");
+        }
+        let turned = b.last().unwrap()[2] - 0.4;
+        assert!(turned.abs() > 0.5, "it turned: {turned}");
+    }
+
+    #[test]
+    fn an_mmg_ship_turns_in_a_current_as_in_still_water_carried_by_it() {
+        // The ship path (MMG force at the velocity through the water, the
+        // MMG added-mass terms, the steering gear): the same invariance.
+        let gear = Actuator::steering_gear(35f64.to_radians(), 2.32f64.to_radians(), 0.0).unwrap();
+        let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
+        let v = kvlcc2(1.0).unwrap();
+        let current = Current::velocity(0.3, 0.2).unwrap();
+        let ship = |v: &Vessel| {
+            Ship::new(v, gear, shaft)
+                .unwrap()
+                .with_rudder_command(Command::Constant(35f64.to_radians()))
+                .unwrap()
+        };
+        let (still, moving) = (ship(&v), ship(&v.clone().with_current(current)));
+        let u = kvlcc2_service_speed(1.0);
+        let s0 = still.state(&State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]));
+        let mut g0 = s0;
+        g0[3] += 0.3;
+        g0[4] += 0.2; // heading 0: body axes are the inertial ones
+        let opts = Options::rk45(1e-11, 1e-11).with_t_eval(vec![0.0, 30.0, 90.0, 150.0]);
+        let a = simulate_ship(&moving, g0, (0.0, 150.0), &opts, &[]).unwrap();
+        let b = simulate_ship(&still, s0, (0.0, 150.0), &opts, &[]).unwrap();
+        for (k, &t) in [0.0, 30.0, 90.0, 150.0].iter().enumerate() {
+            let (ya, yb) = (a.y[k], b.y[k]);
+            let body = State::from(ya.fixed_rows::<6>(0));
+            let nu_r = moving.vessel().water_velocity(t, &body);
+            assert!(
+                (nu_r - Vector3::new(yb[3], yb[4], yb[5])).amax() < 1e-8,
+                "t {t}"
+            );
+            assert!(
+                (ya[2] - yb[2]).abs() < 1e-9 && (ya[6] - yb[6]).abs() < 1e-12,
+                "t {t}"
+            );
+            assert!(
+                (ya[0] - yb[0] - 0.3 * t).abs() < 1e-6 && (ya[1] - yb[1] - 0.2 * t).abs() < 1e-6
+            );
+        }
+        assert!(b.y[3][2] > 1.0, "it turned");
+    }
+
+    #[test]
+    fn a_body_carried_by_the_current_stays_carried() {
+        // No thrust: with no motion through the water, no hydrodynamic force.
+        let v = Vessel::new(
+            RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).unwrap(),
+            AddedMass::symmetric_body(3.0e5, 4.8e6, 9.12e6, 1.386e9).unwrap(),
+        )
+        .unwrap()
+        .with_force(LinearDamping::diagonal(6.3e4, 5.4e5, 1.78e8).unwrap())
+        .with_current(Current::toward(1.2, 2.0).unwrap());
+        let heading = 0.7;
+        let (s, c) = (2.0f64 - heading).sin_cos();
+        let s0 = State::from([0.0, 0.0, heading, 1.2 * c, 1.2 * s, 0.0]);
+        assert!(v.water_velocity(0.0, &s0).amax() < 1e-15);
+        let run = simulate(&v, s0, (0.0, 500.0), &Options::rk45(1e-10, 1e-10), &[]).unwrap();
+        let last = run.last().unwrap();
+        assert!(v.water_velocity(500.0, last).amax() < 1e-12, "{last}");
+        assert!((last[0] - 1.2 * 2.0f64.cos() * 500.0).abs() < 1e-8);
+        assert!((last[1] - 1.2 * 2.0f64.sin() * 500.0).abs() < 1e-8);
+        assert!((last[2] - heading).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_free_body_keeps_its_energy_through_the_water() {
+        // In the frame moving with the water a free body (added mass only)
+        // moves as in still water: 1/2 nu_r^T M nu_r is conserved.
+        let v = Vessel::new(
+            RigidBody::new(5.0e3, 1.2, -0.3, 8.0e3).unwrap(),
+            AddedMass::new(900.0, 120.0, -300.0, 4.0e3, 1.5e3, 6.0e3).unwrap(),
+        )
+        .unwrap()
+        .with_current(Current::velocity(-1.0, 0.5).unwrap());
+        let s0 = State::from([0.0, 0.0, 0.3, 1.5, -0.4, 0.2]);
+        let energy = |t: f64, s: &State| {
+            let nu_r = v.water_velocity(t, s);
+            0.5 * nu_r.dot(&(v.mass_matrix() * nu_r))
+        };
+        let e0 = energy(0.0, &s0);
+        let run = simulate(&v, s0, (0.0, 60.0), &Options::rk45(1e-11, 1e-13), &[]).unwrap();
+        for (t, y) in run.t.iter().zip(&run.y) {
+            assert!((energy(*t, y) - e0).abs() < 1e-8 * e0, "t {t}");
+        }
+        // Over ground it is not conserved: the current does work on the body.
+        let ke = run
+            .y
+            .iter()
+            .map(|y| v.kinetic_energy(y))
+            .fold(f64::NAN, f64::max);
+        assert!((ke - v.kinetic_energy(&s0)).abs() > 1e-3 * e0);
+    }
+}

@@ -135,6 +135,48 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(1000))]
 
+    /// Test 1 in a current: the body form (relative velocity in the
+    /// hydrodynamic forces and in `M_A`, `C_A`) and the Lagrange form (the
+    /// fluid's kinetic energy in `qdot - V_c`) agree to rounding, for a
+    /// constant current and one that changes in time (with its rate).
+    #[test]
+    fn body_and_inertial_forms_agree_in_a_current(
+        body in body_strategy(),
+        ma in added_mass_strategy(),
+        forces in forces_strategy(),
+        s in state_strategy(),
+        terms in proptest::sample::select(vec![AddedMassTerms::Full, AddedMassTerms::Mmg, AddedMassTerms::None]),
+        (vx, vy, w, t) in (-3.0..3.0f64, -3.0..3.0f64, 0.01..0.5f64, 0.0..100.0f64),
+        varying in any::<bool>(),
+    ) {
+        use hydrobody::current::Current;
+        let current = if varying {
+            Current::Function(std::sync::Arc::new(move |t: f64| {
+                let (s, c) = (w * t).sin_cos();
+                ([vx * c, vy + 0.5 * s], [-vx * w * s, 0.5 * w * c])
+            }))
+        } else {
+            Current::velocity(vx, vy).unwrap()
+        };
+        let v = Vessel::new(body, ma).unwrap().with_forces(forces)
+            .with_added_mass_terms(terms).with_current(current);
+        let d = v.derivative(t, &s);
+        let nu = Vector3::new(s[3], s[4], s[5]);
+        let a = hydrobody::frame::rotation(s[2]) * Vector3::new(d[3], d[4], d[5])
+            + d_rotation(s[2]) * nu * s[5];
+        let b = v.inertial_acceleration(t, &s);
+        let minv = v.mass_matrix().try_inverse().unwrap();
+        let nu_r = v.water_velocity(t, &s);
+        let scale = acceleration_scale(&v, &s)
+            + (minv * v.coriolis(&nu_r)).amax()
+            + (minv * v.added_mass().matrix()).amax() * (vx.abs() + vy.abs() + 1.0) * (s[5].abs() + w);
+        prop_assert!(close(&a, &b, scale, 1e-12), "body {a:?} inertial {b:?} scale {scale}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(1000))]
+
     /// Test 4: dE/dt computed from the state derivative equals the power of the
     /// non-conservative forces. dV/dt of the spring is computed here from its
     /// geometry, independently of the force the code applies.

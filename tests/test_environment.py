@@ -89,3 +89,39 @@ def test_bad_wind_is_refused_by_name():
         assert e.value.field == field, (field, e.value)
     with pytest.raises((ValueError, TypeError)):
         wind(coefficients={"kind": "blendermann", "ship": "galleon", "s_l": 0.0})
+
+
+def test_a_run_in_a_current_is_the_still_water_run_carried_by_the_water():
+    still = hb.reference_v1()
+    moving = hb.Vessel(
+        body=still.body, added_mass=still.added_mass, forces=still.forces, current=(0.6, -0.3)
+    )
+    assert moving.current == (0.6, -0.3)
+    s_r = np.array([0.0, 0.0, 0.5, 2.0, 0.1, 0.0])
+    s_g = s_r.copy()
+    s_g[3:] += s_r[3:] - moving.water_velocity(0.0, s_r)  # nu = nu_r + nu_c
+    np.testing.assert_allclose(moving.water_velocity(0.0, s_g), s_r[3:], atol=1e-15)
+    times = np.linspace(0.0, 300.0, 31)
+    a = hb.simulate(moving, s_g, (0.0, 300.0), t_eval=times, rtol=1e-11, atol=1e-11)
+    b = hb.simulate(still, s_r, (0.0, 300.0), t_eval=times, rtol=1e-11, atol=1e-11)
+    np.testing.assert_allclose(a.water_velocity(), b.state[:, 3:], atol=1e-8)
+    np.testing.assert_allclose(a.heading, b.heading, atol=1e-9)
+    np.testing.assert_allclose(a.x, b.x + 0.6 * times, atol=1e-6)
+    np.testing.assert_allclose(a.y, b.y - 0.3 * times, atol=1e-6)
+    # The current survives pickling and comparison.
+    import pickle
+
+    assert pickle.loads(pickle.dumps(moving)) == moving
+    assert moving != still
+
+
+def test_currents_beyond_nature_are_refused():
+    v1 = hb.reference_v1()
+    with pytest.raises(hb.InvalidInputError) as e:
+        hb.Vessel(body=v1.body, current=(30.0, 0.0))
+    assert e.value.field == "speed"
+    with pytest.raises(hb.InvalidInputError) as e:
+        hb.Vessel(body=v1.body, current=(math.nan, 0.0))
+    assert e.value.field == "current[0]"
+    with pytest.raises(hb.InvalidInputError):
+        hb.Vessel(body=v1.body, current=(1.0, 2.0, 3.0))

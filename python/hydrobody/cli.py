@@ -62,6 +62,8 @@ Scenario keys (SI units; angles in rad, or degrees through *_deg keys):
   [integrator]                method = "rk45"|"rk4", dt, rtol, atol, max_step,
                               first_step, max_steps
   [output]                    interval (s), hull_length, hull_beam (for --plot)
+  [current]                   velocity = [v_x, v_y] | speed, toward|toward_deg (m/s;
+                              the way the water flows, inertial axes)
   [vessel]                    preset = "kvlcc2", scale (times the 7 m model):
                               instead of [body] and [added_mass]; [[forces]] add to it
   [manoeuvre]                 a trial instead of the plain run: trial =

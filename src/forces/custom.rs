@@ -14,15 +14,23 @@ use crate::state::State;
 /// `Unstable` status; it is never returned as a result.
 pub struct FnForce<F> {
     f: F,
+    in_water: bool,
 }
 
 impl<F> FnForce<F>
 where
     F: Fn(f64, &State) -> Vector3<f64> + Send + Sync,
 {
-    /// Wraps `f`.
+    /// Wraps `f`; in a current it is given the state over ground.
     pub fn new(f: F) -> Self {
-        Self { f }
+        Self { f, in_water: false }
+    }
+
+    /// Wraps `f` as a hydrodynamic force: in a current it is given the
+    /// state with the velocity relative to the water (see
+    /// [`ForceModel::sees_water`]).
+    pub fn in_water(f: F) -> Self {
+        Self { f, in_water: true }
     }
 }
 
@@ -39,5 +47,8 @@ where
     #[inline]
     fn force(&self, t: f64, state: &State) -> Vector3<f64> {
         (self.f)(t, state)
+    }
+    fn sees_water(&self) -> bool {
+        self.in_water
     }
 }

@@ -80,6 +80,9 @@ impl LinearDamping {
 }
 
 impl ForceModel for LinearDamping {
+    fn sees_water(&self) -> bool {
+        true
+    }
     #[inline]
     fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
         let nu = state.fixed_rows::<3>(3);
@@ -154,6 +157,9 @@ impl QuadraticDamping {
 }
 
 impl ForceModel for QuadraticDamping {
+    fn sees_water(&self) -> bool {
+        true
+    }
     #[inline]
     fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
         let (u, v, r) = (state[3], state[4], state[5]);

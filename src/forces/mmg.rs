@@ -320,6 +320,9 @@ impl Mmg {
 }
 
 impl ForceModel for Mmg {
+    fn sees_water(&self) -> bool {
+        true
+    }
     fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
         self.force_at(state, self.k.sin_cos_delta, self.p.n)
     }

@@ -84,6 +84,14 @@ pub trait ForceModel: Send + Sync + fmt::Debug {
     fn is_conservative(&self) -> bool {
         false
     }
+
+    /// Whether the model is hydrodynamic: in a current it is given the
+    /// state with the velocity relative to the water, `(x, y, phi, u_r,
+    /// v_r, r)`, instead of the velocity over ground (damping, rudders,
+    /// the MMG model; not constant forces, springs or wind).
+    fn sees_water(&self) -> bool {
+        false
+    }
 }
 
 /// Calls the macro `$m` with the list of the built-in force models: the one
@@ -238,6 +246,9 @@ macro_rules! force_enum {
             }
             fn is_conservative(&self) -> bool {
                 self.model().is_conservative()
+            }
+            fn sees_water(&self) -> bool {
+                self.model().sees_water()
             }
         }
 

@@ -188,6 +188,9 @@ impl Rudder {
 }
 
 impl ForceModel for Rudder {
+    fn sees_water(&self) -> bool {
+        true
+    }
     fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
         let (u, v, r) = (state[3], state[4], state[5]);
         let (ur, vr) = (u - r * self.y_r, v + r * self.x_r);

@@ -29,6 +29,7 @@ pub fn vessel_to_py(py: Python<'_>, v: &crate::Vessel) -> PyResult<PyVessel> {
         Some(Bound::new(py, PyAddedMass(*v.added_mass()))?),
         forces.as_any(),
         v.added_mass_terms(),
+        v.current().cloned(),
     )
 }
 

@@ -504,6 +504,20 @@ impl PyTrajectory {
         rows_to_py(py, &rows)
     }
 
+    /// The velocity through the water nu_r = nu - nu_c (u_r, v_r, r) at each
+    /// output time, shape (n, 3): the state's nu (over ground) with no current.
+    fn water_velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let v = &self.vessel.get().vessel;
+        let rows: Vec<nalgebra::Vector3<f64>> = self
+            .sol
+            .t
+            .iter()
+            .zip(&self.sol.y)
+            .map(|(&t, y)| v.water_velocity(t, y))
+            .collect();
+        rows_to_py(py, &rows)
+    }
+
     /// The work (J) of the non-conservative forces over the run, the integral
     /// of their power nu^T tau^nc by Gauss-Legendre quadrature on the dense
     /// output. ``energy()[-1] - energy()[0] - work()`` is the energy-balance

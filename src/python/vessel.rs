@@ -79,6 +79,7 @@ impl PyVessel {
         added_mass: Option<Bound<'_, PyAddedMass>>,
         forces: &Bound<'_, PyAny>,
         added_mass_terms: AddedMassTerms,
+        current: Option<crate::current::Current>,
     ) -> PyResult<Self> {
         let added_mass = match added_mass {
             Some(a) => a,
@@ -105,6 +106,9 @@ impl PyVessel {
                     vessel = vessel.with_force(crate::Force::Custom(c));
                 }
             }
+        }
+        if let Some(c) = current {
+            vessel = vessel.with_current(c);
         }
         Ok(Self {
             vessel,
@@ -147,17 +151,47 @@ vector_queries! {
 #[pymethods]
 impl PyVessel {
     #[new]
-    #[pyo3(signature = (*, body, added_mass = None, forces = None, added_mass_terms = "full"))]
+    #[pyo3(signature = (*, body, added_mass = None, forces = None, added_mass_terms = "full",
+                        current = None))]
     fn new(
         py: Python<'_>,
         body: Bound<'_, PyRigidBody>,
         added_mass: Option<Bound<'_, PyAddedMass>>,
         forces: Option<Bound<'_, PyAny>>,
         added_mass_terms: &str,
+        current: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let forces = forces.unwrap_or_else(|| PyTuple::empty(py).into_any());
         let terms = AddedMassTerms::from_name(added_mass_terms)?;
-        Self::build(py, body, added_mass, &forces, terms)
+        let current = current
+            .map(|c| {
+                let v: nalgebra::SVector<f64, 2> = vector(c, "current")?;
+                Ok::<_, PyErr>(crate::current::Current::velocity(v[0], v[1])?)
+            })
+            .transpose()?;
+        Self::build(py, body, added_mass, &forces, terms, current)
+    }
+
+    /// The current's velocity (V_cx, V_cy) (m/s, inertial axes, the way the
+    /// water flows), or None.
+    #[getter]
+    fn current(&self) -> Option<(f64, f64)> {
+        match self.vessel.current() {
+            Some(crate::current::Current::Constant([x, y])) => Some((*x, *y)),
+            _ => None,
+        }
+    }
+
+    /// The velocity through the water nu_r = nu - nu_c (u_r, v_r, r) at
+    /// time ``t`` (s), shape (3,): nu itself with no current.
+    fn water_velocity<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+        state: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let v = self.vessel.water_velocity(t, &vector(state, "state")?);
+        Ok(vec_to_py(py, v.as_slice()))
     }
 
     /// The rigid body.
@@ -226,12 +260,17 @@ impl PyVessel {
         Ok(self.body.get() == other.body.get()
             && self.added_mass.get() == other.added_mass.get()
             && self.added_mass_terms() == other.added_mass_terms()
+            && self.vessel.current() == other.vessel.current()
             && self.forces.bind(py).eq(other.forces.bind(py))?)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let current = match self.current() {
+            Some((x, y)) => format!(", current=({x}, {y})"),
+            None => String::new(),
+        };
         Ok(format!(
-            "Vessel(body={}, added_mass={}, forces={}, added_mass_terms='{}')",
+            "Vessel(body={}, added_mass={}, forces={}, added_mass_terms='{}'{current})",
             self.body.bind(py).repr()?,
             self.added_mass.bind(py).repr()?,
             PyList::new(py, self.forces.bind(py).iter())?.repr()?,
@@ -245,6 +284,7 @@ impl PyVessel {
         d.set_item("added_mass", self.added_mass.clone_ref(py))?;
         d.set_item("forces", PyList::new(py, self.forces.bind(py).iter())?)?;
         d.set_item("added_mass_terms", self.added_mass_terms())?;
+        d.set_item("current", self.current())?;
         Ok((PyTuple::empty(py), d))
     }
 }

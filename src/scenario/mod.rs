@@ -37,6 +37,10 @@
 //!
 //! [output]
 //! interval = 1.0        # s between output samples; every step if absent
+//!
+//! [current]             # optional: the water's motion, the way it flows
+//! speed = 0.5           # m/s (or velocity = [v_x, v_y])
+//! toward_deg = 90.0
 //! ```
 
 use serde::Deserialize;
@@ -82,6 +86,35 @@ struct File {
     output: OutputSpec,
     #[serde(default)]
     manoeuvre: Option<trial::ManoeuvreSpec>,
+    #[serde(default)]
+    current: Option<CurrentSpec>,
+}
+
+/// The `[current]` table: `velocity = [v_x, v_y]` (m/s), or `speed` and the
+/// direction it flows toward (`toward` rad | `toward_deg`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CurrentSpec {
+    velocity: Option<[f64; 2]>,
+    speed: Option<f64>,
+    toward: Option<f64>,
+    toward_deg: Option<f64>,
+}
+
+impl CurrentSpec {
+    fn build(&self) -> Result<crate::current::Current> {
+        use crate::current::Current;
+        let at = |e| Error::at("current", e);
+        let toward = radians("toward", self.toward, self.toward_deg).map_err(at)?;
+        match (self.velocity, self.speed, toward) {
+            (Some([x, y]), None, None) => Current::velocity(x, y).map_err(at),
+            (None, Some(speed), Some(toward)) => Current::toward(speed, toward).map_err(at),
+            _ => Err(Error::scenario(
+                "current",
+                "give velocity = [v_x, v_y], or speed and toward | toward_deg (the way the water flows)",
+            )),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Deserialize)]
@@ -289,6 +322,9 @@ impl Scenario {
             let spec = force_parameters(i, table)?;
             vessel = vessel
                 .with_force(Force::try_from(spec).map_err(|e| at(&format!("forces[{i}]"), e))?);
+        }
+        if let Some(c) = &f.current {
+            vessel = vessel.with_current(c.build()?);
         }
         let manoeuvre = match &f.manoeuvre {
             None => None,
@@ -639,6 +675,37 @@ mod tests {
         let s = Scenario::from_toml(&text).unwrap();
         assert!((s.state0[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
         assert!((s.state0[5] - 1f64.to_radians()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_current_is_read_both_ways_and_refused_when_unphysical() {
+        let s = Scenario::from_toml(&format!(
+            "{MINIMAL}\n[current]\nspeed = 2.0\ntoward_deg = 90.0\n"
+        ))
+        .unwrap();
+        match s.vessel.current() {
+            Some(crate::current::Current::Constant([x, y])) => {
+                assert!(x.abs() < 1e-15 && (y - 2.0).abs() < 1e-15);
+            }
+            other => panic!("{other:?}"),
+        }
+        let s = Scenario::from_toml(&format!("{MINIMAL}\n[current]\nvelocity = [0.5, -0.2]\n"))
+            .unwrap();
+        assert_eq!(
+            s.vessel.current(),
+            Some(&crate::current::Current::Constant([0.5, -0.2]))
+        );
+        for bad in [
+            "speed = 50.0\ntoward = 0.0",
+            "speed = 1.0",
+            "velocity = [1, 1]\nspeed = 1.0",
+        ] {
+            let e = Scenario::from_toml(&format!("{MINIMAL}\n[current]\n{bad}\n")).unwrap_err();
+            match e {
+                Error::Scenario { path, .. } => assert_eq!(path, "current", "{bad}"),
+                other => panic!("{other}"),
+            }
+        }
     }
 
     #[test]

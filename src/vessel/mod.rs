@@ -20,6 +20,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::added_mass::{min_eigenvalue, AddedMass};
 use crate::body::RigidBody;
+use crate::current::Current;
 use crate::error::{finite_entries, Error, Result};
 use crate::forces::{Force, ForceModel};
 use crate::frame::{body_to_inertial, kinematics, rotation};
@@ -116,6 +117,10 @@ pub struct Vessel {
     added_mass_terms: AddedMassTerms,
     /// `M = M_RB + M_A`.
     m: Matrix3<f64>,
+    /// `M^-1`.
+    m_inv: Matrix3<f64>,
+    /// The water's motion, if any.
+    current: Option<Current>,
     /// The models other than the built-ins, evaluated one by one.
     others: Vec<Force>,
     /// What the right-hand side reads: the built-in forces summed (linear
@@ -146,14 +151,66 @@ impl Vessel {
             forces: Vec::new(),
             added_mass_terms: AddedMassTerms::Full,
             m,
+            m_inv,
+            current: None,
             others: Vec::new(),
             coef: Coefficients::new(&m, &m_inv),
         })
     }
 
-    /// The right-hand side's numbers, for batches that gather several vessels.
+    /// The right-hand side's numbers, for batches that gather several
+    /// vessels (none for a vessel whose right-hand side needs more: other
+    /// force models, a current).
     pub(crate) fn coefficients(&self) -> Option<&Coefficients<f64>> {
-        self.others.is_empty().then_some(&self.coef)
+        (self.others.is_empty() && self.current.is_none()).then_some(&self.coef)
+    }
+
+    /// The same vessel in a uniform current. Its hydrodynamic forces (see
+    /// [`ForceModel::sees_water`]) are given the velocity relative to the
+    /// water, `nu_r = nu - nu_c`, and its added-mass terms take `nu_r` and
+    /// `nudot_r` (Fossen 2021, ch. 10.3; manoeuvring.md section 5):
+    ///
+    /// ```text
+    /// M_RB nudot + C_RB(nu) nu + M_A nudot_r + C_A(nu_r) nu_r = tau(nu_r)
+    /// nu_c = (B^T V_c, 0),  nudot_c = (r v_c, -r u_c, 0) + (B^T Vdot_c, 0)
+    /// ```
+    ///
+    /// with `C_A` as the vessel's [`AddedMassTerms`] keep it. The state
+    /// stays the motion over ground (`x, y` of the track, `nu` over ground);
+    /// [`water_velocity`](Self::water_velocity) gives `nu_r`. The energy and
+    /// impulse functions are those of the motion over ground.
+    #[must_use]
+    pub fn with_current(mut self, current: Current) -> Self {
+        self.current = Some(current);
+        self
+    }
+
+    /// The current the vessel is in, if any.
+    #[must_use]
+    pub fn current(&self) -> Option<&Current> {
+        self.current.as_ref()
+    }
+
+    /// The velocity through the water, `nu_r = nu - nu_c` (m/s, m/s,
+    /// rad/s): `nu` itself with no current.
+    #[must_use]
+    pub fn water_velocity(&self, t: f64, state: &State) -> Vector3<f64> {
+        let nu = Vector3::new(state[3], state[4], state[5]);
+        match &self.current {
+            None => nu,
+            Some(c) => nu - c.in_body_axes(t, state[2], state[5]).0,
+        }
+    }
+
+    /// `state` with the velocity through the water in place of the
+    /// velocity over ground: what the hydrodynamic forces see.
+    #[inline]
+    pub(crate) fn water_state(&self, t: f64, state: &State) -> State {
+        if self.current.is_none() {
+            return *state;
+        }
+        let nu_r = self.water_velocity(t, state);
+        State::from([state[0], state[1], state[2], nu_r.x, nu_r.y, nu_r.z])
     }
 
     /// Adds a force model.
@@ -168,6 +225,20 @@ impl Vessel {
         }
         self.forces.push(force);
         self
+    }
+
+    /// The same vessel (body, added mass, added-mass terms, current) with
+    /// `forces` in place of its own.
+    #[must_use]
+    pub fn with_forces_replaced(&self, forces: impl IntoIterator<Item = Force>) -> Self {
+        let bare = Self {
+            forces: Vec::new(),
+            others: Vec::new(),
+            coef: Coefficients::new(&self.m, &self.m_inv),
+            ..self.clone()
+        };
+        bare.with_added_mass_terms(self.added_mass_terms)
+            .with_forces(forces)
     }
 
     /// Adds several force models.
@@ -238,7 +309,10 @@ impl Vessel {
     #[inline(always)]
     #[must_use]
     pub fn generalized_force(&self, t: f64, state: &State) -> Vector3<f64> {
-        Vector3::from(self.tau::<Separate>(t, state))
+        match &self.current {
+            None => Vector3::from(self.tau::<Separate>(t, state)),
+            Some(_) => self.tau_in_current(t, state, &self.water_state(t, state)),
+        }
     }
 
     /// The body accelerations `nudot = M^-1 (tau - C(nu) nu)` (m/s^2, rad/s^2).
@@ -261,6 +335,9 @@ impl Vessel {
     /// derivative of the built-ins' coefficients for the total force.
     #[inline(always)]
     fn rhs<A: MulAdd>(&self, t: f64, state: &State) -> State {
+        if let Some(c) = &self.current {
+            return self.rhs_in_current(c, t, state, &Vector3::zeros());
+        }
         let y = [state[0], state[1], state[2], state[3], state[4], state[5]];
         State::from(self.coef.derivative::<A>(&y, self.tau::<A>(t, state)))
     }
@@ -275,10 +352,54 @@ impl Vessel {
         state: &State,
         extra: &Vector3<f64>,
     ) -> State {
+        if let Some(c) = &self.current {
+            return self.rhs_in_current(c, t, state, extra);
+        }
         let y = [state[0], state[1], state[2], state[3], state[4], state[5]];
         let tau = self.tau::<A>(t, state);
         let tau = [tau[0] + extra.x, tau[1] + extra.y, tau[2] + extra.z];
         State::from(self.coef.derivative::<A>(&y, tau))
+    }
+
+    /// The derivative in `current`, `extra` added to the force (see
+    /// [`with_current`](Self::with_current)):
+    /// `nudot = M^-1 (tau(nu_r) + extra - C_RB(nu) nu - C_A(nu_r) nu_r + M_A nudot_c)`.
+    #[inline(never)]
+    fn rhs_in_current(
+        &self,
+        current: &Current,
+        t: f64,
+        state: &State,
+        extra: &Vector3<f64>,
+    ) -> State {
+        let (phi, r) = (state[2], state[5]);
+        let nu = Vector3::new(state[3], state[4], r);
+        let (nu_c, nudot_c) = current.in_body_axes(t, phi, r);
+        let nu_r = nu - nu_c;
+        let water = State::from([state[0], state[1], phi, nu_r.x, nu_r.y, r]);
+        let tau = self.tau_in_current(t, state, &water) + extra;
+        let m_a = self.added_mass.matrix();
+        let c_rb = momentum_cross_of(&(self.body.mass_matrix() * nu), &nu);
+        let c_a = match self.added_mass_terms {
+            AddedMassTerms::Full => momentum_cross_of(&(m_a * nu_r), &nu_r),
+            AddedMassTerms::Mmg => {
+                let c = momentum_cross_of(&(m_a * nu_r), &nu_r);
+                Vector3::new(c.x, c.y, 0.0)
+            }
+            AddedMassTerms::None => Vector3::zeros(),
+        };
+        let nudot = self.m_inv * (tau - c_rb - c_a + m_a * nudot_c);
+        let qdot = body_to_inertial(phi, &nu);
+        State::from([qdot.x, qdot.y, r, nudot.x, nudot.y, nudot.z])
+    }
+
+    /// The force in a current: the built-ins and each hydrodynamic model at
+    /// the state through the water `water`, the others at `state`.
+    fn tau_in_current(&self, t: f64, state: &State, water: &State) -> Vector3<f64> {
+        let tau = Vector3::from(self.coef.tau::<Separate>([water[3], water[4], water[5]]));
+        self.others.iter().fold(tau, |acc, f| {
+            acc + f.force(t, if f.sees_water() { water } else { state })
+        })
     }
 
     /// `tau`, with `a b + c` evaluated by `A` in the built-ins.
@@ -309,7 +430,11 @@ impl Vessel {
     /// `G = phidot M_q' qdot - 1/2 (qdot^T M_q' qdot) e_phi`, where
     /// `M_q' = dM_q/dphi = B' M B^T + B M B'^T`, solved by a Cholesky factor of
     /// `M_q`. The added-mass terms a convention leaves out are taken out
-    /// explicitly: `G -= B (C_A(nu) nu - kept)`. Meant for verification and
+    /// explicitly: `G -= B (C_A(nu) nu - kept)`. In a current the fluid's
+    /// kinetic energy takes the velocity through the water, `w = qdot -
+    /// (V_c, 0)`: `G = phidot (M_q,RB' qdot + M_q,A' w) - 1/2 (qdot^T
+    /// M_q,RB' qdot + w^T M_q,A' w) e_phi - M_q,A (Vdot_c, 0)`, with `nu_r`
+    /// in `C_A`. Meant for verification and
     /// for users who want inertial quantities; the integrators use
     /// [`Vessel::derivative`].
     #[must_use]
@@ -317,18 +442,33 @@ impl Vessel {
         let phi = state[2];
         let nu = Vector3::new(state[3], state[4], state[5]);
         let qdot = body_to_inertial(phi, &nu);
+        // In a current the fluid's part of T takes the velocity through the
+        // water, w = qdot - (V_c, 0): T = 1/2 qdot^T M_q,RB qdot + 1/2 w^T M_q,A w.
+        let ([vcx, vcy], [acx, acy]) = self
+            .current
+            .as_ref()
+            .map_or(([0.0; 2], [0.0; 2]), |c| c.at(t));
+        let w = qdot - Vector3::new(vcx, vcy, 0.0);
         let b = rotation(phi);
         let (s, c) = crate::frame::sin_cos(phi);
         let db = Matrix3::new(-s, -c, 0.0, c, -s, 0.0, 0.0, 0.0, 0.0);
-        let mq = b * self.m * b.transpose();
-        let dmq = db * self.m * b.transpose() + b * self.m * db.transpose();
-        let mut g = dmq * qdot * qdot.z;
-        g.z -= 0.5 * qdot.dot(&(dmq * qdot));
+        let in_q = |m: &Matrix3<f64>| {
+            (
+                b * m * b.transpose(),
+                db * m * b.transpose() + b * m * db.transpose(),
+            )
+        };
+        let (mq_rb, dmq_rb) = in_q(&self.body.mass_matrix());
+        let (mq_a, dmq_a) = in_q(&self.added_mass.matrix());
+        let mut g = (dmq_rb * qdot + dmq_a * w) * qdot.z;
+        g.z -= 0.5 * (qdot.dot(&(dmq_rb * qdot)) + w.dot(&(dmq_a * w)));
+        g -= mq_a * Vector3::new(acx, acy, 0.0);
+        let nu_r = crate::frame::inertial_to_body(phi, &w);
         let ma = top_rows(&self.added_mass.matrix());
         let ca = Vector3::from(momentum_cross::<Separate, f64>(
             &ma,
             None,
-            [nu.x, nu.y, nu.z],
+            [nu_r.x, nu_r.y, nu_r.z],
         ));
         let left_out = match self.added_mass_terms {
             AddedMassTerms::Full => Vector3::zeros(),
@@ -337,7 +477,7 @@ impl Vessel {
         };
         g -= b * left_out;
         let q = b * self.generalized_force(t, state);
-        match mq.cholesky() {
+        match (mq_rb + mq_a).cholesky() {
             Some(ch) => ch.solve(&(q - g)),
             None => Vector3::repeat(f64::NAN),
         }
@@ -411,6 +551,12 @@ impl Vessel {
     pub fn check_state(state: &State) -> Result<()> {
         finite_entries("state", state.as_slice())
     }
+}
+
+/// `(-r p_y, r p_x, u p_y - v p_x)`: the cross term of the momentum `p` at
+/// the velocity `nu = (u, v, r)`.
+fn momentum_cross_of(p: &Vector3<f64>, nu: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(-nu.z * p.y, nu.z * p.x, nu.x * p.y - nu.y * p.x)
 }
 
 impl crate::integrate::OdeSystem<6> for Vessel {

@@ -1,5 +1,6 @@
 //! Criterion benchmarks of the kernel on the standard workloads (see
-//! `benches/README.md`): one right-hand side, one RK4 step, one RK45 step,
+//! `benches/README.md`): one right-hand side (still water, in a current, in
+//! a current and a wind), one RK4 step, one RK45 step,
 //! W1 with RK4 and with RK45, the W2 batch on 1 and 2 threads, and KVLCC2's
 //! 35-degree turn (the MMG model) alone and as the whole trial.
 //!
@@ -24,6 +25,30 @@ fn single_evaluations(c: &mut Criterion) {
     let f = vessel.derivative(0.0, &s);
     c.bench_function("rhs/V1", |b| {
         b.iter(|| vessel.derivative(black_box(1.0), black_box(&s)))
+    });
+    // The same vessel in a uniform current, and in a current and a wind
+    // (Blendermann's offshore supply vessel, 15 m/s on the quarter).
+    let in_current = v1().with_current(hydrobody::current::Current::velocity(0.6, -0.3).unwrap());
+    c.bench_function("rhs/V1 in a current", |b| {
+        b.iter(|| in_current.derivative(black_box(1.0), black_box(&s)))
+    });
+    let wind = hydrobody::forces::Wind::try_from(hydrobody::forces::WindParameters {
+        speed: 15.0,
+        coming_from: None,
+        coming_from_deg: Some(135.0),
+        frontal_area: 250.0,
+        lateral_area: 900.0,
+        length: 76.0,
+        rho_air: None,
+        coefficients: hydrobody::forces::WindCoefficients::Blendermann {
+            ship: hydrobody::forces::BlendermannShip::OffshoreSupply,
+            s_l: 3.0,
+        },
+    })
+    .unwrap();
+    let in_weather = in_current.clone().with_force(wind);
+    c.bench_function("rhs/V1 in a current and a wind", |b| {
+        b.iter(|| in_weather.derivative(black_box(1.0), black_box(&s)))
     });
     c.bench_function("step/rk4 V1 dt=0.05", |b| {
         b.iter(|| rk4_step(&vessel, black_box(1.0), black_box(&s), black_box(&f), 0.05))

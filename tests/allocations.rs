@@ -75,3 +75,44 @@ fn runs_allocate_the_same_whatever_their_length() {
         );
     }
 }
+
+#[test]
+fn the_right_hand_side_in_a_current_and_a_wind_allocates_nothing() {
+    use hydrobody::current::Current;
+    use hydrobody::forces::{BlendermannShip, Wind, WindCoefficients, WindParameters};
+    let table = |x: f64| vec![x, 0.5 * x, -x, 0.2 * x];
+    let wind = |coefficients| {
+        Wind::try_from(WindParameters {
+            speed: 12.0,
+            coming_from: Some(0.4),
+            coming_from_deg: None,
+            frontal_area: 300.0,
+            lateral_area: 1200.0,
+            length: 80.0,
+            rho_air: None,
+            coefficients,
+        })
+        .unwrap()
+    };
+    let vessel = v1()
+        .with_force(wind(WindCoefficients::Blendermann {
+            ship: BlendermannShip::OffshoreSupply,
+            s_l: 2.0,
+        }))
+        .with_force(wind(WindCoefficients::Table {
+            angles_deg: vec![-180.0, -90.0, 0.0, 90.0],
+            c_x: table(0.6),
+            c_y: table(0.8),
+            c_n: table(0.05),
+        }))
+        .with_current(Current::Function(std::sync::Arc::new(|t: f64| {
+            ([0.5 * t.sin(), 0.2], [0.5 * t.cos(), 0.0])
+        })));
+    let s = State::from([1.0, 2.0, 0.3, 2.0, 0.1, 0.01]);
+    let n = allocations_of(|| {
+        for k in 0..1000 {
+            std::hint::black_box(vessel.derivative(f64::from(k) * 0.01, &s));
+        }
+    });
+    assert_eq!(n, 0);
+}

@@ -220,3 +220,31 @@ mod current {
         assert!((ke - v.kinetic_energy(&s0)).abs() > 1e-3 * e0);
     }
 }
+
+#[test]
+fn a_turning_circle_in_a_current_drifts_with_the_water() {
+    // Along the original course at 0.05 m/s: the same turn through the
+    // water (times, steady figures), its positions moved by V_c t.
+    use hydrobody::current::Current;
+    use hydrobody::manoeuvre::turning_circle;
+    use hydrobody::ships::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let rate = Some(kvlcc2_rudder_rate(1.0));
+    let still = turning_circle(&v, u, 35f64.to_radians(), rate, 1.0e4).unwrap();
+    let drift = v
+        .clone()
+        .with_current(Current::velocity(0.05, 0.0).unwrap());
+    let moving = turning_circle(&drift, u, 35f64.to_radians(), rate, 1.0e4).unwrap();
+    assert!((moving.time_to_90 - still.time_to_90).abs() < 1e-6);
+    assert!((moving.time_to_180 - still.time_to_180).abs() < 1e-6);
+    let want = still.advance + 0.05 * still.time_to_90;
+    assert!(
+        (moving.advance - want).abs() < 1e-6,
+        "{} vs {want}",
+        moving.advance
+    );
+    assert!((moving.tactical_diameter - still.tactical_diameter).abs() < 1e-6);
+    assert!((moving.steady_diameter - still.steady_diameter).abs() < 1e-6 * still.steady_diameter);
+    assert!((moving.steady_speed - still.steady_speed).abs() < 1e-9);
+}

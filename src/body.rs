@@ -130,6 +130,17 @@ mod tests {
     use approx::assert_relative_eq;
 
     #[test]
+    fn a_body_gives_back_what_it_was_built_from() {
+        let b = RigidBody::new(5.0e3, 1.2, -0.3, 8.0e3).unwrap();
+        assert_eq!(
+            (b.mass(), b.x_g(), b.y_g(), b.j_g()),
+            (5.0e3, 1.2, -0.3, 8.0e3)
+        );
+        // J_A = J_G + m (x_g^2 + y_g^2), by the parallel-axis theorem.
+        assert_relative_eq!(b.j_a(), 8.0e3 + 5.0e3 * (1.44 + 0.09), max_relative = 1e-15);
+    }
+
+    #[test]
     fn mass_matrix_is_the_cg_matrix_shifted_to_a() {
         // physics.md: M_RB = H^T diag(m, m, J_G) H with C = CG.
         let b = RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).unwrap();

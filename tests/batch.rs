@@ -437,3 +437,29 @@ mod ships {
         );
     }
 }
+
+#[test]
+fn the_thread_count_is_allowed_up_to_its_limit_and_not_beyond() {
+    use hydrobody::batch::MAX_THREADS;
+    let (vessels, states) = w2_like(3);
+    let opts = Options::rk4(0.5);
+    let batch = Batch {
+        vessels: PerTrajectory::Each(&vessels),
+        states0: &states,
+        t_span: PerTrajectory::Shared(&(0.0, 2.0)),
+        options: PerTrajectory::Shared(&opts),
+        keep: Keep::Final,
+    };
+    let with = |k| {
+        simulate_batch(
+            &batch,
+            &Control {
+                threads: Some(k),
+                ..Control::default()
+            },
+        )
+    };
+    assert_eq!(with(MAX_THREADS).unwrap(), with(1).unwrap());
+    assert_eq!(with(MAX_THREADS + 1).unwrap_err().field(), Some("threads"));
+    assert_eq!(with(0).unwrap_err().field(), Some("threads"));
+}

@@ -562,3 +562,26 @@ fn bad_options_are_clear_errors() {
     assert_eq!(sol.t, vec![1.0]);
     assert_eq!(sol.status, Status::Success);
 }
+
+#[test]
+fn a_users_system_names_its_components_by_index_unless_it_says() {
+    // The default names nothing: a failure message gives the index alone.
+    struct Blows;
+    impl hydrobody::integrate::OdeSystem<2> for Blows {
+        fn rhs(&self, t: f64, _y: &nalgebra::SVector<f64, 2>) -> nalgebra::SVector<f64, 2> {
+            nalgebra::SVector::<f64, 2>::new(0.0, if t > 0.5 { f64::NAN } else { 1.0 })
+        }
+    }
+    use hydrobody::integrate::OdeSystem;
+    assert_eq!(Blows.component_name(0), None);
+    let run = hydrobody::integrate(
+        &Blows,
+        (0.0, 2.0),
+        nalgebra::SVector::<f64, 2>::new(0.0, 1.0),
+        &hydrobody::Options::rk45(1e-8, 1e-8),
+        &[],
+    )
+    .unwrap();
+    assert!(!run.success());
+    assert!(run.message.contains("component 1 "), "{}", run.message);
+}

@@ -40,6 +40,7 @@ fn single_evaluations(c: &mut Criterion) {
         lateral_area: 900.0,
         length: 76.0,
         rho_air: None,
+        gusts: None,
         coefficients: hydrobody::forces::WindCoefficients::Blendermann {
             ship: hydrobody::forces::BlendermannShip::OffshoreSupply,
             s_l: 3.0,

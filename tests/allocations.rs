@@ -90,6 +90,7 @@ fn the_right_hand_side_in_a_current_and_a_wind_allocates_nothing() {
             lateral_area: 1200.0,
             length: 80.0,
             rho_air: None,
+            gusts: None,
             coefficients,
         })
         .unwrap()

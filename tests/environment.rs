@@ -23,6 +23,7 @@ fn a_ship_in_a_beam_wind_drifts_to_where_the_wind_balances_the_damping() {
         lateral_area: a_l,
         length: 100.0,
         rho_air: None,
+        gusts: None,
         coefficients: WindCoefficients::Table {
             angles_deg: (0..8).map(|i| -180.0 + 45.0 * i as f64).collect(),
             c_x: table(0.0),

@@ -125,3 +125,52 @@ def test_currents_beyond_nature_are_refused():
     assert e.value.field == "current[0]"
     with pytest.raises(hb.InvalidInputError):
         hb.Vessel(body=v1.body, current=(1.0, 2.0, 3.0))
+
+
+def test_a_body_carried_by_a_changing_current_goes_where_the_water_goes():
+    # V_c = (0.5 sin(0.1 t), 0.2): started with the water, a body feeling
+    # only hydrodynamic forces stays with it, at x = 5 (1 - cos(0.1 t)), y = 0.2 t.
+    def current(t):
+        return (0.5 * math.sin(0.1 * t), 0.2, 0.05 * math.cos(0.1 * t), 0.0)
+
+    def drag(t, s):
+        return (-500.0 * s[3], -800.0 * s[4], -1.0e4 * s[5])
+
+    drag.sees_water = True
+    body = hb.RigidBody(mass=1.0e3, j_g=5.0e3)
+    added = hb.AddedMass.symmetric_body(m11=100.0, m22=800.0, m33=2.0e3)
+    v = hb.Vessel(body=body, added_mass=added, forces=[drag], current=current)
+    assert v.current is current
+    run = hb.simulate(v, [0, 0, 0, 0, 0.2, 0], (0.0, 60.0), rtol=1e-11, atol=1e-12)
+    assert run.success, run.message
+    np.testing.assert_allclose(run.water_velocity(), 0.0, atol=1e-9)
+    np.testing.assert_allclose(run.x, 5.0 * (1 - np.cos(0.1 * run.t)), atol=1e-8)
+    np.testing.assert_allclose(run.y, 0.2 * run.t, atol=1e-8)
+    # The same drag at the velocity over ground holds the body back.
+    del drag.sees_water
+    ground = hb.Vessel(body=body, added_mass=added, forces=[drag], current=current)
+    run = hb.simulate(ground, [0, 0, 0, 0, 0.2, 0], (0.0, 60.0), rtol=1e-11, atol=1e-12)
+    assert np.max(np.abs(run.water_velocity())) > 1e-2
+
+
+def test_a_current_callable_that_raises_or_runs_wild_stops_the_run():
+    body = hb.RigidBody(mass=1.0e3, j_g=5.0e3)
+
+    def broken(t):
+        raise RuntimeError("no tide tables")
+
+    with pytest.raises(RuntimeError, match="no tide tables"):
+        hb.simulate(hb.Vessel(body=body, current=broken), [0, 0, 0, 1, 0, 0], (0.0, 1.0))
+    wild = hb.Vessel(body=body, current=lambda t: (50.0, 0.0, 0.0, 0.0))
+    run = hb.simulate(wild, [0, 0, 0, 1, 0, 0], (0.0, 1.0))
+    assert run.status == "unstable" and np.isfinite(run.state).all()
+
+
+def test_gusts_change_the_wind_in_time():
+    gusty = wind(coming_from_deg=90.0, gusts={"times": [0.0, 10.0], "speeds": [10.0, 20.0]})
+    assert gusty.gusts == {"times": [0.0, 10.0], "speeds": [10.0, 20.0]}
+    steady = wind(coming_from_deg=90.0)
+    np.testing.assert_allclose(gusty.force(10.0, np.zeros(6)), steady.force(0.0, np.zeros(6)))
+    np.testing.assert_allclose(
+        gusty.force(0.0, np.zeros(6)), 0.25 * steady.force(0.0, np.zeros(6)), rtol=1e-12
+    )

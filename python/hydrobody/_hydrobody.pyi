@@ -249,6 +249,7 @@ class Wind(_ForceModel):
     length: float
     rho_air: float
     coefficients: dict[str, Any]
+    gusts: dict[str, list[float]] | None
     def __new__(
         cls,
         *,
@@ -260,6 +261,7 @@ class Wind(_ForceModel):
         rho_air: float | None = None,
         coming_from: float | None = None,
         coming_from_deg: float | None = None,
+        gusts: dict[str, list[float]] | None = None,
     ) -> Wind: ...
 
 _Force = (
@@ -283,10 +285,10 @@ class Vessel:
         added_mass: AddedMass | None = None,
         forces: Iterable[_Force] | None = None,
         added_mass_terms: Literal["full", "mmg", "none"] = "full",
-        current: _ArrayLike | None = None,
+        current: _ArrayLike | Callable[[float], tuple[float, float, float, float]] | None = None,
     ) -> Vessel: ...
     @property
-    def current(self) -> tuple[float, float] | None: ...
+    def current(self) -> Any: ...
     def water_velocity(self, t: float, state: _ArrayLike) -> _Array: ...
     @property
     def body(self) -> RigidBody: ...

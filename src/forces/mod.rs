@@ -62,7 +62,7 @@ pub use damping::{
 pub use mmg::{Mmg, MmgHull, MmgParameters, MmgPropeller, MmgRudder};
 pub use rudder::{Rudder, RudderParameters};
 pub use spring::{Spring, SpringParameters};
-pub use wind::{BlendermannShip, Wind, WindCoefficients, WindParameters, RHO_AIR};
+pub use wind::{BlendermannShip, Gusts, Wind, WindCoefficients, WindFn, WindParameters, RHO_AIR};
 
 use crate::error::Error;
 use crate::state::State;
@@ -376,6 +376,10 @@ mod tests {
                 lateral_area: 1200.0,
                 length: 80.0,
                 rho_air: Some(1.2),
+                gusts: Some(Gusts {
+                    times: vec![0.0, 5.0],
+                    speeds: vec![12.0, 14.0],
+                }),
                 coefficients: WindCoefficients::Blendermann {
                     ship: BlendermannShip::Ferry,
                     s_l: -3.0,

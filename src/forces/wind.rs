@@ -61,10 +61,13 @@ degrees), interpolated periodically by cubic Hermite segments with
 centred slopes (continuous, with continuous slope).
 
 rho_air (kg/m^3) is 1.224 (air at 20 C) when not given. The relative wind
-sees the velocity over ground, current or not.
+sees the velocity over ground, current or not. gusts = { times = [...],
+speeds = [...] } makes the speed change in time (linear between the times,
+held outside them); from Rust, Wind::with_wind_fn takes any function of
+time for the speed and the direction.
 
 Keys: speed, coming_from | coming_from_deg, frontal_area, lateral_area, length,
-rho_air, coefficients."
+rho_air, coefficients, gusts."
     };
 }
 
@@ -174,6 +177,50 @@ pub struct WindParameters {
     pub rho_air: Option<f64>,
     /// The coefficients.
     pub coefficients: WindCoefficients,
+    /// Gusts: the wind's speed at times (s) in place of `speed`, linear
+    /// in between, held before the first and after the last time.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gusts: Option<Gusts>,
+}
+
+/// A wind speed that changes in time: `speeds` (m/s, >= 0) at `times` (s,
+/// strictly increasing), linear in between.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Gusts {
+    /// The times (s).
+    pub times: Vec<f64>,
+    /// The speeds (m/s).
+    pub speeds: Vec<f64>,
+}
+
+/// A user's wind in time, `t -> (speed, coming_from)` (m/s, rad).
+pub type WindFn = std::sync::Arc<dyn Fn(f64) -> (f64, f64) + Send + Sync>;
+
+/// A wind that changes in time: a series, or a user's function.
+#[derive(Clone)]
+enum InTime {
+    Series(crate::command::Schedule),
+    Function(WindFn),
+}
+
+impl PartialEq for InTime {
+    fn eq(&self, other: &Self) -> bool {
+        match (self, other) {
+            (Self::Series(a), Self::Series(b)) => a == b,
+            (Self::Function(a), Self::Function(b)) => std::sync::Arc::ptr_eq(a, b),
+            _ => false,
+        }
+    }
+}
+
+impl std::fmt::Debug for InTime {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Series(s) => f.debug_tuple("Series").field(s).finish(),
+            Self::Function(_) => f.write_str("Function(..)"),
+        }
+    }
 }
 
 /// Density of air at 20 C (kg/m^3), Fossen (2021).
@@ -188,6 +235,9 @@ pub struct Wind {
     rho_air: f64,
     /// Where the coefficients come from, ready to evaluate.
     source: Source,
+    /// The wind in time, if it changes.
+    #[serde(skip)]
+    in_time: Option<InTime>,
 }
 
 /// A [`WindCoefficients`] ready to evaluate.
@@ -280,6 +330,26 @@ impl TryFrom<WindParameters> for Wind {
                 c_n,
             } => Source::Table(table(angles_deg, c_x, c_y, c_n)?),
         };
+        let in_time = match &p.gusts {
+            None => None,
+            Some(g) => {
+                let at = |e| Error::at("gusts", e);
+                let series = crate::command::Schedule::new(
+                    g.times.clone(),
+                    g.speeds.clone(),
+                    crate::command::Interpolation::Linear,
+                )
+                .map_err(at)?;
+                if let Some(i) = g.speeds.iter().position(|v| *v < 0.0) {
+                    return Err(Error::InvalidParameter {
+                        field: format!("gusts.speeds[{i}]"),
+                        value: g.speeds[i],
+                        rule: "must be >= 0",
+                    });
+                }
+                Some(InTime::Series(series))
+            }
+        };
         Ok(Self {
             p: WindParameters {
                 coming_from: Some(from),
@@ -290,6 +360,7 @@ impl TryFrom<WindParameters> for Wind {
             from,
             rho_air,
             source,
+            in_time,
         })
     }
 }
@@ -367,18 +438,43 @@ impl Wind {
         }
     }
 
-    /// The relative wind `(V_rw, gamma)` (m/s, rad) at `state`.
+    /// The same wind changing in time as `f` gives it, `t -> (speed,
+    /// coming_from)` (m/s, rad), in place of its speed, direction and gusts
+    /// (its parameter record keeps the mean ones). A speed below 0 or not
+    /// finite stops a run as unstable.
     #[must_use]
-    pub fn relative_wind(&self, state: &State) -> (f64, f64) {
-        let (s, c) = (self.from - state[2]).sin_cos();
-        let (u_rw, v_rw) = (state[3] + self.p.speed * c, state[4] + self.p.speed * s);
+    pub fn with_wind_fn(mut self, f: WindFn) -> Self {
+        self.in_time = Some(InTime::Function(f));
+        self
+    }
+
+    /// The true wind `(speed, coming_from)` at `t` (NaN where a user's
+    /// function gives a speed below 0 or not finite).
+    #[must_use]
+    pub fn true_wind(&self, t: f64) -> (f64, f64) {
+        match &self.in_time {
+            None => (self.p.speed, self.from),
+            Some(InTime::Series(s)) => (s.value(t), self.from),
+            Some(InTime::Function(f)) => match f(t) {
+                (v, from) if v >= 0.0 && v.is_finite() && from.is_finite() => (v, from),
+                _ => (f64::NAN, f64::NAN),
+            },
+        }
+    }
+
+    /// The relative wind `(V_rw, gamma)` (m/s, rad) at time `t` and `state`.
+    #[must_use]
+    pub fn relative_wind(&self, t: f64, state: &State) -> (f64, f64) {
+        let (speed, from) = self.true_wind(t);
+        let (s, c) = (from - state[2]).sin_cos();
+        let (u_rw, v_rw) = (state[3] + speed * c, state[4] + speed * s);
         (u_rw.hypot(v_rw), -v_rw.atan2(u_rw))
     }
 }
 
 impl ForceModel for Wind {
-    fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
-        let (v_rw, gamma) = self.relative_wind(state);
+    fn force(&self, t: f64, state: &State) -> Vector3<f64> {
+        let (v_rw, gamma) = self.relative_wind(t, state);
         let (c_x, c_y, c_n) = self.coefficients(gamma);
         let q = 0.5 * self.rho_air * v_rw * v_rw;
         let a_l = self.p.lateral_area;
@@ -410,6 +506,7 @@ mod tests {
                 ship: BlendermannShip::TankerLoaded,
                 s_l: 10.0,
             },
+            gusts: None,
         })
         .unwrap()
     }
@@ -458,11 +555,11 @@ mod tests {
         let mut w = tanker(0.0);
         w.p.speed = 0.0;
         let s = State::from([0.0, 0.0, 0.3, 5.0, 0.0, 0.0]);
-        assert_eq!(w.relative_wind(&s), (5.0, -0.0));
+        assert_eq!(w.relative_wind(0.0, &s), (5.0, -0.0));
         // A true wind from the heading's direction, on a ship at rest
         // turned to it: a head wind too.
         let w = tanker(0.3);
-        let (v, g) = w.relative_wind(&State::from([0.0, 0.0, 0.3, 0.0, 0.0, 0.0]));
+        let (v, g) = w.relative_wind(0.0, &State::from([0.0, 0.0, 0.3, 0.0, 0.0, 0.0]));
         assert!((v - 20.0).abs() < 1e-12 && g.abs() < 1e-12);
         // The moment is odd in gamma: mirror images from either side.
         let (a, b) = (
@@ -515,6 +612,38 @@ mod tests {
         }
         let (l, r) = (w.coefficients(PI - 1e-9).0, w.coefficients(-PI + 1e-9).0);
         assert!((l - r).abs() < 1e-6, "{l} vs {r}");
+    }
+
+    #[test]
+    fn gusts_change_the_speed_in_time_and_a_function_changes_both() {
+        let gusty = Wind::try_from(WindParameters {
+            gusts: Some(Gusts {
+                times: vec![0.0, 10.0, 20.0],
+                speeds: vec![10.0, 30.0, 20.0],
+            }),
+            ..tanker(0.0).parameters()
+        })
+        .unwrap();
+        assert_eq!(gusty.true_wind(-5.0).0, 10.0);
+        assert_eq!(gusty.true_wind(5.0).0, 20.0);
+        assert_eq!(gusty.true_wind(15.0).0, 25.0);
+        assert_eq!(gusty.true_wind(99.0).0, 20.0);
+        // At 20 m/s it is the steady 20 m/s wind.
+        let steady = tanker(0.0).force(0.0, &at_rest());
+        assert_eq!(gusty.force(50.0, &at_rest()), steady);
+        let veering = tanker(0.0).with_wind_fn(std::sync::Arc::new(|t: f64| (20.0, 0.01 * t)));
+        assert_eq!(veering.true_wind(100.0), (20.0, 1.0));
+        assert_eq!(veering.force(0.0, &at_rest()), steady);
+        let broken = tanker(0.0).with_wind_fn(std::sync::Arc::new(|_| (-1.0, 0.0)));
+        assert!(broken.force(0.0, &at_rest()).x.is_nan());
+        let bad = Wind::try_from(WindParameters {
+            gusts: Some(Gusts {
+                times: vec![0.0, 1.0],
+                speeds: vec![1.0, -1.0],
+            }),
+            ..tanker(0.0).parameters()
+        });
+        assert_eq!(bad.unwrap_err().field(), Some("gusts.speeds[1]"));
     }
 
     #[test]

@@ -224,6 +224,9 @@ pub struct PyForceFn {
     func: Py<PyAny>,
     name: String,
     error: Mutex<Option<PyErr>>,
+    /// The callable's `sees_water` attribute: in a current it is given the
+    /// state through the water.
+    in_water: bool,
 }
 
 impl std::fmt::Debug for PyForceFn {
@@ -237,10 +240,16 @@ impl PyForceFn {
         let name = func
             .repr()
             .map_or_else(|_| "<force function>".into(), |r| r.to_string());
+        let in_water = func
+            .getattr_opt("sees_water")
+            .ok()
+            .flatten()
+            .is_some_and(|a| a.is_truthy().unwrap_or(false));
         Self {
             func: func.clone().unbind(),
             name,
             error: Mutex::new(None),
+            in_water,
         }
     }
 
@@ -274,6 +283,9 @@ impl PyForceFn {
 }
 
 impl ForceModel for PyForceFn {
+    fn sees_water(&self) -> bool {
+        self.in_water
+    }
     fn force(&self, t: f64, state: &State) -> Vector3<f64> {
         if self.error.lock().map_or(true, |e| e.is_some()) {
             return Vector3::repeat(f64::NAN);

@@ -29,6 +29,12 @@ use crate::{AddedMass, Vessel};
 ///         whose fitted N'_v holds it) or ``"none"`` (Abkowitz / Taylor-series
 ///         models, whose polynomial holds them all). Coefficients are valid
 ///         only in the convention they were fitted in.
+///     current: a uniform current: its velocity ``(V_x, V_y)`` (m/s,
+///         inertial axes, the way the water flows; at most 20 m/s), or a
+///         callable ``t -> (V_x, V_y, Vdot_x, Vdot_y)`` (with its rate).
+///         The hydrodynamic forces (damping, rudders, the MMG model, and
+///         callables with a true ``sees_water`` attribute) then see the
+///         velocity through the water, and so do the added-mass terms.
 ///
 /// The state is (x, y, phi, u, v, r): position of the reference point A (m),
 /// heading (rad, counter-clockwise), surge, sway (m/s) and yaw rate (rad/s).
@@ -39,12 +45,52 @@ pub struct PyVessel {
     added_mass: Py<PyAddedMass>,
     forces: Py<PyTuple>,
     callables: Vec<Arc<PyForceFn>>,
+    /// A current given as a Python callable, if any.
+    current_fn: Option<Arc<PyCurrentFn>>,
+}
+
+/// A Python current `t -> (V_x, V_y, Vdot_x, Vdot_y)`; the first exception
+/// it raises is kept and the run stopped (the current turns NaN).
+pub struct PyCurrentFn {
+    func: Py<PyAny>,
+    error: std::sync::Mutex<Option<PyErr>>,
+}
+
+impl PyCurrentFn {
+    fn lock(&self) -> std::sync::MutexGuard<'_, Option<PyErr>> {
+        self.error
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+
+    fn call(&self, t: f64) -> ([f64; 2], [f64; 2]) {
+        const NAN: ([f64; 2], [f64; 2]) = ([f64::NAN; 2], [f64::NAN; 2]);
+        if self.lock().is_some() {
+            return NAN;
+        }
+        let r = Python::attach(|py| {
+            let out = self.func.bind(py).call1((t,))?;
+            out.extract::<(f64, f64, f64, f64)>().map_err(|_| {
+                pyo3::exceptions::PyTypeError::new_err(format!(
+                    "a current function must return (V_x, V_y, Vdot_x, Vdot_y), got {}",
+                    out.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+                ))
+            })
+        });
+        match r {
+            Ok((vx, vy, ax, ay)) => ([vx, vy], [ax, ay]),
+            Err(e) => {
+                self.lock().get_or_insert(e);
+                NAN
+            }
+        }
+    }
 }
 
 impl PyVessel {
     /// Whether any force is a Python callable (the integration then needs the interpreter).
     pub fn has_callables(&self) -> bool {
-        !self.callables.is_empty()
+        !self.callables.is_empty() || self.current_fn.is_some()
     }
 
     /// Clears the errors kept by the callables (before a run).
@@ -52,11 +98,17 @@ impl PyVessel {
         for c in &self.callables {
             let _ = c.take_error();
         }
+        if let Some(c) = &self.current_fn {
+            let _ = c.lock().take();
+        }
     }
 
     /// The first error a callable raised since the last check, if any.
     pub fn take_error(&self) -> Option<PyErr> {
-        self.callables.iter().find_map(|c| c.take_error())
+        self.callables
+            .iter()
+            .find_map(|c| c.take_error())
+            .or_else(|| self.current_fn.as_ref().and_then(|c| c.lock().take()))
     }
 
     /// `f` of the state `state` (checked), or the error a callable raised in it.
@@ -116,6 +168,7 @@ impl PyVessel {
             added_mass: added_mass.unbind(),
             forces: forces.unbind(),
             callables,
+            current_fn: None,
         })
     }
 }
@@ -163,21 +216,41 @@ impl PyVessel {
     ) -> PyResult<Self> {
         let forces = forces.unwrap_or_else(|| PyTuple::empty(py).into_any());
         let terms = AddedMassTerms::from_name(added_mass_terms)?;
-        let current = current
-            .map(|c| {
+        let mut current_fn = None;
+        let current = match current {
+            None => None,
+            Some(c) if c.is_callable() => {
+                let f = Arc::new(PyCurrentFn {
+                    func: c.clone().unbind(),
+                    error: std::sync::Mutex::new(None),
+                });
+                current_fn = Some(Arc::clone(&f));
+                Some(crate::current::Current::Function(Arc::new(move |t| {
+                    f.call(t)
+                })))
+            }
+            Some(c) => {
                 let v: nalgebra::SVector<f64, 2> = vector(c, "current")?;
-                Ok::<_, PyErr>(crate::current::Current::velocity(v[0], v[1])?)
-            })
-            .transpose()?;
-        Self::build(py, body, added_mass, &forces, terms, current)
+                Some(crate::current::Current::velocity(v[0], v[1])?)
+            }
+        };
+        let mut v = Self::build(py, body, added_mass, &forces, terms, current)?;
+        v.current_fn = current_fn;
+        Ok(v)
     }
 
-    /// The current's velocity (V_cx, V_cy) (m/s, inertial axes, the way the
-    /// water flows), or None.
+    /// The current as given: its velocity (V_cx, V_cy) (m/s, inertial axes,
+    /// the way the water flows), its callable, or None.
     #[getter]
-    fn current(&self) -> Option<(f64, f64)> {
+    fn current(&self, py: Python<'_>) -> Option<Py<PyAny>> {
+        if let Some(f) = &self.current_fn {
+            return Some(f.func.clone_ref(py));
+        }
         match self.vessel.current() {
-            Some(crate::current::Current::Constant([x, y])) => Some((*x, *y)),
+            Some(crate::current::Current::Constant([x, y])) => (*x, *y)
+                .into_pyobject(py)
+                .ok()
+                .map(|t| t.into_any().unbind()),
             _ => None,
         }
     }
@@ -260,13 +333,17 @@ impl PyVessel {
         Ok(self.body.get() == other.body.get()
             && self.added_mass.get() == other.added_mass.get()
             && self.added_mass_terms() == other.added_mass_terms()
-            && self.vessel.current() == other.vessel.current()
+            && match (&self.current_fn, &other.current_fn) {
+                (Some(a), Some(b)) => a.func.bind(py).eq(b.func.bind(py))?,
+                (None, None) => self.vessel.current() == other.vessel.current(),
+                _ => false,
+            }
             && self.forces.bind(py).eq(other.forces.bind(py))?)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
-        let current = match self.current() {
-            Some((x, y)) => format!(", current=({x}, {y})"),
+        let current = match self.current(py) {
+            Some(c) => format!(", current={}", c.bind(py).repr()?),
             None => String::new(),
         };
         Ok(format!(
@@ -284,7 +361,7 @@ impl PyVessel {
         d.set_item("added_mass", self.added_mass.clone_ref(py))?;
         d.set_item("forces", PyList::new(py, self.forces.bind(py).iter())?)?;
         d.set_item("added_mass_terms", self.added_mass_terms())?;
-        d.set_item("current", self.current())?;
+        d.set_item("current", self.current(py))?;
         Ok((PyTuple::empty(py), d))
     }
 }

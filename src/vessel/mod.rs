@@ -175,7 +175,12 @@ impl Vessel {
     /// nu_c = (B^T V_c, 0),  nudot_c = (r v_c, -r u_c, 0) + (B^T Vdot_c, 0)
     /// ```
     ///
-    /// with `C_A` as the vessel's [`AddedMassTerms`] keep it. The state
+    /// with `C_A` as the vessel's [`AddedMassTerms`] keep it. A current that
+    /// changes in time also pushes the body with the pressure gradient that
+    /// accelerates the water, `tau_FK = M_RB (B^T Vdot_c, 0)` (Froude-Krylov,
+    /// the displaced water's mass taken as the body's: a floating or
+    /// neutrally buoyant body), so that a body moving with the water stays
+    /// with it. The state
     /// stays the motion over ground (`x, y` of the track, `nu` over ground);
     /// [`water_velocity`](Self::water_velocity) gives `nu_r`. The energy and
     /// impulse functions are those of the motion over ground.
@@ -363,7 +368,7 @@ impl Vessel {
 
     /// The derivative in `current`, `extra` added to the force (see
     /// [`with_current`](Self::with_current)):
-    /// `nudot = M^-1 (tau(nu_r) + extra - C_RB(nu) nu - C_A(nu_r) nu_r + M_A nudot_c)`.
+    /// `nudot = M^-1 (tau(nu_r) + extra + tau_FK - C_RB(nu) nu - C_A(nu_r) nu_r + M_A nudot_c)`.
     #[inline(never)]
     fn rhs_in_current(
         &self,
@@ -377,9 +382,11 @@ impl Vessel {
         let (nu_c, nudot_c) = current.in_body_axes(t, phi, r);
         let nu_r = nu - nu_c;
         let water = State::from([state[0], state[1], phi, nu_r.x, nu_r.y, r]);
-        let tau = self.tau_in_current(t, state, &water) + extra;
+        let m_rb = self.body.mass_matrix();
+        let tau =
+            self.tau_in_current(t, state, &water) + extra + froude_krylov(current, t, phi, &m_rb);
         let m_a = self.added_mass.matrix();
-        let c_rb = momentum_cross_of(&(self.body.mass_matrix() * nu), &nu);
+        let c_rb = momentum_cross_of(&(m_rb * nu), &nu);
         let c_a = match self.added_mass_terms {
             AddedMassTerms::Full => momentum_cross_of(&(m_a * nu_r), &nu_r),
             AddedMassTerms::Mmg => {
@@ -434,7 +441,8 @@ impl Vessel {
     /// kinetic energy takes the velocity through the water, `w = qdot -
     /// (V_c, 0)`: `G = phidot (M_q,RB' qdot + M_q,A' w) - 1/2 (qdot^T
     /// M_q,RB' qdot + w^T M_q,A' w) e_phi - M_q,A (Vdot_c, 0)`, with `nu_r`
-    /// in `C_A`. Meant for verification and
+    /// in `C_A`, and the Froude-Krylov force of a changing current in `Q`.
+    /// Meant for verification and
     /// for users who want inertial quantities; the integrators use
     /// [`Vessel::derivative`].
     #[must_use]
@@ -476,7 +484,10 @@ impl Vessel {
             AddedMassTerms::None => ca,
         };
         g -= b * left_out;
-        let q = b * self.generalized_force(t, state);
+        let fk = self.current.as_ref().map_or(Vector3::zeros(), |c| {
+            froude_krylov(c, t, phi, &self.body.mass_matrix())
+        });
+        let q = b * (self.generalized_force(t, state) + fk);
         match (mq_rb + mq_a).cholesky() {
             Some(ch) => ch.solve(&(q - g)),
             None => Vector3::repeat(f64::NAN),
@@ -551,6 +562,18 @@ impl Vessel {
     pub fn check_state(state: &State) -> Result<()> {
         finite_entries("state", state.as_slice())
     }
+}
+
+/// The force of the pressure gradient that accelerates the water (Froude
+/// and Krylov): the displaced water's mass, taken as the body's (a floating
+/// or neutrally buoyant body), times the water's acceleration, at the
+/// centre of gravity: `M_RB (B^T Vdot_c, 0)`. Zero in a constant current.
+fn froude_krylov(current: &Current, t: f64, phi: f64, m_rb: &Matrix3<f64>) -> Vector3<f64> {
+    let (_, [ax, ay]) = current.at(t);
+    if ax == 0.0 && ay == 0.0 {
+        return Vector3::zeros();
+    }
+    m_rb * crate::frame::inertial_to_body(phi, &Vector3::new(ax, ay, 0.0))
 }
 
 /// `(-r p_y, r p_x, u p_y - v p_x)`: the cross term of the momentum `p` at

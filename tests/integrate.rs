@@ -584,4 +584,27 @@ fn a_users_system_names_its_components_by_index_unless_it_says() {
     .unwrap();
     assert!(!run.success());
     assert!(run.message.contains("component 1 "), "{}", run.message);
+    // A system that names its components is named in the message.
+    struct Named;
+    impl hydrobody::integrate::OdeSystem<2> for Named {
+        fn rhs(&self, t: f64, y: &nalgebra::SVector<f64, 2>) -> nalgebra::SVector<f64, 2> {
+            Blows.rhs(t, y)
+        }
+        fn component_name(&self, i: usize) -> Option<&'static str> {
+            ["depth", "pressure"].get(i).copied()
+        }
+    }
+    let run = hydrobody::integrate(
+        &Named,
+        (0.0, 2.0),
+        nalgebra::SVector::<f64, 2>::new(0.0, 1.0),
+        &hydrobody::Options::rk45(1e-8, 1e-8),
+        &[],
+    )
+    .unwrap();
+    assert!(
+        run.message.contains("component 1 (pressure)"),
+        "{}",
+        run.message
+    );
 }

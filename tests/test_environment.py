@@ -174,3 +174,23 @@ def test_gusts_change_the_wind_in_time():
     np.testing.assert_allclose(
         gusty.force(0.0, np.zeros(6)), 0.25 * steady.force(0.0, np.zeros(6)), rtol=1e-12
     )
+
+
+def test_a_manoeuvre_in_a_current_reports_the_velocity_through_the_water():
+    k = hb.kvlcc2()
+    drift = hb.Vessel(
+        body=k.body,
+        added_mass=k.added_mass,
+        forces=k.forces,
+        added_mass_terms="mmg",
+        current=(0.05, 0.0),
+    )
+    u = hb.kvlcc2_service_speed()
+    tc = hb.turning_circle(drift, u, rudder_deg=35.0)
+    run = tc["trajectory"]
+    w = run.water_velocity()
+    # Straight ahead at first: u through the water, u + 0.05 over ground.
+    assert w[0, 0] == pytest.approx(u, rel=1e-12)
+    assert run.u[0] == pytest.approx(u + 0.05, rel=1e-12)
+    still = hb.turning_circle(k, u, rudder_deg=35.0)
+    assert tc["steady_speed"] == pytest.approx(still["steady_speed"], rel=1e-9)

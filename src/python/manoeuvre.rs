@@ -41,14 +41,15 @@ pub fn turning_circle<'py>(
             t_max,
         )
     })?;
-    turning_to_py(py, tc)
+    turning_to_py(py, tc, &vessel)
 }
 
 /// A turning circle as the dict ``turning_circle`` returns.
-pub fn turning_to_py(
-    py: Python<'_>,
+pub fn turning_to_py<'py>(
+    py: Python<'py>,
     tc: crate::manoeuvre::TurningCircle,
-) -> PyResult<Bound<'_, PyDict>> {
+    vessel: &crate::Vessel,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let l = tc.length;
     for (name, value) in [
@@ -70,7 +71,7 @@ pub fn turning_to_py(
     d.set_item("steady", tc.is_steady())?;
     let imo = criteria_to_py(py, &tc.imo_criteria())?;
     d.set_item("imo", imo)?;
-    put_run(py, &d, tc.trajectory)?;
+    put_run(py, &d, tc.trajectory, vessel)?;
     Ok(d)
 }
 
@@ -115,15 +116,16 @@ pub fn zigzag<'py>(
             rudder_rate_deg.map(f64::to_radians),
         )
     })?;
-    zigzag_to_py(py, z, scale)
+    zigzag_to_py(py, z, scale, &vessel)
 }
 
 /// A zig-zag, judged at `scale` to full scale, as the dict ``zigzag`` returns.
-pub fn zigzag_to_py(
-    py: Python<'_>,
+pub fn zigzag_to_py<'py>(
+    py: Python<'py>,
     z: crate::manoeuvre::ZigZag,
     scale: f64,
-) -> PyResult<Bound<'_, PyDict>> {
+    vessel: &crate::Vessel,
+) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let deg: Vec<f64> = z.overshoots.iter().map(|o| o.to_degrees()).collect();
     d.set_item("overshoots_deg", deg)?;
@@ -145,7 +147,7 @@ pub fn zigzag_to_py(
     )?;
     let imo = criteria_to_py(py, &z.imo_criteria(scale))?;
     d.set_item("imo", imo)?;
-    put_run(py, &d, z.trajectory)?;
+    put_run(py, &d, z.trajectory, vessel)?;
     Ok(d)
 }
 
@@ -156,10 +158,11 @@ fn put_run(
     py: Python<'_>,
     d: &Bound<'_, PyDict>,
     run: crate::ship::ShipTrajectory,
+    vessel: &crate::Vessel,
 ) -> PyResult<()> {
     let angles: Vec<f64> = run.y.iter().map(|s| s[6].to_degrees()).collect();
     d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
-    let traj = super::ship::PyShipTrajectory::from_solution(py, run)?;
+    let traj = super::ship::PyShipTrajectory::from_solution(py, run, vessel)?;
     d.set_item("trajectory", Bound::new(py, traj)?)
 }
 
@@ -348,7 +351,7 @@ pub fn pull_out<'py>(
     let d = PyDict::new(py);
     d.set_item("steady_yaw_rate_deg", p.steady_yaw_rate.to_degrees())?;
     d.set_item("residual_yaw_rate_deg", p.residual_yaw_rate.to_degrees())?;
-    put_run(py, &d, p.trajectory)?;
+    put_run(py, &d, p.trajectory, &vessel)?;
     Ok(d)
 }
 

@@ -151,8 +151,8 @@ impl PyScenario {
                 "manoeuvre",
                 "the scenario has no [manoeuvre] section",
             )),
-            Some(TrialResult::Turning(tc)) => turning_to_py(py, tc),
-            Some(TrialResult::ZigZag(z, scale)) => zigzag_to_py(py, z, scale),
+            Some(TrialResult::Turning(tc)) => turning_to_py(py, tc, &sc.vessel),
+            Some(TrialResult::ZigZag(z, scale)) => zigzag_to_py(py, z, scale, &sc.vessel),
             Some(TrialResult::Verdict(v)) => verdict_to_py(py, &v),
         }
     }

@@ -533,7 +533,7 @@ pub fn simulate_ship(
     }
     ship.raise()?;
     raise_or_warn(py, &py_events, &sol.warnings)?;
-    PyShipTrajectory::new(py, sol)
+    PyShipTrajectory::new(py, sol, ship.inner.vessel())
 }
 
 /// The result of ``simulate_ship``.
@@ -549,20 +549,27 @@ pub fn simulate_ship(
 #[pyclass(frozen, module = "hydrobody._hydrobody", name = "ShipTrajectory")]
 pub struct PyShipTrajectory {
     sol: Solution<9>,
+    /// The vessel run (its current reads the velocity through the water).
+    vessel: crate::Vessel,
     t: Py<PyArray1<f64>>,
     state: Py<PyArray2<f64>>,
 }
 
 impl PyShipTrajectory {
-    /// Wraps a kernel solution.
-    pub fn from_solution(py: Python<'_>, sol: Solution<9>) -> PyResult<Self> {
-        Self::new(py, sol)
+    /// Wraps a kernel solution of a ship on `vessel`.
+    pub fn from_solution(
+        py: Python<'_>,
+        sol: Solution<9>,
+        vessel: &crate::Vessel,
+    ) -> PyResult<Self> {
+        Self::new(py, sol, vessel)
     }
 
-    fn new(py: Python<'_>, sol: Solution<9>) -> PyResult<Self> {
+    fn new(py: Python<'_>, sol: Solution<9>, vessel: &crate::Vessel) -> PyResult<Self> {
         Ok(Self {
             t: read_only(vec_to_py(py, &sol.t))?.unbind(),
             state: read_only(rows_to_py(py, &sol.y))?.unbind(),
+            vessel: vessel.clone(),
             sol,
         })
     }
@@ -629,6 +636,21 @@ impl PyShipTrajectory {
     /// times (shape (n, 9)). Needs ``dense_output=True``.
     fn sol<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         dense_at(py, &self.sol, t)
+    }
+    /// The velocity through the water nu_r = nu - nu_c (u_r, v_r, r) at each
+    /// output time, shape (n, 3): the state's nu (over ground) with no current.
+    fn water_velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let rows: Vec<nalgebra::Vector3<f64>> = self
+            .sol
+            .t
+            .iter()
+            .zip(&self.sol.y)
+            .map(|(&t, y)| {
+                self.vessel
+                    .water_velocity(t, &State::from(y.fixed_rows::<6>(0)))
+            })
+            .collect();
+        rows_to_py(py, &rows)
     }
     fn __len__(&self) -> usize {
         self.sol.t.len()

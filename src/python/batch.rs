@@ -253,6 +253,34 @@ pub fn parse_states<const N: usize>(
         .collect())
 }
 
+/// One instance of the class `T` (named `class`) or a sequence of them:
+/// `name`'s entries.
+pub fn one_or_many<'py, T: pyo3::PyClass>(
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    class: &str,
+) -> PyResult<Vec<Bound<'py, T>>> {
+    if let Ok(one) = obj.cast::<T>() {
+        return Ok(vec![one.clone()]);
+    }
+    obj.try_iter()
+        .map_err(|_| {
+            PyTypeError::new_err(format!(
+                "{name}: expected a {class} or a sequence of {class}s"
+            ))
+        })?
+        .enumerate()
+        .map(|(i, v)| {
+            v?.cast_into::<T>().map_err(|e| {
+                PyTypeError::new_err(format!(
+                    "{name}[{i}]: expected a {class}, got {}",
+                    e.into_inner().get_type()
+                ))
+            })
+        })
+        .collect()
+}
+
 /// `keep="final"` or `"full"`.
 pub fn keep_from(keep: &str) -> PyResult<Keep> {
     match keep {
@@ -321,25 +349,7 @@ pub fn simulate_batch(
     let keep = keep_from(keep)?;
     let threads = super::convert::count("threads", threads)?;
     // The vessels: one shared, or one per trajectory.
-    let py_vessels: Vec<Bound<'_, PyVessel>> = if let Ok(v) = vessels.cast::<PyVessel>() {
-        vec![v.clone()]
-    } else {
-        vessels
-            .try_iter()
-            .map_err(|_| {
-                PyTypeError::new_err("vessels: expected a Vessel or a sequence of Vessels")
-            })?
-            .enumerate()
-            .map(|(i, v)| {
-                v?.cast_into::<PyVessel>().map_err(|e| {
-                    PyTypeError::new_err(format!(
-                        "vessels[{i}]: expected a Vessel, got {}",
-                        e.into_inner().get_type()
-                    ))
-                })
-            })
-            .collect::<PyResult<_>>()?
-    };
+    let py_vessels: Vec<Bound<'_, PyVessel>> = one_or_many(vessels, "vessels", "Vessel")?;
     let shared = vessels.cast::<PyVessel>().is_ok();
     let models: Vec<Vessel> = py_vessels.iter().map(|v| v.get().vessel.clone()).collect();
     for v in &py_vessels {

@@ -6,13 +6,11 @@ use std::sync::{Arc, Mutex};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PySlice};
 
 use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
 use super::errors::invalid;
 use super::simulate::{
-    counters, dense_at, event_lists, events_from, kernel_events, options_from, raise_or_warn,
-    state_columns,
+    counters, events_from, kernel_events, options_from, raise_or_warn, run_accessors, state_columns,
 };
 use super::vessel::PyVessel;
 use crate::actuator::Actuator;
@@ -573,16 +571,10 @@ impl PyShipTrajectory {
             sol,
         })
     }
-
-    fn column<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyAny>> {
-        self.state
-            .bind(py)
-            .as_any()
-            .get_item((PySlice::full(py), i))
-    }
 }
 
 counters!(PyShipTrajectory);
+run_accessors!(PyShipTrajectory);
 state_columns! { PyShipTrajectory;
     x = 0: "x (m), view of state[:, 0].",
     y = 1: "y (m), view of state[:, 1].",
@@ -597,46 +589,6 @@ state_columns! { PyShipTrajectory;
 
 #[pymethods]
 impl PyShipTrajectory {
-    /// Output times (s), shape (n,).
-    #[getter]
-    fn t(&self, py: Python<'_>) -> Py<PyArray1<f64>> {
-        self.t.clone_ref(py)
-    }
-    /// States, shape (n, 9).
-    #[getter]
-    fn state(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.state.clone_ref(py)
-    }
-    /// How the run ended.
-    #[getter]
-    fn status(&self) -> &'static str {
-        self.sol.status.name()
-    }
-    /// True when the run reached its end or a terminal event.
-    #[getter]
-    fn success(&self) -> bool {
-        self.sol.success()
-    }
-    /// A readable account of the end.
-    #[getter]
-    fn message(&self) -> &str {
-        &self.sol.message
-    }
-    /// Per event: the times of its roots, shape (k,).
-    #[getter]
-    fn t_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        Ok(event_lists(py, &self.sol)?.0)
-    }
-    /// Per event: the states at its roots, shape (k, 9).
-    #[getter]
-    fn state_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        Ok(event_lists(py, &self.sol)?.1)
-    }
-    /// The dense output at ``t`` (shape (9,)) or at each of an array of
-    /// times (shape (n, 9)). Needs ``dense_output=True``.
-    fn sol<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        dense_at(py, &self.sol, t)
-    }
     /// The velocity through the water nu_r = nu - nu_c (u_r, v_r, r) at each
     /// output time, shape (n, 3): the state's nu (over ground) with no current.
     fn water_velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
@@ -651,9 +603,6 @@ impl PyShipTrajectory {
             })
             .collect();
         rows_to_py(py, &rows)
-    }
-    fn __len__(&self) -> usize {
-        self.sol.t.len()
     }
     fn __repr__(&self) -> String {
         format!(
@@ -710,23 +659,7 @@ pub fn simulate_ship_batch<'py>(
     )?;
     let keep = super::batch::keep_from(keep)?;
     let threads = super::convert::count("threads", threads)?;
-    let py_ships: Vec<Bound<'py, PyShip>> = if let Ok(s) = ships.cast::<PyShip>() {
-        vec![s.clone()]
-    } else {
-        ships
-            .try_iter()
-            .map_err(|_| PyTypeError::new_err("ships: expected a Ship or a sequence of Ships"))?
-            .enumerate()
-            .map(|(i, s)| {
-                s?.cast_into::<PyShip>().map_err(|e| {
-                    PyTypeError::new_err(format!(
-                        "ships[{i}]: expected a Ship, got {}",
-                        e.into_inner().get_type()
-                    ))
-                })
-            })
-            .collect::<PyResult<_>>()?
-    };
+    let py_ships: Vec<Bound<'py, PyShip>> = super::batch::one_or_many(ships, "ships", "Ship")?;
     let models: Vec<Ship> = py_ships.iter().map(|s| s.get().inner.clone()).collect();
     let callables = py_ships.iter().any(|s| {
         let s = s.get();

@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::{PyTypeError, PyUserWarning};
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PySlice, PyTuple};
+use pyo3::types::{PyList, PyTuple};
 
 use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
 use super::errors::invalid;
@@ -382,13 +382,6 @@ impl PyTrajectory {
             state,
         })
     }
-
-    fn column<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyAny>> {
-        self.state
-            .bind(py)
-            .as_any()
-            .get_item((PySlice::full(py), i))
-    }
 }
 
 /// The state's columns as read-only views, named as the state's components.
@@ -426,8 +419,78 @@ macro_rules! counters {
         )*}
     };
 }
-pub(crate) use {counters, state_columns};
+/// What every run's Python class reads of its solution `sol`, with its
+/// `t` and `state` arrays: the arrays, status, success, message, events,
+/// the dense output and the length.
+macro_rules! run_accessors {
+    ($ty:ty) => {
+        impl $ty {
+            fn column<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyAny>> {
+                self.state
+                    .bind(py)
+                    .as_any()
+                    .get_item((pyo3::types::PySlice::full(py), i))
+            }
+        }
+
+        #[pymethods]
+        impl $ty {
+            /// Output times (s), shape (n,).
+            #[getter]
+            fn t(&self, py: Python<'_>) -> Py<numpy::PyArray1<f64>> {
+                self.t.clone_ref(py)
+            }
+            /// States, shape (n, number of state components), C-ordered float64, read-only.
+            #[getter]
+            fn state(&self, py: Python<'_>) -> Py<numpy::PyArray2<f64>> {
+                self.state.clone_ref(py)
+            }
+            /// How the run ended (see the class docstring).
+            #[getter]
+            fn status(&self) -> &'static str {
+                self.sol.status.name()
+            }
+            /// True when the run reached its end or a terminal event.
+            #[getter]
+            fn success(&self) -> bool {
+                self.sol.success()
+            }
+            /// A readable account of the end.
+            #[getter]
+            fn message(&self) -> &str {
+                &self.sol.message
+            }
+            /// Per event: the times of its roots, shape (k,).
+            #[getter]
+            fn t_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyList>> {
+                Ok($crate::python::simulate::event_lists(py, &self.sol)?.0)
+            }
+            /// Per event: the states at its roots, shape (k, number of components).
+            #[getter]
+            fn state_events<'py>(
+                &self,
+                py: Python<'py>,
+            ) -> PyResult<Bound<'py, pyo3::types::PyList>> {
+                Ok($crate::python::simulate::event_lists(py, &self.sol)?.1)
+            }
+            /// The dense output: the state at time ``t`` or at each of an
+            /// array of times. Needs ``dense_output=True``.
+            fn sol<'py>(
+                &self,
+                py: Python<'py>,
+                t: &Bound<'py, PyAny>,
+            ) -> PyResult<Bound<'py, PyAny>> {
+                $crate::python::simulate::dense_at(py, &self.sol, t)
+            }
+            fn __len__(&self) -> usize {
+                self.sol.t.len()
+            }
+        }
+    };
+}
+pub(crate) use {counters, run_accessors, state_columns};
 counters!(PyTrajectory);
+run_accessors!(PyTrajectory);
 state_columns! { PyTrajectory;
     x = 0: "x (m): inertial position of A, view of state[:, 0].",
     y = 1: "y (m), view of state[:, 1].",
@@ -439,56 +502,15 @@ state_columns! { PyTrajectory;
 
 #[pymethods]
 impl PyTrajectory {
-    /// Output times (s), shape (n,).
-    #[getter]
-    fn t(&self, py: Python<'_>) -> Py<PyArray1<f64>> {
-        self.t.clone_ref(py)
-    }
-    /// States (x, y, phi, u, v, r), shape (n, 6).
-    #[getter]
-    fn state(&self, py: Python<'_>) -> Py<PyArray2<f64>> {
-        self.state.clone_ref(py)
-    }
-    /// How the run ended (see the class docstring).
-    #[getter]
-    fn status(&self) -> &'static str {
-        self.sol.status.name()
-    }
-    /// True when the run reached its end or a terminal event.
-    #[getter]
-    fn success(&self) -> bool {
-        self.sol.success()
-    }
-    /// A readable account of the end.
-    #[getter]
-    fn message(&self) -> &str {
-        &self.sol.message
-    }
     /// Time at which stiffness was detected (rk45), or None.
     #[getter]
     fn stiffness_detected_at(&self) -> Option<f64> {
         self.sol.stiffness_detected_at
     }
-    /// Per event: the times of its roots, shape (k,).
-    #[getter]
-    fn t_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        Ok(event_lists(py, &self.sol)?.0)
-    }
-    /// Per event: the states at its roots, shape (k, 6).
-    #[getter]
-    fn state_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        Ok(event_lists(py, &self.sol)?.1)
-    }
     /// The vessel simulated.
     #[getter]
     fn vessel(&self, py: Python<'_>) -> Py<PyVessel> {
         self.vessel.clone_ref(py)
-    }
-
-    /// The dense output: the state at time ``t`` (shape (6,)) or at each of an
-    /// array of times (shape (n, 6)). Needs ``dense_output=True``.
-    fn sol<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        dense_at(py, &self.sol, t)
     }
 
     /// The total energy E = 1/2 nu^T M nu + V(q) (J) at each output time, shape (n,).
@@ -534,10 +556,6 @@ impl PyTrajectory {
             Some(e) => Err(e),
             None => Ok(w),
         }
-    }
-
-    fn __len__(&self) -> usize {
-        self.sol.t.len()
     }
 
     fn __eq__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<bool> {

@@ -11,7 +11,9 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -164,15 +166,28 @@ def _manoeuvre(args: argparse.Namespace) -> int:
         print(f"hydrobody: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
     print(report)
-    try:
-        if args.report is not None:
+    write: Callable[[], None] | None = None
+    if args.report is not None:
+
+        def write() -> None:
             trials.write_criteria(args.report, criteria, figures)
             print(f"  wrote              {args.report}")
-        if args.plot is not None:
+
+    return _trial_outputs(args.trial, raw, args.plot, write)
+
+
+def _trial_outputs(
+    trial: str, raw: dict[str, Any], plot: Path | None, write: Callable[[], None] | None
+) -> int:
+    """A trial's files: `write()` (a report or a trajectory) and the drawing."""
+    try:
+        if write is not None:
+            write()
+        if plot is not None:
             from hydrobody.plot import plot_trial
 
-            plot_trial(args.trial, raw, args.plot)
-            print(f"  drew               {args.plot}")
+            plot_trial(trial, raw, plot)
+            print(f"  drew               {plot}")
     except (OSError, ValueError, ImportError) as e:
         print(f"hydrobody: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -186,21 +201,16 @@ def _scenario_trial(scenario: Scenario, args: argparse.Namespace) -> int:
 
     trial, report, _criteria, _figures, raw = trials.run_scenario_trial(scenario)
     print(report)
-    try:
-        if args.out is not None:
+    write: Callable[[], None] | None = None
+    if args.out is not None:
+
+        def write() -> None:
             if "trajectory" not in raw:
                 raise ValueError(f"--out {args.out}: the {trial} trial keeps no one trajectory")
             write_output(args.out, raw["trajectory"])
             print(f"  wrote              {args.out}")
-        if args.plot is not None:
-            from hydrobody.plot import plot_trial
 
-            plot_trial(trial, raw, args.plot)
-            print(f"  drew               {args.plot}")
-    except (OSError, ValueError, ImportError) as e:
-        print(f"hydrobody: error: {e}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    return 0
+    return _trial_outputs(trial, raw, args.plot, write)
 
 
 def _default_trial() -> int:

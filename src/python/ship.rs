@@ -576,15 +576,15 @@ impl PyShipTrajectory {
 counters!(PyShipTrajectory);
 run_accessors!(PyShipTrajectory);
 state_columns! { PyShipTrajectory;
-    x = 0: "x (m), view of state[:, 0].",
-    y = 1: "y (m), view of state[:, 1].",
-    heading = 2: "Heading phi (rad, MMG axes: clockwise from above), view of state[:, 2].",
-    u = 3: "Surge u (m/s), view of state[:, 3].",
-    v = 4: "Sway v (m/s), view of state[:, 4].",
-    r = 5: "Yaw rate r (rad/s), view of state[:, 5].",
-    delta = 6: "Rudder angle delta (rad, positive to starboard), view of state[:, 6].",
-    n = 7: "Propeller speed n (1/s), view of state[:, 7].",
-    z = 8: "The autopilot's heading-error integral z (rad s), view of state[:, 8].",
+    x = 0 ["m"]: "x (m), view of state[:, 0].",
+    y = 1 ["m"]: "y (m), view of state[:, 1].",
+    heading = 2 ["rad"]: "Heading phi (rad, MMG axes: clockwise from above), view of state[:, 2].",
+    u = 3 ["m/s"]: "Surge u (m/s), view of state[:, 3].",
+    v = 4 ["m/s"]: "Sway v (m/s), view of state[:, 4].",
+    r = 5 ["rad/s"]: "Yaw rate r (rad/s), view of state[:, 5].",
+    delta = 6 ["rad"]: "Rudder angle delta (rad, positive to starboard), view of state[:, 6].",
+    n = 7 ["1/s"]: "Propeller speed n (1/s), view of state[:, 7].",
+    z = 8 ["rad s"]: "The autopilot's heading-error integral z (rad s), view of state[:, 8].",
 }
 
 #[pymethods]

@@ -386,7 +386,7 @@ impl PyTrajectory {
 
 /// The state's columns as read-only views, named as the state's components.
 macro_rules! state_columns {
-    ($ty:ty; $($name:ident = $i:literal: $doc:literal),* $(,)?) => {
+    ($ty:ty; $($name:ident = $i:literal [$unit:literal]: $doc:literal),* $(,)?) => {
         #[pymethods]
         impl $ty {$(
             #[doc = $doc]
@@ -395,7 +395,55 @@ macro_rules! state_columns {
                 self.column(py, $i)
             }
         )*}
+
+        #[pymethods]
+        impl $ty {
+            /// The run as a pandas DataFrame: a column per state component
+            /// (named as the attributes), indexed by ``time`` (s). Needs
+            /// pandas (``pip install "hydrobody[export]"``).
+            fn to_dataframe<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                let pd = $crate::python::simulate::optional(py, "pandas", "to_dataframe")?;
+                let columns = pyo3::types::PyDict::new(py);
+                $(columns.set_item(stringify!($name), self.column(py, $i)?)?;)*
+                let kw = pyo3::types::PyDict::new(py);
+                kw.set_item("name", "time")?;
+                let index = pd.getattr("Index")?.call((self.t.clone_ref(py),), Some(&kw))?;
+                let kw = pyo3::types::PyDict::new(py);
+                kw.set_item("index", index)?;
+                pd.getattr("DataFrame")?.call((columns,), Some(&kw))
+            }
+
+            /// The run as an xarray Dataset: dimension ``time`` (s), a
+            /// variable per state component with its ``units`` in its
+            /// attrs, and the run's ``status`` and ``message`` in the
+            /// Dataset's. Needs xarray (``pip install "hydrobody[export]"``).
+            fn to_xarray<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                let xr = $crate::python::simulate::optional(py, "xarray", "to_xarray")?;
+                let units = |u: &str| -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+                    let d = pyo3::types::PyDict::new(py);
+                    d.set_item("units", u)?;
+                    Ok(d)
+                };
+                let vars = pyo3::types::PyDict::new(py);
+                $(vars.set_item(stringify!($name), ("time", self.column(py, $i)?, units($unit)?))?;)*
+                let coords = pyo3::types::PyDict::new(py);
+                coords.set_item("time", ("time", self.t.clone_ref(py), units("s")?))?;
+                let attrs = pyo3::types::PyDict::new(py);
+                attrs.set_item("status", self.sol.status.name())?;
+                attrs.set_item("message", &self.sol.message)?;
+                xr.getattr("Dataset")?.call1((vars, coords, attrs))
+            }
+        }
     };
+}
+
+/// The optional module `name`, or an ImportError saying what needs it.
+pub fn optional<'py>(py: Python<'py>, name: &str, what: &str) -> PyResult<Bound<'py, PyModule>> {
+    py.import(name).map_err(|_| {
+        pyo3::exceptions::PyImportError::new_err(format!(
+            "{what} needs {name}: pip install \"hydrobody[export]\""
+        ))
+    })
 }
 
 /// The work counters, under scipy's names.
@@ -492,12 +540,12 @@ pub(crate) use {counters, run_accessors, state_columns};
 counters!(PyTrajectory);
 run_accessors!(PyTrajectory);
 state_columns! { PyTrajectory;
-    x = 0: "x (m): inertial position of A, view of state[:, 0].",
-    y = 1: "y (m), view of state[:, 1].",
-    heading = 2: "Heading phi (rad, counter-clockwise, not wrapped), view of state[:, 2].",
-    u = 3: "Surge u (m/s), view of state[:, 3].",
-    v = 4: "Sway v (m/s), view of state[:, 4].",
-    r = 5: "Yaw rate r (rad/s), view of state[:, 5].",
+    x = 0 ["m"]: "x (m): inertial position of A, view of state[:, 0].",
+    y = 1 ["m"]: "y (m), view of state[:, 1].",
+    heading = 2 ["rad"]: "Heading phi (rad, counter-clockwise, not wrapped), view of state[:, 2].",
+    u = 3 ["m/s"]: "Surge u (m/s), view of state[:, 3].",
+    v = 4 ["m/s"]: "Sway v (m/s), view of state[:, 4].",
+    r = 5 ["rad/s"]: "Yaw rate r (rad/s), view of state[:, 5].",
 }
 
 #[pymethods]

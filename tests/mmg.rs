@@ -295,8 +295,36 @@ fn zigzag_reverses_exactly_at_b_and_finds_each_overshoot() {
         assert!((z.overshoots[k] - (he.abs() - b)).abs() < 1e-15);
         assert!(z.overshoots[k] > 0.0);
     }
-    assert!(z.initial_turning_time() > 0.0 && z.time_to_check_yaw() > 0.0);
-    assert!(z.period().unwrap() > z.initial_turning_time());
+    // The timing figures, read off the trajectory itself: the heading is b
+    // at the initial turning time, the yaw rate is 0 once the yaw is
+    // checked, and a period after the first reversal the heading is b again,
+    // rising.
+    let at = |t: f64| {
+        let i = run.t.iter().position(|&x| x >= t).unwrap();
+        let (t0, t1) = (run.t[i - 1], run.t[i]);
+        let w = (t - t0) / (t1 - t0);
+        run.y[i - 1] * (1.0 - w) + run.y[i] * w
+    };
+    let t_r = z.initial_turning_time();
+    assert!((t_r - z.reversals[0]).abs() < 1e-12 && (at(t_r)[2] - b).abs() < 1e-6);
+    let t_e = t_r + z.time_to_check_yaw();
+    assert!(
+        (t_e - z.extremes[0].0).abs() < 1e-9,
+        "{t_e} vs {:?}",
+        z.extremes[0]
+    );
+    assert!(
+        at(t_e)[5].abs()
+            < 1e-3
+                * z.trajectory
+                    .y
+                    .iter()
+                    .map(|s| s[5].abs())
+                    .fold(0.0, f64::max)
+    );
+    let t_p = t_r + z.period().unwrap();
+    assert!((t_p - z.reversals[2]).abs() < 1e-9);
+    assert!((at(t_p)[2] - b).abs() < 1e-6 && at(t_p)[5] > 0.0);
     // The IMO verdict, judged at full scale: KVLCC2 passes 10/10 (L/V of the
     // full-scale ship is about 40 s: limits 20 and 40 deg).
     let verdict = z.imo_criteria(KVLCC2_FULL_SCALE);
@@ -525,4 +553,42 @@ fn the_reverse_spiral_finds_steady_turns_of_the_equations_and_the_unstable_branc
             .any(|t| t.is_some_and(|t| t.rudder * t.r < 0.0)),
         "{turns:?}"
     );
+}
+
+#[test]
+fn a_turn_is_steady_only_when_its_yaw_rate_has_settled_over_the_last_90_deg() {
+    use hydrobody::manoeuvre::turning_circle;
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let tc = turning_circle(&v, u, 35f64.to_radians(), None, 2000.0).unwrap();
+    assert!(tc.is_steady());
+    // Cut short after 180 deg (no 540 deg event): not steady.
+    let short = turning_circle(&v, u, 35f64.to_radians(), None, tc.time_to_180 + 1.0).unwrap();
+    assert!(!short.is_steady());
+    // The same run with its yaw rate 1 % off somewhere in the last 90 deg
+    // of heading: not steady; off before them: still steady.
+    let last_heading = tc.trajectory.last().unwrap()[2];
+    let with_kick = |from: f64, to: f64| {
+        let mut t = tc.clone();
+        for s in t.trajectory.y.iter_mut() {
+            if s[2] > from && s[2] < to {
+                s[5] *= 1.01;
+            }
+        }
+        t.is_steady()
+    };
+    let deg = f64::to_radians;
+    assert!(!with_kick(
+        last_heading - deg(60.0),
+        last_heading - deg(30.0)
+    ));
+    assert!(with_kick(
+        last_heading - deg(200.0),
+        last_heading - deg(120.0)
+    ));
+    // The drift angle of the steady turn, atan2(-v, u): the bow inside the
+    // circle of a turn to starboard.
+    let end = tc.trajectory.last().unwrap();
+    assert_eq!(tc.drift_angle, (-end[4]).atan2(end[3]));
+    assert!(tc.drift_angle > deg(5.0), "{}", tc.drift_angle.to_degrees());
 }

@@ -255,3 +255,15 @@ def test_a_bad_manoeuvre_exits_2_naming_its_key(tmp_path):
     with pytest.raises(hb.InvalidInputError, match="manoeuvre"):
         hb.Scenario.from_toml(SURGE).run_manoeuvre()
     assert hb.Scenario.from_toml(SURGE).manoeuvre is None
+
+
+def test_a_scenario_in_a_current_runs_and_says_why_it_shows_no_energy_balance(tmp_path):
+    path = tmp_path / "current.toml"
+    path.write_text(SURGE + "\n[current]\nspeed = 0.5\ntoward_deg = 90.0\n")
+    out = hydrobody("run", str(path))
+    assert out.returncode == 0, out.stderr
+    assert "not shown: in a current" in out.stdout
+    bad = tmp_path / "bad.toml"
+    bad.write_text(SURGE + "\n[current]\nspeed = 50.0\ntoward = 0.0\n")
+    out = hydrobody("run", str(bad))
+    assert out.returncode == 2 and "current" in out.stderr

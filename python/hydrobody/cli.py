@@ -258,6 +258,12 @@ def format_summary(scenario: Scenario, run: Trajectory) -> str:
         lines.append("  turning diameter  not steady over the last tenth of the run")
     else:
         lines.append(f"  turning diameter  D = 2 U / |r| = {d:.2f} m   (steady turn)")
+    if scenario.vessel.current is not None:
+        lines.append(
+            "  energy balance    not shown: in a current the water does work on the body "
+            "(see Trajectory.water_velocity for the motion through the water)"
+        )
+        return "\n".join(lines)
     de = s["energy_end"] - s["energy_start"]
     scale = max(abs(de), abs(s["work"]), 1e-300)
     lines.append(

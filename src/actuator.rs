@@ -301,6 +301,23 @@ mod tests {
     }
 
     #[test]
+    fn an_actuator_gives_back_what_it_was_built_from() {
+        let a = Actuator::new(-0.5, 2.0, 0.25, 3.0).unwrap();
+        assert_eq!(
+            (a.min(), a.max(), a.rate(), a.time_constant()),
+            (-0.5, 2.0, 0.25, 3.0)
+        );
+        let g = Actuator::steering_gear(std::f64::consts::FRAC_PI_2, 0.1, 0.0).unwrap();
+        assert_eq!(
+            (g.min(), g.max()),
+            (-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2)
+        );
+        let s = Actuator::shaft(12.0, 0.5, 1.0).unwrap();
+        assert_eq!((s.min(), s.max()), (0.0, 12.0));
+        assert!(a.contains(-0.5) && a.contains(2.0) && !a.contains(2.0 + 1e-12));
+    }
+
+    #[test]
     fn bad_actuators_are_refused_by_name() {
         let field = |r: Result<Actuator>| r.unwrap_err().field().map(str::to_owned);
         assert_eq!(
@@ -325,6 +342,10 @@ mod tests {
         );
         assert_eq!(
             field(Actuator::steering_gear(2.0, 1.0, 0.0)).as_deref(),
+            Some("max_angle")
+        );
+        assert_eq!(
+            field(Actuator::steering_gear(0.0, 1.0, 0.0)).as_deref(),
             Some("max_angle")
         );
         assert_eq!(

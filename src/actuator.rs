@@ -189,7 +189,8 @@ impl Actuator {
     ) -> Regime {
         match regime {
             Regime::Lag => Regime::AtRate((c - x).signum()),
-            Regime::AtRate(_) if self.time_constant > 0.0 => Regime::Lag,
+            // At the command: a lag's regime there is the lag, a rate
+            // limit's is to follow the command.
             _ => self.regime(c, c, slope),
         }
     }
@@ -197,7 +198,8 @@ impl Actuator {
     /// The function whose root is where `regime` ends, and the direction
     /// in which it crosses zero there (`None`: the regime lasts):
     /// `|c* - x| - rate T` rising for a lag, falling for a lag at its
-    /// limit; `c* - x` toward zero for a rate-limited actuator on its way. The direction
+    /// limit; `c* - x` toward zero for a rate-limited actuator on its way
+    /// (`sign` is +-1, never 0). The direction
     /// keeps a root located a few ulp early from being found again at the
     /// start of the next regime.
     #[inline]
@@ -216,7 +218,7 @@ impl Actuator {
             )),
             Regime::AtRate(sign) => Some((
                 c - x,
-                if sign > 0.0 {
+                if sign.is_sign_positive() {
                     Direction::Falling
                 } else {
                     Direction::Rising

@@ -148,6 +148,29 @@ mod tests {
     }
 
     #[test]
+    fn currents_compare_by_value_or_by_identity_and_print_their_kind() {
+        let f: CurrentFn = Arc::new(|_| ([0.1, 0.0], [0.0, 0.0]));
+        let (a, b) = (Current::Function(f.clone()), Current::Function(f));
+        let other = Current::Function(Arc::new(|_| ([0.1, 0.0], [0.0, 0.0])));
+        assert_eq!(a, b);
+        assert_ne!(a, other);
+        assert_eq!(
+            Current::velocity(0.1, 0.0).unwrap(),
+            Current::Constant([0.1, 0.0])
+        );
+        assert_ne!(Current::Constant([0.1, 0.0]), Current::Constant([0.2, 0.0]));
+        assert_ne!(Current::Constant([0.1, 0.0]), a);
+        assert_eq!(format!("{a:?}"), "Function(..)");
+        assert_eq!(
+            format!("{:?}", Current::Constant([0.5, -1.0])),
+            "Constant([0.5, -1.0])"
+        );
+        // The limit itself is allowed.
+        assert!(Current::velocity(MAX_CURRENT_SPEED, 0.0).is_ok());
+        assert!(Current::toward(MAX_CURRENT_SPEED, 1.0).is_ok());
+    }
+
+    #[test]
     fn currents_beyond_nature_are_refused() {
         assert_eq!(
             Current::toward(25.0, 0.0).unwrap_err().field(),

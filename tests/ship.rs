@@ -447,5 +447,10 @@ fn a_propeller_stopped_by_its_command_ends_the_run_with_a_clear_status() {
     let r = simulate_ship(&s, start(&s), (0.0, 100.0), &Options::rk45(1e-8, 1e-8), &[]).unwrap();
     assert!(!r.success(), "{}", r.message);
     assert!(r.message.contains("MMG model is valid"), "{}", r.message);
+    // The component at fault is named, as the ship names its components.
+    assert!(r.message.contains(") of the state"), "{}", r.message);
+    use hydrobody::integrate::OdeSystem;
+    let names: Vec<_> = (0..10).map(|i| s.component_name(i)).collect();
+    assert_eq!(names[6..], [Some("delta"), Some("n"), Some("z"), None]);
     assert!(r.y.iter().all(|y| y.iter().all(|x| x.is_finite())));
 }

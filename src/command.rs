@@ -233,6 +233,51 @@ impl Autopilot {
     }
 }
 
+/// The zig-zag logic as a rudder command: the rudder to `a` (rad) on the
+/// side `sign` (+1 starboard), until the heading has gone past `b` (rad)
+/// on that side (`sign phi >= b`); then to the other side. The switch is
+/// located as an event by [`simulate_ship`](crate::ship::simulate_ship),
+/// which flips the side there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ZigZagLogic {
+    /// The rudder angle `a` (rad), > 0.
+    pub a: f64,
+    /// The heading change `b` (rad) at which the rudder is reversed, > 0.
+    pub b: f64,
+    /// The side the rudder is on: +1 (starboard) or -1 (port).
+    pub sign: f64,
+}
+
+impl ZigZagLogic {
+    /// The `a/b` zig-zag (rad), its first rudder to starboard or to port.
+    ///
+    /// # Errors
+    /// `a` or `b` not finite and > 0.
+    pub fn new(a: f64, b: f64, starboard_first: bool) -> Result<Self> {
+        Ok(Self {
+            a: crate::error::positive("a", a)?,
+            b: crate::error::positive("b", b)?,
+            sign: if starboard_first { 1.0 } else { -1.0 },
+        })
+    }
+
+    /// The function whose rising root is the reversal: `sign phi - b`.
+    #[inline]
+    #[must_use]
+    pub fn reversal(&self, s: &ShipState) -> f64 {
+        self.sign * s[2] - self.b
+    }
+
+    /// The logic after a reversal: the rudder to the other side.
+    #[must_use]
+    pub fn reversed(self) -> Self {
+        Self {
+            sign: -self.sign,
+            ..self
+        }
+    }
+}
+
 /// A command to one actuator.
 #[derive(Clone)]
 pub enum Command {
@@ -242,6 +287,9 @@ pub enum Command {
     Schedule(Schedule),
     /// A heading autopilot (rudder only).
     Autopilot(Autopilot),
+    /// The zig-zag logic (rudder only): piecewise constant, switched on the
+    /// heading.
+    ZigZag(ZigZagLogic),
     /// A user function of time and state (evaluated at every right-hand
     /// side; it must be smooth in the state for the error control to work).
     Function(CommandFn),
@@ -253,6 +301,7 @@ impl std::fmt::Debug for Command {
             Self::Constant(c) => f.debug_tuple("Constant").field(c).finish(),
             Self::Schedule(s) => f.debug_tuple("Schedule").field(s).finish(),
             Self::Autopilot(a) => f.debug_tuple("Autopilot").field(a).finish(),
+            Self::ZigZag(z) => f.debug_tuple("ZigZag").field(z).finish(),
             Self::Function(_) => f.write_str("Function(..)"),
         }
     }
@@ -267,6 +316,7 @@ impl Command {
             Self::Constant(c) => *c,
             Self::Schedule(sc) => sc.value(t),
             Self::Autopilot(a) => a.command(t, s),
+            Self::ZigZag(z) => z.sign * z.a,
             Self::Function(f) => f(t, s),
         }
     }
@@ -276,7 +326,7 @@ impl Command {
     #[must_use]
     pub fn slope(&self, t: f64) -> Option<f64> {
         match self {
-            Self::Constant(_) => Some(0.0),
+            Self::Constant(_) | Self::ZigZag(_) => Some(0.0),
             Self::Schedule(sc) => Some(sc.slope(t)),
             Self::Autopilot(_) | Self::Function(_) => None,
         }
@@ -304,6 +354,7 @@ impl Command {
     pub(crate) fn range(&self) -> Option<(f64, f64)> {
         match self {
             Self::Constant(c) => Some((*c, *c)),
+            Self::ZigZag(z) => Some((-z.a, z.a)),
             Self::Schedule(s) => Some(s.range()),
             _ => None,
         }

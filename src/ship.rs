@@ -110,10 +110,11 @@ impl Ship {
     /// As [`with_rudder_command`](Self::with_rudder_command) for the shaft,
     /// and an autopilot (it commands rudders).
     pub fn with_propeller_command(mut self, command: Command) -> Result<Self> {
-        if matches!(command, Command::Autopilot(_)) {
+        if matches!(command, Command::Autopilot(_) | Command::ZigZag(_)) {
             return Err(Error::InvalidArgument {
                 field: "propeller".into(),
-                reason: "an autopilot commands the rudder, not the propeller".into(),
+                reason: "an autopilot or the zig-zag logic commands the rudder, not the propeller"
+                    .into(),
             });
         }
         check_command("propeller", &command, &self.shaft)?;
@@ -318,6 +319,8 @@ pub fn simulate_ship(
         }
     }
     crate::integrate::check_options(options, t_span, &state0)?;
+    // The ship as it runs: the zig-zag logic flips its rudder command.
+    let mut now = ship.clone();
     let mut stretch_options = options.clone();
     stretch_options.t_eval = None;
     stretch_options.dense_output |= options.t_eval.is_some();
@@ -327,6 +330,7 @@ pub fn simulate_ship(
     let mut out: Option<ShipTrajectory> = None;
     let mut stalled = 0;
     for _ in 0..MAX_STRETCHES {
+        let ship: &Ship = &now;
         snap(ship, t, &mut y, &regimes);
         let stop = [ship.rudder.next_break(t), ship.propeller.next_break(t)]
             .into_iter()
@@ -355,6 +359,18 @@ pub fn simulate_ship(
                 );
             }
         }
+        // The zig-zag's next reversal.
+        let reversal = match ship.rudder {
+            Command::ZigZag(z) => {
+                list.push(
+                    Event::new(move |_t, y: &ShipState| z.reversal(y))
+                        .direction(crate::integrate::Direction::Rising)
+                        .terminal(1),
+                );
+                Some(list.len() - 1)
+            }
+            _ => None,
+        };
         if let (Some(max), Some(o)) = (options.max_steps, &out) {
             stretch_options.max_steps = Some(max.saturating_sub(o.counts.steps).max(1));
         }
@@ -365,9 +381,10 @@ pub fn simulate_ship(
             &list,
         )?;
         let (t1, y1) = (*run.t.last().unwrap_or(&t), *run.y.last().unwrap_or(&y));
-        let switched = switches.map(|i| {
-            i.is_some_and(|i| run.status == Status::Event && run.events[i].t.last() == Some(&t1))
-        });
+        let fired_now =
+            |i: usize| run.status == Status::Event && run.events[i].t.last() == Some(&t1);
+        let switched = switches.map(|i| i.is_some_and(fired_now));
+        let reversed = reversal.is_some_and(fired_now);
         let mut user_stop = false;
         for ((k, e), rec) in fired.iter_mut().zip(events).zip(&run.events) {
             *k += rec.t.len();
@@ -389,15 +406,16 @@ pub fn simulate_ship(
             );
             return Ok(sampled(out.clone(), options));
         }
-        let go_on = if user_stop || !(status == Status::Success || switched.contains(&true)) {
-            false
-        } else if t1 >= t_end {
-            out.status = Status::Success;
-            out.message = crate::integrate::REACHED_END.into();
-            false
-        } else {
-            true
-        };
+        let go_on =
+            if user_stop || !(status == Status::Success || switched.contains(&true) || reversed) {
+                false
+            } else if t1 >= t_end {
+                out.status = Status::Success;
+                out.message = crate::integrate::REACHED_END.into();
+                false
+            } else {
+                true
+            };
         if !go_on {
             return Ok(sampled(out.clone(), options));
         }
@@ -414,6 +432,14 @@ pub fn simulate_ship(
             } else {
                 regimes[a]
             };
+        }
+        drop(list);
+        if reversed {
+            if let Command::ZigZag(z) = now.rudder {
+                now.rudder = Command::ZigZag(z.reversed());
+            }
+            // The command jumped: the gear's regime toward the new side.
+            regimes[0] = now.regimes(t, &y)[0];
         }
     }
     let mut out = out.expect("MAX_STRETCHES > 0");

@@ -454,3 +454,56 @@ fn a_propeller_stopped_by_its_command_ends_the_run_with_a_clear_status() {
     assert_eq!(names[6..], [Some("delta"), Some("n"), Some("z"), None]);
     assert!(r.y.iter().all(|y| y.iter().all(|x| x.is_finite())));
 }
+
+#[test]
+fn the_zig_zag_logic_as_a_command_is_the_zig_zag_manoeuvre() {
+    // The manoeuvre runs legs, reversing the rudder at each +-b; the command
+    // flips itself at a located event inside one run. The same motion.
+    use hydrobody::command::ZigZagLogic;
+    use hydrobody::manoeuvre::zigzag;
+    let (a, b) = (10.0 * DEG, 10.0 * DEG);
+    let rate = hydrobody::ships::kvlcc2_rudder_rate(1.0);
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let z = zigzag(&v, u, a, b, true, 3, Some(rate)).unwrap();
+    let s = Ship::new(
+        &v,
+        Actuator::steering_gear(35.0 * DEG, rate, 0.0).unwrap(),
+        Actuator::shaft(40.0, 1.0, 0.0).unwrap(),
+    )
+    .unwrap()
+    .with_rudder_command(Command::ZigZag(ZigZagLogic::new(a, b, true).unwrap()))
+    .unwrap();
+    let t_end = *z.trajectory.t.last().unwrap();
+    let crossings = [Event::new(move |_t, y: &ShipState| (y[2] - b) * (y[2] + b))];
+    let r = simulate_ship(
+        &s,
+        start(&s),
+        (0.0, t_end),
+        &Options::rk45(1e-9, 1e-9),
+        &crossings,
+    )
+    .unwrap();
+    assert_eq!(r.status, Status::Success, "{}", r.message);
+    // Each reversal where the heading reached +-b, in order.
+    let at_b: Vec<f64> = r.events[0].t.clone();
+    for (k, t) in z.reversals.iter().enumerate() {
+        assert!(
+            at_b.iter().any(|x| (x - t).abs() < 1e-6),
+            "reversal {k} at {t}: {at_b:?}"
+        );
+    }
+    let (ys, yz) = (r.last().unwrap(), z.trajectory.last().unwrap());
+    assert!((ys - yz).abs().max() < 1e-6, "{ys} vs {yz}");
+    assert!(r.y.iter().all(|y| y[6].abs() <= a + 1e-12));
+    // The propeller takes no zig-zag.
+    let zz = Command::ZigZag(ZigZagLogic::new(a, b, true).unwrap());
+    assert_eq!(
+        s.clone().with_propeller_command(zz).unwrap_err().field(),
+        Some("propeller")
+    );
+    assert_eq!(
+        ZigZagLogic::new(0.0, b, true).unwrap_err().field(),
+        Some("a")
+    );
+}

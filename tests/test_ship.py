@@ -185,3 +185,19 @@ def test_a_batch_of_ships_is_each_ship_alone():
     with pytest.raises(hb.InvalidInputError) as e:
         hb.simulate_ship_batch(ships, states[:, :6], (0.0, 10.0))
     assert e.value.field == "states0"
+
+
+def test_a_zig_zag_command_reverses_the_rudder_at_b():
+    gear = hb.Actuator.steering_gear(35.0, hb.kvlcc2_rudder_rate_deg())
+    s = hb.Ship(hb.kvlcc2(), gear, hb.Actuator.shaft(40.0, 1.0), rudder=hb.ZigZag(20.0, 20.0))
+    z = hb.zigzag(
+        hb.kvlcc2(), hb.kvlcc2_service_speed(), a_deg=20.0, b_deg=20.0,
+        rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(),
+    )  # fmt: skip
+    t_end = z["trajectory"].t[-1]
+    run = hb.simulate_ship(s, s.state(body()), (0.0, t_end), rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(run.state[-1], z["trajectory"].state[-1], atol=1e-6)
+    assert np.max(np.abs(run.delta)) == pytest.approx(math.radians(20.0), abs=1e-12)
+    with pytest.raises(hb.InvalidInputError) as e:
+        hb.ZigZag(-1.0, 10.0)
+    assert e.value.field == "a_deg"

@@ -27,6 +27,7 @@ __all__ = [
     "Trajectory",
     "Vessel",
     "Wind",
+    "ZigZag",
     "_batch_result_from_parts",
     "_force_models",
     "_kernel_median_seconds",
@@ -581,6 +582,12 @@ class Autopilot:
     def ki(self) -> float: ...
 
 @final
+class ZigZag:
+    def __new__(
+        cls, a_deg: float = 10.0, b_deg: float = 10.0, *, starboard_first: bool = True
+    ) -> ZigZag: ...
+
+@final
 class Ship:
     def __new__(
         cls,
@@ -588,7 +595,7 @@ class Ship:
         steering: Actuator,
         shaft: Actuator,
         *,
-        rudder: float | Schedule | Autopilot | _CommandFn | None = None,
+        rudder: float | Schedule | Autopilot | ZigZag | _CommandFn | None = None,
         propeller: float | Schedule | _CommandFn | None = None,
     ) -> Ship: ...
     def state(self, body: _ArrayLike) -> _Array: ...

@@ -35,7 +35,7 @@ mod _hydrobody {
     #[pymodule_export]
     use super::ship::{
         simulate_ship, simulate_ship_batch, PyActuator, PyAutopilot, PySchedule, PyShip,
-        PyShipTrajectory,
+        PyShipTrajectory, PyZigZag,
     };
     #[pymodule_export]
     use super::simulate::{_trajectory_from_parts, simulate, PyTrajectory};

@@ -279,6 +279,44 @@ impl PyAutopilot {
     }
 }
 
+/// The zig-zag logic as a ship's rudder command: the rudder to ``a_deg``
+/// on one side (starboard first unless ``starboard_first=False``) until the
+/// heading has gone ``b_deg`` past the original course on that side, then to
+/// the other; each reversal is located as an event (degrees).
+#[pyclass(frozen, eq, module = "hydrobody._hydrobody", name = "ZigZag")]
+#[derive(Clone, PartialEq)]
+pub struct PyZigZag {
+    inner: crate::command::ZigZagLogic,
+}
+
+#[pymethods]
+impl PyZigZag {
+    #[new]
+    #[pyo3(signature = (a_deg = 10.0, b_deg = 10.0, *, starboard_first = true))]
+    fn new(a_deg: f64, b_deg: f64, starboard_first: bool) -> PyResult<Self> {
+        Ok(Self {
+            inner: crate::command::ZigZagLogic::new(
+                a_deg.to_radians(),
+                b_deg.to_radians(),
+                starboard_first,
+            )
+            .map_err(|e| degrees(e, &[("a", "a_deg"), ("b", "b_deg")]))?,
+        })
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "ZigZag(a_deg={}, b_deg={}, starboard_first={})",
+            self.inner.a.to_degrees(),
+            self.inner.b.to_degrees(),
+            if self.inner.sign > 0.0 {
+                "True"
+            } else {
+                "False"
+            }
+        )
+    }
+}
+
 /// A Python command callable `c(t, state) -> float`; the first exception it
 /// raises is kept and the run stopped (the command turns NaN).
 struct PyCommand {
@@ -356,6 +394,9 @@ fn command_from(
     if let Ok(a) = obj.cast::<PyAutopilot>() {
         return Ok(Command::Autopilot(a.get().inner));
     }
+    if let Ok(z) = obj.cast::<PyZigZag>() {
+        return Ok(Command::ZigZag(z.get().inner));
+    }
     if obj.is_callable() {
         let c = Arc::new(PyCommand {
             func: obj.clone().unbind(),
@@ -365,7 +406,8 @@ fn command_from(
         return Ok(Command::Function(Arc::new(move |t, s| c.call(t, s))));
     }
     Err(PyTypeError::new_err(format!(
-        "{field}: expected a number, a Schedule, an Autopilot or a callable c(t, state), got {}",
+        "{field}: expected a number, a Schedule, an Autopilot, a ZigZag or a callable c(t, state), \
+         got {}",
         obj.get_type()
             .name()
             .map_or_else(|_| "?".into(), |n| n.to_string())

@@ -507,3 +507,106 @@ fn the_zig_zag_logic_as_a_command_is_the_zig_zag_manoeuvre() {
         Some("a")
     );
 }
+
+#[test]
+fn a_shaft_lag_at_its_limit_moves_at_the_rate_then_exponentially() {
+    // The shaft from n0 to 0.8 n0 at 0.5 /s^2 with a 2 s lag: at the rate
+    // until the error is rate T = 1 /s, then n = 0.8 n0 + exp(-(t - t1) / 2).
+    let n0 = n0();
+    let (c, rate, lag) = (0.8 * n0, 0.5, 2.0);
+    let s = Ship::new(
+        &kvlcc2(1.0).unwrap(),
+        Actuator::steering_gear(35.0 * DEG, 2.32 * DEG, 0.0).unwrap(),
+        Actuator::shaft(40.0, rate, lag).unwrap(),
+    )
+    .unwrap()
+    .with_propeller_command(Command::Constant(c))
+    .unwrap();
+    let r = run(&s, 20.0);
+    let t1 = (n0 - c - rate * lag) / rate;
+    assert!(
+        r.t.iter().any(|&t| (t - t1).abs() < 1e-9),
+        "no step ends at {t1}"
+    );
+    for (&t, y) in r.t.iter().zip(&r.y) {
+        let n = if t <= t1 {
+            n0 - rate * t
+        } else {
+            c + rate * lag * (-(t - t1) / lag).exp()
+        };
+        assert!((y[7] - n).abs() < 1e-9 * n0, "t {t}: {} vs {n}", y[7]);
+    }
+}
+
+#[test]
+fn a_users_terminal_event_counts_its_first_occurrence_in_an_earlier_stretch() {
+    // The heading passes 0.5 deg while the gear is on its ramp (the first
+    // stretch) and 30 deg after it: terminal at the second, across stretches.
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Constant(35.0 * DEG))
+        .unwrap();
+    let events =
+        [Event::new(|_t, y: &ShipState| (y[2] - 0.5 * DEG) * (y[2] - 30.0 * DEG)).terminal(2)];
+    let r = simulate_ship(
+        &s,
+        start(&s),
+        (0.0, 500.0),
+        &Options::rk45(1e-10, 1e-10),
+        &events,
+    )
+    .unwrap();
+    assert!(r.events[0].t[0] < 35.0 / 2.32, "{:?}", r.events[0].t);
+    assert_eq!(r.status, Status::Event);
+    assert!((r.last().unwrap()[2] - 30.0 * DEG).abs() < 1e-9);
+    // A user's terminal event at the very instant the gear reaches its
+    // command (the same root) stops the run there.
+    let at_reach = [Event::new(|_t, y: &ShipState| y[6] - 35.0 * DEG).terminal(1)];
+    let r = simulate_ship(
+        &s,
+        start(&s),
+        (0.0, 500.0),
+        &Options::rk45(1e-10, 1e-10),
+        &at_reach,
+    )
+    .unwrap();
+    assert_eq!(r.status, Status::Event, "{}", r.message);
+    assert!((r.t.last().unwrap() - 35.0 / 2.32).abs() < 1e-9);
+    // A span of no length is refused.
+    let e = simulate_ship(&s, start(&s), (1.0, 1.0), &Options::rk45(1e-8, 1e-8), &[]).unwrap_err();
+    assert_eq!(e.field(), Some("t_span"));
+}
+
+#[test]
+fn a_zig_zag_command_with_a_lagging_gear_is_the_zig_zag_run_leg_by_leg() {
+    // The command flips at +-b inside one run; here the same by hand, one
+    // run per leg with a constant command and a terminal event at +-b.
+    use hydrobody::command::ZigZagLogic;
+    let (a, b) = (15.0 * DEG, 5.0 * DEG);
+    let gear = Actuator::steering_gear(35.0 * DEG, 3.0 * DEG, 1.5).unwrap();
+    let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
+    let base = Ship::new(&kvlcc2(1.0).unwrap(), gear, shaft).unwrap();
+    let opts = Options::rk45(1e-10, 1e-10);
+    let t_end = 150.0;
+    let zz = base
+        .clone()
+        .with_rudder_command(Command::ZigZag(ZigZagLogic::new(a, b, true).unwrap()))
+        .unwrap();
+    let one = simulate_ship(&zz, start(&zz), (0.0, t_end), &opts, &[]).unwrap();
+    let (mut t, mut y, mut sign) = (0.0, start(&base), 1.0);
+    while t < t_end {
+        let leg = base
+            .clone()
+            .with_rudder_command(Command::Constant(sign * a))
+            .unwrap();
+        let target = sign * b;
+        let turn = [Event::new(move |_t, y: &ShipState| sign * (y[2] - target))
+            .direction(Direction::Rising)
+            .terminal(1)];
+        let r = simulate_ship(&leg, y, (t, t_end), &opts, &turn).unwrap();
+        (t, y) = (*r.t.last().unwrap(), *r.last().unwrap());
+        sign = -sign;
+    }
+    let end = one.last().unwrap();
+    assert!((end - y).abs().max() < 1e-6, "{end} vs {y}");
+    assert!(one.y.iter().any(|s| s[6] < -0.9 * a), "it reversed");
+}

@@ -610,3 +610,42 @@ fn a_zig_zag_command_with_a_lagging_gear_is_the_zig_zag_run_leg_by_leg() {
     assert!((end - y).abs().max() < 1e-6, "{end} vs {y}");
     assert!(one.y.iter().any(|s| s[6] < -0.9 * a), "it reversed");
 }
+
+#[test]
+fn a_shaft_lag_falls_behind_a_fast_ramp_and_then_moves_at_its_rate() {
+    // The command ramps down at s = 2 /s^2 from n0; the shaft (T = 2 s,
+    // rate 0.5 /s^2) lags: x = c + s T (1 - exp(-t / T)) until its error
+    // reaches rate T = 1 /s at t_s = -T ln(1 - 1 / (s T)), then it falls
+    // at its rate, 0.5 /s^2.
+    let n0 = n0();
+    let (slope, rate, lag) = (2.0, 0.5, 2.0);
+    let ramp = Schedule::new(
+        vec![0.0, 3.0],
+        vec![n0, n0 - 3.0 * slope],
+        Interpolation::Linear,
+    )
+    .unwrap();
+    let s = Ship::new(
+        &kvlcc2(1.0).unwrap(),
+        Actuator::steering_gear(35.0 * DEG, 2.32 * DEG, 0.0).unwrap(),
+        Actuator::shaft(40.0, rate, lag).unwrap(),
+    )
+    .unwrap()
+    .with_propeller_command(Command::Schedule(ramp))
+    .unwrap();
+    let r = run(&s, 2.5);
+    let t_s = -lag * (1.0 - 1.0 / (slope * lag)).ln();
+    let x_s = n0 - slope * t_s + slope * lag * (1.0 - (-t_s / lag).exp());
+    assert!(
+        r.t.iter().any(|&t| (t - t_s).abs() < 1e-9),
+        "no step ends at {t_s}"
+    );
+    for (&t, y) in r.t.iter().zip(&r.y) {
+        let n = if t <= t_s {
+            n0 - slope * t + slope * lag * (1.0 - (-t / lag).exp())
+        } else {
+            x_s - rate * (t - t_s)
+        };
+        assert!((y[7] - n).abs() < 1e-9 * n0, "t {t}: {} vs {n}", y[7]);
+    }
+}

@@ -201,3 +201,28 @@ def test_a_zig_zag_command_reverses_the_rudder_at_b():
     with pytest.raises(hb.InvalidInputError) as e:
         hb.ZigZag(-1.0, 10.0)
     assert e.value.field == "a_deg"
+
+
+def test_ships_and_their_commands_pickle():
+    import pickle
+
+    gear = hb.Actuator.steering_gear(35.0, 2.32, 0.5)
+    shaft = hb.Actuator.shaft(40.0, 1.0)
+    for rudder in [
+        0.2,
+        hb.Schedule([0.0, 10.0], values_deg=[0.0, 10.0], interpolation="step"),
+        hb.Autopilot(heading_deg=10.0, kp=2.0, kd=10.0, ki=0.01),
+        hb.ZigZag(10.0, 5.0, starboard_first=False),
+    ]:
+        s = hb.Ship(hb.kvlcc2(), gear, shaft, rudder=rudder)
+        back = pickle.loads(pickle.dumps(s))
+        a = hb.simulate_ship(s, s.state(body()), (0.0, 20.0), rtol=1e-9, atol=1e-9)
+        b = hb.simulate_ship(back, back.state(body()), (0.0, 20.0), rtol=1e-9, atol=1e-9)
+        np.testing.assert_array_equal(a.state, b.state)
+    for obj in [
+        gear,
+        hb.Schedule([0.0, 1.0], [0.0, 1.0]),
+        hb.ZigZag(20.0, 20.0),
+        hb.Autopilot(heading=0.1, yaw_rate=0.01, kp=1.0),
+    ]:
+        assert pickle.loads(pickle.dumps(obj)) == obj

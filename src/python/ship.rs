@@ -92,6 +92,11 @@ impl PyActuator {
         self.inner.time_constant()
     }
 
+    fn __getnewargs__(&self) -> (f64, f64, f64, f64) {
+        let a = &self.inner;
+        (a.min(), a.max(), a.rate(), a.time_constant())
+    }
+
     fn __repr__(&self) -> String {
         let a = &self.inner;
         format!(
@@ -199,6 +204,23 @@ impl PySchedule {
     fn __len__(&self) -> usize {
         self.inner.times().len()
     }
+    fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<super::convert::NewArgs<'py>> {
+        let kw = pyo3::types::PyDict::new(py);
+        kw.set_item("interpolation", self.interpolation())?;
+        Ok((
+            pyo3::types::PyTuple::new(
+                py,
+                [
+                    vec_to_py(py, self.inner.times()),
+                    vec_to_py(py, self.inner.values()),
+                ],
+            )?,
+            kw,
+        ))
+    }
+    fn __eq__(&self, other: PyRef<'_, Self>) -> bool {
+        self.inner == other.inner
+    }
     fn __repr__(&self) -> String {
         format!(
             "Schedule(<{} points>, interpolation={:?})",
@@ -270,6 +292,20 @@ impl PyAutopilot {
     fn ki(&self) -> f64 {
         self.inner.ki
     }
+    fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<super::convert::NewArgs<'py>> {
+        let a = &self.inner;
+        super::convert::new_args(
+            py,
+            &[
+                ("heading", a.heading),
+                ("yaw_rate", a.yaw_rate),
+                ("kp", a.kp),
+                ("kd", a.kd),
+                ("ki", a.ki),
+            ],
+        )
+    }
+
     fn __repr__(&self) -> String {
         let a = &self.inner;
         format!(
@@ -303,6 +339,15 @@ impl PyZigZag {
             .map_err(|e| degrees(e, &[("a", "a_deg"), ("b", "b_deg")]))?,
         })
     }
+    fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<super::convert::NewArgs<'py>> {
+        let kw = pyo3::types::PyDict::new(py);
+        kw.set_item("starboard_first", self.inner.sign > 0.0)?;
+        Ok((
+            (self.inner.a.to_degrees(), self.inner.b.to_degrees()).into_pyobject(py)?,
+            kw,
+        ))
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "ZigZag(a_deg={}, b_deg={}, starboard_first={})",
@@ -377,6 +422,8 @@ pub struct PyShip {
     inner: Ship,
     vessel: Py<PyVessel>,
     callables: Vec<Arc<PyCommand>>,
+    /// The steering gear, the shaft and the commands as given (pickling).
+    given: [Option<Py<PyAny>>; 4],
 }
 
 /// A kernel command from a Python value (`field` names it in errors).
@@ -425,6 +472,13 @@ impl PyShip {
         rudder: Option<&Bound<'_, PyAny>>,
         propeller: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
+        let py = vessel.py();
+        let given = [
+            Some(steering.clone().into_pyobject(py)?.into_any().unbind()),
+            Some(shaft.clone().into_pyobject(py)?.into_any().unbind()),
+            rudder.map(|r| r.clone().unbind()),
+            propeller.map(|p| p.clone().unbind()),
+        ];
         let mut ship = Ship::new(&vessel.get().vessel, steering.inner, shaft.inner)?;
         let mut callables = Vec::new();
         if let Some(r) = rudder {
@@ -437,6 +491,7 @@ impl PyShip {
             inner: ship,
             vessel: vessel.unbind(),
             callables,
+            given,
         })
     }
 
@@ -482,6 +537,18 @@ impl PyShip {
         PyActuator {
             inner: *self.inner.shaft(),
         }
+    }
+
+    fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<super::convert::NewArgs<'py>> {
+        let [steering, shaft, rudder, propeller] = &self.given;
+        let clone = |o: &Option<Py<PyAny>>| o.as_ref().map(|o| o.clone_ref(py));
+        let kw = pyo3::types::PyDict::new(py);
+        kw.set_item("rudder", clone(rudder))?;
+        kw.set_item("propeller", clone(propeller))?;
+        Ok((
+            (self.vessel.clone_ref(py), clone(steering), clone(shaft)).into_pyobject(py)?,
+            kw,
+        ))
     }
 
     fn __repr__(&self) -> String {

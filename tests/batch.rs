@@ -379,6 +379,28 @@ mod ships {
     }
 
     #[test]
+    fn a_ship_batch_keeps_up_to_its_state_limit_and_not_one_more() {
+        use hydrobody::batch::MAX_BATCH_STATES;
+        let (ships, states) = fleet();
+        let n = states.len();
+        let per = MAX_BATCH_STATES / n;
+        let at =
+            |k: usize| Options::rk45(1e-6, 1e-6).with_t_eval((0..k).map(|i| i as f64).collect());
+        let check = |opts: &Options| {
+            ShipBatch {
+                ships: PerTrajectory::Each(&ships),
+                states0: &states,
+                t_span: PerTrajectory::Shared(&(0.0, 1.0e9)),
+                options: PerTrajectory::Shared(opts),
+                keep: Keep::Full,
+            }
+            .validate()
+        };
+        assert!(check(&at(per)).is_ok());
+        assert_eq!(check(&at(per + 1)).unwrap_err().field(), Some("keep"));
+    }
+
+    #[test]
     fn a_bad_or_panicking_run_keeps_its_error_and_a_bad_batch_runs_nothing() {
         let (mut ships, mut states) = fleet();
         states[2][6] = 1.0; // a rudder beyond the gear's range

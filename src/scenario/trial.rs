@@ -334,6 +334,27 @@ mod tests {
     }
 
     #[test]
+    fn a_full_scale_preset_is_judged_as_it_is_and_turns_within_its_default_time() {
+        let s = Scenario::from_toml(
+            "[vessel]\npreset = \"kvlcc2\"\nscale = 45.714\n[manoeuvre]\ntrial = \"turning\"\n",
+        )
+        .unwrap();
+        let m = s.manoeuvre.unwrap();
+        assert!((m.full_scale - 1.0).abs() < 1e-12);
+        let half = Scenario::from_toml(
+            "[vessel]\npreset = \"kvlcc2\"\nscale = 2.0\n[manoeuvre]\ntrial = \"verdict\"\n",
+        )
+        .unwrap();
+        assert!((half.manoeuvre.unwrap().full_scale - 45.714 / 2.0).abs() < 1e-12);
+        // The default t_max, 1000 L / U, lets the 320 m ship finish its turn
+        // (about 1400 s to 540 deg).
+        match s.run_manoeuvre().unwrap() {
+            Some(super::TrialResult::Turning(tc)) => assert!(tc.is_steady()),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
     fn a_scenarios_trial_is_the_trial_run_by_hand() {
         use super::TrialResult;
         let s = Scenario::from_toml(

@@ -99,10 +99,8 @@ pub fn simulate_ships(
         let opts = batch.options.get(i);
         let outcome = catch_unwind(AssertUnwindSafe(|| {
             if batch.keep == Keep::Final && opts.t_eval.is_none() && opts.keep_steps {
-                let last_only = Options {
-                    keep_steps: false,
-                    ..opts.clone()
-                };
+                let mut last_only = opts.clone();
+                last_only.keep_steps = false;
                 simulate_ship(batch.ships.get(i), batch.states0[i], span, &last_only, &[])
             } else {
                 simulate_ship(batch.ships.get(i), batch.states0[i], span, opts, &[])

@@ -401,6 +401,11 @@ mod tests {
         assert_eq!(s.times(), &[2.0, 17.0]);
         assert!((s.value(9.5) - 0.3).abs() < 1e-15);
         assert_eq!(Schedule::ramp(2.0, 0.5, 0.5, 1.0).unwrap().value(0.0), 0.5);
+        // From 0.2 down to -0.4 at 0.04 /s: 15 s, whatever the signs.
+        let down = Schedule::ramp(1.0, 0.2, -0.4, 0.04).unwrap();
+        assert_eq!(down.times(), &[1.0, 16.0]);
+        assert_eq!(down.values(), &[0.2, -0.4]);
+        assert_eq!(down.interpolation(), Interpolation::Linear);
     }
 
     #[test]

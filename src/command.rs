@@ -216,9 +216,9 @@ impl Autopilot {
     #[must_use]
     pub fn error(&self, t: f64, phi: f64) -> f64 {
         use std::f64::consts::{PI, TAU};
-        let e = (self.heading + self.yaw_rate * t - phi + PI).rem_euclid(TAU) - PI;
-        if e == -PI {
-            PI
+        let e = (self.heading + self.yaw_rate * t - phi).rem_euclid(TAU);
+        if e > PI {
+            e - TAU
         } else {
             e
         }
@@ -406,6 +406,23 @@ mod tests {
         assert_eq!(down.times(), &[1.0, 16.0]);
         assert_eq!(down.values(), &[0.2, -0.4]);
         assert_eq!(down.interpolation(), Interpolation::Linear);
+    }
+
+    #[test]
+    fn only_an_autopilot_with_integral_action_integrates_its_error() {
+        let mut s = ShipState::zeros();
+        s[2] = -0.2;
+        let pi = Command::Autopilot(Autopilot::new(0.1, 1.0, 0.0, 0.5).unwrap());
+        let p = Command::Autopilot(Autopilot::new(0.1, 1.0, 0.0, 0.0).unwrap());
+        assert!((pi.integrand(0.0, &s) - 0.3).abs() < 1e-15);
+        assert_eq!(p.integrand(0.0, &s), 0.0);
+        assert_eq!(Command::Constant(1.0).integrand(0.0, &s), 0.0);
+        assert_eq!(format!("{:?}", Command::Constant(1.0)), "Constant(1.0)");
+        assert_eq!(
+            format!("{:?}", Command::Function(Arc::new(|_, _| 0.0))),
+            "Function(..)"
+        );
+        assert!(format!("{pi:?}").starts_with("Autopilot(Autopilot {"));
     }
 
     #[test]

@@ -119,6 +119,9 @@ pub struct Vessel {
     m: Matrix3<f64>,
     /// `M^-1`.
     m_inv: Matrix3<f64>,
+    /// `M_RB` and `M_A` apart: the right-hand side in a current reads them.
+    m_rb: Matrix3<f64>,
+    m_a: Matrix3<f64>,
     /// The water's motion, if any.
     current: Option<Current>,
     /// The models other than the built-ins, evaluated one by one.
@@ -152,6 +155,8 @@ impl Vessel {
             added_mass_terms: AddedMassTerms::Full,
             m,
             m_inv,
+            m_rb: body.mass_matrix(),
+            m_a: added_mass.matrix(),
             current: None,
             others: Vec::new(),
             coef: Coefficients::new(&m, &m_inv),
@@ -257,7 +262,7 @@ impl Vessel {
     #[must_use]
     pub fn with_added_mass_terms(mut self, terms: AddedMassTerms) -> Self {
         self.added_mass_terms = terms;
-        let m_rb = self.body.mass_matrix();
+        let m_rb = self.m_rb;
         let (k, k_n) = match terms {
             AddedMassTerms::Full => (self.m, self.m),
             AddedMassTerms::Mmg => (self.m, m_rb),
@@ -382,10 +387,9 @@ impl Vessel {
         let (nu_c, nudot_c) = current.in_body_axes(t, phi, r);
         let nu_r = nu - nu_c;
         let water = State::from([state[0], state[1], phi, nu_r.x, nu_r.y, r]);
-        let m_rb = self.body.mass_matrix();
+        let (m_rb, m_a) = (&self.m_rb, &self.m_a);
         let tau =
-            self.tau_in_current(t, state, &water) + extra + froude_krylov(current, t, phi, &m_rb);
-        let m_a = self.added_mass.matrix();
+            self.tau_in_current(t, state, &water) + extra + froude_krylov(current, t, phi, m_rb);
         let c_rb = momentum_cross_of(&(m_rb * nu), &nu);
         let c_a = match self.added_mass_terms {
             AddedMassTerms::Full => momentum_cross_of(&(m_a * nu_r), &nu_r),
@@ -484,9 +488,10 @@ impl Vessel {
             AddedMassTerms::None => ca,
         };
         g -= b * left_out;
-        let fk = self.current.as_ref().map_or(Vector3::zeros(), |c| {
-            froude_krylov(c, t, phi, &self.body.mass_matrix())
-        });
+        let fk = self
+            .current
+            .as_ref()
+            .map_or(Vector3::zeros(), |c| froude_krylov(c, t, phi, &self.m_rb));
         let q = b * (self.generalized_force(t, state) + fk);
         match (mq_rb + mq_a).cholesky() {
             Some(ch) => ch.solve(&(q - g)),

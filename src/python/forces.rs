@@ -7,7 +7,7 @@
 //! (serde through `pythonize`); its attributes, `repr`, pickling and equality
 //! come from the same record. Nothing here names a parameter.
 
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 use nalgebra::Vector3;
 use numpy::{PyArray1, PyUntypedArray};
@@ -221,9 +221,8 @@ pub mod classes {
 /// or a result that is not three numbers, is kept and the force returns NaN,
 /// which stops the integration; the caller then raises the kept exception.
 pub struct PyForceFn {
-    func: Py<PyAny>,
+    callback: super::callback::PyCallback,
     name: String,
-    error: Mutex<Option<PyErr>>,
     /// The callable's `sees_water` attribute: in a current it is given the
     /// state through the water.
     in_water: bool,
@@ -246,27 +245,20 @@ impl PyForceFn {
             .flatten()
             .is_some_and(|a| a.is_truthy().unwrap_or(false));
         Self {
-            func: func.clone().unbind(),
+            callback: super::callback::PyCallback::new(func),
             name,
-            error: Mutex::new(None),
             in_water,
         }
     }
 
     /// Takes the error kept by the last run, if any.
     pub fn take_error(&self) -> Option<PyErr> {
-        self.error.lock().map_or(None, |mut e| e.take())
+        self.callback.take_error()
     }
 
-    fn keep(&self, e: PyErr) {
-        if let Ok(mut slot) = self.error.lock() {
-            slot.get_or_insert(e);
-        }
-    }
-
-    fn call(&self, py: Python<'_>, t: f64, state: &State) -> PyResult<Vector3<f64>> {
-        let arr = PyArray1::from_slice(py, state.as_slice());
-        let out = self.func.bind(py).call1((t, arr))?;
+    fn call(&self, func: &Bound<'_, PyAny>, t: f64, state: &State) -> PyResult<Vector3<f64>> {
+        let arr = PyArray1::from_slice(func.py(), state.as_slice());
+        let out = func.call1((t, arr))?;
         let bad = || {
             PyTypeError::new_err(format!(
                 "force function {} must return three numbers (X, Y, N), got {}",
@@ -287,16 +279,8 @@ impl ForceModel for PyForceFn {
         self.in_water
     }
     fn force(&self, t: f64, state: &State) -> Vector3<f64> {
-        if self.error.lock().map_or(true, |e| e.is_some()) {
-            return Vector3::repeat(f64::NAN);
-        }
-        Python::attach(|py| match self.call(py, t, state) {
-            Ok(v) => v,
-            Err(e) => {
-                self.keep(e);
-                Vector3::repeat(f64::NAN)
-            }
-        })
+        self.callback
+            .call(Vector3::repeat(f64::NAN), |f| self.call(f, t, state))
     }
 }
 

@@ -3,6 +3,7 @@
 
 mod batch;
 mod body;
+mod callback;
 mod convert;
 mod errors;
 mod forces;

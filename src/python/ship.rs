@@ -1,7 +1,7 @@
 //! `Actuator`, `Schedule`, `Autopilot`, `Ship`, `simulate_ship` and the
 //! `ShipTrajectory` it returns: conversions around `crate::ship`.
 
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyTypeError;
@@ -364,44 +364,23 @@ impl PyZigZag {
 
 /// A Python command callable `c(t, state) -> float`; the first exception it
 /// raises is kept and the run stopped (the command turns NaN).
-struct PyCommand {
-    func: Py<PyAny>,
-    error: Mutex<Option<PyErr>>,
-}
+struct PyCommand(super::callback::PyCallback);
 
 impl PyCommand {
     fn call(&self, t: f64, s: &ShipState) -> f64 {
-        if self.lock().is_some() {
-            return f64::NAN;
-        }
-        // (No lock is held while Python runs: a callable may do anything.)
-        let r = Python::attach(|py| {
-            self.func
-                .bind(py)
-                .call1((t, PyArray1::from_slice(py, s.as_slice())))
-                .and_then(|v| {
-                    v.extract::<f64>().map_err(|_| {
-                        PyTypeError::new_err(format!(
-                            "a command must return a number, got {}",
-                            v.repr().map_or_else(|_| "?".into(), |r| r.to_string())
-                        ))
-                    })
-                })
-        });
-        r.unwrap_or_else(|e| {
-            self.lock().get_or_insert(e);
-            f64::NAN
+        self.0.call(f64::NAN, |func| {
+            let v = func.call1((t, PyArray1::from_slice(func.py(), s.as_slice())))?;
+            v.extract::<f64>().map_err(|_| {
+                PyTypeError::new_err(format!(
+                    "a command must return a number, got {}",
+                    v.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+                ))
+            })
         })
     }
 
-    fn lock(&self) -> std::sync::MutexGuard<'_, Option<PyErr>> {
-        self.error
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
-    }
-
     fn take_error(&self) -> Option<PyErr> {
-        self.lock().take()
+        self.0.take_error()
     }
 }
 
@@ -445,10 +424,7 @@ fn command_from(
         return Ok(Command::ZigZag(z.get().inner));
     }
     if obj.is_callable() {
-        let c = Arc::new(PyCommand {
-            func: obj.clone().unbind(),
-            error: Mutex::new(None),
-        });
+        let c = Arc::new(PyCommand(super::callback::PyCallback::new(obj)));
         callables.push(Arc::clone(&c));
         return Ok(Command::Function(Arc::new(move |t, s| c.call(t, s))));
     }

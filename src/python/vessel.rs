@@ -51,39 +51,20 @@ pub struct PyVessel {
 
 /// A Python current `t -> (V_x, V_y, Vdot_x, Vdot_y)`; the first exception
 /// it raises is kept and the run stopped (the current turns NaN).
-pub struct PyCurrentFn {
-    func: Py<PyAny>,
-    error: std::sync::Mutex<Option<PyErr>>,
-}
+pub struct PyCurrentFn(super::callback::PyCallback);
 
 impl PyCurrentFn {
-    fn lock(&self) -> std::sync::MutexGuard<'_, Option<PyErr>> {
-        self.error
-            .lock()
-            .unwrap_or_else(std::sync::PoisonError::into_inner)
-    }
-
     fn call(&self, t: f64) -> ([f64; 2], [f64; 2]) {
-        const NAN: ([f64; 2], [f64; 2]) = ([f64::NAN; 2], [f64::NAN; 2]);
-        if self.lock().is_some() {
-            return NAN;
-        }
-        let r = Python::attach(|py| {
-            let out = self.func.bind(py).call1((t,))?;
-            out.extract::<(f64, f64, f64, f64)>().map_err(|_| {
+        self.0.call(([f64::NAN; 2], [f64::NAN; 2]), |func| {
+            let out = func.call1((t,))?;
+            let (vx, vy, ax, ay) = out.extract::<(f64, f64, f64, f64)>().map_err(|_| {
                 pyo3::exceptions::PyTypeError::new_err(format!(
                     "a current function must return (V_x, V_y, Vdot_x, Vdot_y), got {}",
                     out.repr().map_or_else(|_| "?".into(), |r| r.to_string())
                 ))
-            })
-        });
-        match r {
-            Ok((vx, vy, ax, ay)) => ([vx, vy], [ax, ay]),
-            Err(e) => {
-                self.lock().get_or_insert(e);
-                NAN
-            }
-        }
+            })?;
+            Ok(([vx, vy], [ax, ay]))
+        })
     }
 }
 
@@ -99,7 +80,7 @@ impl PyVessel {
             let _ = c.take_error();
         }
         if let Some(c) = &self.current_fn {
-            let _ = c.lock().take();
+            let _ = c.0.take_error();
         }
     }
 
@@ -108,7 +89,7 @@ impl PyVessel {
         self.callables
             .iter()
             .find_map(|c| c.take_error())
-            .or_else(|| self.current_fn.as_ref().and_then(|c| c.lock().take()))
+            .or_else(|| self.current_fn.as_ref().and_then(|c| c.0.take_error()))
     }
 
     /// `f` of the state `state` (checked), or the error a callable raised in it.
@@ -220,10 +201,7 @@ impl PyVessel {
         let current = match current {
             None => None,
             Some(c) if c.is_callable() => {
-                let f = Arc::new(PyCurrentFn {
-                    func: c.clone().unbind(),
-                    error: std::sync::Mutex::new(None),
-                });
+                let f = Arc::new(PyCurrentFn(super::callback::PyCallback::new(c)));
                 current_fn = Some(Arc::clone(&f));
                 Some(crate::current::Current::Function(Arc::new(move |t| {
                     f.call(t)
@@ -244,7 +222,7 @@ impl PyVessel {
     #[getter]
     fn current(&self, py: Python<'_>) -> Option<Py<PyAny>> {
         if let Some(f) = &self.current_fn {
-            return Some(f.func.clone_ref(py));
+            return Some(f.0.func().clone_ref(py));
         }
         match self.vessel.current() {
             Some(crate::current::Current::Constant([x, y])) => (*x, *y)
@@ -334,7 +312,7 @@ impl PyVessel {
             && self.added_mass.get() == other.added_mass.get()
             && self.added_mass_terms() == other.added_mass_terms()
             && match (&self.current_fn, &other.current_fn) {
-                (Some(a), Some(b)) => a.func.bind(py).eq(b.func.bind(py))?,
+                (Some(a), Some(b)) => a.0.func().bind(py).eq(b.0.func().bind(py))?,
                 (None, None) => self.vessel.current() == other.vessel.current(),
                 _ => false,
             }

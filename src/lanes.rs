@@ -16,10 +16,6 @@ use crate::mul_add::MulAdd;
 pub(crate) trait Real:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
 {
-    /// Whether these are lanes: code over them avoids data-dependent
-    /// branches (which stop the compiler vectorising it) by computing both
-    /// sides where a scalar would choose one.
-    const IS_LANES: bool;
     /// `x` in every lane.
     fn splat(x: f64) -> Self;
     /// `|x|`.
@@ -63,12 +59,15 @@ impl<const L: usize, const N: usize> StateVector for [Lanes<L>; N] {
     #[inline(always)]
     fn scaled(&self, w: f64) -> Self {
         let w = Lanes::splat(w);
-        self.map(|x| x * w)
+        let mut out = *self;
+        for o in &mut out {
+            *o = *o * w;
+        }
+        out
     }
 }
 
 impl Real for f64 {
-    const IS_LANES: bool = false;
     #[inline(always)]
     fn splat(x: f64) -> Self {
         x
@@ -111,36 +110,51 @@ macro_rules! lanewise {
             type Output = Self;
             #[inline(always)]
             fn $method(self, rhs: Self) -> Self {
-                Self::from_fn(|i| self.0[i] $op rhs.0[i])
+                let mut out = self.0;
+                for (o, b) in out.iter_mut().zip(rhs.0) {
+                    *o $op b;
+                }
+                Self(out)
             }
         }
     };
 }
-lanewise!(Add, add, +);
-lanewise!(Sub, sub, -);
-lanewise!(Mul, mul, *);
+lanewise!(Add, add, +=);
+lanewise!(Sub, sub, -=);
+lanewise!(Mul, mul, *=);
 
 impl<const L: usize> Neg for Lanes<L> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
-        Self::from_fn(|i| -self.0[i])
+        let mut out = self.0;
+        for o in &mut out {
+            *o = -*o;
+        }
+        Self(out)
     }
 }
 
 impl<const L: usize> Real for Lanes<L> {
-    const IS_LANES: bool = true;
     #[inline(always)]
     fn splat(x: f64) -> Self {
         Self([x; L])
     }
     #[inline(always)]
     fn abs(self) -> Self {
-        Self::from_fn(|i| self.0[i].abs())
+        let mut out = self.0;
+        for o in &mut out {
+            *o = o.abs();
+        }
+        Self(out)
     }
     #[inline(always)]
     fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self {
-        Self::from_fn(|i| A::mul_add(self.0[i], b.0[i], c.0[i]))
+        let mut out = c.0;
+        for ((o, a), b) in out.iter_mut().zip(self.0).zip(b.0) {
+            *o = A::mul_add(a, b, *o);
+        }
+        Self(out)
     }
     #[inline(always)]
     fn sin_cos<A: MulAdd>(self) -> (Self, Self) {

@@ -75,7 +75,13 @@ fn fast(x: f64, f_n: f64, y0: f64) -> bool {
 #[inline(always)]
 fn kernels<A: MulAdd, T: Real>(y0: T, y1: T) -> (T, T) {
     let k = T::splat;
-    let ma = |a: T, b: T, c: T| a.mul_add::<A>(b, c);
+    // A function, not a closure: a closure left out of line loses the FMA
+    // of the copy that calls it.
+    #[inline(always)]
+    fn ma<A: MulAdd, T: Real>(a: T, b: T, c: T) -> T {
+        a.mul_add::<A>(b, c)
+    }
+    let ma = ma::<A, T>;
     let z = y0 * y0;
     let rs = ma(z, ma(z, ma(z, ma(z, k(S6), k(S5)), k(S4)), k(S3)), k(S2));
     let rc = z * ma(
@@ -123,38 +129,30 @@ pub(crate) fn sin_cos_with<A: MulAdd>(x: f64) -> (f64, f64) {
 pub(crate) fn sin_cos_lanes<A: MulAdd, const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
     let (_, f_n, r, w, y0) = reduce(x);
     let (s, c) = kernels::<A, Lanes<L>>(y0, (r - y0) - w);
-    let mut all_fast = true;
+    let (ax, ay, af) = (x.abs(), y0.abs(), f_n.abs() * Lanes::splat(LOSS));
+    let mut slow = 0u32;
     for i in 0..L {
-        all_fast &= fast(x.0[i], f_n.0[i], y0.0[i]);
+        slow |= u32::from(!((ax.0[i] < MEDIUM) & (ay.0[i] >= af.0[i])));
     }
-    if !all_fast {
+    if slow != 0 {
         let (mut sin, mut cos) = (s, c);
         for i in 0..L {
             (sin.0[i], cos.0[i]) = sin_cos_with::<A>(x.0[i]);
         }
         return (sin, cos);
     }
-    let q = Lanes::<L>::from_fn(|i| f_n.0[i] - 4.0 * (f_n.0[i] * 0.25).floor());
-    let sin = Lanes::from_fn(|i| {
-        let v = if (q.0[i] == 1.0) | (q.0[i] == 3.0) {
-            c.0[i]
+    let (mut sin, mut cos) = (s, c);
+    for i in 0..L {
+        let q = f_n.0[i] - 4.0 * (f_n.0[i] * 0.25).floor();
+        let odd = (q == 1.0) | (q == 3.0);
+        let (vs, vc) = if odd {
+            (c.0[i], s.0[i])
         } else {
-            s.0[i]
+            (s.0[i], c.0[i])
         };
-        v * if q.0[i] >= 2.0 { -1.0 } else { 1.0 }
-    });
-    let cos = Lanes::from_fn(|i| {
-        let v = if (q.0[i] == 1.0) | (q.0[i] == 3.0) {
-            s.0[i]
-        } else {
-            c.0[i]
-        };
-        v * if (q.0[i] == 1.0) | (q.0[i] == 2.0) {
-            -1.0
-        } else {
-            1.0
-        }
-    });
+        sin.0[i] = vs * if q >= 2.0 { -1.0 } else { 1.0 };
+        cos.0[i] = vc * if (q == 1.0) | (q == 2.0) { -1.0 } else { 1.0 };
+    }
     (sin, cos)
 }
 

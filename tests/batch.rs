@@ -37,6 +37,11 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
     for (opts, keep) in [
         (Options::rk4(0.05), Keep::Final),
         (Options::rk4(0.05), Keep::Full),
+        // RK4 landing on output times short of the span's end, in lanes.
+        (
+            Options::rk4(0.05).with_t_eval(vec![0.0, 10.0, 55.5, 99.0]),
+            Keep::Full,
+        ),
         (Options::rk45(1e-8, 1e-8), Keep::Final),
         (
             Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 10.0, 55.5, 100.0]),
@@ -64,6 +69,7 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
             }
             assert_eq!(one.counts[i], solo.counts);
             assert_eq!(one.status[i], Status::Success);
+            assert_eq!(one.t_final[i], *solo.t.last().unwrap());
         }
         if keep == Keep::Full {
             assert_eq!(one.t.len(), per);
@@ -73,25 +79,41 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
 
 #[test]
 fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
-    // Final states of RK4 runs over one span go four at a time in SIMD lanes
-    // when the group's vessels have built-in forces only. Here the group
-    // 4..8 holds a trajectory that overflows at once (|u| u = inf) and the
-    // tail group 8..10 a vessel with a user force: both run one by one.
-    let (mut vessels, mut states) = w2_like(10);
+    // RK4 runs over one span go in blocks of 32 through SIMD lanes when the
+    // block's vessels have built-in forces only. Here block 0..32 holds a
+    // trajectory that overflows at once (|u| u = inf), which alone is run
+    // again by itself, block 32..64 a vessel with a user force (the whole
+    // block runs one by one), and 64..70 is a short last block.
+    let (mut vessels, mut states) = w2_like(70);
     states[5][3] = 1e200;
-    vessels[9] = vessels[9]
+    vessels[40] = vessels[40]
         .clone()
         .with_force(Force::from_fn(|_, _| Vector3::zeros()));
     let few_steps = Options {
         max_steps: Some(1500),
         ..Options::rk4(0.05)
     };
-    for opts in [Options::rk4(0.05), few_steps] {
-        let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &opts, Keep::Final);
+    let cases = [
+        (Options::rk4(0.05), Keep::Final),
+        (few_steps.clone(), Keep::Final),
+        (Options::rk4(0.05), Keep::Full),
+        (few_steps, Keep::Full),
+    ];
+    for (opts, keep) in cases {
+        let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &opts, keep);
         let res = run(&batch, 2);
+        let per = res.states.len() / states.len();
         for i in 0..states.len() {
             let solo = simulate(&vessels[i], states[i], (0.0, 100.0), &opts, &[]).unwrap();
-            assert_eq!(res.states[i], *solo.last().unwrap(), "trajectory {i}");
+            match keep {
+                Keep::Final => assert_eq!(res.states[i], *solo.last().unwrap(), "trajectory {i}"),
+                Keep::Full => {
+                    // A failed run's rows past its end are NaN.
+                    let rows = &res.states[i * per..(i + 1) * per];
+                    assert_eq!(&rows[..solo.y.len()], &solo.y[..], "trajectory {i}");
+                    assert!(rows[solo.y.len()..].iter().all(|s| s[0].is_nan()));
+                }
+            }
             assert_eq!(res.status[i], solo.status, "trajectory {i}");
             assert_eq!(res.message[i], solo.message, "trajectory {i}");
             assert_eq!(res.counts[i], solo.counts, "trajectory {i}");

@@ -35,7 +35,7 @@ use crate::simulate::simulate;
 use crate::state::State;
 use crate::vessel::Coefficients;
 use crate::Vessel;
-use lanes::LANES;
+use lanes::BLOCK;
 pub use ships::{simulate_ships, ShipBatch};
 
 /// The most threads a batch may ask for: far more than any machine's cores,
@@ -297,47 +297,57 @@ impl Part {
     }
 }
 
-/// The checked shared options when the batch's trajectories may run in lanes:
-/// final states only, one span and one RK4 step for all, no output times.
+/// The checked shared options when the batch's trajectories may run in
+/// lanes: one span and one set of RK4 options for all, no dense output, and
+/// output times only when the batch keeps them all.
 fn lane_plan(batch: &Batch<'_>) -> Option<Checked<6>> {
     let (PerTrajectory::Shared(opts), PerTrajectory::Shared(span)) = (batch.options, batch.t_span)
     else {
         return None;
     };
-    let plain = batch.keep == Keep::Final
-        && opts.method == Method::Rk4
-        && opts.t_eval.is_none()
-        && !opts.dense_output;
     let y0 = batch.states0.first()?;
-    plain
+    let outputs = batch.keep == Keep::Full || opts.t_eval.is_none();
+    (opts.method == Method::Rk4 && !opts.dense_output && outputs)
         .then(|| check::<6>(opts, *span, y0.as_slice()).ok())
         .flatten()
 }
 
-/// The trajectories `ids` run together in lanes (the last one repeated to
-/// fill the group), or `None` when one of them has a force model other than
-/// the built-ins or would not end in success.
+/// The trajectories `ids` (at most [`BLOCK`](lanes::BLOCK)) run together in
+/// lanes: `None` when one of them has a force model other than the
+/// built-ins or the block would take too many steps; otherwise one part per
+/// trajectory, `None` for those that turned non-finite (their solo run
+/// reports it).
 fn run_in_lanes(
     batch: &Batch<'_>,
     ids: std::ops::Range<usize>,
     c: &Checked<6>,
-) -> Option<Vec<Part>> {
-    let member = |l: usize| (ids.start + l).min(ids.end - 1);
-    let each: Vec<&Coefficients<f64>> = (0..LANES)
-        .map(|l| batch.vessels.get(member(l)).coefficients())
+    grid: Option<&[f64]>,
+) -> Option<Vec<Option<Part>>> {
+    let coefs: Vec<&Coefficients<f64>> = ids
+        .clone()
+        .map(|i| batch.vessels.get(i).coefficients())
         .collect::<Option<_>>()?;
-    let coef = Coefficients::gather(each.try_into().ok()?);
-    let y0 = std::array::from_fn(|l| batch.states0[member(l)]);
-    let (states, t, counts) = lanes::rk4_final(&coef, &y0, c)?;
+    let block = lanes::Block {
+        coefs: &coefs,
+        y0: &batch.states0[ids],
+        c,
+        t_eval: batch.options.get(0).t_eval.as_deref(),
+        keep: grid,
+    };
+    let out = lanes::rk4_block(&block)?;
+    // The time a trajectory reached is its last kept time, as for a solo run.
+    let t_final = grid.map_or(out.t, |g| g.last().copied().unwrap_or(c.t0));
     Some(
-        states[..ids.len()]
-            .iter()
-            .map(|&s| Part {
-                states: vec![s],
-                t_final: t,
-                status: Status::Success,
-                message: REACHED_END.to_string(),
-                counts,
+        out.states
+            .into_iter()
+            .map(|states| {
+                Some(Part {
+                    states: states?,
+                    t_final,
+                    status: Status::Success,
+                    message: REACHED_END.to_string(),
+                    counts: out.counts,
+                })
             })
             .collect(),
     )
@@ -395,25 +405,33 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
         }
     };
     let lane_plan = lane_plan(batch);
-    // Groups of LANES trajectories: in lanes when the batch allows it and
-    // every vessel of the group has built-in forces only, one by one else.
-    let run_group = |g: usize| -> Vec<Part> {
-        let ids = g * LANES..((g + 1) * LANES).min(n);
+    // Blocks of trajectories: in lanes when the batch allows it and every
+    // vessel of the block has built-in forces only, one by one else (and
+    // for any trajectory the lanes leave).
+    let run_block = |b: usize| -> Vec<Part> {
+        let ids = b * BLOCK..((b + 1) * BLOCK).min(n);
         if let Some(c) = &lane_plan {
             if !control.cancel.load(Ordering::Relaxed) {
-                if let Some(parts) = run_in_lanes(batch, ids.clone(), c) {
-                    control.finished.fetch_add(ids.len(), Ordering::Relaxed);
-                    return parts;
+                if let Some(parts) = run_in_lanes(batch, ids.clone(), c, grid.as_deref()) {
+                    return ids
+                        .zip(parts)
+                        .map(|(i, part)| {
+                            part.inspect(|_| {
+                                control.finished.fetch_add(1, Ordering::Relaxed);
+                            })
+                            .unwrap_or_else(|| run_one(i))
+                        })
+                        .collect();
                 }
             }
         }
         ids.map(run_one).collect()
     };
-    let groups = n.div_ceil(LANES);
+    let blocks = n.div_ceil(BLOCK);
     let run_all = || -> Vec<Part> {
-        (0..groups)
+        (0..blocks)
             .into_par_iter()
-            .flat_map_iter(run_group)
+            .flat_map_iter(run_block)
             .collect()
     };
     let parts: Vec<Part> = in_pool(control.threads, run_all)?;

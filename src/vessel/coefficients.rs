@@ -99,21 +99,28 @@ impl<T: Real> Coefficients<T> {
     /// The built-in forces `tau` (N, N, N m) at `nu = (u, v, r)`.
     #[inline(always)]
     pub(crate) fn tau<A: MulAdd>(&self, nu: [T; 3]) -> [T; 3] {
-        let [u, v, r] = nu;
         let (d, q, c) = (&self.d, &self.q, &self.c);
-        let row = |i: usize| {
-            let dnu = d[i][2].mul_add::<A>(r, d[i][1].mul_add::<A>(v, d[i][0] * u));
-            (-q[i] * nu[i].abs()).mul_add::<A>(nu[i], c[i] - dnu)
-        };
-        [row(0), row(1), row(2)]
+        // Functions, not closures, here and below: a closure the compiler
+        // declines to inline loses the FMA of the copy that calls it.
+        #[inline(always)]
+        fn row<A: MulAdd, T: Real>(d: &[T; 3], q: T, c: T, nu: [T; 3], x: T) -> T {
+            let dnu = dot::<A, T>(d, nu);
+            (-q * x.abs()).mul_add::<A>(x, c - dnu)
+        }
+        [
+            row::<A, T>(&d[0], q[0], c[0], nu, nu[0]),
+            row::<A, T>(&d[1], q[1], c[1], nu, nu[1]),
+            row::<A, T>(&d[2], q[2], c[2], nu, nu[2]),
+        ]
     }
 
     /// `C(nu) nu = (-r p_y, r p_x, u q_y - v q_x)` with `p = K nu`,
     /// `q = K_N nu` (N, N, N m).
     #[inline(always)]
     pub(crate) fn coriolis<A: MulAdd>(&self, nu: [T; 3]) -> [T; 3] {
-        // One momentum when K_N = K; lanes always form both (no branch).
-        let k_n = (T::IS_LANES || self.split).then_some(&self.k_n);
+        // One momentum when K_N = K (in lanes: in every lane; the branch is
+        // the group's, not a lane's).
+        let k_n = self.split.then_some(&self.k_n);
         momentum_cross::<A, T>(&self.k, k_n, nu)
     }
 
@@ -124,8 +131,11 @@ impl<T: Real> Coefficients<T> {
         let cor = self.coriolis::<A>(nu);
         let g = [tau[0] - cor[0], tau[1] - cor[1], tau[2] - cor[2]];
         let m = &self.m_inv;
-        let row = |i: usize| m[i][2].mul_add::<A>(g[2], m[i][1].mul_add::<A>(g[1], m[i][0] * g[0]));
-        [row(0), row(1), row(2)]
+        [
+            dot::<A, T>(&m[0], g),
+            dot::<A, T>(&m[1], g),
+            dot::<A, T>(&m[2], g),
+        ]
     }
 }
 
@@ -160,13 +170,18 @@ pub(crate) fn momentum_cross<A: MulAdd, T: Real>(
     nu: [T; 3],
 ) -> [T; 3] {
     let [u, v, r] = nu;
-    let p = |k: &[T; 3]| k[2].mul_add::<A>(r, k[1].mul_add::<A>(v, k[0] * u));
-    let (px, py) = (p(&k[0]), p(&k[1]));
+    let (px, py) = (dot::<A, T>(&k[0], nu), dot::<A, T>(&k[1], nu));
     let (qx, qy) = match k_n {
-        Some(k_n) => (p(&k_n[0]), p(&k_n[1])),
+        Some(k_n) => (dot::<A, T>(&k_n[0], nu), dot::<A, T>(&k_n[1], nu)),
         None => (px, py),
     };
     [-r * py, r * px, u.mul_add::<A>(qy, -(v * qx))]
+}
+
+/// `a . x = a_2 x_2 + (a_1 x_1 + a_0 x_0)`, in that order.
+#[inline(always)]
+fn dot<A: MulAdd, T: Real>(a: &[T; 3], x: [T; 3]) -> T {
+    a[2].mul_add::<A>(x[2], a[1].mul_add::<A>(x[1], a[0] * x[0]))
 }
 
 /// Rows 0 and 1 of `k`.

@@ -1,7 +1,9 @@
 """Side-by-side benchmark: hydrobody against scipy's solve_ivp, numba and
 plain Python on the standard workloads, all in one process.
 
-    pip install ".[bench]" && python benches/compare.py
+    pip install ".[bench]" && python benches/compare.py [w1] [w2] [kvlcc2]
+
+(all three parts when none is named).
 
 Workloads (README, "Benchmarks"): W1 is the reference vessel V1 from
 (0, 0, 0, 2, 0, 0) over 600 s with output every second, by adaptive RK45 at
@@ -17,11 +19,15 @@ Times are medians of repeated runs; ratios are to hydrobody's time.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import os
 import platform
+import shutil
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 from importlib.metadata import version
 
@@ -292,6 +298,59 @@ def rk4_python(rhs, y0, t_span, dt, every):
     return np.array(out)
 
 
+# --- the hand-vectorised C peer (benches/w2_soa.c) ---------------------------
+C_FLAGS = [
+    "-O3",
+    "-march=native",
+    "-mprefer-vector-width=512",
+    "-ffast-math",
+    "-fno-builtin-sin",
+    "-fno-builtin-cos",
+    "-fopenmp",
+    "-shared",
+    "-fPIC",
+]
+
+
+def c_peer():
+    """Compiles benches/w2_soa.c with the C compiler present and returns its
+    W2 function (thrust, moment, states0, threads) -> final states, or None
+    with a message where there is no compiler or the build fails."""
+    cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
+    if cc is None:
+        print("  (hand-vectorised C peer skipped: no C compiler; set CC)")
+        return None
+    src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "w2_soa.c")
+    lib_path = os.path.join(tempfile.mkdtemp(prefix="hydrobody-bench-"), "w2_soa.so")
+    # glibc's vector sin/cos (libmvec) where it exists; plain libm else.
+    for libs in (["-lmvec", "-lm"], ["-lm"]):
+        build = subprocess.run(
+            [cc, *C_FLAGS, src, "-o", lib_path, *libs], capture_output=True, text=True
+        )
+        if build.returncode == 0:
+            break
+    else:
+        print(f"  (hand-vectorised C peer skipped: {cc} failed: {build.stderr.strip()[:300]})")
+        return None
+    lib = ctypes.CDLL(lib_path)
+    arr = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
+    lib.w2_rk4.argtypes = [ctypes.c_long, arr, arr, arr, arr, arr, arr]
+    lib.w2_rk4.argtypes += [ctypes.c_double, ctypes.c_double, ctypes.c_long, ctypes.c_double]
+    lib.w2_rk4.argtypes += [ctypes.c_int, arr]
+    lib.w2_rk4.restype = None
+    mass, minv, d = (np.ascontiguousarray(a, dtype=np.float64) for a in (MASS, MINV, D))
+
+    def run(thrust, moment, states0, threads, t_end=100.0, dt=0.05):
+        out = np.empty_like(states0)
+        steps = round(t_end / dt)
+        n = len(states0)
+        lib.w2_rk4(n, states0, thrust, moment, mass, minv, d, DU, TAU[1], steps, dt, threads, out)
+        return out
+
+    run.compiler = f"{os.path.basename(cc)} {' '.join(C_FLAGS[:6])} {' '.join(libs)}"
+    return run
+
+
 class Table:
     def __init__(self, title: str, rounds: int, pause: float = 0.0):
         self.title = title
@@ -353,6 +412,20 @@ def main() -> None:
         f"numpy {np.__version__}; numba {numba.__version__ if numba else 'not installed'}"
     )
     print(f"machine: {cpu_name()}, {platform.machine()}, {os.cpu_count()} cores")
+    parts = sys.argv[1:] or ["w1", "w2", "kvlcc2"]
+    unknown = set(parts) - {"w1", "w2", "kvlcc2"}
+    if unknown:
+        sys.exit(f"unknown part(s) {sorted(unknown)}: choose from w1, w2, kvlcc2")
+    if "w1" in parts:
+        w1_runs()
+    if "w2" in parts:
+        w2_runs()
+    if "kvlcc2" in parts:
+        kvlcc2_turn()
+
+
+def w1_runs() -> None:
+    """W1 by RK45 and RK4 against solve_ivp, numba and plain Python."""
     ref = solve_ivp(rhs_numpy, W1_SPAN, W1_STATE, method="DOP853", rtol=1e-13, atol=1e-13).y[:, -1]
     vessel = hb.reference_v1()
     rhs_float = make_rhs_float()
@@ -413,6 +486,9 @@ def main() -> None:
     )
     print(f"  the Python API costs {ratio:.3f}x the kernel alone")
 
+
+def w2_runs() -> None:
+    """W2: the batch against numba's prange loop and hand-vectorised C."""
     # --- W2 ---
     rng = np.random.default_rng(42)
     n = 10_000
@@ -462,8 +538,33 @@ def main() -> None:
                 nbb,
                 f"matches hydrobody to {err:.0e} relative",
             )
+    peer = c_peer()
+    if peer is not None:
+        print(f"  hand-vectorised C built with: {peer.compiler}")
+        for threads in (1, 2):
+
+            def cb(k=threads):
+                return peer(thrust, moment, states0, k)
+
+            err = float(np.abs(cb() - base).max() / np.abs(base).max())
+            check(f"C batch {threads}", err, 1e-10)
+            w2.add(
+                f"hand-vectorised C (benches/w2_soa.c), {threads} thr",
+                cb,
+                f"matches hydrobody to {err:.0e} relative",
+            )
     w2.show("hydrobody simulate_batch, 2 thread(s)")
-    kvlcc2_turn()
+    times = {name: t for name, t, _ in w2.rows}
+    if peer is not None:
+        for threads in (1, 2):
+            ours = times[f"hydrobody simulate_batch, {threads} thread(s)"]
+            theirs = times[f"hand-vectorised C (benches/w2_soa.c), {threads} thr"]
+            print(f"  hydrobody / hand-vectorised C, {threads} thread(s): {ours / theirs:.2f}")
+    one_to_two = (
+        times["hydrobody simulate_batch, 1 thread(s)"]
+        / times["hydrobody simulate_batch, 2 thread(s)"]
+    )
+    print(f"  hydrobody 1 -> 2 threads: {one_to_two:.2f}x")
 
 
 def kvlcc2_turn() -> None:

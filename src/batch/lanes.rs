@@ -159,7 +159,11 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
     let mut grid = Grid::new(c.t0, c.dt, d);
     let mut t = c.t0;
     keep_if_due(t, &y, &mut next_kept);
-    let mut f: Vec<Y<L>> = coef.iter().zip(&y).map(|(k, y)| k.at::<A>(t, y)).collect();
+    // A loop, not `map`: a closure left out of line would lose the FMA.
+    let mut f: Vec<Y<L>> = Vec::with_capacity(groups);
+    for (k, y) in coef.iter().zip(&y) {
+        f.push(k.at::<A>(t, y));
+    }
     // `bad + 0 x` over every state reached: NaN in a lane once any of its
     // states was not finite.
     let zero = Lanes::splat(0.0);

@@ -53,6 +53,9 @@ pub enum PerTrajectory<'a, T> {
     Shared(&'a T),
     /// One per trajectory (its length must equal the number of trajectories).
     Each(&'a [T]),
+    /// One per trajectory, by reference: for values that live elsewhere
+    /// (the Python objects' vessels), so that a batch copies none of them.
+    EachRef(&'a [&'a T]),
 }
 
 impl<T> Clone for PerTrajectory<'_, T> {
@@ -67,18 +70,25 @@ impl<'a, T> PerTrajectory<'a, T> {
         match *self {
             Self::Shared(v) => v,
             Self::Each(v) => &v[i],
+            Self::EachRef(v) => v[i],
         }
     }
 
     fn check_len(&self, field: &str, n: usize) -> Result<()> {
         match self {
-            Self::Each(v) if v.len() != n => Err(Error::WrongLength {
-                field: field.into(),
-                expected: format!("{n} (one per initial state)"),
-                got: v.len(),
-            }),
+            Self::Each(v) if v.len() != n => Err(wrong_length(field, n, v.len())),
+            Self::EachRef(v) if v.len() != n => Err(wrong_length(field, n, v.len())),
             _ => Ok(()),
         }
+    }
+}
+
+/// The error for `got` values of `field` where `n` are needed.
+fn wrong_length(field: &str, n: usize, got: usize) -> Error {
+    Error::WrongLength {
+        field: field.into(),
+        expected: format!("{n} (one per initial state)"),
+        got,
     }
 }
 
@@ -174,8 +184,8 @@ impl<'a> Batch<'a> {
         for (i, s) in self.states0.iter().enumerate() {
             crate::error::finite_entries(&format!("states0[{i}]"), s.as_slice())?;
         }
-        let each = matches!(self.options, PerTrajectory::Each(_))
-            || matches!(self.t_span, PerTrajectory::Each(_));
+        let each = !matches!(self.options, PerTrajectory::Shared(_))
+            || !matches!(self.t_span, PerTrajectory::Shared(_));
         for i in 0..if each { n } else { n.min(1) } {
             self.options
                 .get(i)

@@ -351,15 +351,16 @@ pub fn simulate_batch(
     // The vessels: one shared, or one per trajectory.
     let py_vessels: Vec<Bound<'_, PyVessel>> = one_or_many(vessels, "vessels", "Vessel")?;
     let shared = vessels.cast::<PyVessel>().is_ok();
-    let models: Vec<Vessel> = py_vessels.iter().map(|v| v.get().vessel.clone()).collect();
+    // Borrowed, not copied: the Python objects outlive the batch.
+    let models: Vec<&Vessel> = py_vessels.iter().map(|v| &v.get().vessel).collect();
     for v in &py_vessels {
         v.get().clear_errors();
     }
     let batch = Batch {
         vessels: if shared {
-            PerTrajectory::Shared(&models[0])
+            PerTrajectory::Shared(models[0])
         } else {
-            PerTrajectory::Each(&models)
+            PerTrajectory::EachRef(&models)
         },
         states0: &states,
         t_span: PerTrajectory::Shared(&span),

@@ -745,16 +745,17 @@ pub fn simulate_ship_batch<'py>(
     let keep = super::batch::keep_from(keep)?;
     let threads = super::convert::count("threads", threads)?;
     let py_ships: Vec<Bound<'py, PyShip>> = super::batch::one_or_many(ships, "ships", "Ship")?;
-    let models: Vec<Ship> = py_ships.iter().map(|s| s.get().inner.clone()).collect();
+    // Borrowed, not copied: the Python objects outlive the batch.
+    let models: Vec<&Ship> = py_ships.iter().map(|s| &s.get().inner).collect();
     let callables = py_ships.iter().any(|s| {
         let s = s.get();
         !s.callables.is_empty() || s.vessel.bind(py).get().has_callables()
     });
     let batch = ShipBatch {
         ships: if ships.cast::<PyShip>().is_ok() {
-            PerTrajectory::Shared(&models[0])
+            PerTrajectory::Shared(models[0])
         } else {
-            PerTrajectory::Each(&models)
+            PerTrajectory::EachRef(&models)
         },
         states0: &states,
         t_span: PerTrajectory::Shared(&span),

@@ -23,6 +23,9 @@ use crate::mul_add::MulAdd;
 pub(crate) struct Coefficients<T> {
     d: [[T; 3]; 3],
     q: [T; 3],
+    /// Whether `q_i` is not zero (in lanes: in any lane); a row without it
+    /// skips the quadratic term.
+    quadratic: [bool; 3],
     c: [T; 3],
     /// Rows 0 and 1 of `K` (only `p_x` and `p_y` enter), for the surge and
     /// sway entries of `C(nu) nu`.
@@ -41,6 +44,7 @@ impl Coefficients<f64> {
         Self {
             d: [[0.0; 3]; 3],
             q: [0.0; 3],
+            quadratic: [false; 3],
             c: [0.0; 3],
             k: top_rows(k),
             k_n: top_rows(k),
@@ -61,6 +65,7 @@ impl Coefficients<f64> {
     /// Adds quadratic damping coefficients `q` (`tau = -q o |nu| o nu`).
     pub(crate) fn add_quadratic(&mut self, q: &Vector3<f64>) {
         self.q.iter_mut().zip(q.iter()).for_each(|(x, y)| *x += y);
+        self.quadratic = self.q.map(|x| x != 0.0);
     }
 
     /// Adds a constant body-axis force `(X, Y, N)`.
@@ -86,6 +91,7 @@ impl<const L: usize> Coefficients<Lanes<L>> {
         Self {
             d: std::array::from_fn(|i| v3(&|c| c.d[i])),
             q: v3(&|c| c.q),
+            quadratic: std::array::from_fn(|i| each.iter().any(|c| c.quadratic[i])),
             c: v3(&|c| c.c),
             k: std::array::from_fn(|i| v3(&|c| c.k[i])),
             k_n: std::array::from_fn(|i| v3(&|c| c.k_n[i])),
@@ -103,14 +109,18 @@ impl<T: Real> Coefficients<T> {
         // Functions, not closures, here and below: a closure the compiler
         // declines to inline loses the FMA of the copy that calls it.
         #[inline(always)]
-        fn row<A: MulAdd, T: Real>(d: &[T; 3], q: T, c: T, nu: [T; 3], x: T) -> T {
-            let dnu = dot::<A, T>(d, nu);
-            (-q * x.abs()).mul_add::<A>(x, c - dnu)
+        fn row<A: MulAdd, T: Real>(d: &[T; 3], q: Option<T>, c: T, nu: [T; 3], x: T) -> T {
+            let linear = c - dot::<A, T>(d, nu);
+            match q {
+                Some(q) => (-q * x.abs()).mul_add::<A>(x, linear),
+                None => linear,
+            }
         }
+        let q = |i: usize| self.quadratic[i].then_some(q[i]);
         [
-            row::<A, T>(&d[0], q[0], c[0], nu, nu[0]),
-            row::<A, T>(&d[1], q[1], c[1], nu, nu[1]),
-            row::<A, T>(&d[2], q[2], c[2], nu, nu[2]),
+            row::<A, T>(&d[0], q(0), c[0], nu, nu[0]),
+            row::<A, T>(&d[1], q(1), c[1], nu, nu[1]),
+            row::<A, T>(&d[2], q(2), c[2], nu, nu[2]),
         ]
     }
 

@@ -226,6 +226,45 @@ mod tests {
         }
     }
 
+    /// Lanes of every width the batches use give each lane bit for bit its
+    /// scalar value (so within 1 ulp of libm, above), over random arguments
+    /// mixing fast and careful lanes in one group.
+    #[test]
+    fn lanes_of_each_width_equal_the_scalar_over_random_arguments() {
+        fn check<const L: usize>(seed: u64) {
+            use crate::mul_add::Fused;
+            let mut state = seed;
+            let mut next = || {
+                state = state
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1);
+                (state >> 11) as f64 / (1u64 << 53) as f64
+            };
+            for _ in 0..20_000 {
+                let xs = Lanes::<L>::from_fn(|_| {
+                    let u = next();
+                    match (u * 4.0) as u32 {
+                        0 => (u - 0.1) * 8.0,
+                        1 => (u - 0.4) * 2e3,
+                        2 => (u * 1e3).round() * std::f64::consts::FRAC_PI_2 + (u - 0.6) * 1e-7,
+                        _ => (u - 0.9) * 4e6,
+                    }
+                });
+                let (s, c) = sin_cos_lanes::<Fused, L>(xs);
+                for (i, &x) in xs.0.iter().enumerate() {
+                    let (si, ci) = sin_cos_with::<Fused>(x);
+                    assert_eq!(
+                        (s.0[i].to_bits(), c.0[i].to_bits()),
+                        (si.to_bits(), ci.to_bits())
+                    );
+                }
+            }
+        }
+        check::<2>(1);
+        check::<4>(2);
+        check::<8>(3);
+    }
+
     #[test]
     fn special_values() {
         assert_eq!(sin_cos(0.0), (0.0, 1.0));

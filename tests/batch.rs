@@ -507,3 +507,35 @@ fn the_thread_count_is_allowed_up_to_its_limit_and_not_beyond() {
     assert_eq!(with(MAX_THREADS + 1).unwrap_err().field(), Some("threads"));
     assert_eq!(with(0).unwrap_err().field(), Some("threads"));
 }
+
+#[test]
+fn vessels_by_reference_run_as_vessels_by_value_and_their_count_is_checked() {
+    let (vessels, states) = w2_like(40);
+    let refs: Vec<&Vessel> = vessels.iter().collect();
+    let opts = Options::rk4(0.05);
+    let span = (0.0, 20.0);
+    fn by<'a>(
+        v: PerTrajectory<'a, Vessel>,
+        states: &'a [State],
+        span: &'a (f64, f64),
+        opts: &'a Options,
+    ) -> Batch<'a> {
+        Batch {
+            vessels: v,
+            states0: states,
+            t_span: PerTrajectory::Shared(span),
+            options: PerTrajectory::Shared(opts),
+            keep: Keep::Final,
+        }
+    }
+    let owned = run(&by(PerTrajectory::Each(&vessels), &states, &span, &opts), 2);
+    let borrowed = run(&by(PerTrajectory::EachRef(&refs), &states, &span, &opts), 2);
+    assert_eq!(owned, borrowed);
+    // Each trajectory its own vessel: not all the same.
+    assert_ne!(owned.states[0], owned.states[1]);
+    let short = by(PerTrajectory::EachRef(&refs[..39]), &states, &span, &opts);
+    let e = simulate_batch(&short, &Control::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("vessels: expected 40"), "{e}");
+}

@@ -8,14 +8,18 @@
 //! many steps, a panic inside a user force) gets its own status; the others
 //! finish untouched.
 //!
-//! Batches that keep final states only and share their span and RK4 options
-//! (no output times) run trajectories whose vessels carry built-in forces
-//! only (damping and constant body forces) four at a time, one per SIMD
-//! lane: the scalar code applied to four numbers at once, on the same time
-//! grid, so each trajectory ends bit for bit where its solo run ends (W2
-//! runs about 1.6 times faster that way). A group of four in which one
-//! trajectory would fail, and every trajectory with another force model,
-//! runs one by one.
+//! Batches that share their span and RK4 options (final states, or full
+//! trajectories on the RK4 grid or at shared output times) run trajectories
+//! whose vessels carry built-in forces only (damping and constant body
+//! forces) in SIMD lanes: blocks of 32 trajectories, cut into groups of one
+//! vector register's width (chosen at run time: 8 with AVX-512, 4 with AVX
+//! and FMA, 2 elsewhere), all groups of a block advanced step by step
+//! together. It is the scalar code applied to several numbers at once, on
+//! the same time grid, so each trajectory gets bit for bit the states of its
+//! solo run. A trajectory whose state turns non-finite in the lanes, every
+//! trajectory of a block that would pass the step limit, and every block
+//! holding a vessel with another force model, run one by one (and report
+//! their failures as solo runs do).
 //!
 //! Ships whose rudder and propeller are states ([`Ship`](crate::ship::Ship))
 //! batch through [`simulate_ships`], each run as [`simulate_ship`](crate::ship::simulate_ship)

@@ -317,9 +317,11 @@ pub fn keep_from(keep: &str) -> PyResult<Keep> {
 /// calls serialised on the interpreter, and an exception one raises is raised
 /// here. Ctrl-C stops the batch promptly with ``KeyboardInterrupt``.
 ///
-/// Speed: with ``keep="final"``, ``method="rk4"`` and no ``t_eval``,
-/// vessels with built-in forces only (damping, constant forces) run four at
-/// a time in SIMD lanes, with the same results bit for bit.
+/// Speed: with ``method="rk4"`` (final states, or ``keep="full"`` on the RK4
+/// grid or a shared ``t_eval``), vessels with built-in forces only (damping,
+/// constant forces) run in SIMD lanes as wide as the processor's registers
+/// (8, 4 or 2 trajectories, chosen at run time), with the same results bit
+/// for bit. The vessels are read where they are, not copied.
 #[pyfunction]
 #[pyo3(signature = (vessels, states0, t_span, *, keep = "final", threads = None, progress = false,
                     method = "rk45", t_eval = None, dt = None, rtol = 1e-6, atol = None,

@@ -43,6 +43,14 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
             Keep::Full,
         ),
         (Options::rk45(1e-8, 1e-8), Keep::Final),
+        // RK45 ignores a dt; it must not send the batch to the RK4 lanes.
+        (
+            Options {
+                dt: Some(0.05),
+                ..Options::rk45(1e-8, 1e-8)
+            },
+            Keep::Final,
+        ),
         (
             Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 10.0, 55.5, 100.0]),
             Keep::Full,
@@ -286,6 +294,15 @@ fn validation_reads_every_trajectorys_options_and_the_limits_at_their_edge() {
         t_span: PerTrajectory::Shared(&(0.0, 1.0)),
         options: PerTrajectory::Each(&opts),
         keep: Keep::Final,
+    };
+    let e = batch.validate().unwrap_err();
+    assert_eq!(e.field(), Some("trajectory 1"), "{e}");
+    // Shared options, per-trajectory spans: the second span is bad.
+    let spans = [(0.0, 1.0), (0.0, f64::NAN)];
+    let batch = Batch {
+        t_span: PerTrajectory::Each(&spans),
+        options: PerTrajectory::Shared(&opts[0]),
+        ..batch
     };
     let e = batch.validate().unwrap_err();
     assert_eq!(e.field(), Some("trajectory 1"), "{e}");

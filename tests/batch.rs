@@ -37,10 +37,15 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
     for (opts, keep) in [
         (Options::rk4(0.05), Keep::Final),
         (Options::rk4(0.05), Keep::Full),
-        // RK4 landing on output times short of the span's end, in lanes.
+        // RK4 landing on output times short of the span's end, in lanes;
+        // final states then are those at the last output time.
         (
             Options::rk4(0.05).with_t_eval(vec![0.0, 10.0, 55.5, 99.0]),
             Keep::Full,
+        ),
+        (
+            Options::rk4(0.05).with_t_eval(vec![0.0, 10.0, 55.5, 99.0]),
+            Keep::Final,
         ),
         (Options::rk45(1e-8, 1e-8), Keep::Final),
         // RK45 ignores a dt; it must not send the batch to the RK4 lanes.

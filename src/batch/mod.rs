@@ -185,8 +185,13 @@ impl<'a> Batch<'a> {
         self.vessels.check_len("vessels", n)?;
         self.t_span.check_len("t_span", n)?;
         self.options.check_len("options", n)?;
-        for (i, s) in self.states0.iter().enumerate() {
-            crate::error::finite_entries(&format!("states0[{i}]"), s.as_slice())?;
+        // The field's name is formed only for a state that fails.
+        if let Some(i) = self
+            .states0
+            .iter()
+            .position(|s| !s.iter().all(|v| v.is_finite()))
+        {
+            crate::error::finite_entries(&format!("states0[{i}]"), self.states0[i].as_slice())?;
         }
         let each = !matches!(self.options, PerTrajectory::Shared(_))
             || !matches!(self.t_span, PerTrajectory::Shared(_));

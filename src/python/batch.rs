@@ -216,8 +216,26 @@ impl PyBatchResult {
         let counts = |f: fn(&crate::integrate::Counts) -> usize| {
             PyArray1::from_vec(py, r.counts.iter().map(|c| f(c) as u64).collect()).unbind()
         };
-        let names: Vec<&str> = r.status.iter().map(|s| s.name()).collect();
-        let status = py.import("numpy")?.call_method1("asarray", (names,))?;
+        // The status names as a numpy string array, built from the few
+        // distinct names and one index a trajectory.
+        let mut distinct: Vec<&str> = Vec::new();
+        let codes: Vec<u64> = r
+            .status
+            .iter()
+            .map(|s| {
+                let name = s.name();
+                let at = distinct.iter().position(|&d| d == name).unwrap_or_else(|| {
+                    distinct.push(name);
+                    distinct.len() - 1
+                });
+                at as u64
+            })
+            .collect();
+        let status = py
+            .import("numpy")?
+            .call_method1("asarray", (distinct,))?
+            .call_method1("take", (PyArray1::from_vec(py, codes),))?;
+        let messages = interned(py, r.message.iter().map(String::as_str));
         Ok(Self {
             t: PyArray1::from_vec(py, r.t).unbind(),
             state: state.unbind(),
@@ -228,13 +246,29 @@ impl PyBatchResult {
                 Array1::from_iter(r.status.iter().map(|s| s.is_success())),
             )
             .unbind(),
-            message: PyList::new(py, &r.message)?.unbind(),
+            message: PyList::new(py, messages)?.unbind(),
             nfev: counts(|c| c.rhs_evaluations),
             nsteps: counts(|c| c.steps),
             naccepted: counts(|c| c.accepted),
             nrejected: counts(|c| c.rejected),
         })
     }
+}
+
+/// The strings as Python strings, one object for each distinct value: a
+/// batch's statuses and messages are mostly the same few.
+fn interned<'py, 'a>(
+    py: Python<'py>,
+    values: impl Iterator<Item = &'a str>,
+) -> Vec<Bound<'py, pyo3::types::PyString>> {
+    let mut seen = std::collections::HashMap::new();
+    values
+        .map(|v| {
+            seen.entry(v)
+                .or_insert_with(|| pyo3::types::PyString::new(py, v))
+                .clone()
+        })
+        .collect()
 }
 
 /// Initial states of shape (n, N).

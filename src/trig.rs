@@ -123,18 +123,12 @@ pub(crate) fn sin_cos_with<A: MulAdd>(x: f64) -> (f64, f64) {
 /// [`sin_cos_with`] lane by lane: the same operations, so each lane gets
 /// exactly what the scalar function gives for it. Without branches while
 /// every lane takes the fast path: the quadrant `n mod 4` is taken from `n`
-/// as a float, and the swap and signs are selections and exact products by
-/// `-1`.
+/// as a float, and the swap and signs are selections.
 #[inline(always)]
 pub(crate) fn sin_cos_lanes<A: MulAdd, const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
     let (_, f_n, r, w, y0) = reduce(x);
     let (s, c) = kernels::<A, Lanes<L>>(y0, (r - y0) - w);
-    let (ax, ay, af) = (x.abs(), y0.abs(), f_n.abs() * Lanes::splat(LOSS));
-    let mut slow = 0u32;
-    for i in 0..L {
-        slow |= u32::from(!((ax.0[i] < MEDIUM) & (ay.0[i] >= af.0[i])));
-    }
-    if slow != 0 {
+    if any_slow(x, f_n, y0) {
         let (mut sin, mut cos) = (s, c);
         for i in 0..L {
             (sin.0[i], cos.0[i]) = sin_cos_with::<A>(x.0[i]);
@@ -150,10 +144,22 @@ pub(crate) fn sin_cos_lanes<A: MulAdd, const L: usize>(x: Lanes<L>) -> (Lanes<L>
         } else {
             (s.0[i], c.0[i])
         };
-        sin.0[i] = vs * if q >= 2.0 { -1.0 } else { 1.0 };
-        cos.0[i] = vc * if (q == 1.0) | (q == 2.0) { -1.0 } else { 1.0 };
+        sin.0[i] = if q >= 2.0 { -vs } else { vs };
+        cos.0[i] = if (q == 1.0) | (q == 2.0) { -vc } else { vc };
     }
     (sin, cos)
+}
+
+/// Whether any lane leaves the fast path ([`fast`], lane by lane, without
+/// branches).
+#[inline(always)]
+fn any_slow<const L: usize>(x: Lanes<L>, f_n: Lanes<L>, y0: Lanes<L>) -> bool {
+    let (ax, ay, af) = (x.abs(), y0.abs(), f_n.abs() * Lanes::splat(LOSS));
+    let mut slow = 0u32;
+    for i in 0..L {
+        slow |= u32::from(!((ax.0[i] < MEDIUM) & (ay.0[i] >= af.0[i])));
+    }
+    slow != 0
 }
 
 /// `(sin x, cos x)`, separate multiply and add.
@@ -203,6 +209,22 @@ mod tests {
         assert!(worst_ulps::<Separate>() <= 1);
         // Fused is exact in any build (a library call without FMA).
         assert!(worst_ulps::<crate::mul_add::Fused>() <= 1);
+    }
+
+    /// A group whose other lanes are fast and one lane sits at a bound of the
+    /// fast path: that lane still gets its scalar value.
+    #[test]
+    fn one_lane_at_the_fast_paths_bound_gets_its_scalar_value() {
+        use crate::mul_add::Fused;
+        for edge in [MEDIUM, -MEDIUM, MEDIUM.next_down(), 2.0 * PIO2_1] {
+            let (s, c) = sin_cos_lanes::<Fused, 2>(Lanes([0.3, edge]));
+            let (se, ce) = sin_cos_with::<Fused>(edge);
+            assert_eq!(
+                (s.0[1].to_bits(), c.0[1].to_bits()),
+                (se.to_bits(), ce.to_bits())
+            );
+            assert_eq!((s.0[0], c.0[0]), sin_cos_with::<Fused>(0.3));
+        }
     }
 
     #[test]

@@ -236,12 +236,19 @@ mod tests {
     /// arithmetics (this machine's batches only ever take one), keeping the
     /// final state or every output time.
     fn block_equals_solo_runs<A: MulAdd, const L: usize>(m: usize, t_eval: Option<Vec<f64>>) {
+        block_over_span_equals_solo_runs::<A, L>(m, t_eval, (0.0, 30.0));
+    }
+
+    fn block_over_span_equals_solo_runs<A: MulAdd, const L: usize>(
+        m: usize,
+        t_eval: Option<Vec<f64>>,
+        span: (f64, f64),
+    ) {
         let (vessels, states) = crate::reference::w2_spread(m);
         let options = Options {
             t_eval: t_eval.clone(),
             ..Options::rk4(0.05)
         };
-        let span = (0.0, 30.0);
         let c = check::<6>(&options, span, states[0].as_slice()).unwrap();
         let coefs: Vec<&Coefficients<f64>> =
             vessels.iter().map(|v| v.coefficients().unwrap()).collect();
@@ -280,7 +287,7 @@ mod tests {
                     None => assert_eq!(kept[..], run.parts.y[run.parts.y.len() - 1..]),
                     Some(_) => assert_eq!(kept, &run.parts.y, "member {j}, L = {L}"),
                 }
-                assert_eq!(out.t, 30.0);
+                assert_eq!(out.t, span.1);
                 assert_eq!(out.counts, run.counts);
             }
         }
@@ -301,6 +308,13 @@ mod tests {
         let t_eval = vec![0.0, 0.03, 1.0, 7.777, 29.99];
         block_equals_solo_runs::<Fused, 4>(9, Some(t_eval.clone()));
         block_equals_solo_runs::<Separate, 2>(5, Some(t_eval));
+        // A span that does not start at 0, with its start an output time,
+        // forward and backward.
+        let later = vec![5.0, 6.5, 29.0];
+        block_over_span_equals_solo_runs::<Fused, 4>(6, Some(later), (5.0, 30.0));
+        let back = vec![30.0, 12.25, 5.5];
+        block_over_span_equals_solo_runs::<Fused, 4>(6, Some(back), (30.0, 5.0));
+        block_over_span_equals_solo_runs::<Fused, 4>(6, None, (30.0, 5.0));
     }
 
     #[test]

@@ -23,7 +23,7 @@
 //! take more steps than allowed, is run again one trajectory at a time, which
 //! reports the failure as a single run does.
 
-use crate::integrate::{rk4_stages, Checked, Counts, Grid, StageRhs};
+use crate::integrate::{rk4_stages, Checked, Counts, Schedule, StageRhs};
 use crate::lanes::{Lanes, Real};
 use crate::mul_add::{Fused, MulAdd, Separate};
 use crate::state::State;
@@ -125,7 +125,7 @@ impl<const L: usize> StageRhs<Y<L>> for Coefficients<Lanes<L>> {
 /// interpolated output, over the block's groups: its steps are the scalar
 /// steps ([`rk4::stages`](crate::integrate::rk4_stages)) of the vessel's
 /// right-hand side ([`Coefficients::derivative`]), on the scalar grid
-/// ([`Grid`], landing on each output time).
+/// ([`Schedule`], landing on each output time).
 #[inline(always)]
 fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
     let (c, m) = (b.c, b.coefs.len());
@@ -144,10 +144,10 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
         None => Vec::new(),
     };
     let mut next_kept = 0;
-    let mut keep_if_due = |t: f64, y: &[Y<L>], next_kept: &mut usize| {
+    let mut keep_if_due = |t: f64, y: &[Y<L>]| {
         if let Some(times) = b.keep {
-            if times.get(*next_kept) == Some(&t) {
-                *next_kept += 1;
+            if times.get(next_kept) == Some(&t) {
+                next_kept += 1;
                 for (j, states) in kept.iter_mut().enumerate() {
                     let (g, l) = (j / L, j % L);
                     states.push(State::from_fn(|i, _| y[g][i].0[l]));
@@ -156,9 +156,9 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
         }
     };
     let d = c.direction;
-    let mut grid = Grid::new(c.t0, c.dt, d);
+    let mut schedule = Schedule::new(c, b.t_eval);
     let mut t = c.t0;
-    keep_if_due(t, &y, &mut next_kept);
+    keep_if_due(t, &y);
     // A loop, not `map`: a closure left out of line would lose the FMA.
     let mut f: Vec<Y<L>> = Vec::with_capacity(groups);
     for (k, y) in coef.iter().zip(&y) {
@@ -172,21 +172,11 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
         rhs_evaluations: 1,
         ..Counts::default()
     };
-    let mut next_out = b.t_eval.map_or(0, |te| {
-        te.iter().take_while(|&&x| (x - t) * d <= 0.0).count()
-    });
     while (c.t_end - t) * d > 0.0 {
         if counts.steps >= c.max_steps {
             return None;
         }
-        let target = match b.t_eval {
-            Some(te) if next_out < te.len() => te[next_out],
-            _ => c.t_end,
-        };
-        let t_new = grid.next(target);
-        if (t_new - target) * d >= 0.0 && target != c.t_end {
-            next_out += 1;
-        }
+        let t_new = schedule.next();
         let more = (c.t_end - t_new) * d > 0.0;
         for g in 0..groups {
             let k = &coef[g];
@@ -203,7 +193,7 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
         counts.steps += 1;
         counts.accepted += 1;
         t = t_new;
-        keep_if_due(t, &y, &mut next_kept);
+        keep_if_due(t, &y);
     }
     let finite = |j: usize| bad[j / L].0[j % L].is_finite();
     let states = match b.keep {

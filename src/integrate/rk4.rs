@@ -2,6 +2,7 @@
 
 use nalgebra::SVector;
 
+use super::options::Checked;
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::rk4::B;
@@ -35,11 +36,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
     let (mut t, mut y) = (c.t0, y0);
     let mut f = sys.eval::<A>(t, &y);
     counts.rhs_evaluations += 1;
-    let mut grid = Grid::new(c.t0, dt, d);
-    // Index of the next output time.
-    let mut next_out = t_eval.map_or(0, |te| {
-        te.iter().take_while(|&&x| (x - t) * d <= 0.0).count()
-    });
+    let mut schedule = Schedule::new(c, t_eval);
     let mut status = Status::Success;
     let mut message = String::from(REACHED_END);
     while (c.t_end - t) * d > 0.0 {
@@ -47,14 +44,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
             (status, message) = max_steps_reached(c.max_steps, t);
             break;
         }
-        let target = match t_eval {
-            Some(te) if next_out < te.len() => te[next_out],
-            _ => c.t_end,
-        };
-        let t_new = grid.next(target);
-        if (t_new - target) * d >= 0.0 && target != c.t_end {
-            next_out += 1;
-        }
+        let t_new = schedule.next();
         let h = t_new - t;
         let y_new = stages::<A, _>(sys, t, &y, &f, h, t_new).0;
         counts.rhs_evaluations += 3;
@@ -119,7 +109,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
 /// The RK4 time grid `t0 + k dt` (in the direction of integration), landing
 /// exactly on each target time that a grid point falls within
 /// [`LANDING`]` dt` of.
-pub(crate) struct Grid {
+struct Grid {
     t0: f64,
     step: f64,
     tol: f64,
@@ -130,7 +120,7 @@ pub(crate) struct Grid {
 }
 
 impl Grid {
-    pub(crate) fn new(t0: f64, dt: f64, direction: f64) -> Self {
+    fn new(t0: f64, dt: f64, direction: f64) -> Self {
         Self {
             t0,
             step: dt * direction,
@@ -144,7 +134,7 @@ impl Grid {
     /// `target` when that is nearer than the grid point after it less the
     /// landing tolerance.
     #[inline(always)]
-    pub(crate) fn next(&mut self, target: f64) -> f64 {
+    fn next(&mut self, target: f64) -> f64 {
         let grid_next = self.t0 + (self.k + 1.0) * self.step;
         let gap = (target - grid_next) * self.d;
         if gap <= self.tol {
@@ -156,6 +146,49 @@ impl Grid {
             self.k += 1.0;
             grid_next
         }
+    }
+}
+
+/// The ends of an RK4 run's steps: the [`Grid`], landing on each output time
+/// in turn and on `t_end`. Shared by the scalar loop and the batch lanes, so
+/// that both take the same steps.
+pub(crate) struct Schedule<'a> {
+    grid: Grid,
+    t_eval: Option<&'a [f64]>,
+    /// Index of the next output time.
+    next_out: usize,
+    t_end: f64,
+    d: f64,
+}
+
+impl<'a> Schedule<'a> {
+    /// From `c.t0` (output times at or before it are behind already).
+    pub(crate) fn new<const N: usize>(c: &Checked<N>, t_eval: Option<&'a [f64]>) -> Self {
+        let d = c.direction;
+        let next_out = t_eval.map_or(0, |te| {
+            te.iter().take_while(|&&x| (x - c.t0) * d <= 0.0).count()
+        });
+        Self {
+            grid: Grid::new(c.t0, c.dt, d),
+            t_eval,
+            next_out,
+            t_end: c.t_end,
+            d,
+        }
+    }
+
+    /// The end of the next step.
+    #[inline(always)]
+    pub(crate) fn next(&mut self) -> f64 {
+        let target = match self.t_eval {
+            Some(te) if self.next_out < te.len() => te[self.next_out],
+            _ => self.t_end,
+        };
+        let t_new = self.grid.next(target);
+        if (t_new - target) * self.d >= 0.0 && target != self.t_end {
+            self.next_out += 1;
+        }
+        t_new
     }
 }
 

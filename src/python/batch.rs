@@ -256,7 +256,7 @@ impl PyBatchResult {
 }
 
 /// The strings as Python strings, one object for each distinct value: a
-/// batch's statuses and messages are mostly the same few.
+/// batch's messages are mostly the same few.
 fn interned<'py, 'a>(
     py: Python<'py>,
     values: impl Iterator<Item = &'a str>,

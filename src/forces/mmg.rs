@@ -353,6 +353,11 @@ impl Mmg {
                 "the MMG model is valid with the propeller ahead only (n > 0)",
             );
         }
+        // The force's chain of dependent operations (square root, atan,
+        // exp, two divisions, square roots) is what an evaluation costs, so
+        // what does not depend on it is formed beside it: `u / (n D_P)`
+        // here, `U_R^2` from `u_R^2` below.
+        let u_nd = u / (n * q.d_p);
         let speed2 = u * u + v * v;
         let speed = speed2.sqrt();
         let (vp, rp) = (v / speed, r * p.l / speed);
@@ -376,7 +381,7 @@ impl Mmg {
             q.c_2_minus
         };
         let one_w = (1.0 - q.w_p0) * (1.0 + (1.0 - (-q.c_1 * beta_p.abs()).exp()) * (c_2 - 1.0));
-        let j_p = u * one_w / (n * q.d_p);
+        let j_p = one_w * u_nd;
         let k_t = q.k_0 + q.k_1 * j_p + q.k_2 * j_p * j_p;
         let x_p = self.k.thrust * n * n * k_t;
         // Rudder.
@@ -388,7 +393,9 @@ impl Mmg {
         }
         let eta = self.k.eta;
         let slip = 1.0 + rd.kappa * (load.sqrt() - 1.0);
-        let u_r = rd.epsilon * u * one_w * (eta * slip * slip + 1.0 - eta).sqrt();
+        let u_w = rd.epsilon * u * one_w;
+        let squared = eta * slip * slip + 1.0 - eta;
+        let u_r = u_w * squared.sqrt();
         let beta_r = beta - rd.l_r * rp;
         let gamma = if beta_r > 0.0 {
             rd.gamma_plus
@@ -397,8 +404,9 @@ impl Mmg {
         };
         let v_r = speed * gamma * beta_r;
         // F_N = k U_R^2 sin(alpha_R) with alpha_R = delta - atan2(v_R, u_R):
-        // sin(alpha_R) U_R = sin(delta) u_R - cos(delta) v_R, no atan2 needed.
-        let u_rr = (u_r * u_r + v_r * v_r).sqrt();
+        // sin(alpha_R) U_R = sin(delta) u_R - cos(delta) v_R, no atan2 needed;
+        // U_R^2 = u_w^2 (eta slip^2 + 1 - eta) + v_R^2, its root beside u_R's.
+        let u_rr = (u_w * u_w * squared + v_r * v_r).sqrt();
         let f_n = self.k.rudder * u_rr * (sd * u_r - cd * v_r);
         let x_rud = -(1.0 - rd.t_r) * f_n * sd;
         let y_rud = -(1.0 + rd.a_h) * f_n * cd;

@@ -320,31 +320,61 @@ fn stages<A: MulAdd, S: Rhs<N>, const N: usize>(
     t_end: f64,
     k: &mut [SVector<f64, N>; 7],
 ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
-    k[1] = sys.eval::<A>(t + tb::C2 * h, &stage::<A, N>(y, h, k, &[tb::A21]));
-    k[2] = sys.eval::<A>(t + tb::C3 * h, &stage::<A, N>(y, h, k, &tb::A3));
-    k[3] = sys.eval::<A>(t + tb::C4 * h, &stage::<A, N>(y, h, k, &tb::A4));
-    k[4] = sys.eval::<A>(t + tb::C5 * h, &stage::<A, N>(y, h, k, &tb::A5));
-    let ysti = stage::<A, N>(y, h, k, &tb::A6);
-    k[5] = sys.eval::<A>(t_end, &ysti);
+    // The stages are locals, stored into `k` at the end: a derivative
+    // stored into the array and read back by the next stage, as each stage
+    // did, made the compiler write it as scalars and copy it as vectors, a
+    // store-forwarding stall on every evaluation's critical path.
+    let k0 = k[0];
+    let (a3, a4, a5, a6) = (tb::A3, tb::A4, tb::A5, tb::A6);
+    let k1 = sys.eval::<A>(t + tb::C2 * h, &stage::<A, N>(y, h, &[(tb::A21, &k0)]));
+    let k2 = sys.eval::<A>(
+        t + tb::C3 * h,
+        &stage::<A, N>(y, h, &[(a3[0], &k0), (a3[1], &k1)]),
+    );
+    let k3 = sys.eval::<A>(
+        t + tb::C4 * h,
+        &stage::<A, N>(y, h, &[(a4[0], &k0), (a4[1], &k1), (a4[2], &k2)]),
+    );
+    let k4 = sys.eval::<A>(
+        t + tb::C5 * h,
+        &stage::<A, N>(
+            y,
+            h,
+            &[(a5[0], &k0), (a5[1], &k1), (a5[2], &k2), (a5[3], &k3)],
+        ),
+    );
+    let ysti = stage::<A, N>(
+        y,
+        h,
+        &[
+            (a6[0], &k0),
+            (a6[1], &k1),
+            (a6[2], &k2),
+            (a6[3], &k3),
+            (a6[4], &k4),
+        ],
+    );
+    let k5 = sys.eval::<A>(t_end, &ysti);
     let a7 = tb::A7;
     let sum7 = weighted_sum::<A, N>(&[
-        (a7[0], &k[0]),
-        (a7[1], &k[2]),
-        (a7[2], &k[3]),
-        (a7[3], &k[4]),
-        (a7[4], &k[5]),
+        (a7[0], &k0),
+        (a7[1], &k2),
+        (a7[2], &k3),
+        (a7[3], &k4),
+        (a7[4], &k5),
     ]);
     let y1 = axpy::<A, N>(h, &sum7, y);
-    k[6] = sys.eval::<A>(t_end, &y1);
+    let k6 = sys.eval::<A>(t_end, &y1);
     let e = tb::E;
     let err = weighted_sum::<A, N>(&[
-        (e[0], &k[0]),
-        (e[1], &k[2]),
-        (e[2], &k[3]),
-        (e[3], &k[4]),
-        (e[4], &k[5]),
-        (e[5], &k[6]),
+        (e[0], &k0),
+        (e[1], &k2),
+        (e[2], &k3),
+        (e[3], &k4),
+        (e[4], &k5),
+        (e[5], &k6),
     ]) * h;
+    (k[1], k[2], k[3], k[4], k[5], k[6]) = (k1, k2, k3, k4, k5, k6);
     (y1, ysti, err)
 }
 
@@ -368,17 +398,12 @@ pub fn dopri5_step<S: OdeSystem<N>, const N: usize>(
     (y1, k[6], err)
 }
 
-/// `y + h sum_j a_j k_j` over the first `a.len()` stages.
+/// `y + h sum_j a_j k_j` over the stages given.
 #[inline(always)]
 fn stage<A: MulAdd, const N: usize>(
     y: &SVector<f64, N>,
     h: f64,
-    k: &[SVector<f64, N>; 7],
-    a: &[f64],
+    terms: &[(f64, &SVector<f64, N>)],
 ) -> SVector<f64, N> {
-    let mut acc = k[0] * a[0];
-    for j in 1..a.len() {
-        acc = axpy::<A, N>(a[j], &k[j], &acc);
-    }
-    axpy::<A, N>(h, &acc, y)
+    axpy::<A, N>(h, &weighted_sum::<A, N>(terms), y)
 }

@@ -360,20 +360,21 @@ fn the_steering_gear_reaches_its_command_in_the_change_over_the_rate() {
     let tc = turning_circle(&v, u, cmd, Some(rate), 2000.0).unwrap();
     let reach = cmd / rate;
     let run = &tc.trajectory;
-    // The run is split at the reach: a step ends there, the rudder is at
-    // its command from then on, and on its ramp before.
+    // The run is split at the reach: a step ends there, the rudder is
+    // exactly at its command from then on (put there where the next
+    // stretch starts), and on its ramp before.
     let k = run
         .t
         .iter()
         .position(|&t| (t - reach).abs() < 1e-9)
         .expect("a step end at the reach");
-    assert!((run.y[k][6] - cmd).abs() < 1e-12);
+    assert_eq!(run.y[k][6], cmd);
     for (t, s) in run.t.iter().zip(&run.y) {
         let d = s[6];
-        if *t < reach {
+        if *t < run.t[k] {
             assert!((d - rate * t).abs() < 1e-9, "t {t}: {d}");
         } else {
-            assert!((d - cmd).abs() < 1e-12, "t {t}: {d}");
+            assert_eq!(d, cmd, "t {t}");
         }
     }
     // A rudder that takes time to go over turns later and wider.

@@ -330,8 +330,14 @@ impl<const N: usize> Solution<N> {
 
     /// `next`, a run that starts where this one ends, appended to it: its
     /// points after the first, its event records (index by index), its
-    /// dense output, counters, status and message.
+    /// dense output, counters, status and message. The junction keeps
+    /// `next`'s first state, the one the run went on from (where a ship's
+    /// actuator was put exactly on its command, this one's last state
+    /// differs from it by rounding).
     pub(crate) fn append(&mut self, mut next: Self) {
+        if let (Some(junction), Some(&first)) = (self.y.last_mut(), next.y.first()) {
+            *junction = first;
+        }
         self.t.extend(next.t.drain(1..));
         self.y.extend(next.y.drain(1..));
         for (a, b) in self.events.iter_mut().zip(next.events) {

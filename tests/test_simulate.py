@@ -32,7 +32,9 @@ def test_result_arrays_and_views():
         col = getattr(run, name)
         np.testing.assert_array_equal(col, run.state[:, k])
         assert np.shares_memory(col, run.state)
-    assert not run.state.flags["WRITEABLE"]
+    assert not run.state.flags["WRITEABLE"] and not run.t.flags["WRITEABLE"]
+    with pytest.raises(ValueError, match="read-only"):
+        run.state[0, 0] = 1.0
     assert run.nsteps == run.naccepted + run.nrejected
     assert len(run) == 601
     # Inertial velocities are B(phi) nu.
@@ -40,6 +42,33 @@ def test_result_arrays_and_views():
     k = 300
     np.testing.assert_allclose(qdot[k], hb.body_to_inertial(run.heading[k], run.state[k, 3:]))
     assert "success" in repr(run)
+
+
+def test_numbers_as_lists_tuples_or_arrays_give_the_same_run():
+    # Flat lists and tuples of Python floats and ints are read without
+    # numpy, anything else through numpy's conversion: every form of the
+    # same numbers must give the same run, bit for bit.
+    v = hb.reference_v1()
+    numbers = [0, 0, 0, 2, 0.5, 0.01]
+    times = [0.0, 2.5, 7, 10]
+    reference = hb.simulate(
+        v, np.array(numbers, float), np.array([0.0, 10.0]), t_eval=np.array(times, float),
+        atol=np.full(6, 1e-9),
+    )  # fmt: skip
+    forms = [
+        (numbers, (0, 10), times, [1e-9] * 6),
+        (tuple(numbers), [0.0, 10.0], tuple(times), tuple([1e-9] * 6)),
+        ([np.float64(x) for x in numbers], (np.float64(0), 10), times, [np.float64(1e-9)] * 6),
+        ([False, 0, 0.0, 2, 0.5, 0.01], (0, 10.0), [0.0, 2.5, True * 7, 10], 1e-9),
+    ]
+    for state0, span, t_eval, atol in forms:
+        run = hb.simulate(v, state0, span, t_eval=t_eval, atol=atol)
+        np.testing.assert_array_equal(run.t, reference.t)
+        np.testing.assert_array_equal(run.state, reference.state)
+    # A value numpy holds in single precision is its float32 value.
+    x32 = np.float32(0.1)
+    run = hb.simulate(v, [0, 0, 0, 2, x32, 0.01], (0, 1))
+    assert run.state[0, 4] == float(x32) != 0.1
 
 
 def test_slender_body_diverges_at_the_predicted_rate():

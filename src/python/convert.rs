@@ -2,18 +2,26 @@
 
 use nalgebra::{Matrix3, SVector, Vector3};
 use numpy::ndarray::Array2;
-use numpy::{AllowTypeChange, PyArray1, PyArray2, PyArrayLikeDyn, PyUntypedArrayMethods};
+use numpy::ndarray::Dimension;
+use numpy::{
+    AllowTypeChange, Element, PyArray, PyArray1, PyArray2, PyArrayLikeDyn, PyArrayMethods,
+    PyUntypedArrayMethods,
+};
 use pyo3::exceptions::PyTypeError;
 
 use super::errors::invalid;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple};
+use pyo3::types::{PyDict, PyFloat, PyInt, PyList, PyTuple};
 
 use crate::Error;
 
 /// `obj` as a float64 array: its values (C order) and shape.
 /// A `TypeError` naming `name` when it is not numeric.
 pub fn array(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<f64>, Vec<usize>)> {
+    if let Some(values) = flat_numbers(obj) {
+        let shape = vec![values.len()];
+        return Ok((values, shape));
+    }
     let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = obj.extract().map_err(|_| {
         PyTypeError::new_err(format!(
             "{name}: expected an array of numbers, got {}",
@@ -23,6 +31,30 @@ pub fn array(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<f64>, Vec<usiz
     let shape = arr.shape().to_vec();
     let values = arr.as_array().iter().copied().collect();
     Ok((values, shape))
+}
+
+/// The values of a flat list or tuple whose items are all Python floats or
+/// ints, read without numpy (whose conversion of a short list costs about a
+/// microsecond, much of a short run's fixed cost); `None` for anything else,
+/// which goes through numpy. Both give the same values: a float is itself,
+/// an int its nearest float.
+fn flat_numbers(obj: &Bound<'_, PyAny>) -> Option<Vec<f64>> {
+    let number = |item: Bound<'_, PyAny>| -> Option<f64> {
+        if let Ok(x) = item.cast_exact::<PyFloat>() {
+            Some(x.value())
+        } else if item.is_exact_instance_of::<PyInt>() {
+            item.extract::<f64>().ok()
+        } else {
+            None
+        }
+    };
+    if let Ok(list) = obj.cast_exact::<PyList>() {
+        list.iter().map(number).collect()
+    } else if let Ok(tuple) = obj.cast_exact::<PyTuple>() {
+        tuple.iter().map(number).collect()
+    } else {
+        None
+    }
 }
 
 fn type_name(obj: &Bound<'_, PyAny>) -> String {
@@ -118,9 +150,15 @@ pub fn rows_to_py<'py, const N: usize>(
     PyArray2::from_owned_array(py, a)
 }
 
-/// A numpy array made read-only (so that views handed out cannot change it).
-pub fn read_only<'py, T>(arr: Bound<'py, T>) -> PyResult<Bound<'py, T>> {
-    arr.as_any().call_method1("setflags", (false,))?;
+/// A numpy array made read-only (so that views handed out cannot change
+/// it): its `WRITEABLE` flag cleared through rust-numpy, not by calling
+/// `setflags` from Python (a third of a short run's fixed cost).
+pub fn read_only<'py, T: Element, D: Dimension>(
+    arr: Bound<'py, PyArray<T, D>>,
+) -> PyResult<Bound<'py, PyArray<T, D>>> {
+    arr.try_readwrite()
+        .map_err(|e| PyTypeError::new_err(format!("a fresh array could not be borrowed: {e}")))?
+        .make_nonwriteable();
     Ok(arr)
 }
 

@@ -618,23 +618,37 @@ def kvlcc2_turn() -> None:
     peer_ref = peer(1e-12).y[3:5, -1]
     our_ref = ours(1e-12).state[-1, :2]
     table = Table("KVLCC2 35 deg turn, model scale (L = 7 m), 200 s, rudder at once", rounds=5)
-    for tol in (1e-6, 1e-8):
-        err = float(np.abs(ours(tol).state[-1, :2] - our_ref).max())
+    tols = (1e-6, 1e-8)
+    errors: dict[tuple[str, float], float] = {}
+    for tol in tols:
+        errors["hydrobody", tol] = float(np.abs(ours(tol).state[-1, :2] - our_ref).max())
         table.add(
             f"hydrobody simulate, rtol = atol = {tol:.0e}",
             lambda t=tol: ours(t),
-            f"final position error {err:.1e} m against its own rtol 1e-12 run",
+            f"final position error {errors['hydrobody', tol]:.1e} m against its own rtol 1e-12 run",
         )
-    for tol in (1e-6, 1e-8):
-        err = float(np.abs(peer(tol).y[3:5, -1] - peer_ref).max())
+    for tol in tols:
+        errors["shipmmg", tol] = float(np.abs(peer(tol).y[3:5, -1] - peer_ref).max())
         table.add(
             f"shipmmg (solve_ivp RK45), rtol = atol = {tol:.0e}",
             lambda t=tol: peer(t),
-            f"final position error {err:.1e} m against its own rtol 1e-12 run",
+            f"final position error {errors['shipmmg', tol]:.1e} m against its own rtol 1e-12 run",
         )
     gap = float(np.abs(our_ref - peer_ref).max())
     table.show("hydrobody simulate, rtol = atol = 1e-06")
     print(f"  the two models' final positions differ by {gap:.3f} m (their own choices)")
+    times = {name: s for name, s, _ in table.rows}
+    for tol in tols:
+        ratio = (
+            times[f"shipmmg (solve_ivp RK45), rtol = atol = {tol:.0e}"]
+            / times[f"hydrobody simulate, rtol = atol = {tol:.0e}"]
+        )
+        ours_err, peer_err = errors["hydrobody", tol], errors["shipmmg", tol]
+        accuracy = "more accurate" if ours_err <= peer_err else "LESS accurate"
+        print(
+            f"  at rtol = atol = {tol:.0e}: hydrobody {ratio:.0f}x faster than shipmmg "
+            f"and {accuracy} ({ours_err:.1e} m against {peer_err:.1e} m)"
+        )
 
 
 if __name__ == "__main__":

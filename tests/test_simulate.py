@@ -60,6 +60,8 @@ def test_numbers_as_lists_tuples_or_arrays_give_the_same_run():
         (tuple(numbers), [0.0, 10.0], tuple(times), tuple([1e-9] * 6)),
         ([np.float64(x) for x in numbers], (np.float64(0), 10), times, [np.float64(1e-9)] * 6),
         ([False, 0, 0.0, 2, 0.5, 0.01], (0, 10.0), [0.0, 2.5, True * 7, 10], 1e-9),
+        # Strided views and integer arrays go through numpy.
+        (np.repeat(np.array(numbers, float), 2)[::2], np.array([0, 10]), np.array(times), 1e-9),
     ]
     for state0, span, t_eval, atol in forms:
         run = hb.simulate(v, state0, span, t_eval=t_eval, atol=atol)

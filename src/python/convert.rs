@@ -3,6 +3,7 @@
 use nalgebra::{Matrix3, SVector, Vector3};
 use numpy::ndarray::Array2;
 use numpy::ndarray::Dimension;
+use numpy::npyffi::{_PyArray_GET_ITEM_DATA, NPY_ARRAY_WRITEABLE};
 use numpy::{
     AllowTypeChange, Element, PyArray, PyArray1, PyArray2, PyArrayLikeDyn, PyArrayMethods,
     PyUntypedArrayMethods,
@@ -21,6 +22,18 @@ pub fn array(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(Vec<f64>, Vec<usiz
     if let Some(values) = flat_numbers(obj) {
         let shape = vec![values.len()];
         return Ok((values, shape));
+    }
+    if let Ok(arr) = obj.cast_exact::<PyArray1<f64>>() {
+        if arr.is_contiguous() {
+            // SAFETY: the values are copied at once, holding the interpreter
+            // and calling nothing else, so neither Python nor Rust code can
+            // write to the array while the slice lives.
+            let values = unsafe { arr.as_slice() }
+                .map_err(|e| PyTypeError::new_err(format!("{name}: {e}")))?
+                .to_vec();
+            let shape = vec![values.len()];
+            return Ok((values, shape));
+        }
     }
     let arr: PyArrayLikeDyn<'_, f64, AllowTypeChange> = obj.extract().map_err(|_| {
         PyTypeError::new_err(format!(
@@ -155,11 +168,16 @@ pub fn rows_to_py<'py, const N: usize>(
 /// `setflags` from Python (a third of a short run's fixed cost).
 pub fn read_only<'py, T: Element, D: Dimension>(
     arr: Bound<'py, PyArray<T, D>>,
-) -> PyResult<Bound<'py, PyArray<T, D>>> {
-    arr.try_readwrite()
-        .map_err(|e| PyTypeError::new_err(format!("a fresh array could not be borrowed: {e}")))?
-        .make_nonwriteable();
-    Ok(arr)
+) -> Bound<'py, PyArray<T, D>> {
+    // SAFETY: `arr` was made by the caller and not yet handed out, so no
+    // other reference to it, Rust or Python, exists; clearing the flag of a
+    // valid array object is what `PyReadwriteArray::make_nonwriteable` does,
+    // without rust-numpy's borrow bookkeeping (which costs more than the
+    // `setflags` call it replaces).
+    unsafe {
+        (*_PyArray_GET_ITEM_DATA(arr.as_array_ptr())).flags &= !NPY_ARRAY_WRITEABLE;
+    }
+    arr
 }
 
 /// What `__getnewargs_ex__` returns: positional and keyword arguments of `__new__`.

@@ -650,8 +650,8 @@ impl PyShipTrajectory {
 
     fn new(py: Python<'_>, sol: Solution<9>, vessel: &crate::Vessel) -> PyResult<Self> {
         Ok(Self {
-            t: read_only(vec_to_py(py, &sol.t))?.unbind(),
-            state: read_only(rows_to_py(py, &sol.y))?.unbind(),
+            t: read_only(vec_to_py(py, &sol.t)).unbind(),
+            state: read_only(rows_to_py(py, &sol.y)).unbind(),
             vessel: vessel.clone(),
             sol,
         })

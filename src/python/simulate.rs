@@ -373,8 +373,8 @@ impl PyTrajectory {
     }
 
     fn new(py: Python<'_>, sol: Solution<6>, vessel: Py<PyVessel>) -> PyResult<Self> {
-        let t = read_only(vec_to_py(py, &sol.t))?.unbind();
-        let state = read_only(rows_to_py(py, &sol.y))?.unbind();
+        let t = read_only(vec_to_py(py, &sol.t)).unbind();
+        let state = read_only(rows_to_py(py, &sol.y)).unbind();
         Ok(Self {
             sol,
             vessel,

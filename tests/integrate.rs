@@ -608,3 +608,39 @@ fn a_users_system_names_its_components_by_index_unless_it_says() {
         run.message
     );
 }
+
+#[test]
+fn one_dormand_prince_step_is_fifth_order_on_a_time_dependent_problem() {
+    // y' = t y, exact y = exp((t^2 - t0^2) / 2): each stage's time enters
+    // through the state (a problem without that coupling would hide the
+    // second stage's node, whose weight b_2 is 0). One step's error is
+    // C h^6 to leading order (here C is below 1e-3), and the embedded
+    // estimate y5 - y4 is of order h^5: halving h divides it by 32 once h
+    // is small.
+    struct Growth;
+    impl hydrobody::integrate::OdeSystem<1> for Growth {
+        fn rhs(&self, t: f64, y: &Vector1<f64>) -> Vector1<f64> {
+            Vector1::new(t * y[0])
+        }
+    }
+    let (t0, y0) = (1.0, Vector1::new(1.0));
+    let f0 = Vector1::new(t0 * y0[0]);
+    let step = |h: f64| {
+        let (y1, k7, est) = hydrobody::integrate::dopri5_step(&Growth, t0, &y0, &f0, h);
+        let exact = ((((t0 + h) * (t0 + h)) - t0 * t0) / 2.0f64).exp();
+        // The FSAL stage is f at the new point.
+        assert_eq!(k7[0], (t0 + h) * y1[0]);
+        ((y1[0] - exact).abs(), est[0].abs())
+    };
+    for h in [0.2, 0.1, 0.05] {
+        let (e, _) = step(h);
+        assert!(e <= 1e-3 * h.powi(6), "h {h}: error {e:e}");
+    }
+    for h in [0.05, 0.025] {
+        let ratio = step(h).1 / step(h / 2.0).1;
+        assert!(
+            (30.0..40.0).contains(&ratio),
+            "h {h}: estimate ratio {ratio}"
+        );
+    }
+}

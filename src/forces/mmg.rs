@@ -414,3 +414,131 @@ impl Mmg {
         Vector3::new(x_h + x_p + x_rud, y_h + y_rud, n_h + n_rud)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::forces::{Described, Force};
+
+    /// KVLCC2's model-scale MMG model (its parameters).
+    fn kvlcc2_mmg() -> Mmg {
+        match crate::ships::kvlcc2(1.0).unwrap().forces() {
+            [Force::Mmg(m)] => *m,
+            other => panic!("KVLCC2 is one MMG model: {other:?}"),
+        }
+    }
+
+    /// manoeuvring.md section 2 as printed there: `beta` by `atan2`, `U_R`
+    /// by its root and `F_N` by `sin(alpha_R)` with
+    /// `alpha_R = delta - atan2(v_R, u_R)` (the kernel forms none of them).
+    fn paper(p: &MmgParameters, s: &State, delta: f64, n: f64) -> Vector3<f64> {
+        let (h, q, rd) = (&p.hull, &p.propeller, &p.rudder);
+        let (u, v, r) = (s[3], s[4], s[5]);
+        let big_u = u.hypot(v);
+        let beta = (-v).atan2(u);
+        let (vp, rp) = (v / big_u, r * p.l / big_u);
+        let k = 0.5 * p.rho * p.l * p.d * big_u.powi(2);
+        let x_h = k
+            * (-h.r_0
+                + h.x_vv * vp.powi(2)
+                + h.x_vr * vp * rp
+                + h.x_rr * rp.powi(2)
+                + h.x_vvvv * vp.powi(4));
+        let y_h = k
+            * (h.y_v * vp
+                + h.y_r * rp
+                + h.y_vvv * vp.powi(3)
+                + h.y_vvr * vp.powi(2) * rp
+                + h.y_vrr * vp * rp.powi(2)
+                + h.y_rrr * rp.powi(3));
+        let n_h = k
+            * p.l
+            * (h.n_v * vp
+                + h.n_r * rp
+                + h.n_vvv * vp.powi(3)
+                + h.n_vvr * vp.powi(2) * rp
+                + h.n_vrr * vp * rp.powi(2)
+                + h.n_rrr * rp.powi(3));
+        let beta_p = beta - q.x_p * rp;
+        let c_2 = if beta_p > 0.0 {
+            q.c_2_plus
+        } else {
+            q.c_2_minus
+        };
+        let wake = (1.0 - q.w_p0) * (1.0 + (1.0 - (-q.c_1 * beta_p.abs()).exp()) * (c_2 - 1.0));
+        let j_p = u * wake / (n * q.d_p);
+        let k_t = q.k_0 + q.k_1 * j_p + q.k_2 * j_p.powi(2);
+        let x_p = (1.0 - q.t_p) * p.rho * n.powi(2) * q.d_p.powi(4) * k_t;
+        let eta = q.d_p / rd.h_r;
+        let slip = 1.0
+            + rd.kappa * ((1.0 + 8.0 * k_t / (std::f64::consts::PI * j_p.powi(2))).sqrt() - 1.0);
+        let u_r = rd.epsilon * u * wake * (eta * slip.powi(2) + (1.0 - eta)).sqrt();
+        let beta_r = beta - rd.l_r * rp;
+        let gamma = if beta_r > 0.0 {
+            rd.gamma_plus
+        } else {
+            rd.gamma_minus
+        };
+        let v_r = big_u * gamma * beta_r;
+        let alpha_r = delta - v_r.atan2(u_r);
+        let f_n = 0.5 * p.rho * rd.area * (u_r.powi(2) + v_r.powi(2)) * rd.f_alpha * alpha_r.sin();
+        let x_r = -(1.0 - rd.t_r) * f_n * delta.sin();
+        let y_r = -(1.0 + rd.a_h) * f_n * delta.cos();
+        let n_r = -(rd.x_r + rd.a_h * rd.x_h) * p.l * f_n * delta.cos();
+        Vector3::new(x_h + x_p + x_r, y_h + y_r, n_h + n_r)
+    }
+
+    #[test]
+    fn the_force_is_the_papers_formulas_written_out() {
+        let m = kvlcc2_mmg();
+        let p = m.parameters();
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut signs = [0usize; 4];
+        for _ in 0..400 {
+            // Ahead at up to 1.5 m/s, drift and yaw both ways (beta_P and
+            // beta_R of either sign), the rudder anywhere in +-35 deg.
+            let u = 0.2 + 1.3 * next();
+            let s = State::from([
+                0.0,
+                0.0,
+                0.0,
+                u,
+                0.4 * u * (2.0 * next() - 1.0),
+                0.3 * (2.0 * next() - 1.0),
+            ]);
+            let delta = 35f64.to_radians() * (2.0 * next() - 1.0);
+            let n = p.n * (0.5 + next());
+            let want = paper(&p, &s, delta, n);
+            let got = m.force_with_controls(&s, delta, n);
+            for i in 0..3 {
+                let scale = want.abs().max() + 1e-12;
+                assert!(
+                    (got[i] - want[i]).abs() <= 1e-12 * scale,
+                    "component {i} at {s:?}, delta {delta}, n {n}: {} vs {}",
+                    got[i],
+                    want[i]
+                );
+            }
+            let beta = (-s[4]).atan2(s[3]);
+            let rp = s[5] * p.l / s[3].hypot(s[4]);
+            let bp = beta - p.propeller.x_p * rp > 0.0;
+            let br = beta - p.rudder.l_r * rp > 0.0;
+            signs[usize::from(bp) * 2 + usize::from(br)] += 1;
+        }
+        // Every combination of the two drift angles' signs was met.
+        assert!(signs.iter().all(|&c| c > 0), "{signs:?}");
+        // The model's own rudder angle and propeller speed are the ones used.
+        let s = State::from([0.0, 0.0, 0.0, 1.0, 0.05, -0.02]);
+        let fixed = m.with_controls(0.3, 9.0).unwrap();
+        assert_eq!(
+            fixed.force(0.0, &s),
+            fixed.force_with_controls(&s, 0.3, 9.0)
+        );
+    }
+}

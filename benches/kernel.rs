@@ -97,6 +97,37 @@ fn w2(c: &mut Criterion) {
     g.finish();
 }
 
+/// W2's 10,000 vessels over 100 s by Dormand-Prince at rtol = atol = 1e-8,
+/// final states, one thread: in lanes (a shared span) and one trajectory at
+/// a time (the same span given per trajectory, which keeps the batch out of
+/// the lanes). The members take different numbers of steps.
+fn w2_rk45(c: &mut Criterion) {
+    use hydrobody::batch::PerTrajectory;
+    let (vessels, states) = w2_spread(10_000);
+    let opts = Options::rk45(1e-8, 1e-8);
+    let span = (0.0, 100.0);
+    let spans = vec![span; states.len()];
+    let lanes = Batch::each(&vessels, &states, &span, &opts, Keep::Final);
+    let solo = Batch {
+        t_span: PerTrajectory::Each(&spans),
+        ..Batch::each(&vessels, &states, &span, &opts, Keep::Final)
+    };
+    let mut g = c.benchmark_group("W2 RK45");
+    g.sample_size(10);
+    for (name, batch) in [("lanes", &lanes), ("one by one", &solo)] {
+        g.bench_function(format!("rk45 1e-8 10000 x 100 s, 1 thread, {name}"), |b| {
+            b.iter(|| {
+                let control = Control {
+                    threads: Some(1),
+                    ..Control::default()
+                };
+                simulate_batch(batch, &control).unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
 fn kvlcc2_turning(c: &mut Criterion) {
     use hydrobody::manoeuvre::{turning_circle, with_rudder};
     use hydrobody::ships::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
@@ -120,5 +151,5 @@ fn kvlcc2_turning(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, single_evaluations, w1, w2, kvlcc2_turning);
+criterion_group!(benches, single_evaluations, w1, w2, w2_rk45, kvlcc2_turning);
 criterion_main!(benches);

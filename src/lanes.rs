@@ -29,13 +29,28 @@ pub(crate) trait Real:
 /// A state vector the Runge-Kutta stage sums are written over: one state
 /// (`SVector<f64, N>`) or one per lane (`[Lanes<L>; N]`).
 pub(crate) trait StateVector: Copy {
+    /// A step size: one `f64`, or one per lane ([`Lanes`]).
+    type Step: Copy;
     /// `y + a x`, component by component.
     fn axpy<A: MulAdd>(a: f64, x: &Self, y: &Self) -> Self;
     /// `w x`, component by component.
     fn scaled(&self, w: f64) -> Self;
+    /// `y + h x` with the step size `h` (per lane for lanes).
+    fn axpy_step<A: MulAdd>(h: Self::Step, x: &Self, y: &Self) -> Self;
+    /// `h x` with the step size `h` (per lane for lanes).
+    fn scaled_step(&self, h: Self::Step) -> Self;
 }
 
 impl<const N: usize> StateVector for SVector<f64, N> {
+    type Step = f64;
+    #[inline(always)]
+    fn axpy_step<A: MulAdd>(h: f64, x: &Self, y: &Self) -> Self {
+        <Self as StateVector>::axpy::<A>(h, x, y)
+    }
+    #[inline(always)]
+    fn scaled_step(&self, h: f64) -> Self {
+        self * h
+    }
     #[inline(always)]
     fn axpy<A: MulAdd>(a: f64, x: &Self, y: &Self) -> Self {
         crate::mul_add::axpy::<A, N>(a, x, y)
@@ -47,9 +62,21 @@ impl<const N: usize> StateVector for SVector<f64, N> {
 }
 
 impl<const L: usize, const N: usize> StateVector for [Lanes<L>; N] {
+    type Step = Lanes<L>;
     #[inline(always)]
     fn axpy<A: MulAdd>(a: f64, x: &Self, y: &Self) -> Self {
-        let a = Lanes::splat(a);
+        Self::axpy_step::<A>(Lanes::splat(a), x, y)
+    }
+    #[inline(always)]
+    fn scaled_step(&self, h: Lanes<L>) -> Self {
+        let mut out = *self;
+        for o in &mut out {
+            *o = *o * h;
+        }
+        out
+    }
+    #[inline(always)]
+    fn axpy_step<A: MulAdd>(a: Lanes<L>, x: &Self, y: &Self) -> Self {
         let mut out = *y;
         for (o, xi) in out.iter_mut().zip(x) {
             *o = xi.mul_add::<A>(a, *o);
@@ -58,12 +85,7 @@ impl<const L: usize, const N: usize> StateVector for [Lanes<L>; N] {
     }
     #[inline(always)]
     fn scaled(&self, w: f64) -> Self {
-        let w = Lanes::splat(w);
-        let mut out = *self;
-        for o in &mut out {
-            *o = *o * w;
-        }
-        out
+        self.scaled_step(Lanes::splat(w))
     }
 }
 

@@ -62,17 +62,6 @@ pub(crate) fn axpy<A: MulAdd, const N: usize>(
     y.zip_map(x, |yi, xi| A::mul_add(xi, a, yi))
 }
 
-/// `sum_j w_j x_j` over the pairs given (at least one).
-#[inline(always)]
-pub(crate) fn weighted_sum<A: MulAdd, const N: usize>(
-    terms: &[(f64, &SVector<f64, N>)],
-) -> SVector<f64, N> {
-    let (w0, x0) = terms[0];
-    terms[1..]
-        .iter()
-        .fold(x0 * w0, |acc, &(w, x)| axpy::<A, N>(w, x, &acc))
-}
-
 /// Work written once, generic over [`MulAdd`], for [`fastest`] to run.
 pub(crate) trait Job {
     /// What the work gives.
@@ -138,13 +127,10 @@ mod tests {
     }
 
     #[test]
-    fn weighted_sum_and_axpy_are_the_linear_combinations() {
+    fn axpy_is_the_linear_combination() {
         let x = SVector::<f64, 2>::new(1.0, 2.0);
         let y = SVector::<f64, 2>::new(-3.0, 0.5);
         assert_eq!(axpy::<Separate, 2>(2.0, &x, &y), SVector::from([-1.0, 4.5]));
-        assert_eq!(
-            weighted_sum::<Fused, 2>(&[(2.0, &x), (-1.0, &y), (0.5, &x)]),
-            SVector::from([5.5, 4.5])
-        );
+        assert_eq!(axpy::<Fused, 2>(-0.5, &y, &x), SVector::from([2.5, 1.75]));
     }
 }

@@ -106,11 +106,20 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
         max_steps: Some(1500),
         ..Options::rk4(0.05)
     };
+    // Dormand-Prince batches of final states run in lanes too, each lane
+    // with its own steps; a member past the step limit is left to its solo
+    // run.
+    let few_adaptive = Options {
+        max_steps: Some(10),
+        ..Options::rk45(1e-8, 1e-8)
+    };
     let cases = [
         (Options::rk4(0.05), Keep::Final),
         (few_steps.clone(), Keep::Final),
         (Options::rk4(0.05), Keep::Full),
         (few_steps, Keep::Full),
+        (Options::rk45(1e-8, 1e-8), Keep::Final),
+        (few_adaptive, Keep::Final),
     ];
     for (opts, keep) in cases {
         let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &opts, keep);
@@ -132,8 +141,15 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
             assert_eq!(res.counts[i], solo.counts, "trajectory {i}");
             assert_eq!(res.t_final[i], *solo.t.last().unwrap(), "trajectory {i}");
         }
-        assert_eq!(res.status[5], Status::Unstable);
-        let expected = if opts.max_steps == Some(1500) {
+        // (Ten adaptive steps end before the overflowing run is judged
+        // unstable, as they do alone.)
+        let overflow = if opts.max_steps == Some(10) {
+            Status::MaxSteps
+        } else {
+            Status::Unstable
+        };
+        assert_eq!(res.status[5], overflow);
+        let expected = if opts.max_steps.is_some() {
             Status::MaxSteps
         } else {
             Status::Success

@@ -11,6 +11,15 @@
 //! so the processor overlaps one group's dependency chain with the next
 //! one's, as it does for a hand-written structure-of-arrays loop.
 //!
+//! Dormand-Prince batches (final states, no output times) run in lanes too
+//! ([`dopri_block`]): each lane keeps its own time, step size and
+//! controller, the stages of a step are computed for all lanes at once with
+//! a step size per lane, and the error norm, the controller and the
+//! stiffness test are the scalar integrator's own functions applied lane by
+//! lane. A lane whose member ends takes the block's next member, so that
+//! trajectories of different step counts never leave a group waiting for
+//! its slowest member while others remain.
+//!
 //! The lane width `L` is chosen at run time ([`widest`]): 8 with AVX-512,
 //! 4 with AVX and FMA, 2 on aarch64 (NEON) and on baseline x86-64 (SSE2).
 //! No build needs `target-cpu=native`.
@@ -23,7 +32,10 @@
 //! take more steps than allowed, is run again one trajectory at a time, which
 //! reports the failure as a single run does.
 
-use crate::integrate::{rk4_stages, Checked, Counts, Schedule, StageRhs};
+use crate::integrate::{
+    all_finite, dopri_stages, error_norm, h_lambda, initial_step, rk4_stages, stretch, too_small,
+    Checked, Controller, Counts, Rhs, Schedule, StageRhs, Stiffness,
+};
 use crate::lanes::{Lanes, Real};
 use crate::mul_add::{Fused, MulAdd, Separate};
 use crate::state::State;
@@ -48,6 +60,9 @@ pub(crate) struct Block<'a> {
     /// The times whose states are kept, a subset of the step ends and the
     /// start (the shared grid of a full batch); `None` keeps the last state.
     pub keep: Option<&'a [f64]>,
+    /// Accepted steps between Dormand-Prince's stiffness checks (the
+    /// options' `stiffness_check_interval`).
+    pub stiffness_interval: usize,
 }
 
 /// What a block gives: for each member, its kept states (`None` for a
@@ -62,31 +77,64 @@ pub(crate) struct BlockOutcome {
 /// Runs the block in the widest lanes this processor has; `None` when the
 /// block would take more steps than allowed.
 pub(crate) fn rk4_block(block: &Block<'_>) -> Option<BlockOutcome> {
-    widest(block)
+    widest(&Rk4(block))
 }
 
-/// Runs `block` with the widest lanes and the arithmetic of this processor:
+/// Runs the block by Dormand-Prince in the widest lanes this processor
+/// has: for each member, its final state and counters, or `None` for a
+/// member to be run solo (see [`dopri_lanes`]).
+pub(crate) fn dopri_block(block: &Block<'_>) -> Vec<Option<(State, Counts)>> {
+    widest(&Dopri(block))
+}
+
+/// Work over lanes of any width and either arithmetic, for [`widest`].
+trait LaneJob {
+    type Output;
+    fn run<A: MulAdd, const L: usize>(&self) -> Self::Output;
+}
+
+/// A block by RK4 ([`run_block`]).
+struct Rk4<'a>(&'a Block<'a>);
+impl LaneJob for Rk4<'_> {
+    type Output = Option<BlockOutcome>;
+    #[inline(always)]
+    fn run<A: MulAdd, const L: usize>(&self) -> Self::Output {
+        run_block::<A, L>(self.0)
+    }
+}
+
+/// A block by Dormand-Prince ([`dopri_lanes`]).
+struct Dopri<'a>(&'a Block<'a>);
+impl LaneJob for Dopri<'_> {
+    type Output = Vec<Option<(State, Counts)>>;
+    #[inline(always)]
+    fn run<A: MulAdd, const L: usize>(&self) -> Self::Output {
+        dopri_lanes::<A, L>(self.0)
+    }
+}
+
+/// Runs `job` with the widest lanes and the arithmetic of this processor:
 /// `L = 8` [`Fused`] in a copy compiled for AVX-512 where the processor has
 /// it, `L = 4` [`Fused`] in the AVX and FMA copy, `L = 2` [`Fused`] on
 /// aarch64, `L = 2` [`Separate`] elsewhere. The arithmetic is the one
 /// [`fastest`](crate::mul_add::fastest) gives the scalar integrator, so the
 /// lanes reproduce its runs.
-fn widest(block: &Block<'_>) -> Option<BlockOutcome> {
+fn widest<J: LaneJob>(job: &J) -> J::Output {
     #[cfg(target_arch = "x86_64")]
     {
         if avx512_available() {
             // SAFETY: the processor has AVX-512F, AVX and FMA.
-            return unsafe { lanes_avx512(block) };
+            return unsafe { lanes_avx512(job) };
         }
         if crate::mul_add::fused_available() {
             // SAFETY: the processor has AVX and FMA.
-            return unsafe { lanes_avx(block) };
+            return unsafe { lanes_avx(job) };
         }
     }
     #[cfg(target_arch = "aarch64")]
-    return run_block::<Fused, 2>(block);
+    return job.run::<Fused, 2>();
     #[allow(unreachable_code)]
-    run_block::<Separate, 2>(block)
+    job.run::<Separate, 2>()
 }
 
 /// Whether the 8-lane AVX-512 copy runs here (with FMA, as the scalar
@@ -96,18 +144,18 @@ fn avx512_available() -> bool {
     std::arch::is_x86_feature_detected!("avx512f") && crate::mul_add::fused_available()
 }
 
-/// The block in 8 lanes, compiled for AVX-512 (one `zmm` register a lane group).
+/// The job in 8 lanes, compiled for AVX-512 (one `zmm` register a lane group).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx2,avx,fma")]
-fn lanes_avx512(block: &Block<'_>) -> Option<BlockOutcome> {
-    run_block::<Fused, 8>(block)
+fn lanes_avx512<J: LaneJob>(job: &J) -> J::Output {
+    job.run::<Fused, 8>()
 }
 
-/// The block in 4 lanes, compiled for AVX and FMA (one `ymm` register).
+/// The job in 4 lanes, compiled for AVX and FMA (one `ymm` register).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx,fma")]
-fn lanes_avx(block: &Block<'_>) -> Option<BlockOutcome> {
-    run_block::<Fused, 4>(block)
+fn lanes_avx<J: LaneJob>(job: &J) -> J::Output {
+    job.run::<Fused, 4>()
 }
 
 /// A group's state, one lane per member.
@@ -215,6 +263,227 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
     Some(BlockOutcome { states, t, counts })
 }
 
+/// One member's right-hand side alone: a vessel with built-in forces only
+/// is its coefficients, so this is the vessel's own scalar right-hand side
+/// (for the first derivative and the initial step of a member's run).
+struct Member<'a>(&'a Coefficients<f64>);
+
+impl Rhs<6> for Member<'_> {
+    #[inline(always)]
+    fn eval<A: MulAdd>(&self, _t: f64, y: &State) -> State {
+        let y6 = [y[0], y[1], y[2], y[3], y[4], y[5]];
+        State::from(
+            self.0
+                .derivative::<A>(&y6, self.0.tau::<A>([y[3], y[4], y[5]])),
+        )
+    }
+    fn name(&self, i: usize) -> Option<&'static str> {
+        crate::state::STATE_NAMES.get(i).copied()
+    }
+}
+
+/// Lane `l` of a group's state as one state.
+#[inline(always)]
+fn lane<const L: usize>(y: &Y<L>, l: usize) -> State {
+    State::from_fn(|i, _| y[i].0[l])
+}
+
+/// Writes `x` into lane `l` of a group's state.
+#[inline(always)]
+fn set_lane<const L: usize>(y: &mut Y<L>, l: usize, x: &State) {
+    for i in 0..6 {
+        y[i].0[l] = x[i];
+    }
+}
+
+/// A member's run in a lane: its time, next step size, controller and
+/// counters (the scalar loop's, one per lane).
+struct Running {
+    member: usize,
+    t: f64,
+    h: f64,
+    control: Controller,
+    stiffness: Stiffness,
+    counts: Counts,
+}
+
+/// A group of `L` lanes of a Dormand-Prince block: each lane runs its own
+/// member with its own step size; a lane whose member ends takes the
+/// block's next member.
+struct Group<const L: usize> {
+    coef: Coefficients<Lanes<L>>,
+    members: [usize; L],
+    y: Y<L>,
+    k: [Y<L>; 7],
+    lanes: [Option<Running>; L],
+}
+
+/// The Dormand-Prince loop of the scalar integrator (final state only, no
+/// events, no dense output) over the block's groups. The stages of a step
+/// are computed for all `L` lanes at once, each with its own step size
+/// ([`dopri_stages`]); everything else a step decides (the error norm, the
+/// controller, the stiffness test, the last step's stretch) is the scalar
+/// loop's own code applied lane by lane. A lane's member therefore takes
+/// exactly the steps of its solo run and ends on the same bits.
+///
+/// Members differ in their number of steps. A lane whose member reaches
+/// the end is refilled with the block's next member (its first derivative
+/// and initial step computed by the scalar code), so that a group runs
+/// full until the block runs out of members: a group never waits for its
+/// slowest member while others are left. Anything out of the ordinary (a
+/// non-finite state or error, a step too small, the step limit, stiffness
+/// detected) leaves the member to its solo run (`None`), which reports it
+/// exactly.
+#[inline(always)]
+fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<(State, Counts)>> {
+    let (c, m) = (b.c, b.coefs.len());
+    let mut out: Vec<Option<(State, Counts)>> = vec![None; m];
+    let d = c.direction;
+    let h_max = c.max_step.min((c.t_end - c.t0).abs());
+    // A member's start: its lane state, first derivative and run.
+    let start = |j: usize| -> (State, State, Running) {
+        let sys = Member(b.coefs[j]);
+        let y0 = b.y0[j];
+        let f0 = sys.eval::<A>(c.t0, &y0);
+        let mut counts = Counts {
+            rhs_evaluations: 1,
+            ..Counts::default()
+        };
+        let mut h = match c.first_step {
+            Some(h) => h * d,
+            None => {
+                counts.rhs_evaluations += 1;
+                initial_step::<A, _, 6>(&sys, c.t0, &y0, &f0, c, h_max)
+            }
+        };
+        if !(h.abs() > 0.0) {
+            h = h_max * d;
+        }
+        let run = Running {
+            member: j,
+            t: c.t0,
+            h,
+            control: Controller::new(),
+            stiffness: Stiffness::new(b.stiffness_interval),
+            counts,
+        };
+        (y0, f0, run)
+    };
+    let groups = m.div_ceil(L);
+    let mut group: Vec<Group<L>> = (0..groups)
+        .map(|g| {
+            // The last member repeated to fill the last group.
+            let members = std::array::from_fn(|l| (g * L + l).min(m - 1));
+            Group {
+                coef: Coefficients::gather(members.map(|j| b.coefs[j])),
+                members,
+                y: [Lanes::splat(0.0); 6],
+                k: [[Lanes::splat(0.0); 6]; 7],
+                lanes: std::array::from_fn(|_| None),
+            }
+        })
+        .collect();
+    // Lanes past the last member (in the last group) stay empty.
+    let mut taken = vec![false; m];
+    for g in &mut group {
+        for l in 0..L {
+            let j = g.members[l];
+            if !taken[j] {
+                taken[j] = true;
+                let (y0, f0, run) = start(j);
+                set_lane(&mut g.y, l, &y0);
+                set_lane(&mut g.k[0], l, &f0);
+                g.lanes[l] = Some(run);
+            }
+        }
+    }
+    let mut next = groups * L;
+    let mut active = groups;
+    let times = [f64::NAN; 5]; // the lanes' right-hand side is autonomous
+    while active > 0 {
+        active = 0;
+        for g in &mut group {
+            // Each lane's step: its stretch to the end, or its member
+            // handed to a solo run and the lane refilled.
+            let mut h = [0.0; L];
+            let mut ends = [(0.0, false); L];
+            let mut refilled = false;
+            for l in 0..L {
+                loop {
+                    let Some(run) = &mut g.lanes[l] else {
+                        if next >= m {
+                            break;
+                        }
+                        let (y0, f0, run) = start(next);
+                        g.members[l] = next;
+                        next += 1;
+                        set_lane(&mut g.y, l, &y0);
+                        set_lane(&mut g.k[0], l, &f0);
+                        g.lanes[l] = Some(run);
+                        refilled = true;
+                        continue;
+                    };
+                    if run.counts.steps >= c.max_steps || too_small(run.t, run.h) {
+                        g.lanes[l] = None;
+                        continue;
+                    }
+                    let (h_step, t_end, last) = stretch(run.t, run.h, c);
+                    run.h = h_step;
+                    run.counts.steps += 1;
+                    h[l] = h_step;
+                    ends[l] = (t_end, last);
+                    break;
+                }
+            }
+            if refilled {
+                g.coef = Coefficients::gather(g.members.map(|j| b.coefs[j]));
+            }
+            if g.lanes.iter().all(Option::is_none) {
+                continue;
+            }
+            active += 1;
+            let (y1, y_sti, err) =
+                dopri_stages::<A, Y<L>>(&g.coef, times, &g.y, Lanes(h), &mut g.k);
+            for (l, &(t_end, last)) in ends.iter().enumerate() {
+                let Some(run) = &mut g.lanes[l] else {
+                    continue;
+                };
+                run.counts.rhs_evaluations += 6;
+                let (y, y1_l, k7) = (lane(&g.y, l), lane(&y1, l), lane(&g.k[6], l));
+                let e = error_norm(c, &y, &y1_l, &lane(&err, l));
+                if !e.is_finite() || !all_finite(&y1_l) || !all_finite(&k7) {
+                    g.lanes[l] = None;
+                    continue;
+                }
+                let (accepted, h_new) = run.control.judge(e, run.h, h_max, d);
+                if !accepted {
+                    run.counts.rejected += 1;
+                    run.h = h_new;
+                    continue;
+                }
+                run.counts.accepted += 1;
+                if run.stiffness.advance() {
+                    let k6 = lane(&g.k[5], l);
+                    let stiff = h_lambda(run.h, &k7, &k6, &y1_l, &lane(&y_sti, l));
+                    if run.stiffness.check(stiff) {
+                        g.lanes[l] = None;
+                        continue;
+                    }
+                }
+                set_lane(&mut g.y, l, &y1_l);
+                set_lane(&mut g.k[0], l, &k7);
+                run.t = t_end;
+                run.h = h_new;
+                if last {
+                    out[run.member] = Some((y1_l, run.counts));
+                    g.lanes[l] = None;
+                }
+            }
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -267,6 +536,7 @@ mod tests {
                 c: &c,
                 t_eval: t_eval.as_deref(),
                 keep,
+                stiffness_interval: 1000,
             };
             let out = run_block::<A, L>(&block).unwrap();
             assert_eq!(out.states.len(), m);
@@ -322,6 +592,7 @@ mod tests {
             c: &c,
             t_eval: None,
             keep: None,
+            stiffness_interval: 1000,
         };
         let out = run_block::<Fused, 4>(&block).unwrap();
         let none: Vec<usize> = (0..6).filter(|&j| out.states[j].is_none()).collect();
@@ -338,5 +609,119 @@ mod tests {
             ..block
         })
         .is_some());
+    }
+
+    /// Every member of a Dormand-Prince block against the scalar integrator
+    /// with the same arithmetic: the final state and every counter.
+    fn dopri_block_equals_solo_runs<A: MulAdd, const L: usize>(
+        m: usize,
+        options: &Options,
+        span: (f64, f64),
+    ) -> Vec<Option<(State, Counts)>> {
+        let (vessels, states) = crate::reference::w2_spread(m);
+        let c = check::<6>(options, span, states[0].as_slice()).unwrap();
+        let coefs: Vec<&Coefficients<f64>> =
+            vessels.iter().map(|v| v.coefficients().unwrap()).collect();
+        let block = Block {
+            coefs: &coefs,
+            y0: &states,
+            c: &c,
+            t_eval: None,
+            keep: None,
+            stiffness_interval: options.stiffness_check_interval,
+        };
+        let out = dopri_lanes::<A, L>(&block);
+        assert_eq!(out.len(), m);
+        for (j, got) in out.iter().enumerate() {
+            let solo = Run {
+                sys: &vessels[j],
+                c: &c,
+                y0: states[j],
+                options,
+                events: &[],
+            }
+            .run::<A>();
+            if let Some((y, counts)) = got {
+                assert_eq!(Some(y), solo.parts.y.last(), "member {j}, L = {L}");
+                assert_eq!(*counts, solo.counts, "member {j}, L = {L}");
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn dormand_prince_lanes_end_every_member_as_its_solo_run() {
+        // W2's spread of thrusts, moments and initial surges: members take
+        // from a few to many steps, so lanes are refilled at different
+        // times; 13 and 37 members leave groups part-empty at the end.
+        let tight = Options::rk45(1e-10, 1e-10);
+        let steps = |out: &[Option<(State, Counts)>]| -> Vec<usize> {
+            out.iter().map(|r| r.as_ref().unwrap().1.steps).collect()
+        };
+        let out = dopri_block_equals_solo_runs::<Fused, 4>(BLOCK, &tight, (0.0, 60.0));
+        let s = steps(&out);
+        assert!(
+            s.iter().max() > Some(&(s.iter().min().unwrap() + 5)),
+            "{s:?}"
+        );
+        steps(&dopri_block_equals_solo_runs::<Separate, 2>(
+            13,
+            &tight,
+            (0.0, 60.0),
+        ));
+        steps(&dopri_block_equals_solo_runs::<Fused, 8>(
+            37,
+            &tight,
+            (0.0, 60.0),
+        ));
+        steps(&dopri_block_equals_solo_runs::<Separate, 8>(
+            3,
+            &tight,
+            (0.0, 60.0),
+        ));
+        // Backward, from a start other than 0, with a step cap and a first
+        // step given (one evaluation fewer).
+        let capped = Options {
+            max_step: 0.7,
+            first_step: Some(0.01),
+            ..Options::rk45(1e-8, 1e-9)
+        };
+        steps(&dopri_block_equals_solo_runs::<Fused, 4>(
+            9,
+            &capped,
+            (40.0, 5.0),
+        ));
+    }
+
+    #[test]
+    fn dormand_prince_lanes_leave_the_unusual_to_solo_runs() {
+        // A step limit: the members that need more steps are left to their
+        // solo runs (which report it), the others end in lanes.
+        let limited = Options {
+            max_steps: Some(60),
+            ..Options::rk45(1e-10, 1e-10)
+        };
+        let out = dopri_block_equals_solo_runs::<Fused, 4>(12, &limited, (0.0, 60.0));
+        assert!(out.iter().any(Option::is_none) && out.iter().any(Option::is_some));
+        // A member that overflows at once, and a zero span (too small a step).
+        let (vessels, mut states) = crate::reference::w2_spread(6);
+        states[2][3] = 1e200;
+        let options = Options::rk45(1e-8, 1e-8);
+        let coefs: Vec<&Coefficients<f64>> =
+            vessels.iter().map(|v| v.coefficients().unwrap()).collect();
+        for (span, left) in [((0.0, 20.0), vec![2]), ((3.0, 3.0), (0..6).collect())] {
+            let c = check::<6>(&options, span, states[0].as_slice()).unwrap();
+            let block = Block {
+                coefs: &coefs,
+                y0: &states,
+                c: &c,
+                t_eval: None,
+                keep: None,
+                stiffness_interval: 1000,
+            };
+            let out = dopri_lanes::<Fused, 4>(&block);
+            let none: Vec<usize> = (0..6).filter(|&j| out[j].is_none()).collect();
+            assert_eq!(none, left);
+        }
     }
 }

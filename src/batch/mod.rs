@@ -317,16 +317,21 @@ impl Part {
 }
 
 /// The checked shared options when the batch's trajectories may run in
-/// lanes: one span and one set of RK4 options for all, no dense output, and
-/// output times only when the batch keeps them all.
+/// lanes: one span and one set of options for all, no dense output; by
+/// RK4 with output times only when the batch keeps them all, by
+/// Dormand-Prince for final states without output times (each member
+/// takes steps of its own).
 fn lane_plan(batch: &Batch<'_>) -> Option<Checked<6>> {
     let (PerTrajectory::Shared(opts), PerTrajectory::Shared(span)) = (batch.options, batch.t_span)
     else {
         return None;
     };
     let y0 = batch.states0.first()?;
-    let outputs = batch.keep == Keep::Full || opts.t_eval.is_none();
-    (opts.method == Method::Rk4 && !opts.dense_output && outputs)
+    let outputs = match opts.method {
+        Method::Rk4 => batch.keep == Keep::Full || opts.t_eval.is_none(),
+        Method::Rk45 => batch.keep == Keep::Final && opts.t_eval.is_none(),
+    };
+    (!opts.dense_output && outputs)
         .then(|| check::<6>(opts, *span, y0.as_slice()).ok())
         .flatten()
 }
@@ -352,7 +357,23 @@ fn run_in_lanes(
         c,
         t_eval: batch.options.get(0).t_eval.as_deref(),
         keep: grid,
+        stiffness_interval: batch.options.get(0).stiffness_check_interval,
     };
+    if batch.options.get(0).method == Method::Rk45 {
+        let reached = |(y, counts): (State, Counts)| Part {
+            states: vec![y],
+            t_final: c.t_end,
+            status: Status::Success,
+            message: REACHED_END.to_string(),
+            counts,
+        };
+        return Some(
+            lanes::dopri_block(&block)
+                .into_iter()
+                .map(|r| r.map(reached))
+                .collect(),
+        );
+    }
     let out = lanes::rk4_block(&block)?;
     // The time a trajectory reached is its last kept time, as for a solo run.
     let t_final = grid.map_or(out.t, |g| g.last().copied().unwrap_or(c.t0));

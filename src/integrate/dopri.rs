@@ -26,11 +26,13 @@ use super::options::Checked;
 use super::output::Recorder;
 use super::solution::{Counts, Segment, Status};
 use super::tableau::dopri5 as tb;
+use super::StageRhs;
 use super::{
     all_finite, component, first_non_finite, max_steps_reached, Finished, OdeSystem, Plain, Rhs,
     Run, REACHED_END,
 };
-use crate::mul_add::{axpy, weighted_sum, MulAdd, Separate};
+use crate::lanes::StateVector;
+use crate::mul_add::{axpy, MulAdd, Separate};
 
 const SAFETY: f64 = 0.9;
 const FAC_MIN: f64 = 0.2;
@@ -42,7 +44,7 @@ const ORDER: i32 = 5;
 /// explicit Euler step to estimate the second derivative, and
 /// `h = min(100 h0, (0.01 / max(|f'|, |f|))^(1/5), h_max)`, with the norms
 /// `sqrt(sum (v_i/sk_i)^2)`, `sk_i = atol_i + rtol |y_i|`.
-fn initial_step<A: MulAdd, S: Rhs<N>, const N: usize>(
+pub(crate) fn initial_step<A: MulAdd, S: Rhs<N>, const N: usize>(
     sys: &S,
     t: f64,
     y: &SVector<f64, N>,
@@ -82,7 +84,7 @@ fn initial_step<A: MulAdd, S: Rhs<N>, const N: usize>(
 /// `interval` accepted steps and, while a suspicion lasts, at every step;
 /// the problem is stiff at the 15th check in a row above 3.25, and six
 /// checks below it clear the suspicion.
-struct Stiffness {
+pub(crate) struct Stiffness {
     interval: usize,
     /// Accepted steps until the next periodic check (`accepted % interval
     /// == 0`, counted down rather than divided).
@@ -94,7 +96,7 @@ struct Stiffness {
 }
 
 impl Stiffness {
-    fn new(interval: usize) -> Self {
+    pub(crate) fn new(interval: usize) -> Self {
         Self {
             interval,
             until_check: interval,
@@ -115,21 +117,24 @@ impl Stiffness {
         y1: &SVector<f64, N>,
         y_sti: &SVector<f64, N>,
     ) -> bool {
+        self.advance() && self.check(h_lambda(h, k7, k6, y1, y_sti))
+    }
+
+    /// Counts an accepted step: whether it is to be checked (periodically,
+    /// or at every step while a suspicion lasts).
+    #[inline(always)]
+    pub(crate) fn advance(&mut self) -> bool {
         self.until_check -= 1;
         let periodic = self.until_check == 0;
         if periodic {
             self.until_check = self.interval;
         }
-        if !periodic && self.stiff_checks == 0 {
-            return false;
-        }
-        let num = (k7 - k6).norm_squared();
-        let den = (y1 - y_sti).norm_squared();
-        let h_lambda = if den > 0.0 {
-            h * (num / den).sqrt()
-        } else {
-            0.0
-        };
+        periodic || self.stiff_checks > 0
+    }
+
+    /// A check of `h lambda`: whether it is the 15th in a row above 3.25.
+    #[inline(always)]
+    pub(crate) fn check(&mut self, h_lambda: f64) -> bool {
         if h_lambda.abs() > 3.25 {
             self.calm_checks = 0;
             self.stiff_checks += 1;
@@ -142,6 +147,112 @@ impl Stiffness {
             false
         }
     }
+}
+
+/// `h lambda = h |k7 - k6| / |y1 - y_sti|` (0 when `y1 = y_sti`).
+#[inline(always)]
+pub(crate) fn h_lambda<const N: usize>(
+    h: f64,
+    k7: &SVector<f64, N>,
+    k6: &SVector<f64, N>,
+    y1: &SVector<f64, N>,
+    y_sti: &SVector<f64, N>,
+) -> f64 {
+    let num = (k7 - k6).norm_squared();
+    let den = (y1 - y_sti).norm_squared();
+    if den > 0.0 {
+        h * (num / den).sqrt()
+    } else {
+        0.0
+    }
+}
+
+/// `DOPRI5`'s step controller between steps: `err_old^beta` of the last
+/// accepted step and whether the last step was rejected. Shared by the
+/// solo loop and the batch lanes, which keep one per lane.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Controller {
+    /// `max(err_old, 1e-4)^beta`, formed once an accepted step.
+    fac_old_beta: f64,
+    reject: bool,
+}
+
+impl Controller {
+    pub(crate) fn new() -> Self {
+        let fac_old: f64 = 1e-4;
+        Self {
+            fac_old_beta: fac_old.powf(BETA),
+            reject: false,
+        }
+    }
+
+    /// After a step of size `h` whose error norm `err` is finite: whether
+    /// it is accepted (`err <= 1`) and the next step size,
+    /// `h / clamp(err^(0.2 - 0.75 beta) / err_old^beta / safety, 1/10, 5)`
+    /// capped at `h_max` and, right after a rejection, at `|h|`; for a
+    /// rejected step `h / min(5, err^(0.2 - 0.75 beta) / safety)`.
+    #[inline(always)]
+    pub(crate) fn judge(&mut self, err: f64, h: f64, h_max: f64, d: f64) -> (bool, f64) {
+        let expo1 = 0.2 - BETA * 0.75;
+        let fac11 = err.powf(expo1);
+        if err <= 1.0 {
+            let fac = (fac11 / self.fac_old_beta / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+            let mut h_new = h / fac;
+            self.fac_old_beta = err.max(1e-4).powf(BETA);
+            if h_new.abs() > h_max {
+                h_new = h_max * d;
+            }
+            if self.reject {
+                h_new = d * h_new.abs().min(h.abs());
+            }
+            self.reject = false;
+            (true, h_new)
+        } else {
+            self.reject = true;
+            (false, h / (1.0 / FAC_MIN).min(fac11 / SAFETY))
+        }
+    }
+
+    /// A step rejected for a non-finite result (its size is cut by the caller).
+    pub(crate) fn reject_non_finite(&mut self) {
+        self.reject = true;
+    }
+}
+
+/// The step from `t` of size `h`, stretched to the span's end when
+/// `t + 1.01 h` would pass it: its size, its end (`t_end` exactly for the
+/// last step) and whether it is the last.
+#[inline(always)]
+pub(crate) fn stretch<const N: usize>(t: f64, h: f64, c: &Checked<N>) -> (f64, f64, bool) {
+    if (t + 1.01 * h - c.t_end) * c.direction > 0.0 {
+        (c.t_end - t, c.t_end, true)
+    } else {
+        (h, t + h, false)
+    }
+}
+
+/// Whether a step of size `h` from `t` is too small to change `t`
+/// (`0.1 |h| <= |t| eps`).
+#[inline(always)]
+pub(crate) fn too_small(t: f64, h: f64) -> bool {
+    0.1 * h.abs() <= t.abs() * f64::EPSILON
+}
+
+/// The error norm `sqrt(1/N sum (e_i / sk_i)^2)`,
+/// `sk_i = atol_i + rtol max(|y_i|, |y1_i|)`.
+#[inline(always)]
+pub(crate) fn error_norm<const N: usize>(
+    c: &Checked<N>,
+    y: &SVector<f64, N>,
+    y1: &SVector<f64, N>,
+    e: &SVector<f64, N>,
+) -> f64 {
+    let mut err = 0.0;
+    for i in 0..N {
+        let sk = c.atol[i] + c.rtol * y[i].abs().max(y1[i].abs());
+        err += (e[i] / sk).powi(2);
+    }
+    (err / N as f64).sqrt()
 }
 
 /// Integrates with Dormand-Prince 5(4).
@@ -174,12 +285,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
         // the error test shrink it.
         h = h_max * d;
     }
-    let expo1 = 0.2 - BETA * 0.75;
-    let mut fac_old: f64 = 1e-4;
-    // err_old^beta, computed once per accepted step rather than once per step.
-    let mut fac_old_beta = fac_old.powf(BETA);
-    let mut reject = false;
-    let mut last = false;
+    let mut control = Controller::new();
     // Consecutive rejections for a non-finite result, and where.
     let mut non_finite: Option<(f64, usize)> = None;
     let mut stiffness = Stiffness::new(options.stiffness_check_interval);
@@ -200,7 +306,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
             (status, message) = max_steps_reached(c.max_steps, t);
             break;
         }
-        if 0.1 * h.abs() <= t.abs() * f64::EPSILON {
+        if too_small(t, h) {
             (status, message) = match non_finite {
                 Some((t_bad, i)) => (
                     Status::Unstable,
@@ -219,20 +325,12 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
             };
             break;
         }
-        if (t + 1.01 * h - c.t_end) * d > 0.0 {
-            h = c.t_end - t;
-            last = true;
-        }
+        let (h_step, t_ph, last) = stretch(t, h, c);
+        h = h_step;
         counts.steps += 1;
-        let t_ph = if last { c.t_end } else { t + h };
         let (y1, ysti, err_vec) = stages::<A, S, N>(sys, t, &y, h, t_ph, &mut k);
         counts.rhs_evaluations += 6;
-        let mut err = 0.0;
-        for i in 0..N {
-            let sk = c.atol[i] + c.rtol * y[i].abs().max(y1[i].abs());
-            err += (err_vec[i] / sk).powi(2);
-        }
-        let err = (err / N as f64).sqrt();
+        let err = error_norm(c, &y, &y1, &err_vec);
         // Diagnose by the first stage whose derivative is non-finite (that is
         // where the model failed), else by the state.
         let bad = if all_finite(&y1) && all_finite(&k[6]) {
@@ -248,18 +346,13 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
             // (Unreachable without a NaN somewhere; index 0 is a placeholder.)
             non_finite = Some((t, i));
             counts.rejected += 1;
-            reject = true;
-            last = false;
+            control.reject_non_finite();
             h *= FAC_MIN;
             continue;
         }
-        let fac11 = err.powf(expo1);
-        let fac = (fac11 / fac_old_beta / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-        let mut h_new = h / fac;
-        if err <= 1.0 {
+        let (accepted, h_new) = control.judge(err, h, h_max, d);
+        if accepted {
             non_finite = None;
-            fac_old = err.max(1e-4);
-            fac_old_beta = fac_old.powf(BETA);
             counts.accepted += 1;
             if stiffness.is_stiff_after(h, &k[6], &k[5], &y1, &ysti)
                 && stiffness_detected_at.is_none()
@@ -282,18 +375,8 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
             if status == Status::Stiff || last {
                 break;
             }
-            if h_new.abs() > h_max {
-                h_new = h_max * d;
-            }
-            if reject {
-                h_new = d * h_new.abs().min(h.abs());
-            }
-            reject = false;
         } else {
-            h_new = h / (1.0 / FAC_MIN).min(fac11 / SAFETY);
-            reject = true;
             counts.rejected += 1;
-            last = false;
         }
         h = h_new;
     }
@@ -320,30 +403,56 @@ fn stages<A: MulAdd, S: Rhs<N>, const N: usize>(
     t_end: f64,
     k: &mut [SVector<f64, N>; 7],
 ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
-    // The stages are locals, stored into `k` at the end: a derivative
-    // stored into the array and read back by the next stage, as each stage
-    // did, made the compiler write it as scalars and copy it as vectors, a
-    // store-forwarding stall on every evaluation's critical path.
+    let times = [
+        t + tb::C2 * h,
+        t + tb::C3 * h,
+        t + tb::C4 * h,
+        t + tb::C5 * h,
+        t_end,
+    ];
+    dopri_stages::<A, SVector<f64, N>>(sys, times, y, h, k)
+}
+
+/// The six new stages of a Dormand-Prince step of size `h` from `y`, with
+/// `k[0] = f(t, y)` given, the right-hand side evaluated at `times` (the
+/// nodes `t + c_i h` of stages 2 to 5, then the step's end for stages 6
+/// and 7): fills `k[1..7]` and returns the 5th-order solution, the sixth
+/// stage's state and the error estimate. Written over any [`StateVector`],
+/// with a step size per lane for lanes (whose right-hand side is
+/// autonomous), so that a batch's lanes take exactly the scalar steps.
+///
+/// The stages are locals, stored into the caller's array at the end: a
+/// derivative stored into the array and read back by the next stage made
+/// the compiler write it as scalars and copy it as vectors, a
+/// store-forwarding stall on every evaluation's critical path.
+#[inline(always)]
+pub(crate) fn dopri_stages<A: MulAdd, V: StateVector>(
+    rhs: &impl StageRhs<V>,
+    times: [f64; 5],
+    y: &V,
+    h: V::Step,
+    k: &mut [V; 7],
+) -> (V, V, V) {
     let k0 = k[0];
     let (a3, a4, a5, a6) = (tb::A3, tb::A4, tb::A5, tb::A6);
-    let k1 = sys.eval::<A>(t + tb::C2 * h, &stage::<A, N>(y, h, &[(tb::A21, &k0)]));
-    let k2 = sys.eval::<A>(
-        t + tb::C3 * h,
-        &stage::<A, N>(y, h, &[(a3[0], &k0), (a3[1], &k1)]),
+    let k1 = rhs.at::<A>(times[0], &stage::<A, V>(y, h, &[(tb::A21, &k0)]));
+    let k2 = rhs.at::<A>(
+        times[1],
+        &stage::<A, V>(y, h, &[(a3[0], &k0), (a3[1], &k1)]),
     );
-    let k3 = sys.eval::<A>(
-        t + tb::C4 * h,
-        &stage::<A, N>(y, h, &[(a4[0], &k0), (a4[1], &k1), (a4[2], &k2)]),
+    let k3 = rhs.at::<A>(
+        times[2],
+        &stage::<A, V>(y, h, &[(a4[0], &k0), (a4[1], &k1), (a4[2], &k2)]),
     );
-    let k4 = sys.eval::<A>(
-        t + tb::C5 * h,
-        &stage::<A, N>(
+    let k4 = rhs.at::<A>(
+        times[3],
+        &stage::<A, V>(
             y,
             h,
             &[(a5[0], &k0), (a5[1], &k1), (a5[2], &k2), (a5[3], &k3)],
         ),
     );
-    let ysti = stage::<A, N>(
+    let y_sti = stage::<A, V>(
         y,
         h,
         &[
@@ -354,28 +463,29 @@ fn stages<A: MulAdd, S: Rhs<N>, const N: usize>(
             (a6[4], &k4),
         ],
     );
-    let k5 = sys.eval::<A>(t_end, &ysti);
+    let k5 = rhs.at::<A>(times[4], &y_sti);
     let a7 = tb::A7;
-    let sum7 = weighted_sum::<A, N>(&[
+    let sum7 = weighted::<A, V>(&[
         (a7[0], &k0),
         (a7[1], &k2),
         (a7[2], &k3),
         (a7[3], &k4),
         (a7[4], &k5),
     ]);
-    let y1 = axpy::<A, N>(h, &sum7, y);
-    let k6 = sys.eval::<A>(t_end, &y1);
+    let y1 = V::axpy_step::<A>(h, &sum7, y);
+    let k6 = rhs.at::<A>(times[4], &y1);
     let e = tb::E;
-    let err = weighted_sum::<A, N>(&[
+    let err = weighted::<A, V>(&[
         (e[0], &k0),
         (e[1], &k2),
         (e[2], &k3),
         (e[3], &k4),
         (e[4], &k5),
         (e[5], &k6),
-    ]) * h;
+    ])
+    .scaled_step(h);
     (k[1], k[2], k[3], k[4], k[5], k[6]) = (k1, k2, k3, k4, k5, k6);
-    (y1, ysti, err)
+    (y1, y_sti, err)
 }
 
 /// One Dormand-Prince 5(4) step of size `h` from `(t, y)`, given
@@ -400,10 +510,16 @@ pub fn dopri5_step<S: OdeSystem<N>, const N: usize>(
 
 /// `y + h sum_j a_j k_j` over the stages given.
 #[inline(always)]
-fn stage<A: MulAdd, const N: usize>(
-    y: &SVector<f64, N>,
-    h: f64,
-    terms: &[(f64, &SVector<f64, N>)],
-) -> SVector<f64, N> {
-    axpy::<A, N>(h, &weighted_sum::<A, N>(terms), y)
+fn stage<A: MulAdd, V: StateVector>(y: &V, h: V::Step, terms: &[(f64, &V)]) -> V {
+    V::axpy_step::<A>(h, &weighted::<A, V>(terms), y)
+}
+
+/// `sum_j w_j x_j` over the pairs given (at least one), accumulated in
+/// their order.
+#[inline(always)]
+fn weighted<A: MulAdd, V: StateVector>(terms: &[(f64, &V)]) -> V {
+    let (w0, x0) = terms[0];
+    terms[1..]
+        .iter()
+        .fold(x0.scaled(w0), |acc, &(w, x)| V::axpy::<A>(w, x, &acc))
 }

@@ -29,6 +29,9 @@ pub mod tableau;
 use nalgebra::SVector;
 
 pub use dopri::dopri5_step;
+pub(crate) use dopri::{
+    dopri_stages, error_norm, h_lambda, initial_step, stretch, too_small, Controller, Stiffness,
+};
 pub use events::{Direction, Event, EventFn};
 pub(crate) use options::{check, Checked};
 pub use options::{Atol, Method, Options, MAX_DENSE_SEGMENTS, MAX_OUTPUT_POINTS, MAX_STEPS};

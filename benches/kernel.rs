@@ -1,7 +1,8 @@
 //! Criterion benchmarks of the kernel on the standard workloads (see
 //! `benches/README.md`): one right-hand side (still water, in a current, in
 //! a current and a wind), one RK4 step, one RK45 step,
-//! W1 with RK4 and with RK45, the W2 batch on 1 and 2 threads, and KVLCC2's
+//! W1 with RK4 and with RK45, the W2 batch on 1 and 2 threads, W2 by RK45 in
+//! lanes and one by one, and KVLCC2's
 //! 35-degree turn (the MMG model) alone and as the whole trial.
 //!
 //!     cargo bench --bench kernel

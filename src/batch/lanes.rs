@@ -490,6 +490,28 @@ mod tests {
     use crate::integrate::{check, Options, Run};
     use crate::mul_add::Job;
 
+    /// The coefficients of vessels with built-in forces only.
+    fn coefficients_of(vessels: &[crate::Vessel]) -> Vec<&Coefficients<f64>> {
+        vessels.iter().map(|v| v.coefficients().unwrap()).collect()
+    }
+
+    /// A block of final states only, without output times.
+    fn final_block<'a>(
+        coefs: &'a [&'a Coefficients<f64>],
+        y0: &'a [State],
+        c: &'a Checked<6>,
+        stiffness_interval: usize,
+    ) -> Block<'a> {
+        Block {
+            coefs,
+            y0,
+            c,
+            t_eval: None,
+            keep: None,
+            stiffness_interval,
+        }
+    }
+
     /// Every member of a block against the scalar integrator with the same
     /// arithmetic, for the lane widths the dispatch can choose and for both
     /// arithmetics (this machine's batches only ever take one), keeping the
@@ -509,8 +531,7 @@ mod tests {
             ..Options::rk4(0.05)
         };
         let c = check::<6>(&options, span, states[0].as_slice()).unwrap();
-        let coefs: Vec<&Coefficients<f64>> =
-            vessels.iter().map(|v| v.coefficients().unwrap()).collect();
+        let coefs = coefficients_of(&vessels);
         let solo = |j: usize| {
             Run {
                 sys: &vessels[j],
@@ -584,16 +605,8 @@ mod tests {
         states[2][3] = 1e200;
         let options = Options::rk4(0.05);
         let c = check::<6>(&options, (0.0, 2.0), states[0].as_slice()).unwrap();
-        let coefs: Vec<&Coefficients<f64>> =
-            vessels.iter().map(|v| v.coefficients().unwrap()).collect();
-        let block = Block {
-            coefs: &coefs,
-            y0: &states,
-            c: &c,
-            t_eval: None,
-            keep: None,
-            stiffness_interval: 1000,
-        };
+        let coefs = coefficients_of(&vessels);
+        let block = final_block(&coefs, &states, &c, 1000);
         let out = run_block::<Fused, 4>(&block).unwrap();
         let none: Vec<usize> = (0..6).filter(|&j| out.states[j].is_none()).collect();
         assert_eq!(none, [2]);
@@ -620,16 +633,8 @@ mod tests {
     ) -> Vec<Option<(State, Counts)>> {
         let (vessels, states) = crate::reference::w2_spread(m);
         let c = check::<6>(options, span, states[0].as_slice()).unwrap();
-        let coefs: Vec<&Coefficients<f64>> =
-            vessels.iter().map(|v| v.coefficients().unwrap()).collect();
-        let block = Block {
-            coefs: &coefs,
-            y0: &states,
-            c: &c,
-            t_eval: None,
-            keep: None,
-            stiffness_interval: options.stiffness_check_interval,
-        };
+        let coefs = coefficients_of(&vessels);
+        let block = final_block(&coefs, &states, &c, options.stiffness_check_interval);
         let out = dopri_lanes::<A, L>(&block);
         assert_eq!(out.len(), m);
         for (j, got) in out.iter().enumerate() {
@@ -707,18 +712,10 @@ mod tests {
         let (vessels, mut states) = crate::reference::w2_spread(6);
         states[2][3] = 1e200;
         let options = Options::rk45(1e-8, 1e-8);
-        let coefs: Vec<&Coefficients<f64>> =
-            vessels.iter().map(|v| v.coefficients().unwrap()).collect();
+        let coefs = coefficients_of(&vessels);
         for (span, left) in [((0.0, 20.0), vec![2]), ((3.0, 3.0), (0..6).collect())] {
             let c = check::<6>(&options, span, states[0].as_slice()).unwrap();
-            let block = Block {
-                coefs: &coefs,
-                y0: &states,
-                c: &c,
-                t_eval: None,
-                keep: None,
-                stiffness_interval: 1000,
-            };
+            let block = final_block(&coefs, &states, &c, 1000);
             let out = dopri_lanes::<Fused, 4>(&block);
             let none: Vec<usize> = (0..6).filter(|&j| out[j].is_none()).collect();
             assert_eq!(none, left);

@@ -33,7 +33,7 @@
 //! reports the failure as a single run does.
 
 use crate::integrate::{
-    all_finite, dopri_stages, error_norm, h_lambda, initial_step, rk4_stages, stretch, too_small,
+    all_finite, dopri_stages, dopri_start, error_norm, h_lambda, rk4_stages, stretch, too_small,
     Checked, Controller, Counts, Rhs, Schedule, StageRhs, Stiffness,
 };
 use crate::lanes::{Lanes, Real};
@@ -342,23 +342,12 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<(State, C
     let h_max = c.max_step.min((c.t_end - c.t0).abs());
     // A member's start: its lane state, first derivative and run.
     let start = |j: usize| -> (State, State, Running) {
-        let sys = Member(b.coefs[j]);
         let y0 = b.y0[j];
-        let f0 = sys.eval::<A>(c.t0, &y0);
-        let mut counts = Counts {
-            rhs_evaluations: 1,
+        let (f0, h, evaluations) = dopri_start::<A, _, 6>(&Member(b.coefs[j]), &y0, c, h_max);
+        let counts = Counts {
+            rhs_evaluations: evaluations,
             ..Counts::default()
         };
-        let mut h = match c.first_step {
-            Some(h) => h * d,
-            None => {
-                counts.rhs_evaluations += 1;
-                initial_step::<A, _, 6>(&sys, c.t0, &y0, &f0, c, h_max)
-            }
-        };
-        if !(h.abs() > 0.0) {
-            h = h_max * d;
-        }
         let run = Running {
             member: j,
             t: c.t0,

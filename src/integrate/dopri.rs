@@ -167,6 +167,34 @@ pub(crate) fn h_lambda<const N: usize>(
     }
 }
 
+/// A run's start from `y0` at `t0`: the first derivative, the first step
+/// size (the options' `first_step`, else `HINIT`) and the evaluations that
+/// took. Shared by the solo loop and the batch lanes' members.
+#[inline(always)]
+pub(crate) fn start<A: MulAdd, S: Rhs<N>, const N: usize>(
+    sys: &S,
+    y0: &SVector<f64, N>,
+    c: &Checked<N>,
+    h_max: f64,
+) -> (SVector<f64, N>, f64, usize) {
+    let d = c.direction;
+    let f0 = sys.eval::<A>(c.t0, y0);
+    let mut evaluations = 1;
+    let mut h = match c.first_step {
+        Some(h) => h * d,
+        None => {
+            evaluations += 1;
+            initial_step::<A, S, N>(sys, c.t0, y0, &f0, c, h_max)
+        }
+    };
+    if !(h.abs() > 0.0) {
+        // A NaN derivative at t0 gives a NaN guess: start from the span and let
+        // the error test shrink it.
+        h = h_max * d;
+    }
+    (f0, h, evaluations)
+}
+
 /// `DOPRI5`'s step controller between steps: `err_old^beta` of the last
 /// accepted step and whether the last step was rejected. Shared by the
 /// solo loop and the batch lanes, which keep one per lane.
@@ -271,20 +299,8 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
     let interpolate = rec.needs_interpolant();
     let (mut t, mut y) = (c.t0, y0);
     let mut k = [SVector::<f64, N>::zeros(); 7];
-    k[0] = sys.eval::<A>(t, &y);
-    counts.rhs_evaluations += 1;
-    let mut h = match c.first_step {
-        Some(h) => h * d,
-        None => {
-            counts.rhs_evaluations += 1;
-            initial_step::<A, S, N>(sys, t, &y, &k[0], c, h_max)
-        }
-    };
-    if !(h.abs() > 0.0) {
-        // A NaN derivative at t0 gives a NaN guess: start from the span and let
-        // the error test shrink it.
-        h = h_max * d;
-    }
+    let mut h;
+    (k[0], h, counts.rhs_evaluations) = start::<A, S, N>(sys, &y, c, h_max);
     let mut control = Controller::new();
     // Consecutive rejections for a non-finite result, and where.
     let mut non_finite: Option<(f64, usize)> = None;

@@ -99,30 +99,43 @@ fn w2(c: &mut Criterion) {
 }
 
 /// W2's 10,000 vessels over 100 s by Dormand-Prince at rtol = atol = 1e-8,
-/// final states, one thread: in lanes (a shared span) and one trajectory at
-/// a time (the same span given per trajectory, which keeps the batch out of
-/// the lanes). The members take different numbers of steps.
+/// one thread: in lanes (a shared span) and one trajectory at a time (the
+/// same span given per trajectory, which keeps the batch out of the lanes).
+/// The members take different numbers of steps. Final states, then the
+/// states at 101 output times (every second, interpolated inside steps):
+/// all of them kept, or the last (which records them all the same, so that
+/// it can be compared with one by one).
 fn w2_rk45(c: &mut Criterion) {
     use hydrobody::batch::PerTrajectory;
     let (vessels, states) = w2_spread(10_000);
     let opts = Options::rk45(1e-8, 1e-8);
+    let every_second = opts.clone().with_t_eval((0..=100).map(f64::from).collect());
     let span = (0.0, 100.0);
     let spans = vec![span; states.len()];
-    let lanes = Batch::each(&vessels, &states, &span, &opts, Keep::Final);
-    let solo = Batch {
+    let shared = |opts, keep| Batch::each(&vessels, &states, &span, opts, keep);
+    let each = |opts| Batch {
         t_span: PerTrajectory::Each(&spans),
-        ..Batch::each(&vessels, &states, &span, &opts, Keep::Final)
+        ..shared(opts, Keep::Final)
     };
     let mut g = c.benchmark_group("W2 RK45");
     g.sample_size(10);
-    for (name, batch) in [("lanes", &lanes), ("one by one", &solo)] {
+    for (name, batch) in [
+        ("final states, lanes", shared(&opts, Keep::Final)),
+        ("final states, one by one", each(&opts)),
+        ("101 times kept, lanes", shared(&every_second, Keep::Full)),
+        (
+            "101 times, last kept, lanes",
+            shared(&every_second, Keep::Final),
+        ),
+        ("101 times, last kept, one by one", each(&every_second)),
+    ] {
         g.bench_function(format!("rk45 1e-8 10000 x 100 s, 1 thread, {name}"), |b| {
             b.iter(|| {
                 let control = Control {
                     threads: Some(1),
                     ..Control::default()
                 };
-                simulate_batch(batch, &control).unwrap()
+                simulate_batch(&batch, &control).unwrap()
             })
         });
     }

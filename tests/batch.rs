@@ -106,13 +106,15 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
         max_steps: Some(1500),
         ..Options::rk4(0.05)
     };
-    // Dormand-Prince batches of final states run in lanes too, each lane
-    // with its own steps; a member past the step limit is left to its solo
-    // run.
+    // Dormand-Prince batches run in lanes too, each lane with its own
+    // steps, output times interpolated as a solo run does (the last one
+    // short of the span's end); a member past the step limit is left to
+    // its solo run.
     let few_adaptive = Options {
         max_steps: Some(10),
         ..Options::rk45(1e-8, 1e-8)
     };
+    let outputs = Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 0.5, 10.0, 55.5, 99.0]);
     let cases = [
         (Options::rk4(0.05), Keep::Final),
         (few_steps.clone(), Keep::Final),
@@ -120,6 +122,8 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
         (few_steps, Keep::Full),
         (Options::rk45(1e-8, 1e-8), Keep::Final),
         (few_adaptive, Keep::Final),
+        (outputs.clone(), Keep::Full),
+        (outputs, Keep::Final),
     ];
     for (opts, keep) in cases {
         let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &opts, keep);

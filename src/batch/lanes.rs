@@ -11,11 +11,12 @@
 //! so the processor overlaps one group's dependency chain with the next
 //! one's, as it does for a hand-written structure-of-arrays loop.
 //!
-//! Dormand-Prince batches (final states, no output times) run in lanes too
-//! ([`dopri_block`]): each lane keeps its own time, step size and
+//! Dormand-Prince batches (final states, or states at output times) run in
+//! lanes too ([`dopri_block`]): each lane keeps its own time, step size and
 //! controller, the stages of a step are computed for all lanes at once with
-//! a step size per lane, and the error norm, the controller and the
-//! stiffness test are the scalar integrator's own functions applied lane by
+//! a step size per lane, and the error norm, the controller, the
+//! stiffness test and the record of output times (interpolated inside the
+//! steps) are the scalar integrator's own functions applied lane by
 //! lane. A lane whose member ends takes the block's next member, so that
 //! trajectories of different step counts never leave a group waiting for
 //! its slowest member while others remain.
@@ -34,7 +35,7 @@
 
 use crate::integrate::{
     all_finite, dopri_stages, dopri_start, error_norm, h_lambda, rk4_stages, stretch, too_small,
-    Checked, Controller, Counts, Rhs, Schedule, StageRhs, Stiffness,
+    Checked, Controller, Counts, Options, Recorder, Rhs, Schedule, Segment, StageRhs, Stiffness,
 };
 use crate::lanes::{Lanes, Real};
 use crate::mul_add::{Fused, MulAdd, Separate};
@@ -47,7 +48,8 @@ use crate::vessel::Coefficients;
 pub(crate) const BLOCK: usize = 32;
 
 /// One block's run: the members' coefficients and initial states, the
-/// shared checked options, and the output times to keep (`None`: the
+/// shared options (checked, and as given: their output times `t_eval` and
+/// stiffness-check interval), and for RK4 the times to keep (`None`: the
 /// final state only).
 pub(crate) struct Block<'a> {
     /// One per member, at most [`BLOCK`].
@@ -55,14 +57,11 @@ pub(crate) struct Block<'a> {
     /// One per member.
     pub y0: &'a [State],
     pub c: &'a Checked<6>,
-    /// The output times RK4 steps onto (`t_eval`), if any.
-    pub t_eval: Option<&'a [f64]>,
-    /// The times whose states are kept, a subset of the step ends and the
-    /// start (the shared grid of a full batch); `None` keeps the last state.
+    pub options: &'a Options,
+    /// RK4: the times whose states are kept, a subset of the step ends and
+    /// the start (the shared grid of a full batch); `None` keeps the last
+    /// state.
     pub keep: Option<&'a [f64]>,
-    /// Accepted steps between Dormand-Prince's stiffness checks (the
-    /// options' `stiffness_check_interval`).
-    pub stiffness_interval: usize,
 }
 
 /// What a block gives: for each member, its kept states (`None` for a
@@ -80,10 +79,20 @@ pub(crate) fn rk4_block(block: &Block<'_>) -> Option<BlockOutcome> {
     widest(&Rk4(block))
 }
 
+/// A member's run by Dormand-Prince in a lane, as its solo run records it:
+/// the times and states at the options' output times (`t_eval`), or the
+/// final time and state only when there are none; and its counters.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Ended {
+    pub t: Vec<f64>,
+    pub states: Vec<State>,
+    pub counts: Counts,
+}
+
 /// Runs the block by Dormand-Prince in the widest lanes this processor
-/// has: for each member, its final state and counters, or `None` for a
-/// member to be run solo (see [`dopri_lanes`]).
-pub(crate) fn dopri_block(block: &Block<'_>) -> Vec<Option<(State, Counts)>> {
+/// has: for each member, its record, or `None` for a member to be run solo
+/// (see [`dopri_lanes`]).
+pub(crate) fn dopri_block(block: &Block<'_>) -> Vec<Option<Ended>> {
     widest(&Dopri(block))
 }
 
@@ -106,7 +115,7 @@ impl LaneJob for Rk4<'_> {
 /// A block by Dormand-Prince ([`dopri_lanes`]).
 struct Dopri<'a>(&'a Block<'a>);
 impl LaneJob for Dopri<'_> {
-    type Output = Vec<Option<(State, Counts)>>;
+    type Output = Vec<Option<Ended>>;
     #[inline(always)]
     fn run<A: MulAdd, const L: usize>(&self) -> Self::Output {
         dopri_lanes::<A, L>(self.0)
@@ -204,7 +213,7 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
         }
     };
     let d = c.direction;
-    let mut schedule = Schedule::new(c, b.t_eval);
+    let mut schedule = Schedule::new(c, b.options.t_eval.as_deref());
     let mut t = c.t0;
     keep_if_due(t, &y);
     // A loop, not `map`: a closure left out of line would lose the FMA.
@@ -296,35 +305,42 @@ fn set_lane<const L: usize>(y: &mut Y<L>, l: usize, x: &State) {
     }
 }
 
-/// A member's run in a lane: its time, next step size, controller and
-/// counters (the scalar loop's, one per lane).
-struct Running {
+/// A member's run in a lane: its time, next step size, controller,
+/// counters and, with output times, its record (the scalar loop's, one per
+/// lane).
+struct Running<'a> {
     member: usize,
     t: f64,
     h: f64,
     control: Controller,
     stiffness: Stiffness,
     counts: Counts,
+    /// The solo run's recorder, which interpolates the output times inside
+    /// each step (`None` without output times: the final state only).
+    record: Option<Recorder<'a, 'static, 6>>,
 }
 
 /// A group of `L` lanes of a Dormand-Prince block: each lane runs its own
 /// member with its own step size; a lane whose member ends takes the
 /// block's next member.
-struct Group<const L: usize> {
+struct Group<'a, const L: usize> {
     coef: Coefficients<Lanes<L>>,
     members: [usize; L],
     y: Y<L>,
     k: [Y<L>; 7],
-    lanes: [Option<Running>; L],
+    lanes: [Option<Running<'a>>; L],
 }
 
-/// The Dormand-Prince loop of the scalar integrator (final state only, no
-/// events, no dense output) over the block's groups. The stages of a step
+/// The Dormand-Prince loop of the scalar integrator (no events, no dense
+/// output) over the block's groups. The stages of a step
 /// are computed for all `L` lanes at once, each with its own step size
 /// ([`dopri_stages`]); everything else a step decides (the error norm, the
 /// controller, the stiffness test, the last step's stretch) is the scalar
 /// loop's own code applied lane by lane. A lane's member therefore takes
-/// exactly the steps of its solo run and ends on the same bits.
+/// exactly the steps of its solo run and ends on the same bits. Output
+/// times are recorded by the solo run's own recorder, one per lane, fed
+/// each accepted step's interpolant built from the lane's stages: the same
+/// numbers at the same times.
 ///
 /// Members differ in their number of steps. A lane whose member reaches
 /// the end is refilled with the block's next member (its first derivative
@@ -335,14 +351,18 @@ struct Group<const L: usize> {
 /// detected) leaves the member to its solo run (`None`), which reports it
 /// exactly.
 #[inline(always)]
-fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<(State, Counts)>> {
+fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<Ended>> {
     let (c, m) = (b.c, b.coefs.len());
-    let mut out: Vec<Option<(State, Counts)>> = vec![None; m];
+    let mut out: Vec<Option<Ended>> = vec![None; m];
     let d = c.direction;
     let h_max = c.max_step.min((c.t_end - c.t0).abs());
     // A member's start: its lane state, first derivative and run.
-    let start = |j: usize| -> (State, State, Running) {
+    let start = |j: usize| -> Option<(State, State, Running<'_>)> {
         let y0 = b.y0[j];
+        let record = match b.options.t_eval {
+            Some(_) => Some(Recorder::new(c.t0, &y0, d, b.options, &[], true, 0).ok()?),
+            None => None,
+        };
         let (f0, h, evaluations) = dopri_start::<A, _, 6>(&Member(b.coefs[j]), &y0, c, h_max);
         let counts = Counts {
             rhs_evaluations: evaluations,
@@ -353,10 +373,11 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<(State, C
             t: c.t0,
             h,
             control: Controller::new(),
-            stiffness: Stiffness::new(b.stiffness_interval),
+            stiffness: Stiffness::new(b.options.stiffness_check_interval),
             counts,
+            record,
         };
-        (y0, f0, run)
+        Some((y0, f0, run))
     };
     let groups = m.div_ceil(L);
     let mut group: Vec<Group<L>> = (0..groups)
@@ -379,10 +400,11 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<(State, C
             let j = g.members[l];
             if !taken[j] {
                 taken[j] = true;
-                let (y0, f0, run) = start(j);
-                set_lane(&mut g.y, l, &y0);
-                set_lane(&mut g.k[0], l, &f0);
-                g.lanes[l] = Some(run);
+                if let Some((y0, f0, run)) = start(j) {
+                    set_lane(&mut g.y, l, &y0);
+                    set_lane(&mut g.k[0], l, &f0);
+                    g.lanes[l] = Some(run);
+                }
             }
         }
     }
@@ -403,13 +425,14 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<(State, C
                         if next >= m {
                             break;
                         }
-                        let (y0, f0, run) = start(next);
                         g.members[l] = next;
                         next += 1;
-                        set_lane(&mut g.y, l, &y0);
-                        set_lane(&mut g.k[0], l, &f0);
-                        g.lanes[l] = Some(run);
                         refilled = true;
+                        if let Some((y0, f0, run)) = start(g.members[l]) {
+                            set_lane(&mut g.y, l, &y0);
+                            set_lane(&mut g.k[0], l, &f0);
+                            g.lanes[l] = Some(run);
+                        }
                         continue;
                     };
                     if run.counts.steps >= c.max_steps || too_small(run.t, run.h) {
@@ -459,13 +482,37 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<(State, C
                         continue;
                     }
                 }
+                if let Some(record) = &mut run.record {
+                    let seg = record.needs_segment(t_end).then(|| {
+                        let k = std::array::from_fn(|i| lane(&g.k[i], l));
+                        Segment::dormand_prince(run.t, run.h, &y, &y1_l, &k)
+                    });
+                    if record.step(t_end, y1_l, seg.as_ref()).end().is_some() {
+                        g.lanes[l] = None;
+                        continue;
+                    }
+                }
                 set_lane(&mut g.y, l, &y1_l);
                 set_lane(&mut g.k[0], l, &k7);
                 run.t = t_end;
                 run.h = h_new;
                 if last {
-                    out[run.member] = Some((y1_l, run.counts));
-                    g.lanes[l] = None;
+                    let (member, counts) = (run.member, run.counts);
+                    out[member] = Some(match g.lanes[l].take().and_then(|r| r.record) {
+                        Some(record) => {
+                            let parts = record.finish(t_end, y1_l);
+                            Ended {
+                                t: parts.t,
+                                states: parts.y,
+                                counts,
+                            }
+                        }
+                        None => Ended {
+                            t: vec![t_end],
+                            states: vec![y1_l],
+                            counts,
+                        },
+                    });
                 }
             }
         }
@@ -484,20 +531,20 @@ mod tests {
         vessels.iter().map(|v| v.coefficients().unwrap()).collect()
     }
 
-    /// A block of final states only, without output times.
+    /// A block that keeps no RK4 grid (final states, or a Dormand-Prince
+    /// run's output times).
     fn final_block<'a>(
         coefs: &'a [&'a Coefficients<f64>],
         y0: &'a [State],
         c: &'a Checked<6>,
-        stiffness_interval: usize,
+        options: &'a Options,
     ) -> Block<'a> {
         Block {
             coefs,
             y0,
             c,
-            t_eval: None,
+            options,
             keep: None,
-            stiffness_interval,
         }
     }
 
@@ -544,9 +591,8 @@ mod tests {
                 coefs: &coefs,
                 y0: &states,
                 c: &c,
-                t_eval: t_eval.as_deref(),
+                options: &options,
                 keep,
-                stiffness_interval: 1000,
             };
             let out = run_block::<A, L>(&block).unwrap();
             assert_eq!(out.states.len(), m);
@@ -595,7 +641,7 @@ mod tests {
         let options = Options::rk4(0.05);
         let c = check::<6>(&options, (0.0, 2.0), states[0].as_slice()).unwrap();
         let coefs = coefficients_of(&vessels);
-        let block = final_block(&coefs, &states, &c, 1000);
+        let block = final_block(&coefs, &states, &c, &options);
         let out = run_block::<Fused, 4>(&block).unwrap();
         let none: Vec<usize> = (0..6).filter(|&j| out.states[j].is_none()).collect();
         assert_eq!(none, [2]);
@@ -614,16 +660,22 @@ mod tests {
     }
 
     /// Every member of a Dormand-Prince block against the scalar integrator
-    /// with the same arithmetic: the final state and every counter.
+    /// with the same arithmetic: every time and state it records (the final
+    /// one, or those at the output times) and every counter.
     fn dopri_block_equals_solo_runs<A: MulAdd, const L: usize>(
         m: usize,
         options: &Options,
         span: (f64, f64),
-    ) -> Vec<Option<(State, Counts)>> {
+    ) -> Vec<Option<Ended>> {
         let (vessels, states) = crate::reference::w2_spread(m);
         let c = check::<6>(options, span, states[0].as_slice()).unwrap();
         let coefs = coefficients_of(&vessels);
-        let block = final_block(&coefs, &states, &c, options.stiffness_check_interval);
+        // The batch's final-state runs keep no steps.
+        let last_only = Options {
+            keep_steps: false,
+            ..options.clone()
+        };
+        let block = final_block(&coefs, &states, &c, &last_only);
         let out = dopri_lanes::<A, L>(&block);
         assert_eq!(out.len(), m);
         for (j, got) in out.iter().enumerate() {
@@ -631,13 +683,20 @@ mod tests {
                 sys: &vessels[j],
                 c: &c,
                 y0: states[j],
-                options,
+                options: &last_only,
                 events: &[],
             }
             .run::<A>();
-            if let Some((y, counts)) = got {
-                assert_eq!(Some(y), solo.parts.y.last(), "member {j}, L = {L}");
-                assert_eq!(*counts, solo.counts, "member {j}, L = {L}");
+            if let Some(run) = got {
+                // (Without output times the solo run records its start too.)
+                let from = if options.t_eval.is_some() {
+                    0
+                } else {
+                    solo.parts.t.len() - 1
+                };
+                assert_eq!(run.t, solo.parts.t[from..], "member {j}, L = {L}");
+                assert_eq!(run.states, solo.parts.y[from..], "member {j}, L = {L}");
+                assert_eq!(run.counts, solo.counts, "member {j}, L = {L}");
             }
         }
         out
@@ -649,8 +708,10 @@ mod tests {
         // from a few to many steps, so lanes are refilled at different
         // times; 13 and 37 members leave groups part-empty at the end.
         let tight = Options::rk45(1e-10, 1e-10);
-        let steps = |out: &[Option<(State, Counts)>]| -> Vec<usize> {
-            out.iter().map(|r| r.as_ref().unwrap().1.steps).collect()
+        let steps = |out: &[Option<Ended>]| -> Vec<usize> {
+            out.iter()
+                .map(|r| r.as_ref().unwrap().counts.steps)
+                .collect()
         };
         let out = dopri_block_equals_solo_runs::<Fused, 4>(BLOCK, &tight, (0.0, 60.0));
         let s = steps(&out);
@@ -688,6 +749,35 @@ mod tests {
     }
 
     #[test]
+    fn dormand_prince_lanes_record_the_output_times_as_the_solo_run() {
+        // Output times inside steps (interpolated), the span's start and
+        // end, and a last output time short of the end; forward at two
+        // widths, then backward from a start other than 0.
+        let t_eval = vec![0.0, 0.001, 2.5, 17.25, 33.3, 59.0, 60.0];
+        let short = vec![1.0, 2.0, 40.0];
+        for (te, span) in [
+            (t_eval.clone(), (0.0, 60.0)),
+            (short, (0.0, 60.0)),
+            (vec![40.0, 39.99, 12.0, 5.5], (40.0, 5.0)),
+        ] {
+            let options = Options {
+                t_eval: Some(te.clone()),
+                ..Options::rk45(1e-9, 1e-9)
+            };
+            for out in [
+                dopri_block_equals_solo_runs::<Fused, 4>(BLOCK, &options, span),
+                dopri_block_equals_solo_runs::<Separate, 8>(11, &options, span),
+            ] {
+                for run in &out {
+                    let run = run.as_ref().expect("every member ends in its lane");
+                    assert_eq!(run.t, te);
+                    assert_eq!(run.states.len(), te.len());
+                }
+            }
+        }
+    }
+
+    #[test]
     fn dormand_prince_lanes_leave_the_unusual_to_solo_runs() {
         // A step limit: the members that need more steps are left to their
         // solo runs (which report it), the others end in lanes.
@@ -704,7 +794,7 @@ mod tests {
         let coefs = coefficients_of(&vessels);
         for (span, left) in [((0.0, 20.0), vec![2]), ((3.0, 3.0), (0..6).collect())] {
             let c = check::<6>(&options, span, states[0].as_slice()).unwrap();
-            let block = final_block(&coefs, &states, &c, 1000);
+            let block = final_block(&coefs, &states, &c, &options);
             let out = dopri_lanes::<Fused, 4>(&block);
             let none: Vec<usize> = (0..6).filter(|&j| out[j].is_none()).collect();
             assert_eq!(none, left);

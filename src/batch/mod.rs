@@ -8,15 +8,16 @@
 //! many steps, a panic inside a user force) gets its own status; the others
 //! finish untouched.
 //!
-//! Batches that share their span and RK4 options (final states, or full
-//! trajectories on the RK4 grid or at shared output times) run trajectories
+//! Batches that share their span and options (no dense output; RK4 final
+//! states, or full trajectories on the RK4 grid or at shared output times;
+//! Dormand-Prince final states or states at output times) run trajectories
 //! whose vessels carry built-in forces only (damping and constant body
 //! forces) in SIMD lanes: blocks of 32 trajectories, cut into groups of one
 //! vector register's width (chosen at run time: 8 with AVX-512, 4 with AVX
 //! and FMA, 2 elsewhere), all groups of a block advanced step by step
-//! together. It is the scalar code applied to several numbers at once, on
-//! the same time grid, so each trajectory gets bit for bit the states of its
-//! solo run. A trajectory whose state turns non-finite in the lanes, every
+//! together (by Dormand-Prince each lane with its own step size). It is the
+//! scalar code applied to several numbers at once, so each trajectory gets
+//! bit for bit the states of its solo run. A trajectory whose state turns non-finite in the lanes, every
 //! trajectory of a block that would pass the step limit, and every block
 //! holding a vessel with another force model, run one by one (and report
 //! their failures as solo runs do).
@@ -329,7 +330,7 @@ fn lane_plan(batch: &Batch<'_>) -> Option<Checked<6>> {
     let y0 = batch.states0.first()?;
     let outputs = match opts.method {
         Method::Rk4 => batch.keep == Keep::Full || opts.t_eval.is_none(),
-        Method::Rk45 => batch.keep == Keep::Final && opts.t_eval.is_none(),
+        Method::Rk45 => true,
     };
     (!opts.dense_output && outputs)
         .then(|| check::<6>(opts, *span, y0.as_slice()).ok())
@@ -351,26 +352,31 @@ fn run_in_lanes(
         .clone()
         .map(|i| batch.vessels.get(i).coefficients())
         .collect::<Option<_>>()?;
+    let options = batch.options.get(0);
     let block = lanes::Block {
         coefs: &coefs,
         y0: &batch.states0[ids],
         c,
-        t_eval: batch.options.get(0).t_eval.as_deref(),
+        options,
         keep: grid,
-        stiffness_interval: batch.options.get(0).stiffness_check_interval,
     };
-    if batch.options.get(0).method == Method::Rk45 {
-        let reached = |(y, counts): (State, Counts)| Part {
-            states: vec![y],
-            t_final: c.t_end,
+    if options.method == Method::Rk45 {
+        // As a solo run's result: every state recorded, or the last; the
+        // time reached is the last recorded.
+        let part = |run: lanes::Ended| Part {
+            t_final: run.t.last().copied().unwrap_or(c.t0),
+            states: match batch.keep {
+                Keep::Full => run.states,
+                Keep::Final => run.states.last().copied().into_iter().collect(),
+            },
             status: Status::Success,
             message: REACHED_END.to_string(),
-            counts,
+            counts: run.counts,
         };
         return Some(
             lanes::dopri_block(&block)
                 .into_iter()
-                .map(|r| r.map(reached))
+                .map(|r| r.map(part))
                 .collect(),
         );
     }

@@ -296,7 +296,6 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
         Ok(r) => r,
         Err(msg) => return Finished::early(c, y0, Status::EventFailed, msg),
     };
-    let interpolate = rec.needs_interpolant();
     let (mut t, mut y) = (c.t0, y0);
     let mut k = [SVector::<f64, N>::zeros(); 7];
     let mut h;
@@ -379,7 +378,9 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
                     message = format!("the problem seems to become stiff at t = {t}");
                 }
             }
-            let seg = interpolate.then(|| Segment::dormand_prince(t, h, &y, &y1, &k));
+            let seg = rec
+                .needs_segment(t_ph)
+                .then(|| Segment::dormand_prince(t, h, &y, &y1, &k));
             let outcome = rec.step(t_ph, y1, seg.as_ref());
             k[0] = k[6];
             y = y1;

@@ -38,11 +38,13 @@ pub(crate) use options::{check, Checked};
 pub use options::{Atol, Method, Options, MAX_DENSE_SEGMENTS, MAX_OUTPUT_POINTS, MAX_STEPS};
 pub use rk4::rk4_step;
 pub(crate) use rk4::{stages as rk4_stages, Schedule, StageRhs};
+pub(crate) use solution::Segment;
 pub use solution::{Counts, DenseOutput, EventRecord, Solution, Status};
 
 use crate::error::Result;
 use crate::mul_add::MulAdd;
 use output::Parts;
+pub(crate) use output::Recorder;
 
 /// A system of ordinary differential equations `y' = f(t, y)`.
 pub trait OdeSystem<const N: usize> {

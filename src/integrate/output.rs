@@ -96,6 +96,22 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
             || (self.t_eval.is_some() && self.t_eval_inside_steps)
     }
 
+    /// Whether the step ending at `t_new` needs its continuous extension:
+    /// as [`Recorder::needs_interpolant`], except that output times inside
+    /// steps need it only in a step that holds one (the next output time
+    /// is at or before `t_new`). A step that holds none records nothing
+    /// from its extension, so it need not be built.
+    #[inline(always)]
+    pub fn needs_segment(&self, t_new: f64) -> bool {
+        self.segments.is_some()
+            || !self.tracker.is_empty()
+            || (self.t_eval_inside_steps
+                && self.t_eval.is_some_and(|te| {
+                    te.get(self.next)
+                        .is_some_and(|&t| (t - t_new) * self.direction <= 0.0)
+                }))
+    }
+
     fn push(&mut self, t: f64, y: SVector<f64, N>) {
         self.t.push(t);
         self.y.push(y);
@@ -112,7 +128,8 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
     }
 
     /// Records an accepted step ending at `(t_new, y_new)`. `seg` is its
-    /// continuous extension, present when [`Recorder::needs_interpolant`].
+    /// continuous extension, present when [`Recorder::needs_segment`]
+    /// (the step holds no output time otherwise: recorded as a step end).
     ///
     /// The state comes by value, as does the one [`Recorder::finish`] takes:
     /// a stepper that lent a reference to its state to a function not inlined

@@ -305,6 +305,11 @@ fn set_lane<const L: usize>(y: &mut Y<L>, l: usize, x: &State) {
     }
 }
 
+/// Groups of lanes a Dormand-Prince block runs at once: enough for the
+/// processor to overlap their chains, fewer than a block holds, so that a
+/// lane whose member ends has the block's next member to take.
+const DOPRI_GROUPS: usize = 4;
+
 /// A member's run in a lane: its time, next step size, controller,
 /// counters and, with output times, its record (the scalar loop's, one per
 /// lane).
@@ -379,7 +384,7 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<Ended>> {
         };
         Some((y0, f0, run))
     };
-    let groups = m.div_ceil(L);
+    let groups = m.div_ceil(L).min(DOPRI_GROUPS);
     let mut group: Vec<Group<L>> = (0..groups)
         .map(|g| {
             // The last member repeated to fill the last group.

@@ -96,20 +96,19 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
             || (self.t_eval.is_some() && self.t_eval_inside_steps)
     }
 
-    /// Whether the step ending at `t_new` needs its continuous extension:
-    /// as [`Recorder::needs_interpolant`], except that output times inside
-    /// steps need it only in a step that holds one (the next output time
-    /// is at or before `t_new`). A step that holds none records nothing
-    /// from its extension, so it need not be built.
+    /// Whether the step ending at `t_new` of a stepper whose output times
+    /// fall inside its steps (Dormand-Prince) needs its continuous
+    /// extension: for dense output, events, or an output time in the step
+    /// (the next one is at or before `t_new`). A step that holds none
+    /// records nothing from its extension, so it need not be built.
     #[inline(always)]
     pub fn needs_segment(&self, t_new: f64) -> bool {
         self.segments.is_some()
             || !self.tracker.is_empty()
-            || (self.t_eval_inside_steps
-                && self.t_eval.is_some_and(|te| {
-                    te.get(self.next)
-                        .is_some_and(|&t| (t - t_new) * self.direction <= 0.0)
-                }))
+            || self
+                .t_eval
+                .and_then(|te| te.get(self.next))
+                .is_some_and(|&t| (t - t_new) * self.direction <= 0.0)
     }
 
     fn push(&mut self, t: f64, y: SVector<f64, N>) {

@@ -109,6 +109,18 @@ pub enum Keep {
     Full,
 }
 
+impl Keep {
+    /// What is kept of what a run recorded (its states, or their times):
+    /// all of it, or the last entry (none if it recorded none).
+    pub(crate) fn of<T>(self, mut recorded: Vec<T>) -> Vec<T> {
+        if self == Keep::Final {
+            let first_kept = recorded.len().saturating_sub(1);
+            recorded.drain(..first_kept);
+        }
+        recorded
+    }
+}
+
 /// A batch of trajectories to run.
 #[derive(Debug, Clone, Copy)]
 pub struct Batch<'a> {
@@ -365,10 +377,7 @@ fn run_in_lanes(
         // time reached is the last recorded.
         let part = |run: lanes::Ended| Part {
             t_final: run.t.last().copied().unwrap_or(c.t0),
-            states: match batch.keep {
-                Keep::Full => run.states,
-                Keep::Final => run.states.last().copied().into_iter().collect(),
-            },
+            states: batch.keep.of(run.states),
             status: Status::Success,
             message: REACHED_END.to_string(),
             counts: run.counts,
@@ -429,12 +438,8 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
         match outcome {
             Ok(Ok(sol)) => {
                 let t_final = sol.t.last().copied().unwrap_or(span.0);
-                let states = match batch.keep {
-                    Keep::Full => sol.y,
-                    Keep::Final => sol.y.last().copied().into_iter().collect(),
-                };
                 Part {
-                    states,
+                    states: batch.keep.of(sol.y),
                     t_final,
                     status: sol.status,
                     message: sol.message,

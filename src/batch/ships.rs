@@ -111,11 +111,8 @@ pub fn simulate_ships(
             field: format!("run {i}"),
             reason: format!("panicked: {}", panic_message(panic.as_ref())),
         })??;
-        if batch.keep == Keep::Final {
-            let keep = run.t.len().saturating_sub(1);
-            run.t.drain(..keep);
-            run.y.drain(..keep);
-        }
+        run.t = batch.keep.of(run.t);
+        run.y = batch.keep.of(run.y);
         Ok(run)
     };
     let n = batch.states0.len();

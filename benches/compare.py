@@ -298,7 +298,7 @@ def rk4_python(rhs, y0, t_span, dt, every):
     return np.array(out)
 
 
-# --- the hand-vectorised C peer (benches/w2_soa.c) ---------------------------
+# --- the C peers (benches/w2_soa.c, benches/w1_dopri.c) ---------------------
 C_FLAGS = [
     "-O3",
     "-march=native",
@@ -310,33 +310,46 @@ C_FLAGS = [
     "-shared",
     "-fPIC",
 ]
+# The Dormand-Prince peer is scalar C as written: no fast-math, which could
+# change its steps.
+C_DOPRI_FLAGS = ["-O3", "-march=native", "-shared", "-fPIC"]
+ARR = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
 
 
-def c_peer():
-    """Compiles benches/w2_soa.c with the C compiler present and returns its
-    W2 function (thrust, moment, states0, threads) -> final states, or None
-    with a message where there is no compiler or the build fails."""
+def build_c(what: str, name: str, flags: list[str], lib_options: list[list[str]]):
+    """Compiles benches/`name`.c with the C compiler present (the first of
+    `lib_options` that links) and returns (library, how it was built), or
+    None with a message where there is no compiler or the build fails."""
     cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
     if cc is None:
-        print("  (hand-vectorised C peer skipped: no C compiler; set CC)")
+        print(f"  ({what} skipped: no C compiler; set CC)")
         return None
-    src = os.path.join(os.path.dirname(os.path.abspath(__file__)), "w2_soa.c")
-    lib_path = os.path.join(tempfile.mkdtemp(prefix="hydrobody-bench-"), "w2_soa.so")
-    # glibc's vector sin/cos (libmvec) where it exists; plain libm else.
-    for libs in (["-lmvec", "-lm"], ["-lm"]):
+    src = os.path.join(os.path.dirname(os.path.abspath(__file__)), f"{name}.c")
+    lib_path = os.path.join(tempfile.mkdtemp(prefix="hydrobody-bench-"), f"{name}.so")
+    for libs in lib_options:
         build = subprocess.run(
-            [cc, *C_FLAGS, src, "-o", lib_path, *libs], capture_output=True, text=True
+            [cc, *flags, src, "-o", lib_path, *libs], capture_output=True, text=True
         )
         if build.returncode == 0:
             break
     else:
-        print(f"  (hand-vectorised C peer skipped: {cc} failed: {build.stderr.strip()[:300]})")
+        print(f"  ({what} skipped: {cc} failed: {build.stderr.strip()[:300]})")
         return None
-    lib = ctypes.CDLL(lib_path)
-    arr = np.ctypeslib.ndpointer(dtype=np.float64, flags="C_CONTIGUOUS")
-    lib.w2_rk4.argtypes = [ctypes.c_long, arr, arr, arr, arr, arr, arr]
+    shown = [f for f in flags if f not in ("-shared", "-fPIC")]
+    return ctypes.CDLL(lib_path), f"{os.path.basename(cc)} {' '.join(shown)} {' '.join(libs)}"
+
+
+def c_peer():
+    """benches/w2_soa.c's W2 function (thrust, moment, states0, threads) ->
+    final states, or None with a message where it cannot be built."""
+    # glibc's vector sin/cos (libmvec) where it exists; plain libm else.
+    built = build_c("hand-vectorised C peer", "w2_soa", C_FLAGS, [["-lmvec", "-lm"], ["-lm"]])
+    if built is None:
+        return None
+    lib, compiler = built
+    lib.w2_rk4.argtypes = [ctypes.c_long, ARR, ARR, ARR, ARR, ARR, ARR]
     lib.w2_rk4.argtypes += [ctypes.c_double, ctypes.c_double, ctypes.c_long, ctypes.c_double]
-    lib.w2_rk4.argtypes += [ctypes.c_int, arr]
+    lib.w2_rk4.argtypes += [ctypes.c_int, ARR]
     lib.w2_rk4.restype = None
     mass, minv, d = (np.ascontiguousarray(a, dtype=np.float64) for a in (MASS, MINV, D))
 
@@ -347,7 +360,35 @@ def c_peer():
         lib.w2_rk4(n, states0, thrust, moment, mass, minv, d, DU, TAU[1], steps, dt, threads, out)
         return out
 
-    run.compiler = f"{os.path.basename(cc)} {' '.join(C_FLAGS[:6])} {' '.join(libs)}"
+    run.compiler = compiler
+    return run
+
+
+def c_dopri_peer():
+    """benches/w1_dopri.c: W1 RK45 in C, as `run() -> (states at W1_T_EVAL,
+    right-hand side evaluations)` with `run.median(repeats)`, the median time
+    of that many runs timed in C; or None where it cannot be built."""
+    built = build_c("C Dormand-Prince peer", "w1_dopri", C_DOPRI_FLAGS, [["-lm"]])
+    if built is None:
+        return None
+    lib, compiler = built
+    scalars = [ctypes.c_double, ctypes.c_double, ARR, ctypes.c_long, ctypes.c_double]
+    scalars += [ctypes.c_double, ARR, ARR, ARR, ctypes.c_double, ARR, ARR]
+    lib.w1_dopri.argtypes = [ARR, *scalars]
+    lib.w1_dopri.restype = ctypes.c_long
+    lib.w1_dopri_median_seconds.argtypes = [ctypes.c_long, ARR, *scalars]
+    lib.w1_dopri_median_seconds.restype = ctypes.c_double
+    mass, minv, d, tau = (np.ascontiguousarray(a, dtype=np.float64) for a in (MASS, MINV, D, TAU))
+    y0, t_eval = np.ascontiguousarray(W1_STATE), np.ascontiguousarray(W1_T_EVAL, dtype=float)
+    out = np.empty((t_eval.size, 6))
+    args = (y0, *W1_SPAN, t_eval, t_eval.size, TOL, TOL, mass, minv, d, DU, tau, out)
+
+    def run():
+        nfev = lib.w1_dopri(*args)
+        return out.copy(), nfev
+
+    run.median = lambda repeats: lib.w1_dopri_median_seconds(repeats, *args)
+    run.compiler = compiler
     return run
 
 
@@ -459,6 +500,7 @@ def w1_runs() -> None:
             f"{note}, {nfev} evaluations",
         )
     w1.show("hydrobody (Python API, arrays included)")
+    w1_loops_alone(res)
 
     # --- W1, RK4 ---
     w1r = Table("W1 RK4, dt = 0.05 s (12,000 steps), 601 outputs", rounds=9)
@@ -485,6 +527,38 @@ def w1_runs() -> None:
         / times["hydrobody kernel alone (timed in Rust)"]
     )
     print(f"  the Python API costs {ratio:.3f}x the kernel alone")
+
+
+def w1_loops_alone(res) -> None:
+    """W1 RK45's loop alone: hydrobody's kernel timed in Rust against the C
+    Dormand-Prince (benches/w1_dopri.c) timed in C, the same steps."""
+    peer = c_dopri_peer()
+    if peer is None:
+        return
+    out, nfev = peer()
+    if nfev != res.nfev:
+        sys.exit(f"FAILED: the C Dormand-Prince made {nfev} evaluations, hydrobody {res.nfev}")
+    err = float(np.abs(out - res.state).max() / np.abs(res.state).max())
+    check("C dopri", err, 1e-10)
+    # Alternate the two, a median of 201 runs each time, and keep the median
+    # of the rounds' medians: a slow spell hits both alike.
+    rust, c = [], []
+    for _ in range(7):
+        rust.append(_hydrobody._kernel_median_seconds("w1_rk45", 201))
+        c.append(peer.median(201))
+    table = Table("W1 RK45, the loops alone (each timed in its own language)", rounds=0)
+    table.add(
+        "hydrobody kernel (timed in Rust)",
+        statistics.median(rust),
+        f"{res.nfev} evaluations, the Solution's arrays included",
+    )
+    table.add(
+        "hand-written C (benches/w1_dopri.c)",
+        statistics.median(c),
+        f"the same {nfev} evaluations, matches to {err:.0e} relative",
+    )
+    print(f"\n  C Dormand-Prince built with: {peer.compiler}")
+    table.show("hydrobody kernel (timed in Rust)")
 
 
 def w2_runs() -> None:

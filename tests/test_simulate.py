@@ -387,3 +387,13 @@ def test_a_stern_rudder_turns_the_vessel_and_does_no_work():
         tau = rudder.force(0.0, s)
         u, vv, r = s[3:]
         assert abs(tau @ [u, vv, r]) <= 1e-9 * np.linalg.norm(tau) * 10.0
+
+
+@pytest.mark.parametrize(
+    ("workload", "repeats", "match"),
+    [("w1_rk4", 0, "repeats"), ("w1_rk45", 10**9, "repeats"), ("w9", 1, "workload")],
+)
+def test_the_benchmarks_kernel_timer_checks_its_input(workload, repeats, match):
+    # A count from a user's numbers is bounded before anything runs.
+    with pytest.raises(ValueError, match=match):
+        hb._hydrobody._kernel_median_seconds(workload, repeats)

@@ -103,10 +103,17 @@ mod _hydrobody {
 
     /// For the benchmarks: the median wall time (s) of `repeats` runs of a
     /// standard workload in the kernel alone, with no Python in the loop, to
-    /// set the Python API's cost against. `workload`: ``"w1_rk4"`` or ``"w1_rk45"``.
+    /// set the Python API's cost against. `workload`: ``"w1_rk4"`` or
+    /// ``"w1_rk45"``; `repeats` in ``[1, 10000]``.
     #[pyfunction]
     fn _kernel_median_seconds(py: Python<'_>, workload: &str, repeats: usize) -> PyResult<f64> {
         use crate::reference::{v1, w1_initial_state, W1_SPAN};
+        if !(1..=10_000).contains(&repeats) {
+            return Err(super::errors::invalid(
+                "repeats",
+                format!("{repeats}: must be within [1, 10000]"),
+            ));
+        }
         let t_eval: Vec<f64> = (0..=600).map(f64::from).collect();
         let options = match workload {
             "w1_rk4" => crate::Options::rk4(0.05).with_t_eval(t_eval),
@@ -120,7 +127,7 @@ mod _hydrobody {
         };
         let vessel = v1();
         py.detach(|| {
-            let mut times: Vec<f64> = (0..repeats.max(1))
+            let mut times: Vec<f64> = (0..repeats)
                 .map(|_| {
                     let start = std::time::Instant::now();
                     let run = crate::simulate(&vessel, w1_initial_state(), W1_SPAN, &options, &[]);

@@ -6,7 +6,7 @@ use hydrobody::integrate::{Atol, Event, Options, Status};
 use hydrobody::{simulate, AddedMass, Force, RigidBody, State, Vessel};
 use nalgebra::Vector3;
 
-mod common;
+use crate::common;
 
 /// CG at A and a diagonal added mass, so that `M = diag(M11, M22, M33)`.
 fn diagonal_vessel(m11: f64, m22: f64, m33: f64) -> Vessel {

@@ -4,7 +4,6 @@ use hydrobody::{AddedMass, RigidBody, Vessel};
 
 /// A vessel of `body = (mass, x_g, y_g, j_g)` and added mass
 /// `(m11, m12, m13, m22, m23, m33)`, with no forces.
-#[allow(dead_code)] // not every test binary builds one
 pub fn vessel(body: [f64; 4], added: [f64; 6]) -> Vessel {
     let [m, x_g, y_g, j_g] = body;
     let [m11, m12, m13, m22, m23, m33] = added;
@@ -16,7 +15,6 @@ pub fn vessel(body: [f64; 4], added: [f64; 6]) -> Vessel {
 }
 
 /// xorshift: pseudo-random numbers in [-1, 1), reproducible from `seed`.
-#[allow(dead_code)] // not every test binary draws numbers
 pub fn sampler(mut seed: u64) -> impl FnMut() -> f64 {
     move || {
         seed ^= seed << 13;

@@ -11,7 +11,7 @@ use hydrobody::integrate::{integrate, OdeSystem, Options};
 use hydrobody::{simulate, AddedMassTerms, State, Vessel};
 use nalgebra::Vector3;
 
-mod common;
+use crate::common;
 
 /// A body with its CG off A both ways and a coupled added mass.
 fn coupled() -> Vessel {

@@ -5,8 +5,7 @@
 //! convention (state perturbed about U_0, rudder positive to port, the
 //! mass matrix solved by hand), against the kernel's vessel and ship.
 
-mod common;
-use common::sampler;
+use crate::common::sampler;
 
 use hydrobody::actuator::Actuator;
 use hydrobody::command::{Command, ShipState};

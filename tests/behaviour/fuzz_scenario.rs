@@ -6,7 +6,7 @@
 //! states.
 //!
 //! CI runs it longer than the default 256 cases:
-//! `PROPTEST_CASES=4000 cargo test --release --test fuzz_scenario`.
+//! `PROPTEST_CASES=4000 cargo test --release --test behaviour fuzz_scenario::`.
 
 use hydrobody::{simulate, Error, Options, Scenario};
 use proptest::prelude::*;

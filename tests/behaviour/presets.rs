@@ -3,8 +3,7 @@
 //! (Fossen's `M nudot + C(nu) nu + D(nu) nu = tau`, with `C_RB`, `C_A` and
 //! `D` as their authors write them), against the kernel's accelerations.
 
-mod common;
-use common::sampler;
+use crate::common::sampler;
 
 use nalgebra::{Matrix3, Vector3};
 

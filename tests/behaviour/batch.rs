@@ -31,6 +31,11 @@ fn run(batch: &Batch<'_>, threads: usize) -> hydrobody::batch::BatchResult {
     simulate_batch(batch, &control).unwrap()
 }
 
+/// The span of the two lanes-against-solo tests: 600 RK4 steps, enough for
+/// blocks, output times and step limits, and short enough for an
+/// unoptimised build (mutation runs).
+const SPAN: (f64, f64) = (0.0, 30.0);
+
 #[test]
 fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
     let (vessels, states) = w2_like(24);
@@ -40,11 +45,11 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
         // RK4 landing on output times short of the span's end, in lanes;
         // final states then are those at the last output time.
         (
-            Options::rk4(0.05).with_t_eval(vec![0.0, 10.0, 55.5, 99.0]),
+            Options::rk4(0.05).with_t_eval(vec![0.0, 10.0, 16.5, 29.7]),
             Keep::Full,
         ),
         (
-            Options::rk4(0.05).with_t_eval(vec![0.0, 10.0, 55.5, 99.0]),
+            Options::rk4(0.05).with_t_eval(vec![0.0, 10.0, 16.5, 29.7]),
             Keep::Final,
         ),
         (Options::rk45(1e-8, 1e-8), Keep::Final),
@@ -57,14 +62,14 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
             Keep::Final,
         ),
         (
-            Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 10.0, 55.5, 100.0]),
+            Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 10.0, 16.5, 30.0]),
             Keep::Full,
         ),
     ] {
         let batch = Batch {
             vessels: PerTrajectory::Each(&vessels),
             states0: &states,
-            t_span: PerTrajectory::Shared(&(0.0, 100.0)),
+            t_span: PerTrajectory::Shared(&SPAN),
             options: PerTrajectory::Shared(&opts),
             keep,
         };
@@ -75,7 +80,7 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
         assert_eq!(one, three);
         let per = one.states.len() / states.len();
         for i in 0..states.len() {
-            let solo = simulate(&vessels[i], states[i], (0.0, 100.0), &opts, &[]).unwrap();
+            let solo = simulate(&vessels[i], states[i], SPAN, &opts, &[]).unwrap();
             match keep {
                 Keep::Final => assert_eq!(one.states[i], *solo.last().unwrap()),
                 Keep::Full => assert_eq!(&one.states[i * per..(i + 1) * per], &solo.y[..]),
@@ -103,7 +108,7 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
         .clone()
         .with_force(Force::from_fn(|_, _| Vector3::zeros()));
     let few_steps = Options {
-        max_steps: Some(1500),
+        max_steps: Some(450),
         ..Options::rk4(0.05)
     };
     // Dormand-Prince batches run in lanes too, each lane with its own
@@ -114,7 +119,7 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
         max_steps: Some(10),
         ..Options::rk45(1e-8, 1e-8)
     };
-    let outputs = Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 0.5, 10.0, 55.5, 99.0]);
+    let outputs = Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 0.5, 10.0, 16.5, 29.7]);
     let cases = [
         (Options::rk4(0.05), Keep::Final),
         (few_steps.clone(), Keep::Final),
@@ -126,11 +131,11 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
         (outputs, Keep::Final),
     ];
     for (opts, keep) in cases {
-        let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &opts, keep);
+        let batch = Batch::each(&vessels, &states, &SPAN, &opts, keep);
         let res = run(&batch, 2);
         let per = res.states.len() / states.len();
         for i in 0..states.len() {
-            let solo = simulate(&vessels[i], states[i], (0.0, 100.0), &opts, &[]).unwrap();
+            let solo = simulate(&vessels[i], states[i], SPAN, &opts, &[]).unwrap();
             match keep {
                 Keep::Final => assert_eq!(res.states[i], *solo.last().unwrap(), "trajectory {i}"),
                 Keep::Full => {

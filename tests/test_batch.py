@@ -117,17 +117,25 @@ def test_progress_bar_and_ctrl_c(capsys):
     assert "300/300" in capsys.readouterr().err
     # Ctrl-C (SIGINT to the main thread) stops a long batch with KeyboardInterrupt.
     import _thread
+    import signal
     import threading
     import time
 
     vessels, states0 = w2(20_000)
-    timer = threading.Timer(0.3, _thread.interrupt_main)
-    start = time.perf_counter()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        hb.simulate_batch(vessels, states0, (0.0, 1000.0), method="rk4", dt=0.05)
-    assert time.perf_counter() - start < 10.0  # the whole batch would take over a minute
-    timer.join()
+    # Python's own SIGINT handler, which a process started in the background
+    # by a shell without job control lacks (SIGINT ignored, so that
+    # interrupt_main would do nothing).
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        timer = threading.Timer(0.3, _thread.interrupt_main)
+        start = time.perf_counter()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            hb.simulate_batch(vessels, states0, (0.0, 1000.0), method="rk4", dt=0.05)
+        assert time.perf_counter() - start < 10.0  # the whole batch would take over a minute
+        timer.join()
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def test_w2_on_a_dask_cluster_gives_the_local_results_bit_for_bit():

@@ -363,10 +363,11 @@ fn validation_reads_every_trajectorys_options_and_the_limits_at_their_edge() {
     let span = (10.0, 10.0 + dt * (per - 1) as f64);
     assert_eq!(full(&Options::rk4(dt), &span).unwrap().unwrap().len(), per);
     let longer = (10.0, 10.0 + dt * per as f64);
-    assert_eq!(
-        full(&Options::rk4(dt), &longer).unwrap_err().field(),
-        Some("keep")
-    );
+    let e = full(&Options::rk4(dt), &longer).unwrap_err();
+    assert_eq!(e.field(), Some("keep"));
+    // The message counts what the grid would have kept: per + 1 times.
+    let counted = format!("{n} trajectories x {} output times", per + 1);
+    assert!(e.to_string().contains(&counted), "{e}");
 }
 
 mod ships {

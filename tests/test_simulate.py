@@ -391,7 +391,12 @@ def test_a_stern_rudder_turns_the_vessel_and_does_no_work():
 
 @pytest.mark.parametrize(
     ("workload", "repeats", "match"),
-    [("w1_rk4", 0, "repeats"), ("w1_rk45", 10**9, "repeats"), ("w9", 1, "workload")],
+    [
+        ("w1_rk4", 0, r"repeats.*\[1, 10000\]"),
+        ("w1_rk4", -3, r"repeats.*-3"),
+        ("w1_rk45", 10_001, r"repeats.*10001"),
+        ("w9", 1, "workload"),
+    ],
 )
 def test_the_benchmarks_kernel_timer_checks_its_input(workload, repeats, match):
     # A count from a user's numbers is bounded before anything runs.

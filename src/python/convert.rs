@@ -198,13 +198,20 @@ pub fn new_args<'py, V: IntoPyObject<'py> + Copy>(
 /// An optional count from Python: `None`, or an integer `>= 1` (0 and
 /// negative values are errors naming `name`).
 pub fn count(name: &str, value: Option<i64>) -> PyResult<Option<usize>> {
-    match value {
-        None => Ok(None),
-        Some(n) if n >= 1 => Ok(Some(usize::try_from(n).unwrap_or(usize::MAX))),
-        Some(n) => Err(Error::InvalidParameter {
+    value
+        .map(|n| count_within(name, n, usize::MAX, "must be >= 1"))
+        .transpose()
+}
+
+/// A count from Python in `[1, max]`; outside it, an error naming `name`,
+/// the value and `rule` (which states the range).
+pub fn count_within(name: &str, value: i64, max: usize, rule: &'static str) -> PyResult<usize> {
+    match usize::try_from(value) {
+        Ok(n) if (1..=max).contains(&n) => Ok(n),
+        _ => Err(Error::InvalidParameter {
             field: name.into(),
-            value: n as f64,
-            rule: "must be >= 1",
+            value: value as f64,
+            rule,
         }
         .into()),
     }

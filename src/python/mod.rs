@@ -106,14 +106,10 @@ mod _hydrobody {
     /// set the Python API's cost against. `workload`: ``"w1_rk4"`` or
     /// ``"w1_rk45"``; `repeats` in ``[1, 10000]``.
     #[pyfunction]
-    fn _kernel_median_seconds(py: Python<'_>, workload: &str, repeats: usize) -> PyResult<f64> {
+    fn _kernel_median_seconds(py: Python<'_>, workload: &str, repeats: i64) -> PyResult<f64> {
         use crate::reference::{v1, w1_initial_state, W1_SPAN};
-        if !(1..=10_000).contains(&repeats) {
-            return Err(super::errors::invalid(
-                "repeats",
-                format!("{repeats}: must be within [1, 10000]"),
-            ));
-        }
+        let repeats =
+            super::convert::count_within("repeats", repeats, 10_000, "must be in [1, 10000]")?;
         let t_eval: Vec<f64> = (0..=600).map(f64::from).collect();
         let options = match workload {
             "w1_rk4" => crate::Options::rk4(0.05).with_t_eval(t_eval),

@@ -6,7 +6,7 @@
 //! on `f64`; code written once over [`Real`] therefore gives in each lane
 //! exactly, bit for bit, what it gives for that lane's numbers alone.
 
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use nalgebra::SVector;
 
@@ -14,7 +14,12 @@ use crate::mul_add::MulAdd;
 
 /// What the right-hand side needs of its numbers.
 pub(crate) trait Real:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
 {
     /// `x` in every lane.
     fn splat(x: f64) -> Self;
@@ -24,6 +29,14 @@ pub(crate) trait Real:
     fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self;
     /// `(sin self, cos self)` within 1 ulp (fdlibm's kernels, `a b + c` by `A`).
     fn sin_cos<A: MulAdd>(self) -> (Self, Self);
+    /// `f` of each lane: for what has no lane-wise instruction (a choice
+    /// among constants by comparisons, bits made into a number); written
+    /// without branches, the compiler vectorizes it.
+    fn map(self, f: impl Fn(f64) -> f64) -> Self;
+    /// Whether `f` holds for any lane.
+    fn any(self, f: impl Fn(f64) -> bool) -> bool;
+    /// `|self|` with the sign of `sign`.
+    fn copysign(self, sign: Self) -> Self;
 }
 
 /// A state vector the Runge-Kutta stage sums are written over: one state
@@ -106,6 +119,18 @@ impl Real for f64 {
     fn sin_cos<A: MulAdd>(self) -> (Self, Self) {
         crate::trig::sin_cos_with::<A>(self)
     }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        f(self)
+    }
+    #[inline(always)]
+    fn any(self, f: impl Fn(f64) -> bool) -> bool {
+        f(self)
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        f64::copysign(self, sign)
+    }
 }
 
 /// `L` numbers, one per trajectory, operated on lane by lane.
@@ -144,6 +169,7 @@ macro_rules! lanewise {
 lanewise!(Add, add, +=);
 lanewise!(Sub, sub, -=);
 lanewise!(Mul, mul, *=);
+lanewise!(Div, div, /=);
 
 impl<const L: usize> Neg for Lanes<L> {
     type Output = Self;
@@ -182,6 +208,19 @@ impl<const L: usize> Real for Lanes<L> {
     fn sin_cos<A: MulAdd>(self) -> (Self, Self) {
         crate::trig::sin_cos_lanes::<A, L>(self)
     }
+    #[inline(always)]
+    fn map(self, f: impl Fn(f64) -> f64) -> Self {
+        Self::from_fn(|i| f(self.0[i]))
+    }
+    #[inline(always)]
+    fn any(self, f: impl Fn(f64) -> bool) -> bool {
+        // `|`, not a short-circuit: no branch a lane.
+        self.0.iter().fold(false, |acc, &x| acc | f(x))
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        Self::from_fn(|i| self.0[i].copysign(sign.0[i]))
+    }
 }
 
 #[cfg(test)]
@@ -199,5 +238,12 @@ mod tests {
         assert_eq!(got.0, [lane0, lane1]);
         assert_eq!(Lanes::<3>::splat(2.5).0, [2.5; 3]);
         assert_eq!(la.mul_add::<Separate>(lb, lc).0, [a * b + c, -b * c + a]);
+        assert_eq!((la / lb).0, [a / b, -b / c]);
+        assert_eq!(la.map(|x| x * x + 1.0).0, [a * a + 1.0, b * b + 1.0]);
+        assert_eq!(la.copysign(lc).0, [-a, b]);
+        assert!(la.any(|x| x < 0.0) && !la.any(|x| x > 2.0));
+        assert!(Real::any(-1.0, |x| x < 0.0) && !Real::any(1.0, |x| x < 0.0));
+        assert_eq!(Real::copysign(2.0, -0.0), -2.0);
+        assert_eq!(Real::map(3.0, |x| x - 1.0), 2.0);
     }
 }

@@ -93,6 +93,7 @@ pub mod command;
 pub mod current;
 pub mod error;
 pub mod estimate;
+mod exp;
 pub mod forces;
 pub mod frame;
 pub mod integrate;

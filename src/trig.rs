@@ -1,5 +1,6 @@
 //! `sin` and `cos` of the heading together, for the right-hand side's hot
-//! path.
+//! path, and `atan`, for the MMG model's drift angle: each written once for
+//! one number and for lanes of them.
 //!
 //! The algorithm is fdlibm's (as in musl and the `libm` crate): the argument
 //! is reduced by `pi/2` in Cody and Waite's form, `x = n pi/2 + y0 + y1` with
@@ -11,6 +12,14 @@
 //! reduced argument with a relative error above `2^-60`
 //! (`|y0| < 2^-24 |n|`) go to `libm::sincos`. It is inlined into the
 //! right-hand side; the tests hold it to `libm::sincos` within 1 ulp.
+//!
+//! [`atan`] is fdlibm's too: `|x|` is mapped into `[0, 7/16)` by one of
+//! five reductions chosen by its interval, `x' = (a |x| + b) / (c |x| + d)`
+//! with `atan |x| = atan_hi + atan_lo + atan x'` (`atan` of 0, 1/2, 1, 3/2
+//! or infinity), and an odd minimax polynomial of degree 23 takes `x'`. The
+//! five reductions are fdlibm's operations with their constants chosen lane
+//! by lane (`0 |x| + b` and `|x| + 0` are exact), so one path without
+//! branches serves all lanes and gives libm's bits (tested).
 
 use crate::lanes::{Lanes, Real};
 use crate::mul_add::{MulAdd, Separate};
@@ -162,6 +171,79 @@ fn any_slow<const L: usize>(x: Lanes<L>, f_n: Lanes<L>, y0: Lanes<L>) -> bool {
     slow != 0
 }
 
+/// `atan(0.5)`, `atan(1)`, `atan(1.5)` and `atan(inf)` as `hi + lo`.
+const ATAN_HI: [f64; 4] = [
+    4.636_476_090_008_061e-1,
+    std::f64::consts::FRAC_PI_4,
+    9.827_937_232_473_29e-1,
+    std::f64::consts::FRAC_PI_2,
+];
+const ATAN_LO: [f64; 4] = [
+    2.269_877_745_296_168_7e-17,
+    3.061_616_997_868_383e-17,
+    1.390_331_103_123_099_8e-17,
+    6.123_233_995_736_766e-17,
+];
+/// fdlibm's `aT`: `atan x = x - x (aT0 x^2 + aT1 x^4 + .. + aT10 x^22)`.
+const AT: [f64; 11] = [
+    3.333_333_333_333_293e-1,
+    -1.999_999_999_987_648_3e-1,
+    1.428_571_427_250_346_6e-1,
+    -1.111_111_040_546_235_6e-1,
+    9.090_887_133_436_507e-2,
+    -7.691_876_205_044_83e-2,
+    6.661_073_137_387_531e-2,
+    -5.833_570_133_790_573_5e-2,
+    4.976_877_994_615_932_4e-2,
+    -3.653_157_274_421_691_6e-2,
+    1.628_582_011_536_578_2e-2,
+];
+/// Beyond `2^66`, `atan` is `pi/2` rounded; the reduction `-1/x` is kept
+/// finite there (so that infinity needs no branch).
+const ATAN_HUGE: f64 = 7.378_697_629_483_821e19;
+
+/// fdlibm's reduction for `a = |x|`: `[a, b, c, d, hi, lo]` with `x' = (a
+/// |x| + b) / (c |x| + d)` and `atan |x| = hi + lo + atan x'`. The intervals
+/// `[0, 7/16)`, `[7/16, 11/16)`, `[11/16, 19/16)`, `[19/16, 39/16)` and
+/// beyond take `x' = |x|`, `(2|x| - 1) / (2 + |x|)`, `(|x| - 1) / (|x| + 1)`,
+/// `(|x| - 1.5) / (1 + 1.5 |x|)` and `-1 / |x|`. (NaN takes the first.)
+#[inline(always)]
+fn atan_reduction(a: f64) -> [f64; 6] {
+    if a >= 2.4375 {
+        [0.0, -1.0, 1.0, 0.0, ATAN_HI[3], ATAN_LO[3]]
+    } else if a >= 1.1875 {
+        [1.0, -1.5, 1.5, 1.0, ATAN_HI[2], ATAN_LO[2]]
+    } else if a >= 0.6875 {
+        [1.0, -1.0, 1.0, 1.0, ATAN_HI[1], ATAN_LO[1]]
+    } else if a >= 0.4375 {
+        [2.0, -1.0, 1.0, 2.0, ATAN_HI[0], ATAN_LO[0]]
+    } else {
+        [1.0, 0.0, 0.0, 1.0, 0.0, 0.0]
+    }
+}
+
+/// `atan x` (rad, in `[-pi/2, pi/2]`), lane by lane, equal to `libm::atan`
+/// (see the module docs).
+#[inline(always)]
+pub(crate) fn atan<T: Real>(x: T) -> T {
+    // |x|, held below 2^66 (NaN stays NaN: the comparison is false).
+    let ax = x.abs().map(|a| if a > ATAN_HUGE { ATAN_HUGE } else { a });
+    let pick = |j: usize| ax.map(|a| atan_reduction(a)[j]);
+    let (a, b, c, d) = (pick(0), pick(1), pick(2), pick(3));
+    let y = (a * ax + b) / (c * ax + d);
+    let k = T::splat;
+    let z = y * y;
+    let w = z * z;
+    let s1 = z
+        * (k(AT[0])
+            + w * (k(AT[2]) + w * (k(AT[4]) + w * (k(AT[6]) + w * (k(AT[8]) + w * k(AT[10]))))));
+    let s2 = w * (k(AT[1]) + w * (k(AT[3]) + w * (k(AT[5]) + w * (k(AT[7]) + w * k(AT[9])))));
+    // fdlibm's `hi - ((y s - lo) - y)`; with hi = lo = 0 it is `y - y s`
+    // to the bit (`0 - v = -v` and `u - v = -(v - u)` are exact).
+    let magnitude = pick(4) - ((y * (s1 + s2) - pick(5)) - y);
+    magnitude.copysign(x)
+}
+
 /// `(sin x, cos x)`, separate multiply and add.
 #[inline(always)]
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
@@ -278,6 +360,98 @@ mod tests {
                     assert_eq!(
                         (s.0[i].to_bits(), c.0[i].to_bits()),
                         (si.to_bits(), ci.to_bits())
+                    );
+                }
+            }
+        }
+        check::<2>(1);
+        check::<4>(2);
+        check::<8>(3);
+    }
+
+    /// Pseudo-random numbers in [0, 1).
+    fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// `atan` gives `libm::atan`'s bits over every interval of the
+    /// reduction, both sides of each bound, tiny, huge and special values;
+    /// and the platform's `atan` within 1 ulp.
+    #[test]
+    fn atan_is_libms_to_the_bit() {
+        let mut next = uniform(11);
+        let bounds = [0.4375, 0.6875, 1.1875, 2.4375, ATAN_HUGE];
+        for i in 0..400_000 {
+            let u = next();
+            let x = match i % 5 {
+                0 => (u - 0.5) * 6.0,
+                1 => (u - 0.5) * 1e3,
+                2 => (u - 0.5) * 1e-7,
+                3 => bounds[i % 5] * (1.0 + (u - 0.5) * 1e-14),
+                _ => (u - 0.5) * 1e22,
+            };
+            let got = atan(x);
+            assert_eq!(got.to_bits(), libm::atan(x).to_bits(), "atan({x:e})");
+            assert!(ulps(got, x.atan()) <= 1, "atan({x:e}) vs std");
+        }
+        for x in [
+            0.0,
+            -0.0,
+            1e-300,
+            -5e-324,
+            2.0f64.powi(-27),
+            // The bounds of the reduction's intervals, and just below them.
+            0.4375,
+            0.4375f64.next_down(),
+            0.6875,
+            0.6875f64.next_down(),
+            1.1875,
+            1.1875f64.next_down(),
+            -2.4375,
+            2.4375f64.next_down(),
+            ATAN_HUGE,
+            ATAN_HUGE.next_up(),
+            1.0,
+            -1.0,
+            1e300,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ] {
+            assert_eq!(atan(x).to_bits(), libm::atan(x).to_bits(), "atan({x:e})");
+        }
+        assert!(atan(f64::NAN).is_nan());
+        assert_eq!(atan(f64::INFINITY), std::f64::consts::FRAC_PI_2);
+        assert_eq!(atan(1.0), std::f64::consts::FRAC_PI_4);
+    }
+
+    /// Lanes of each width give each lane its scalar `atan` bit for bit.
+    #[test]
+    fn atan_lanes_of_each_width_equal_the_scalar() {
+        fn check<const L: usize>(seed: u64) {
+            let mut next = uniform(seed);
+            for _ in 0..20_000 {
+                let xs = Lanes::<L>::from_fn(|_| {
+                    let u = next();
+                    match (u * 16.0) as u32 {
+                        0 => f64::NAN,
+                        1 => f64::INFINITY,
+                        2 => (u - 0.15) * 1e30,
+                        _ => (u - 0.5) * 8.0,
+                    }
+                });
+                let got = atan(xs);
+                for (g, &x) in got.0.iter().zip(&xs.0) {
+                    let want = atan(x);
+                    assert!(
+                        g.to_bits() == want.to_bits() || (g.is_nan() && want.is_nan()),
+                        "atan({x}): lane {g}, scalar {want}"
                     );
                 }
             }

@@ -196,7 +196,7 @@ impl Derived {
             thrust: (1.0 - q.t_p) * p.rho * q.d_p.powi(4),
             eta: q.d_p / r.h_r,
             rudder: 0.5 * p.rho * r.area * r.f_alpha,
-            sin_cos_delta: delta.sin_cos(),
+            sin_cos_delta: crate::trig::sin_cos(delta),
         }
     }
 }
@@ -336,7 +336,7 @@ impl Mmg {
     #[inline]
     #[must_use]
     pub fn force_with_controls(&self, state: &State, delta: f64, n: f64) -> Vector3<f64> {
-        self.force_at(state, delta.sin_cos(), n)
+        self.force_at(state, crate::trig::sin_cos(delta), n)
     }
 
     /// The force at `state` with the rudder at `(sin delta, cos delta)` and
@@ -361,8 +361,10 @@ impl Mmg {
         let speed2 = u * u + v * v;
         let speed = speed2.sqrt();
         let (vp, rp) = (v / speed, r * p.l / speed);
-        // (u > 0 here, so atan2(-v, u) = atan(-v / u), the cheaper call.)
-        let beta = (-v / u).atan();
+        // (u > 0 here, so atan2(-v, u) = atan(-v / u), the cheaper call;
+        // the kernel's own `atan` and `exp`, written once for one ship and
+        // for lanes of them.)
+        let beta = crate::trig::atan(-v / u);
         // Hull.
         let q_f = self.k.hull * speed2;
         let (vp2, rp2) = (vp * vp, rp * rp);
@@ -380,7 +382,8 @@ impl Mmg {
         } else {
             q.c_2_minus
         };
-        let one_w = (1.0 - q.w_p0) * (1.0 + (1.0 - (-q.c_1 * beta_p.abs()).exp()) * (c_2 - 1.0));
+        let decay = crate::exp::exp(-q.c_1 * beta_p.abs());
+        let one_w = (1.0 - q.w_p0) * (1.0 + (1.0 - decay) * (c_2 - 1.0));
         let j_p = one_w * u_nd;
         let k_t = q.k_0 + q.k_1 * j_p + q.k_2 * j_p * j_p;
         let x_p = self.k.thrust * n * n * k_t;

@@ -217,7 +217,11 @@ def test_errors_keep_their_structure_and_pickle():
     assert caught.value.cause is None and "j_g" in str(caught.value)
 
 
-def test_the_package_has_a_version():
+def test_the_package_has_the_version_it_was_installed_with():
+    # The compiled core's version (the crate's) is the installed package's.
+    from importlib.metadata import version
+
+    assert hb.__version__ == version("hydrobody")
     assert hb.__version__.count(".") == 2
 
 

@@ -17,14 +17,11 @@ Example::
     run.x[-1], run.y[-1]
 """
 
-from importlib.metadata import version
-
 from hydrobody import _hydrobody
 from hydrobody._hydrobody import *  # noqa: F403 (the compiled core's __all__)
+from hydrobody._hydrobody import __version__
 from hydrobody.bem import AsymmetricAddedMassWarning, added_mass_from_capytaine
 from hydrobody.errors import HydrobodyError, InvalidInputError, ScenarioError
-
-__version__ = version("hydrobody")
 
 # The curated API: the compiled core's public names (its stub lists them),
 # the errors and the version.

@@ -34,6 +34,7 @@ __all__ = [
     "Vessel",
     "Wind",
     "ZigZag",
+    "__version__",
     "_added_mass_from_bem",
     "_added_mass_from_rows",
     "_batch_result_from_parts",
@@ -74,6 +75,7 @@ KVLCC2_FULL_SCALE: float
 MARINER_LENGTH: float
 MARINER_NOMINAL_SPEED: float
 PRESETS: list[str]
+__version__: str
 
 _Array = npt.NDArray[np.float64]
 _ArrayLike = npt.ArrayLike

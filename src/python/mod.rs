@@ -51,6 +51,10 @@ mod _hydrobody {
 
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        // The package's version is the crate's (pyproject.toml takes it
+        // from Cargo.toml): `hydrobody.__version__` without the cost of
+        // importing `importlib.metadata`.
+        m.add("__version__", env!("CARGO_PKG_VERSION"))?;
         // The scale of the full-scale KVLCC2 against its 7 m model.
         m.add("KVLCC2_FULL_SCALE", crate::ships::KVLCC2_FULL_SCALE)?;
         // The preset ships by name, and the Mariner's figures.

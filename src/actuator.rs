@@ -245,6 +245,10 @@ mod tests {
         // Within rate T = 1 of the command: (c - x) / T.
         assert_eq!(a.speed(0.0, 0.8, None), 0.4);
         assert_eq!(a.speed(0.0, -0.8, None), -0.4);
+        // Away from 0: the gap to the command, (0.75 - 0.25) / 2 and
+        // (-0.75 + 0.25) / 2 (not the sum: the mutation run's timeout).
+        assert_eq!(a.speed(0.25, 0.75, None), 0.25);
+        assert_eq!(a.speed(-0.25, -0.75, None), -0.25);
         // Beyond it: the rate.
         assert_eq!(a.speed(-0.9, 0.9, None), 0.5);
         assert_eq!(a.speed(0.9, -0.9, None), -0.5);

@@ -68,25 +68,8 @@ fn exp_careful(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lanes::testing::{lanes_equal_the_scalar, ulps, uniform, OverReal};
     use crate::lanes::Lanes;
-
-    fn ulps(a: f64, b: f64) -> u64 {
-        if a == b || (a.is_nan() && b.is_nan()) {
-            return 0;
-        }
-        (a.to_bits() as i64).abs_diff(b.to_bits() as i64)
-    }
-
-    /// Pseudo-random numbers in [0, 1) (a 64-bit LCG's top 53 bits).
-    fn uniform(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
 
     #[test]
     fn agrees_with_libm_and_the_platform_within_one_ulp() {
@@ -151,31 +134,18 @@ mod tests {
     /// `FAST`) mixed into groups of fast ones.
     #[test]
     fn lanes_of_each_width_equal_the_scalar() {
-        fn check<const L: usize>(seed: u64) {
-            let mut next = uniform(seed);
-            for _ in 0..20_000 {
-                let xs = Lanes::<L>::from_fn(|_| {
-                    let u = next();
-                    match (u * 16.0) as u32 {
-                        0 => f64::NAN,
-                        1 => (u - 0.03) * 3e4,
-                        2 => f64::NEG_INFINITY,
-                        _ => (u - 0.5) * 30.0,
-                    }
-                });
-                let got = exp(xs);
-                for (g, &x) in got.0.iter().zip(&xs.0) {
-                    let want = exp(x);
-                    assert!(
-                        g.to_bits() == want.to_bits() || (g.is_nan() && want.is_nan()),
-                        "exp({x}): lane {g}, scalar {want}"
-                    );
-                }
+        struct Exp;
+        impl OverReal for Exp {
+            fn of<T: Real>(x: T) -> T {
+                exp(x)
             }
         }
-        check::<2>(1);
-        check::<4>(2);
-        check::<8>(3);
+        lanes_equal_the_scalar::<Exp>(|u| match (u * 16.0) as u32 {
+            0 => f64::NAN,
+            1 => (u - 0.03) * 3e4,
+            2 => f64::NEG_INFINITY,
+            _ => (u - 0.5) * 30.0,
+        });
         // A lane on the fast path's bound, in a group sent lane by lane to
         // the careful function by another.
         let xs = Lanes([f64::NAN, FAST, -FAST, 0.5]);

@@ -223,6 +223,56 @@ impl<const L: usize> Real for Lanes<L> {
     }
 }
 
+/// What the tests of functions written over [`Real`] share.
+#[cfg(test)]
+pub(crate) mod testing {
+    use super::{Lanes, Real};
+
+    /// The distance of `a` from `b` in ulps (0 when equal, or both NaN).
+    pub fn ulps(a: f64, b: f64) -> u64 {
+        if a == b || (a.is_nan() && b.is_nan()) {
+            return 0;
+        }
+        (a.to_bits() as i64).abs_diff(b.to_bits() as i64)
+    }
+
+    /// Pseudo-random numbers in [0, 1) (a 64-bit LCG's top 53 bits).
+    pub fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// A function written once over [`Real`].
+    pub trait OverReal {
+        fn of<T: Real>(x: T) -> T;
+    }
+
+    /// Lanes of widths 2, 4 and 8 (those the batches use), 20,000 groups
+    /// each with lanes drawn by `draw` from uniform numbers, give each lane
+    /// under `F` bit for bit its scalar value (a NaN for a NaN).
+    pub fn lanes_equal_the_scalar<F: OverReal>(draw: impl Fn(f64) -> f64) {
+        fn check<F: OverReal, const L: usize>(seed: u64, draw: &impl Fn(f64) -> f64) {
+            let mut next = uniform(seed);
+            for _ in 0..20_000 {
+                let xs = Lanes::<L>::from_fn(|_| draw(next()));
+                let got = F::of(xs);
+                for (g, &x) in got.0.iter().zip(&xs.0) {
+                    let want = F::of(x);
+                    assert_eq!(ulps(*g, want), 0, "at {x:e}: lane {g:e}, scalar {want:e}");
+                }
+            }
+        }
+        check::<F, 2>(1, &draw);
+        check::<F, 4>(2, &draw);
+        check::<F, 8>(3, &draw);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -253,14 +253,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn ulps(a: f64, b: f64) -> u64 {
-        if a == b {
-            return 0;
-        }
-        let (a, b) = (a.to_bits() as i64, b.to_bits() as i64);
-        a.abs_diff(b)
-    }
+    use crate::lanes::testing::{lanes_equal_the_scalar, ulps, uniform, OverReal};
 
     /// The worst distance to `libm::sincos`, in ulps, over a spread of
     /// magnitudes and signs and of points near multiples of `pi/2`, on both
@@ -369,17 +362,6 @@ mod tests {
         check::<8>(3);
     }
 
-    /// Pseudo-random numbers in [0, 1).
-    fn uniform(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
-
     /// `atan` gives `libm::atan`'s bits over every interval of the
     /// reduction, both sides of each bound, tiny, huge and special values;
     /// and the platform's `atan` within 1 ulp.
@@ -434,31 +416,18 @@ mod tests {
     /// Lanes of each width give each lane its scalar `atan` bit for bit.
     #[test]
     fn atan_lanes_of_each_width_equal_the_scalar() {
-        fn check<const L: usize>(seed: u64) {
-            let mut next = uniform(seed);
-            for _ in 0..20_000 {
-                let xs = Lanes::<L>::from_fn(|_| {
-                    let u = next();
-                    match (u * 16.0) as u32 {
-                        0 => f64::NAN,
-                        1 => f64::INFINITY,
-                        2 => (u - 0.15) * 1e30,
-                        _ => (u - 0.5) * 8.0,
-                    }
-                });
-                let got = atan(xs);
-                for (g, &x) in got.0.iter().zip(&xs.0) {
-                    let want = atan(x);
-                    assert!(
-                        g.to_bits() == want.to_bits() || (g.is_nan() && want.is_nan()),
-                        "atan({x}): lane {g}, scalar {want}"
-                    );
-                }
+        struct Atan;
+        impl OverReal for Atan {
+            fn of<T: Real>(x: T) -> T {
+                atan(x)
             }
         }
-        check::<2>(1);
-        check::<4>(2);
-        check::<8>(3);
+        lanes_equal_the_scalar::<Atan>(|u| match (u * 16.0) as u32 {
+            0 => f64::NAN,
+            1 => f64::INFINITY,
+            2 => (u - 0.15) * 1e30,
+            _ => (u - 0.5) * 8.0,
+        });
     }
 
     #[test]

@@ -15,10 +15,8 @@
 //! by lane. The tests hold it to `libm::exp` within 1 ulp.
 
 use crate::lanes::Real;
+use crate::trig::TO_INT;
 
-/// `1.5 2^52`: adding and subtracting it rounds to an integer (whose low
-/// mantissa bits then hold it).
-const TO_INT: f64 = 1.5 / f64::EPSILON;
 const INVLN2: f64 = std::f64::consts::LOG2_E;
 /// `ln 2` to 32 bits, so that `k LN2HI` is exact for `|k| < 2^20`.
 const LN2HI: f64 = 6.931_471_803_691_238e-1;
@@ -74,7 +72,6 @@ mod tests {
     #[test]
     fn agrees_with_libm_and_the_platform_within_one_ulp() {
         let mut next = uniform(7);
-        let mut worst = 0;
         for i in 0..400_000 {
             let u = next();
             let x = match i % 4 {
@@ -95,11 +92,7 @@ mod tests {
                 libm::exp(x),
                 x.exp()
             );
-            worst = worst.max(d);
         }
-        // The argument's reduction differs from fdlibm's in the rounding of
-        // k alone: the values are libm's but for a rare last bit.
-        assert!(worst <= 1);
     }
 
     #[test]

@@ -24,7 +24,9 @@
 use crate::lanes::{Lanes, Real};
 use crate::mul_add::{MulAdd, Separate};
 
-const TO_INT: f64 = 1.5 / f64::EPSILON;
+/// `1.5 2^52`: adding and subtracting it rounds to an integer, whose low
+/// mantissa bits then hold it (here and in `exp`).
+pub(crate) const TO_INT: f64 = 1.5 / f64::EPSILON;
 const INV_PIO2: f64 = std::f64::consts::FRAC_2_PI;
 /// The first 33 bits of `pi/2`, so that `n PIO2_1` is exact for `|n| < 2^20`.
 const PIO2_1: f64 = 1.570_796_326_734_125_6;

@@ -37,6 +37,11 @@ pub(crate) trait Real:
     fn any(self, f: impl Fn(f64) -> bool) -> bool;
     /// `|self|` with the sign of `sign`.
     fn copysign(self, sign: Self) -> Self;
+    /// `sqrt self`, correctly rounded (IEEE 754).
+    fn sqrt(self) -> Self;
+    /// `a` where `self > 0`, `b` elsewhere (NaN included), lane by lane:
+    /// a coefficient chosen by a sign.
+    fn where_positive(self, a: Self, b: Self) -> Self;
 }
 
 /// A state vector the Runge-Kutta stage sums are written over: one state
@@ -131,6 +136,18 @@ impl Real for f64 {
     fn copysign(self, sign: Self) -> Self {
         f64::copysign(self, sign)
     }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn where_positive(self, a: Self, b: Self) -> Self {
+        if self > 0.0 {
+            a
+        } else {
+            b
+        }
+    }
 }
 
 /// `L` numbers, one per trajectory, operated on lane by lane.
@@ -221,6 +238,14 @@ impl<const L: usize> Real for Lanes<L> {
     fn copysign(self, sign: Self) -> Self {
         Self::from_fn(|i| self.0[i].copysign(sign.0[i]))
     }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        Self::from_fn(|i| self.0[i].sqrt())
+    }
+    #[inline(always)]
+    fn where_positive(self, a: Self, b: Self) -> Self {
+        Self::from_fn(|i| if self.0[i] > 0.0 { a.0[i] } else { b.0[i] })
+    }
 }
 
 /// What the tests of functions written over [`Real`] share.
@@ -295,5 +320,14 @@ mod tests {
         assert!(Real::any(-1.0, |x| x < 0.0) && !Real::any(1.0, |x| x < 0.0));
         assert_eq!(Real::copysign(2.0, -0.0), -2.0);
         assert_eq!(Real::map(3.0, |x| x - 1.0), 2.0);
+        assert_eq!(lb.sqrt().0[0], b.sqrt());
+        assert!(lb.sqrt().0[1].is_nan());
+        assert_eq!(Real::sqrt(6.25), 2.5);
+        let s = Lanes([0.5, 0.0, -0.5, f64::NAN]);
+        let (p, q) = (Lanes([1.0, 2.0, 3.0, 4.0]), Lanes([-1.0, -2.0, -3.0, -4.0]));
+        assert_eq!(s.where_positive(p, q).0, [1.0, -2.0, -3.0, -4.0]);
+        assert_eq!(Real::where_positive(1e-300, 1.0, 2.0), 1.0);
+        assert_eq!(Real::where_positive(0.0, 1.0, 2.0), 2.0);
+        assert_eq!(Real::where_positive(f64::NAN, 1.0, 2.0), 2.0);
     }
 }

@@ -2,7 +2,8 @@
 //!
 //! A batch whose trajectories share their span and RK4 options (no dense
 //! output) and carry built-in forces only (damping, constant body forces: no
-//! user functions, springs or rudders) runs them in blocks of [`BLOCK`]:
+//! user functions, springs or rudders), or those and one MMG model in every
+//! vessel of a block, runs them in blocks of [`BLOCK`]:
 //! the block is cut into groups of `L` trajectories, one per lane of a
 //! vector register, and every RK4 step advances all the groups of the block
 //! before the next step starts. Every operation of the right-hand side and
@@ -174,7 +175,7 @@ type Y<const L: usize> = [Lanes<L>; 6];
 impl<const L: usize> StageRhs<Y<L>> for Coefficients<Lanes<L>> {
     #[inline(always)]
     fn at<A: MulAdd>(&self, _t: f64, y: &Y<L>) -> Y<L> {
-        self.derivative::<A>(y, self.tau::<A>([y[3], y[4], y[5]]))
+        self.rhs::<A>(y)
     }
 }
 
@@ -281,10 +282,7 @@ impl Rhs<6> for Member<'_> {
     #[inline(always)]
     fn eval<A: MulAdd>(&self, _t: f64, y: &State) -> State {
         let y6 = [y[0], y[1], y[2], y[3], y[4], y[5]];
-        State::from(
-            self.0
-                .derivative::<A>(&y6, self.0.tau::<A>([y[3], y[4], y[5]])),
-        )
+        State::from(self.0.rhs::<A>(&y6))
     }
     fn name(&self, i: usize) -> Option<&'static str> {
         crate::state::STATE_NAMES.get(i).copied()
@@ -531,7 +529,43 @@ mod tests {
     use crate::integrate::{check, Options, Run};
     use crate::mul_add::Job;
 
-    /// The coefficients of vessels with built-in forces only.
+    /// Vessels and their initial states for a block of `m` members.
+    type Spread = fn(usize) -> (Vec<crate::Vessel>, Vec<State>);
+
+    /// W2's spread of V1 vessels ([`w2_spread`](crate::reference::w2_spread)).
+    const W2: Spread = crate::reference::w2_spread;
+
+    /// KVLCC2 models (MMG) with rudder angles across +-35 deg and
+    /// propeller speeds across +-20 %, from about the service speed, some
+    /// drifting and turning: members that turn both ways, with both signs
+    /// of the propeller's and rudder's drift angles.
+    fn kvlcc2_spread(m: usize) -> (Vec<crate::Vessel>, Vec<State>) {
+        use crate::forces::{Described, Force};
+        let ship = crate::ships::kvlcc2(1.0).unwrap();
+        let [Force::Mmg(model)] = ship.forces() else {
+            panic!("KVLCC2 is one MMG model")
+        };
+        let u = crate::ships::kvlcc2_service_speed(1.0);
+        let frac = |i: usize, a: f64| (0.5 + a * i as f64).fract();
+        let vessels = (0..m)
+            .map(|i| {
+                let delta = 35f64.to_radians() * (2.0 * frac(i, 0.754_877_666) - 1.0);
+                let n = model.parameters().n * (0.8 + 0.4 * frac(i, 0.569_840_29));
+                let model = model.with_controls(delta, n).unwrap();
+                ship.with_forces_replaced([Force::Mmg(model)])
+            })
+            .collect();
+        let states = (0..m)
+            .map(|i| {
+                let f = 2.0 * frac(i, 0.430_159_709) - 1.0;
+                State::from([0.0, 0.0, 0.0, u * (1.0 + 0.1 * f), 0.05 * u * f, -0.01 * f])
+            })
+            .collect();
+        (vessels, states)
+    }
+
+    /// The coefficients of vessels with built-in forces only (and one MMG
+    /// model).
     fn coefficients_of(vessels: &[crate::Vessel]) -> Vec<&Coefficients<f64>> {
         vessels.iter().map(|v| v.coefficients().unwrap()).collect()
     }
@@ -558,15 +592,16 @@ mod tests {
     /// arithmetics (this machine's batches only ever take one), keeping the
     /// final state or every output time.
     fn block_equals_solo_runs<A: MulAdd, const L: usize>(m: usize, t_eval: Option<Vec<f64>>) {
-        block_over_span_equals_solo_runs::<A, L>(m, t_eval, (0.0, 30.0));
+        block_over_span_equals_solo_runs::<A, L>(W2, m, t_eval, (0.0, 30.0));
     }
 
     fn block_over_span_equals_solo_runs<A: MulAdd, const L: usize>(
+        spread: Spread,
         m: usize,
         t_eval: Option<Vec<f64>>,
         span: (f64, f64),
     ) {
-        let (vessels, states) = crate::reference::w2_spread(m);
+        let (vessels, states) = spread(m);
         let options = Options {
             t_eval: t_eval.clone(),
             ..Options::rk4(0.05)
@@ -632,10 +667,10 @@ mod tests {
         // A span that does not start at 0, with its start an output time,
         // forward and backward.
         let later = vec![5.0, 6.5, 29.0];
-        block_over_span_equals_solo_runs::<Fused, 4>(6, Some(later), (5.0, 30.0));
+        block_over_span_equals_solo_runs::<Fused, 4>(W2, 6, Some(later), (5.0, 30.0));
         let back = vec![30.0, 12.25, 5.5];
-        block_over_span_equals_solo_runs::<Fused, 4>(6, Some(back), (30.0, 5.0));
-        block_over_span_equals_solo_runs::<Fused, 4>(6, None, (30.0, 5.0));
+        block_over_span_equals_solo_runs::<Fused, 4>(W2, 6, Some(back), (30.0, 5.0));
+        block_over_span_equals_solo_runs::<Fused, 4>(W2, 6, None, (30.0, 5.0));
     }
 
     #[test]
@@ -668,11 +703,12 @@ mod tests {
     /// with the same arithmetic: every time and state it records (the final
     /// one, or those at the output times) and every counter.
     fn dopri_block_equals_solo_runs<A: MulAdd, const L: usize>(
+        spread: Spread,
         m: usize,
         options: &Options,
         span: (f64, f64),
     ) -> Vec<Option<Ended>> {
-        let (vessels, states) = crate::reference::w2_spread(m);
+        let (vessels, states) = spread(m);
         let c = check::<6>(options, span, states[0].as_slice()).unwrap();
         let coefs = coefficients_of(&vessels);
         // The batch's final-state runs keep no steps.
@@ -718,23 +754,26 @@ mod tests {
                 .map(|r| r.as_ref().unwrap().counts.steps)
                 .collect()
         };
-        let out = dopri_block_equals_solo_runs::<Fused, 4>(BLOCK, &tight, (0.0, 60.0));
+        let out = dopri_block_equals_solo_runs::<Fused, 4>(W2, BLOCK, &tight, (0.0, 60.0));
         let s = steps(&out);
         assert!(
             s.iter().max() > Some(&(s.iter().min().unwrap() + 5)),
             "{s:?}"
         );
         steps(&dopri_block_equals_solo_runs::<Separate, 2>(
+            W2,
             13,
             &tight,
             (0.0, 60.0),
         ));
         steps(&dopri_block_equals_solo_runs::<Fused, 8>(
+            W2,
             37,
             &tight,
             (0.0, 60.0),
         ));
         steps(&dopri_block_equals_solo_runs::<Separate, 8>(
+            W2,
             3,
             &tight,
             (0.0, 60.0),
@@ -747,6 +786,7 @@ mod tests {
             ..Options::rk45(1e-8, 1e-9)
         };
         steps(&dopri_block_equals_solo_runs::<Fused, 4>(
+            W2,
             9,
             &capped,
             (40.0, 5.0),
@@ -770,8 +810,8 @@ mod tests {
                 ..Options::rk45(1e-9, 1e-9)
             };
             for out in [
-                dopri_block_equals_solo_runs::<Fused, 4>(BLOCK, &options, span),
-                dopri_block_equals_solo_runs::<Separate, 8>(11, &options, span),
+                dopri_block_equals_solo_runs::<Fused, 4>(W2, BLOCK, &options, span),
+                dopri_block_equals_solo_runs::<Separate, 8>(W2, 11, &options, span),
             ] {
                 for run in &out {
                     let run = run.as_ref().expect("every member ends in its lane");
@@ -783,6 +823,73 @@ mod tests {
     }
 
     #[test]
+    fn mmg_ships_end_every_member_as_their_solo_runs() {
+        // KVLCC2 models turning both ways: RK4 final states and every step,
+        // output times, and Dormand-Prince, at the three widths.
+        let spread: Spread = kvlcc2_spread;
+        block_over_span_equals_solo_runs::<Fused, 4>(spread, 13, None, (0.0, 30.0));
+        block_over_span_equals_solo_runs::<Separate, 2>(spread, 5, None, (0.0, 30.0));
+        let t_eval = Some(vec![0.0, 7.5, 30.0]);
+        block_over_span_equals_solo_runs::<Fused, 8>(spread, 11, t_eval, (0.0, 30.0));
+        let t_eval = Some(vec![0.0, 2.5, 44.0, 60.0]);
+        for options in [
+            Options::rk45(1e-9, 1e-9),
+            Options {
+                t_eval,
+                ..Options::rk45(1e-8, 1e-8)
+            },
+        ] {
+            for out in [
+                dopri_block_equals_solo_runs::<Fused, 4>(spread, 13, &options, (0.0, 60.0)),
+                dopri_block_equals_solo_runs::<Separate, 8>(spread, 9, &options, (0.0, 60.0)),
+            ] {
+                assert!(out.iter().all(Option::is_some));
+            }
+        }
+        // The members turned both ways.
+        let (vessels, states) = kvlcc2_spread(13);
+        let r: Vec<f64> = vessels
+            .iter()
+            .zip(&states)
+            .map(|(v, s)| {
+                let run = crate::simulate(v, *s, (0.0, 30.0), &Options::rk4(0.05), &[]);
+                run.unwrap().y.last().unwrap()[5]
+            })
+            .collect();
+        assert!(
+            r.iter().any(|&r| r > 1e-3) && r.iter().any(|&r| r < -1e-3),
+            "{r:?}"
+        );
+    }
+
+    #[test]
+    fn a_lane_outside_the_mmg_models_validity_leaves_its_group_to_solo_runs() {
+        // Member 5 starts astern (u < 0), outside the MMG model's validity:
+        // its lane turns NaN and is left to its solo run (which reports
+        // why); the others end in lanes, RK4 and Dormand-Prince.
+        let (vessels, mut states) = kvlcc2_spread(8);
+        states[5][3] = -0.1;
+        let coefs = coefficients_of(&vessels);
+        let options = Options::rk4(0.05);
+        let c = check::<6>(&options, (0.0, 5.0), states[0].as_slice()).unwrap();
+        let out = run_block::<Fused, 4>(&final_block(&coefs, &states, &c, &options)).unwrap();
+        let none: Vec<usize> = (0..8).filter(|&j| out.states[j].is_none()).collect();
+        assert_eq!(none, [5]);
+        let options = Options::rk45(1e-8, 1e-8);
+        let c = check::<6>(&options, (0.0, 5.0), states[0].as_slice()).unwrap();
+        let out = dopri_lanes::<Fused, 4>(&final_block(&coefs, &states, &c, &options));
+        let none: Vec<usize> = (0..8).filter(|&j| out[j].is_none()).collect();
+        assert_eq!(none, [5]);
+        // Its solo run says why it stopped.
+        let solo = crate::simulate(&vessels[5], states[5], (0.0, 5.0), &options, &[]).unwrap();
+        assert!(
+            solo.message.contains("valid ahead only"),
+            "{}",
+            solo.message
+        );
+    }
+
+    #[test]
     fn dormand_prince_lanes_leave_the_unusual_to_solo_runs() {
         // A step limit: the members that need more steps are left to their
         // solo runs (which report it), the others end in lanes.
@@ -790,7 +897,7 @@ mod tests {
             max_steps: Some(60),
             ..Options::rk45(1e-10, 1e-10)
         };
-        let out = dopri_block_equals_solo_runs::<Fused, 4>(12, &limited, (0.0, 60.0));
+        let out = dopri_block_equals_solo_runs::<Fused, 4>(W2, 12, &limited, (0.0, 60.0));
         assert!(out.iter().any(Option::is_none) && out.iter().any(Option::is_some));
         // A member that overflows at once, and a zero span (too small a step).
         let (vessels, mut states) = crate::reference::w2_spread(6);

@@ -12,15 +12,19 @@
 //! states, or full trajectories on the RK4 grid or at shared output times;
 //! Dormand-Prince final states or states at output times) run trajectories
 //! whose vessels carry built-in forces only (damping and constant body
-//! forces) in SIMD lanes: blocks of 32 trajectories, cut into groups of one
+//! forces), or those and one MMG model ([`Mmg`](crate::forces::Mmg): a hull
+//! at a fixed rudder angle and propeller speed), in SIMD lanes: blocks of 32
+//! trajectories, cut into groups of one
 //! vector register's width (chosen at run time: 8 with AVX-512, 4 with AVX
 //! and FMA, 2 elsewhere), all groups of a block advanced step by step
 //! together (by Dormand-Prince each lane with its own step size). It is the
 //! scalar code applied to several numbers at once, so each trajectory gets
-//! bit for bit the states of its solo run. A trajectory whose state turns non-finite in the lanes, every
-//! trajectory of a block that would pass the step limit, and every block
-//! holding a vessel with another force model, run one by one (and report
-//! their failures as solo runs do).
+//! bit for bit the states of its solo run. A trajectory whose state turns
+//! non-finite in the lanes (an MMG model outside its validity among them),
+//! every trajectory of a block that would pass the step limit, and every
+//! block holding a vessel with another force model, or MMG models beside
+//! vessels without one, run one by one (and report their failures as solo
+//! runs do).
 //!
 //! Ships whose rudder and propeller are states ([`Ship`](crate::ship::Ship))
 //! batch through [`simulate_ships`], each run as [`simulate_ship`](crate::ship::simulate_ship)
@@ -351,7 +355,8 @@ fn lane_plan(batch: &Batch<'_>) -> Option<Checked<6>> {
 
 /// The trajectories `ids` (at most [`BLOCK`](lanes::BLOCK)) run together in
 /// lanes: `None` when one of them has a force model other than the
-/// built-ins or the block would take too many steps; otherwise one part per
+/// built-ins and one MMG model, when some have an MMG model and others
+/// not, or when the block would take too many steps; otherwise one part per
 /// trajectory, `None` for those that turned non-finite (their solo run
 /// reports it).
 fn run_in_lanes(
@@ -364,6 +369,10 @@ fn run_in_lanes(
         .clone()
         .map(|i| batch.vessels.get(i).coefficients())
         .collect::<Option<_>>()?;
+    // Lanes carry an MMG model in all of them or in none.
+    if coefs.iter().any(|c| c.has_mmg() != coefs[0].has_mmg()) {
+        return None;
+    }
     let options = batch.options.get(0);
     let block = lanes::Block {
         coefs: &coefs,
@@ -459,7 +468,8 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
     };
     let lane_plan = lane_plan(batch);
     // Blocks of trajectories: in lanes when the batch allows it and every
-    // vessel of the block has built-in forces only, one by one else (and
+    // vessel of the block has built-in forces only (and, in all or none,
+    // one MMG model), one by one else (and
     // for any trajectory the lanes leave).
     let run_block = |b: usize| -> Vec<Part> {
         let ids = b * BLOCK..((b + 1) * BLOCK).min(n);

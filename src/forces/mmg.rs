@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{described, outside_validity, ForceModel};
 use crate::error::{finite, positive, radians, Error, Result};
+use crate::lanes::{Lanes, Real};
 use crate::state::State;
 
 macro_rules! doc_mmg {
@@ -169,34 +170,118 @@ pub struct Mmg {
     p: MmgParameters,
     /// The rudder angle (rad).
     delta: f64,
-    /// The products of parameters the force uses, formed once.
-    k: Derived,
+    /// What the force reads, formed once.
+    k: Terms<f64>,
 }
 
-/// Products of an MMG model's parameters, formed once when it is built.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Derived {
+/// Declares [`Terms`] with its fields, and its gathering into lanes.
+macro_rules! terms {
+    ($($(#[doc = $doc:literal])* $field:ident,)*) => {
+        /// An MMG model's numbers as its force reads them (parameters and
+        /// products of them formed once, its own controls), over [`Real`]
+        /// numbers: `f64` for one model, [`Lanes`] for one model a lane.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub(crate) struct Terms<T> {
+            $($(#[doc = $doc])* $field: T,)*
+        }
+
+        impl<const L: usize> Terms<Lanes<L>> {
+            /// Lane `l` holds `each[l]`'s numbers.
+            pub(crate) fn gather(each: [&Terms<f64>; L]) -> Self {
+                Self { $($field: Lanes::from_fn(|l| each[l].$field),)* }
+            }
+        }
+    };
+}
+
+terms! {
+    /// `L` (m).
+    l,
+    /// `D_P` (m).
+    d_p,
     /// `1/2 rho L d` (kg/m).
-    hull: f64,
+    hull,
+    r_0, x_vv, x_vr, x_rr, x_vvvv,
+    y_v, y_r, y_vvv, y_vvr, y_vrr, y_rrr,
+    n_v, n_r, n_vvv, n_vvr, n_vrr, n_rrr,
+    /// The propeller's `x'_P`.
+    x_p,
+    c_1,
+    /// `1 - w_P0`.
+    one_w0,
+    /// `C_2 - 1` for `beta_P > 0`.
+    c_2_plus_1,
+    /// `C_2 - 1` elsewhere.
+    c_2_minus_1,
+    k_0, k_1, k_2,
     /// `(1 - t_P) rho D_P^4` (kg m).
-    thrust: f64,
+    thrust,
     /// `eta = D_P / H_R`.
-    eta: f64,
+    eta,
+    kappa, epsilon, l_r, gamma_plus, gamma_minus,
     /// `1/2 rho A_R f_alpha` (kg/m).
-    rudder: f64,
-    /// `(sin delta, cos delta)` of the rudder angle.
-    sin_cos_delta: (f64, f64),
+    rudder,
+    /// `-(1 - t_R)`.
+    x_rudder,
+    /// `-(1 + a_H)`.
+    y_rudder,
+    /// `-(x'_R + a_H x'_H) L` (m).
+    n_rudder,
+    /// The model's own propeller speed `n` (1/s).
+    n,
+    /// `sin delta` of the model's own rudder angle.
+    sin_delta,
+    /// `cos delta`.
+    cos_delta,
 }
 
-impl Derived {
+impl Terms<f64> {
     fn of(p: &MmgParameters, delta: f64) -> Self {
-        let (q, r) = (&p.propeller, &p.rudder);
+        let (h, q, r) = (&p.hull, &p.propeller, &p.rudder);
+        let (sin_delta, cos_delta) = crate::trig::sin_cos(delta);
         Self {
+            l: p.l,
+            d_p: q.d_p,
             hull: 0.5 * p.rho * p.l * p.d,
+            r_0: h.r_0,
+            x_vv: h.x_vv,
+            x_vr: h.x_vr,
+            x_rr: h.x_rr,
+            x_vvvv: h.x_vvvv,
+            y_v: h.y_v,
+            y_r: h.y_r,
+            y_vvv: h.y_vvv,
+            y_vvr: h.y_vvr,
+            y_vrr: h.y_vrr,
+            y_rrr: h.y_rrr,
+            n_v: h.n_v,
+            n_r: h.n_r,
+            n_vvv: h.n_vvv,
+            n_vvr: h.n_vvr,
+            n_vrr: h.n_vrr,
+            n_rrr: h.n_rrr,
+            x_p: q.x_p,
+            c_1: q.c_1,
+            one_w0: 1.0 - q.w_p0,
+            c_2_plus_1: q.c_2_plus - 1.0,
+            c_2_minus_1: q.c_2_minus - 1.0,
+            k_0: q.k_0,
+            k_1: q.k_1,
+            k_2: q.k_2,
             thrust: (1.0 - q.t_p) * p.rho * q.d_p.powi(4),
             eta: q.d_p / r.h_r,
+            kappa: r.kappa,
+            epsilon: r.epsilon,
+            l_r: r.l_r,
+            gamma_plus: r.gamma_plus,
+            gamma_minus: r.gamma_minus,
             rudder: 0.5 * p.rho * r.area * r.f_alpha,
-            sin_cos_delta: crate::trig::sin_cos(delta),
+            x_rudder: -(1.0 - r.t_r),
+            y_rudder: -(1.0 + r.a_h),
+            n_rudder: -(r.x_r + r.a_h * r.x_h) * p.l,
+            n: p.n,
+            sin_delta,
+            cos_delta,
         }
     }
 }
@@ -243,7 +328,7 @@ impl TryFrom<MmgParameters> for Mmg {
             radians("delta", p.delta, p.delta_deg)?.unwrap_or(0.0),
         )?;
         Ok(Self {
-            k: Derived::of(&p, delta),
+            k: Terms::of(&p, delta),
             p: MmgParameters {
                 delta: Some(delta),
                 delta_deg: None,
@@ -324,7 +409,8 @@ impl ForceModel for Mmg {
         true
     }
     fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
-        self.force_at(state, self.k.sin_cos_delta, self.p.n)
+        let k = &self.k;
+        force_or_note(k, state, (k.sin_delta, k.cos_delta), k.n)
     }
 }
 
@@ -336,85 +422,123 @@ impl Mmg {
     #[inline]
     #[must_use]
     pub fn force_with_controls(&self, state: &State, delta: f64, n: f64) -> Vector3<f64> {
-        self.force_at(state, crate::trig::sin_cos(delta), n)
+        force_or_note(&self.k, state, crate::trig::sin_cos(delta), n)
     }
 
-    /// The force at `state` with the rudder at `(sin delta, cos delta)` and
-    /// the propeller at `n`.
-    #[inline]
-    fn force_at(&self, state: &State, (sd, cd): (f64, f64), n: f64) -> Vector3<f64> {
-        let (p, h, q, rd) = (&self.p, &self.p.hull, &self.p.propeller, &self.p.rudder);
-        let (u, v, r) = (state[3], state[4], state[5]);
-        if !(u > 0.0) {
-            return outside_validity("the MMG model is valid ahead only (u > 0)");
-        }
-        if !(n > 0.0) {
-            return outside_validity(
-                "the MMG model is valid with the propeller ahead only (n > 0)",
-            );
-        }
+    /// What the force reads (for a batch's lanes).
+    pub(crate) fn terms(&self) -> &Terms<f64> {
+        &self.k
+    }
+}
+
+const ASTERN: &str = "the MMG model is valid ahead only (u > 0)";
+const PROPELLER_ASTERN: &str = "the MMG model is valid with the propeller ahead only (n > 0)";
+const OVERLOADED: &str =
+    "the MMG model's propeller is loaded beyond its K_T curve (1 + 8 K_T / (pi J^2) < 0)";
+
+/// The force of [`Terms::force`], or NaN with the reason noted
+/// ([`outside_validity`]) outside the model's validity.
+#[inline(always)]
+fn force_or_note(k: &Terms<f64>, state: &State, rudder: (f64, f64), n: f64) -> Vector3<f64> {
+    let nu = [state[3], state[4], state[5]];
+    if !(nu[0] > 0.0) {
+        return outside_validity(ASTERN);
+    }
+    if !(n > 0.0) {
+        return outside_validity(PROPELLER_ASTERN);
+    }
+    let (force, load) = k.force(nu, rudder, n);
+    if !(load >= 0.0) {
+        return outside_validity(OVERLOADED);
+    }
+    Vector3::from(force)
+}
+
+impl<T: Real> Terms<T> {
+    /// The force `(X, Y, N)` (N, N, N m) at `nu = (u, v, r)` with the rudder
+    /// at `(sin delta, cos delta)` and the propeller at `n` (1/s): the
+    /// formula of the model's docs, lane by lane, and the propeller's load
+    /// `1 + 8 K_T / (pi J_P^2)`. A lane outside the model's validity gets
+    /// NaN: `u <= 0` or `n <= 0` by choice, a load below 0 through its
+    /// square root (every component takes `F_N`).
+    #[inline(always)]
+    pub(crate) fn force(&self, [u, v, r]: [T; 3], (sd, cd): (T, T), n: T) -> ([T; 3], T) {
+        let k = T::splat;
         // The force's chain of dependent operations (square root, atan,
         // exp, two divisions, square roots) is what an evaluation costs, so
         // what does not depend on it is formed beside it: `u / (n D_P)`
         // here, `U_R^2` from `u_R^2` below.
-        let u_nd = u / (n * q.d_p);
+        let u_nd = u / (n * self.d_p);
         let speed2 = u * u + v * v;
         let speed = speed2.sqrt();
-        let (vp, rp) = (v / speed, r * p.l / speed);
+        let (vp, rp) = (v / speed, r * self.l / speed);
         // (u > 0 here, so atan2(-v, u) = atan(-v / u), the cheaper call;
         // the kernel's own `atan` and `exp`, written once for one ship and
         // for lanes of them.)
         let beta = crate::trig::atan(-v / u);
         // Hull.
-        let q_f = self.k.hull * speed2;
+        let q_f = self.hull * speed2;
         let (vp2, rp2) = (vp * vp, rp * rp);
-        let x_h =
-            q_f * (-h.r_0 + h.x_vv * vp2 + h.x_vr * vp * rp + h.x_rr * rp2 + h.x_vvvv * vp2 * vp2);
-        let odd = |c1: f64, c2: f64, c3: f64, c4: f64, c5: f64, c6: f64| {
-            c1 * vp + c2 * rp + c3 * vp2 * vp + c4 * vp2 * rp + c5 * vp * rp2 + c6 * rp2 * rp
-        };
-        let y_h = q_f * odd(h.y_v, h.y_r, h.y_vvv, h.y_vvr, h.y_vrr, h.y_rrr);
-        let n_h = q_f * p.l * odd(h.n_v, h.n_r, h.n_vvv, h.n_vvr, h.n_vrr, h.n_rrr);
-        // Propeller.
-        let beta_p = beta - q.x_p * rp;
-        let c_2 = if beta_p > 0.0 {
-            q.c_2_plus
-        } else {
-            q.c_2_minus
-        };
-        let decay = crate::exp::exp(-q.c_1 * beta_p.abs());
-        let one_w = (1.0 - q.w_p0) * (1.0 + (1.0 - decay) * (c_2 - 1.0));
-        let j_p = one_w * u_nd;
-        let k_t = q.k_0 + q.k_1 * j_p + q.k_2 * j_p * j_p;
-        let x_p = self.k.thrust * n * n * k_t;
-        // Rudder.
-        let load = 1.0 + 8.0 * k_t / (std::f64::consts::PI * j_p * j_p);
-        if !(load >= 0.0) {
-            return outside_validity(
-                "the MMG model's propeller is loaded beyond its K_T curve (1 + 8 K_T / (pi J^2) < 0)",
-            );
+        let x_h = q_f
+            * (-self.r_0
+                + self.x_vv * vp2
+                + self.x_vr * vp * rp
+                + self.x_rr * rp2
+                + self.x_vvvv * vp2 * vp2);
+        #[inline(always)]
+        fn odd<T: Real>(c: [T; 6], vp: T, rp: T, vp2: T, rp2: T) -> T {
+            c[0] * vp
+                + c[1] * rp
+                + c[2] * vp2 * vp
+                + c[3] * vp2 * rp
+                + c[4] * vp * rp2
+                + c[5] * rp2 * rp
         }
-        let eta = self.k.eta;
-        let slip = 1.0 + rd.kappa * (load.sqrt() - 1.0);
-        let u_w = rd.epsilon * u * one_w;
-        let squared = eta * slip * slip + 1.0 - eta;
+        let y = [
+            self.y_v, self.y_r, self.y_vvv, self.y_vvr, self.y_vrr, self.y_rrr,
+        ];
+        let y_h = q_f * odd(y, vp, rp, vp2, rp2);
+        let nc = [
+            self.n_v, self.n_r, self.n_vvv, self.n_vvr, self.n_vrr, self.n_rrr,
+        ];
+        let n_h = q_f * self.l * odd(nc, vp, rp, vp2, rp2);
+        // Propeller.
+        let beta_p = beta - self.x_p * rp;
+        let c_2_1 = beta_p.where_positive(self.c_2_plus_1, self.c_2_minus_1);
+        let decay = crate::exp::exp(-self.c_1 * beta_p.abs());
+        let one_w = self.one_w0 * (k(1.0) + (k(1.0) - decay) * c_2_1);
+        let j_p = one_w * u_nd;
+        let k_t = self.k_0 + self.k_1 * j_p + self.k_2 * j_p * j_p;
+        let x_p = self.thrust * n * n * k_t;
+        // Rudder.
+        let load = k(1.0) + k(8.0) * k_t / (k(std::f64::consts::PI) * j_p * j_p);
+        let eta = self.eta;
+        let slip = k(1.0) + self.kappa * (load.sqrt() - k(1.0));
+        let u_w = self.epsilon * u * one_w;
+        let squared = eta * slip * slip + k(1.0) - eta;
         let u_r = u_w * squared.sqrt();
-        let beta_r = beta - rd.l_r * rp;
-        let gamma = if beta_r > 0.0 {
-            rd.gamma_plus
-        } else {
-            rd.gamma_minus
-        };
+        let beta_r = beta - self.l_r * rp;
+        let gamma = beta_r.where_positive(self.gamma_plus, self.gamma_minus);
         let v_r = speed * gamma * beta_r;
         // F_N = k U_R^2 sin(alpha_R) with alpha_R = delta - atan2(v_R, u_R):
         // sin(alpha_R) U_R = sin(delta) u_R - cos(delta) v_R, no atan2 needed;
         // U_R^2 = u_w^2 (eta slip^2 + 1 - eta) + v_R^2, its root beside u_R's.
         let u_rr = (u_w * u_w * squared + v_r * v_r).sqrt();
-        let f_n = self.k.rudder * u_rr * (sd * u_r - cd * v_r);
-        let x_rud = -(1.0 - rd.t_r) * f_n * sd;
-        let y_rud = -(1.0 + rd.a_h) * f_n * cd;
-        let n_rud = -(rd.x_r + rd.a_h * rd.x_h) * p.l * f_n * cd;
-        Vector3::new(x_h + x_p + x_rud, y_h + y_rud, n_h + n_rud)
+        let f_n = self.rudder * u_rr * (sd * u_r - cd * v_r);
+        let x_rud = self.x_rudder * f_n * sd;
+        let y_rud = self.y_rudder * f_n * cd;
+        let n_rud = self.n_rudder * f_n * cd;
+        // Positive where u > 0 and n > 0.
+        let valid = u.where_positive(n, k(0.0));
+        let force = [x_h + x_p + x_rud, y_h + y_rud, n_h + n_rud];
+        (force.map(|f| valid.where_positive(f, k(f64::NAN))), load)
+    }
+
+    /// [`force`](Self::force) with the model's own rudder angle and
+    /// propeller speed.
+    #[inline(always)]
+    pub(crate) fn own_force(&self, nu: [T; 3]) -> ([T; 3], T) {
+        self.force(nu, (self.sin_delta, self.cos_delta), self.n)
     }
 }
 
@@ -489,6 +613,149 @@ mod tests {
         let y_r = -(1.0 + rd.a_h) * f_n * delta.cos();
         let n_r = -(rd.x_r + rd.a_h * rd.x_h) * p.l * f_n * delta.cos();
         Vector3::new(x_h + x_p + x_r, y_h + y_r, n_h + n_r)
+    }
+
+    /// `m` with every hull, propeller and rudder coefficient scaled by a
+    /// factor in [0.8, 1.2] drawn from `next`.
+    fn perturbed(m: &Mmg, next: &mut impl FnMut() -> f64) -> Mmg {
+        let mut p = m.parameters();
+        let mut f = |x: &mut f64| *x *= 0.8 + 0.4 * next();
+        let (h, q, r) = (&mut p.hull, &mut p.propeller, &mut p.rudder);
+        for x in [
+            &mut h.r_0,
+            &mut h.x_vv,
+            &mut h.x_vr,
+            &mut h.x_rr,
+            &mut h.x_vvvv,
+            &mut h.y_v,
+            &mut h.y_r,
+            &mut h.y_vvv,
+            &mut h.y_vvr,
+            &mut h.y_vrr,
+            &mut h.y_rrr,
+            &mut h.n_v,
+            &mut h.n_r,
+            &mut h.n_vvv,
+            &mut h.n_vvr,
+            &mut h.n_vrr,
+            &mut h.n_rrr,
+            &mut q.d_p,
+            &mut q.t_p,
+            &mut q.w_p0,
+            &mut q.x_p,
+            &mut q.k_0,
+            &mut q.k_1,
+            &mut q.k_2,
+            &mut q.c_1,
+            &mut q.c_2_plus,
+            &mut q.c_2_minus,
+            &mut r.area,
+            &mut r.h_r,
+            &mut r.t_r,
+            &mut r.a_h,
+            &mut r.x_h,
+            &mut r.x_r,
+            &mut r.epsilon,
+            &mut r.kappa,
+            &mut r.l_r,
+            &mut r.gamma_plus,
+            &mut r.gamma_minus,
+            &mut r.f_alpha,
+        ] {
+            f(x);
+        }
+        p.delta = Some(0.6 * (2.0 * next() - 1.0));
+        p.n *= 0.5 + next();
+        Mmg::try_from(p).unwrap()
+    }
+
+    /// Lanes of `L` models (KVLCC2's, perturbed) at `L` states, mostly
+    /// ahead and some astern, give each lane its model's scalar force and
+    /// load bit for bit (NaN for a lane outside the model's validity,
+    /// whatever the other lanes).
+    fn lanes_give_each_model_its_force<const L: usize>(seed: u64) {
+        use crate::lanes::testing::{ulps, uniform};
+        let base = kvlcc2_mmg();
+        let mut next = uniform(seed);
+        let (mut astern, mut mixed) = (0, 0);
+        for _ in 0..2_000 {
+            let models: [Mmg; L] = std::array::from_fn(|_| perturbed(&base, &mut next));
+            let nu: [[f64; 3]; L] = std::array::from_fn(|_| {
+                let u = 1.6 * next() - 0.05;
+                [
+                    u,
+                    0.8 * u * (2.0 * next() - 1.0),
+                    0.4 * (2.0 * next() - 1.0),
+                ]
+            });
+            let terms = Terms::gather(models.each_ref().map(Mmg::terms));
+            let lanes = |i: usize| Lanes::from_fn(|l| nu[l][i]);
+            let (got, load) = terms.own_force([lanes(0), lanes(1), lanes(2)]);
+            let mut nans = 0;
+            for l in 0..L {
+                let (want, want_load) = models[l].terms().own_force(nu[l]);
+                for i in 0..3 {
+                    assert_eq!(ulps(got[i].0[l], want[i]), 0, "lane {l} at {:?}", nu[l]);
+                }
+                assert_eq!(ulps(load.0[l], want_load), 0);
+                // NaN exactly where the model is outside its validity.
+                assert_eq!(want[0].is_nan(), !(nu[l][0] > 0.0), "{:?}", nu[l]);
+                nans += usize::from(want[0].is_nan());
+            }
+            astern += nans;
+            mixed += usize::from(nans > 0 && nans < L);
+        }
+        // Lanes astern met, in groups with lanes ahead.
+        assert!(astern > 0 && mixed > 0, "{astern} {mixed}");
+    }
+
+    #[test]
+    fn lanes_of_models_give_each_its_scalar_force() {
+        lanes_give_each_model_its_force::<2>(1);
+        lanes_give_each_model_its_force::<4>(2);
+        lanes_give_each_model_its_force::<8>(3);
+    }
+
+    #[test]
+    fn the_models_own_force_is_the_force_at_its_own_controls() {
+        let m = kvlcc2_mmg().with_controls(0.3, 9.0).unwrap();
+        let s = State::from([0.0, 0.0, 0.0, 1.0, 0.05, -0.02]);
+        let own = m.terms().own_force([s[3], s[4], s[5]]).0;
+        assert_eq!(Vector3::from(own), m.force_with_controls(&s, 0.3, 9.0));
+        // Astern, and the propeller stopped: outside the model's validity.
+        assert!(m
+            .terms()
+            .own_force([-1.0, 0.0, 0.0])
+            .0
+            .iter()
+            .all(|f| f.is_nan()));
+        let stopped = m.terms().force([1.0, 0.0, 0.0], (0.0, 1.0), 0.0).0;
+        assert!(stopped.iter().all(|f| f.is_nan()));
+        // The reasons, noted for the run's message.
+        let why = |f: Vector3<f64>| {
+            assert!(f.iter().all(|x| x.is_nan()));
+            crate::forces::validity_note()
+        };
+        let astern = State::from([0.0, 0.0, 0.0, -1.0, 0.0, 0.0]);
+        assert!(why(m.force(0.0, &astern)).contains("ahead only (u > 0)"));
+        assert!(why(m.force_with_controls(&s, 0.3, -1.0)).contains("propeller ahead only"));
+        // A K_T curve falling steeply and a propeller turning slowly (J_P
+        // large): the load's root has no real value, every component NaN.
+        let mut p = m.parameters();
+        p.propeller.k_2 = -1.0;
+        let heavy = Mmg::try_from(p).unwrap();
+        let (f, load) = heavy
+            .terms()
+            .force([1.0, 0.05, -0.02], (0.3f64.sin(), 0.3f64.cos()), 0.05);
+        assert!(load < 0.0 && f.iter().all(|x| x.is_nan()), "{load} {f:?}");
+        let note = why(heavy.force_with_controls(&s, 0.3, 0.05));
+        assert!(note.contains("loaded beyond its K_T curve"), "{note}");
+        // Ahead and turning fast enough: a finite force and no note.
+        assert!(heavy
+            .force_with_controls(&s, 0.3, 20.0)
+            .iter()
+            .all(|x| x.is_finite()));
+        assert_eq!(crate::forces::validity_note(), "");
     }
 
     #[test]

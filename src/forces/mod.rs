@@ -44,7 +44,7 @@ mod constant;
 mod cross_flow;
 mod custom;
 mod damping;
-mod mmg;
+pub(crate) mod mmg;
 mod nonlinear_damping;
 mod polynomial;
 mod rudder;

@@ -355,7 +355,8 @@ pub fn keep_from(keep: &str) -> PyResult<Keep> {
 /// final states, or ``keep="full"`` on the RK4 grid or a shared ``t_eval``;
 /// ``method="rk45"``: final states or a shared ``t_eval``, each trajectory
 /// taking its own steps), vessels with built-in forces only (damping,
-/// constant forces) run in SIMD lanes as wide as the processor's registers
+/// constant forces), or those and one MMG model, run in SIMD lanes as wide
+/// as the processor's registers
 /// (8, 4 or 2 trajectories, chosen at run time), with the same results bit
 /// for bit. The vessels are read where they are, not copied.
 #[pyfunction]

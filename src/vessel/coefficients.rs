@@ -15,6 +15,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::forces::mmg::Terms;
 use crate::lanes::{Lanes, Real};
 use crate::mul_add::MulAdd;
 
@@ -36,6 +37,10 @@ pub(crate) struct Coefficients<T> {
     /// formed once. (In lanes: whether it differs in any lane.)
     split: bool,
     m_inv: [[T; 3]; 3],
+    /// A vessel's one other force when it is an MMG model (in lanes: one
+    /// model a lane): added to `tau` by [`rhs`](Self::rhs), as the vessel
+    /// adds its force models' sum.
+    mmg: Option<Terms<T>>,
 }
 
 impl Coefficients<f64> {
@@ -50,7 +55,18 @@ impl Coefficients<f64> {
             k_n: top_rows(k),
             split: false,
             m_inv: std::array::from_fn(|i| std::array::from_fn(|j| m_inv[(i, j)])),
+            mmg: None,
         }
+    }
+
+    /// Sets the MMG model that [`rhs`](Self::rhs) adds (`None`: none).
+    pub(crate) fn set_mmg(&mut self, mmg: Option<Terms<f64>>) {
+        self.mmg = mmg;
+    }
+
+    /// Whether [`rhs`](Self::rhs) adds an MMG model.
+    pub(crate) fn has_mmg(&self) -> bool {
+        self.mmg.is_some()
     }
 
     /// Adds a linear damping matrix `D` (`tau = -D nu`).
@@ -83,7 +99,8 @@ impl Coefficients<f64> {
 }
 
 impl<const L: usize> Coefficients<Lanes<L>> {
-    /// Lane `l` holds `each[l]`'s numbers.
+    /// Lane `l` holds `each[l]`'s numbers. The lanes carry an MMG model if
+    /// the first one does; all of them must then carry one.
     pub(crate) fn gather(each: [&Coefficients<f64>; L]) -> Self {
         let v3 = |f: &dyn Fn(&Coefficients<f64>) -> [f64; 3]| -> [Lanes<L>; 3] {
             std::array::from_fn(|j| Lanes::from_fn(|l| f(each[l])[j]))
@@ -97,6 +114,9 @@ impl<const L: usize> Coefficients<Lanes<L>> {
             k_n: std::array::from_fn(|i| v3(&|c| c.k_n[i])),
             split: each.iter().any(|c| c.split),
             m_inv: std::array::from_fn(|i| v3(&|c| c.m_inv[i])),
+            mmg: each[0].mmg.map(|_| {
+                Terms::gather(each.map(|c| c.mmg.as_ref().expect("every lane has an MMG model")))
+            }),
         }
     }
 }
@@ -150,6 +170,28 @@ impl<T: Real> Coefficients<T> {
 }
 
 impl<T: Real> Coefficients<T> {
+    /// The vessel's right-hand side: [`derivative`](Self::derivative) for
+    /// the built-in forces [`tau`](Self::tau) plus the MMG model's force,
+    /// `tau + (0 + F_MMG)` as the vessel sums them. A lane outside the MMG
+    /// model's validity turns NaN (its run is then left to its solo run,
+    /// which reports why); the other lanes are not touched.
+    // Inlined where optimised; a call of its own in unoptimised builds,
+    // whose every temporary has its own stack slot: inlined into each stage
+    // of the lane loops it made their frames megabytes, more than a
+    // thread's stack. (The numbers are the same: a fused `a b + c` out of
+    // line is the library's `fma`, rounded once as well.)
+    #[cfg_attr(not(debug_assertions), inline(always))]
+    #[cfg_attr(debug_assertions, inline(never))]
+    pub(crate) fn rhs<A: MulAdd>(&self, y: &[T; 6]) -> [T; 6] {
+        let nu = [y[3], y[4], y[5]];
+        let mut tau = self.tau::<A>(nu);
+        if let Some(m) = &self.mmg {
+            let f = m.own_force(nu).0.map(|f| T::splat(0.0) + f);
+            tau = [tau[0] + f[0], tau[1] + f[1], tau[2] + f[2]];
+        }
+        self.derivative::<A>(y, tau)
+    }
+
     /// The state derivative `(B(phi) nu, M^-1 (tau - C(nu) nu))` of the
     /// state `y = (x, y, phi, u, v, r)` for the total force `tau`: the one
     /// right-hand side of a vessel, alone or in a batch's lanes.

@@ -217,10 +217,12 @@ impl Vessel {
     }
 
     /// The right-hand side's numbers, for batches that gather several
-    /// vessels (none for a vessel whose right-hand side needs more: other
-    /// force models, a current).
+    /// vessels: the built-in forces, and one MMG model if that is the only
+    /// other force (none for a vessel whose right-hand side needs more:
+    /// other force models, a current).
     pub(crate) fn coefficients(&self) -> Option<&Coefficients<f64>> {
-        (self.others.is_empty() && self.current.is_none()).then_some(&self.coef)
+        let whole = self.others.is_empty() || self.coef.has_mmg();
+        (whole && self.current.is_none()).then_some(&self.coef)
     }
 
     /// The same vessel in a uniform current. Its hydrodynamic forces (see
@@ -290,6 +292,10 @@ impl Vessel {
             Force::BodyForce(b) => self.coef.add_body_force(&b.tau()),
             other => self.others.push(other.clone()),
         }
+        self.coef.set_mmg(match self.others.as_slice() {
+            [Force::Mmg(m)] => Some(*m.terms()),
+            _ => None,
+        });
         self.forces.push(force);
         self
     }

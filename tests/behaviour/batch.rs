@@ -167,6 +167,79 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
     }
 }
 
+/// KVLCC2 models at rudder angles across +-35 deg, from about the service
+/// speed (the rudder angle and propeller speed of each model its own).
+fn kvlcc2_turning(n: usize) -> (Vec<Vessel>, Vec<State>) {
+    let ship = hydrobody::ships::kvlcc2(1.0).unwrap();
+    let [Force::Mmg(model)] = ship.forces() else {
+        panic!("KVLCC2 is one MMG model")
+    };
+    let u = hydrobody::ships::kvlcc2_service_speed(1.0);
+    let vessels = (0..n)
+        .map(|i| {
+            let delta = 35f64.to_radians() * ((i as f64 * 0.618).fract() * 2.0 - 1.0);
+            ship.with_forces_replaced([Force::Mmg(model.with_controls(delta, 10.0).unwrap())])
+        })
+        .collect();
+    let states = (0..n)
+        .map(|i| {
+            State::from([
+                0.0,
+                0.0,
+                0.0,
+                u * (0.9 + 0.2 * (i as f64 * 0.37).fract()),
+                0.0,
+                0.0,
+            ])
+        })
+        .collect();
+    (vessels, states)
+}
+
+#[test]
+fn mmg_ships_in_a_batch_end_as_their_solo_runs() {
+    // Blocks of MMG models run in lanes. Member 3 starts astern, outside
+    // the model's validity: its run stops as its solo run does, with the
+    // reason. Block 32..64 mixes MMG models with a V1 vessel (run one by
+    // one), and 64..70 is a short last block.
+    let (mut vessels, mut states) = kvlcc2_turning(70);
+    states[3][3] = -0.2;
+    let (v1, s1) = w2_like(1);
+    vessels[45] = v1[0].clone();
+    states[45] = s1[0];
+    let outputs = Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 7.5, 29.0]);
+    let cases = [
+        (Options::rk4(0.05), Keep::Final),
+        (Options::rk4(0.05), Keep::Full),
+        (Options::rk45(1e-8, 1e-8), Keep::Final),
+        (outputs, Keep::Full),
+    ];
+    for (opts, keep) in cases {
+        let batch = Batch::each(&vessels, &states, &SPAN, &opts, keep);
+        let res = run(&batch, 2);
+        let per = res.states.len() / states.len();
+        for i in 0..states.len() {
+            let solo = simulate(&vessels[i], states[i], SPAN, &opts, &[]).unwrap();
+            let rows = &res.states[i * per..(i + 1) * per];
+            match keep {
+                Keep::Final => assert_eq!(rows, [*solo.last().unwrap()], "trajectory {i}"),
+                Keep::Full if i == 3 => assert!(rows.iter().skip(1).all(|s| s[0].is_nan())),
+                Keep::Full => assert_eq!(rows, &solo.y[..], "trajectory {i}"),
+            }
+            assert_eq!(res.status[i], solo.status, "trajectory {i}");
+            assert_eq!(res.message[i], solo.message, "trajectory {i}");
+            assert_eq!(res.counts[i], solo.counts, "trajectory {i}");
+        }
+        assert_eq!(res.status[3], Status::Unstable);
+        assert!(
+            res.message[3].contains("valid ahead only"),
+            "{}",
+            res.message[3]
+        );
+        assert!(res.status.iter().filter(|&&s| s == Status::Success).count() == 69);
+    }
+}
+
 #[test]
 fn a_failing_trajectory_leaves_the_others_untouched() {
     let (mut vessels, states) = w2_like(9);

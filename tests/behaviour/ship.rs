@@ -7,7 +7,7 @@
 //! it cannot.
 
 use hydrobody::actuator::Actuator;
-use hydrobody::command::{Autopilot, Command, Interpolation, Schedule, ShipState};
+use hydrobody::command::{Autopilot, Command, Interpolation, Schedule, ShipState, ZigZagLogic};
 use hydrobody::forces::{BodyForce, Described, Force, Mmg};
 use hydrobody::integrate::{Direction, Event, Options, Status};
 use hydrobody::ship::{simulate_ship, Ship, ShipTrajectory};
@@ -394,6 +394,19 @@ fn bad_ships_and_runs_are_refused_by_name() {
         ),
         "rudder"
     );
+    // A zig-zag swings the rudder to both sides: with a gear that reaches
+    // 30 deg to starboard and only 10 deg to port, +-20 deg is refused on
+    // its port side, +-10 deg accepted.
+    let lopsided = Actuator::new(-10.0 * DEG, 30.0 * DEG, 2.32 * DEG, 0.0).unwrap();
+    let s_lop = Ship::new(&v, lopsided, shaft).unwrap();
+    let zigzag = |a: f64| Command::ZigZag(ZigZagLogic::new(a * DEG, 20.0 * DEG, true).unwrap());
+    match s_lop.clone().with_rudder_command(zigzag(20.0)).unwrap_err() {
+        hydrobody::Error::InvalidParameter { field, value, .. } => {
+            assert_eq!((field.as_str(), value), ("rudder", -20.0 * DEG));
+        }
+        other => panic!("{other}"),
+    }
+    assert!(s_lop.with_rudder_command(zigzag(10.0)).is_ok());
     assert_eq!(
         field(s.clone().with_propeller_command(pilot).unwrap_err()),
         "propeller"
@@ -460,7 +473,6 @@ fn a_propeller_stopped_by_its_command_ends_the_run_with_a_clear_status() {
 fn the_zig_zag_logic_as_a_command_is_the_zig_zag_manoeuvre() {
     // The manoeuvre runs legs, reversing the rudder at each +-b; the command
     // flips itself at a located event inside one run. The same motion.
-    use hydrobody::command::ZigZagLogic;
     use hydrobody::manoeuvre::zigzag;
     let (a, b) = (10.0 * DEG, 10.0 * DEG);
     let rate = hydrobody::ships::kvlcc2_rudder_rate(1.0);
@@ -581,7 +593,6 @@ fn a_users_terminal_event_counts_its_first_occurrence_in_an_earlier_stretch() {
 fn a_zig_zag_command_with_a_lagging_gear_is_the_zig_zag_run_leg_by_leg() {
     // The command flips at +-b inside one run; here the same by hand, one
     // run per leg with a constant command and a terminal event at +-b.
-    use hydrobody::command::ZigZagLogic;
     let (a, b) = (15.0 * DEG, 5.0 * DEG);
     let gear = Actuator::steering_gear(35.0 * DEG, 3.0 * DEG, 1.5).unwrap();
     let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();

@@ -96,6 +96,7 @@ def test_a_python_force_exception_is_raised_from_the_batch():
         ({"vessels": [1, 2, 3]}, TypeError, r"vessels\[0\]"),
         ({"keep": "some"}, ValueError, "keep"),
         ({"threads": 0}, ValueError, "threads = 0"),
+        ({"threads": 2**100}, ValueError, r"threads = 12676506002282294(0){14}: must be < 2\^63"),
         ({"method": "rk4"}, ValueError, "dt: required"),
     ],
 )

@@ -354,6 +354,11 @@ BAD_SIMULATE = [
     ({"events": [3.0]}, TypeError, r"events\[0\]"),
     ({"max_steps": -1}, ValueError, "max_steps = -1: must be >= 1"),
     ({"max_steps": 0}, ValueError, "max_steps = 0: must be >= 1"),
+    # Beyond 64 bits: a ValueError with the value, not an OverflowError.
+    ({"max_steps": 2**64}, ValueError, r"max_steps = 18446744073709552000: must be < 2\^63"),
+    ({"max_steps": -(2**70)}, ValueError, "max_steps = -1180591620717411300000: must be >= 1"),
+    ({"max_steps": 10**400}, ValueError, r"max_steps = inf: must be < 2\^63"),
+    ({"max_steps": 2.5}, TypeError, "max_steps"),
 ]
 
 
@@ -395,6 +400,7 @@ def test_a_stern_rudder_turns_the_vessel_and_does_no_work():
         ("w1_rk4", 0, r"repeats.*\[1, 10000\]"),
         ("w1_rk4", -3, r"repeats.*-3"),
         ("w1_rk45", 10_001, r"repeats.*10001"),
+        ("w1_rk45", 2**63, r"repeats = 9223372036854776000: must be in \[1, 10000\]"),
         ("w9", 1, "workload"),
     ],
 )

@@ -370,7 +370,7 @@ pub fn simulate_batch(
     states0: &Bound<'_, PyAny>,
     t_span: &Bound<'_, PyAny>,
     keep: &str,
-    threads: Option<i64>,
+    threads: Option<super::convert::Count>,
     progress: bool,
     method: &str,
     t_eval: Option<&Bound<'_, PyAny>>,
@@ -379,7 +379,7 @@ pub fn simulate_batch(
     atol: Option<&Bound<'_, PyAny>>,
     max_step: Option<f64>,
     first_step: Option<f64>,
-    max_steps: Option<i64>,
+    max_steps: Option<super::convert::Count>,
 ) -> PyResult<PyBatchResult> {
     let states = parse_states::<6>(states0)?;
     let (options, span) = options_from(

@@ -8,7 +8,7 @@ use numpy::{
     AllowTypeChange, Element, PyArray, PyArray1, PyArray2, PyArrayLikeDyn, PyArrayMethods,
     PyUntypedArrayMethods,
 };
-use pyo3::exceptions::PyTypeError;
+use pyo3::exceptions::{PyOverflowError, PyTypeError};
 
 use super::errors::invalid;
 use pyo3::prelude::*;
@@ -195,26 +195,72 @@ pub fn new_args<'py, V: IntoPyObject<'py> + Copy>(
     Ok((PyTuple::empty(py), d))
 }
 
-/// An optional count from Python: `None`, or an integer `>= 1` (0 and
-/// negative values are errors naming `name`).
-pub fn count(name: &str, value: Option<i64>) -> PyResult<Option<usize>> {
+/// An integer from Python for a count, of any size: one beyond `i64` is
+/// kept as its value rounded to a float (for the message), so that a
+/// count's range check refuses it with a `ValueError`, as it refuses any
+/// count out of range, not with the `OverflowError` of an `i64` argument.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Count {
+    /// The integer, `None` beyond `i64`.
+    value: Option<i64>,
+    /// The integer as a float (infinite beyond `f64`).
+    shown: f64,
+}
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Count {
+    type Error = PyErr;
+    fn extract(obj: Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        match obj.extract::<i64>() {
+            Ok(v) => Ok(Self {
+                value: Some(v),
+                shown: v as f64,
+            }),
+            Err(e) if e.is_instance_of::<PyOverflowError>(obj.py()) => {
+                let far = if obj.lt(0)? {
+                    f64::NEG_INFINITY
+                } else {
+                    f64::INFINITY
+                };
+                Ok(Self {
+                    value: None,
+                    shown: obj.extract::<f64>().unwrap_or(far),
+                })
+            }
+            Err(e) => Err(e),
+        }
+    }
+}
+
+/// An optional count from Python: `None`, or an integer `>= 1` (0,
+/// negative values and values from 2^63 are errors naming `name`).
+pub fn count(name: &str, value: Option<Count>) -> PyResult<Option<usize>> {
     value
-        .map(|n| count_within(name, n, usize::MAX, "must be >= 1"))
+        .map(|n| {
+            let rule = if n.shown > 0.0 {
+                "must be < 2^63 (a 64-bit count)"
+            } else {
+                "must be >= 1"
+            };
+            count_within(name, n, usize::MAX, rule)
+        })
         .transpose()
 }
 
 /// A count from Python in `[1, max]`; outside it, an error naming `name`,
 /// the value and `rule` (which states the range).
-pub fn count_within(name: &str, value: i64, max: usize, rule: &'static str) -> PyResult<usize> {
-    match usize::try_from(value) {
-        Ok(n) if (1..=max).contains(&n) => Ok(n),
-        _ => Err(Error::InvalidParameter {
-            field: name.into(),
-            value: value as f64,
-            rule,
-        }
-        .into()),
-    }
+pub fn count_within(name: &str, value: Count, max: usize, rule: &'static str) -> PyResult<usize> {
+    value
+        .value
+        .and_then(|v| usize::try_from(v).ok())
+        .filter(|n| (1..=max).contains(n))
+        .ok_or_else(|| {
+            Error::InvalidParameter {
+                field: name.into(),
+                value: value.shown,
+                rule,
+            }
+            .into()
+        })
 }
 
 /// A number, or a 1-D array of finite numbers: the values (one for a number).

@@ -246,7 +246,7 @@ pub fn turning_circle_sweep<'py>(
     rudder_deg: &Bound<'py, PyAny>,
     rudder_rate_deg: Option<f64>,
     t_max: f64,
-    threads: Option<i64>,
+    threads: Option<super::convert::Count>,
 ) -> PyResult<Bound<'py, PyDict>> {
     use crate::manoeuvre::{turning_sweep, Case};
     let vessels: Vec<crate::Vessel> = if let Ok(v) = ships.cast::<PyVessel>() {

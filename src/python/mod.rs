@@ -110,7 +110,11 @@ mod _hydrobody {
     /// set the Python API's cost against. `workload`: ``"w1_rk4"`` or
     /// ``"w1_rk45"``; `repeats` in ``[1, 10000]``.
     #[pyfunction]
-    fn _kernel_median_seconds(py: Python<'_>, workload: &str, repeats: i64) -> PyResult<f64> {
+    fn _kernel_median_seconds(
+        py: Python<'_>,
+        workload: &str,
+        repeats: super::convert::Count,
+    ) -> PyResult<f64> {
         use crate::reference::{v1, w1_initial_state, W1_SPAN};
         let repeats =
             super::convert::count_within("repeats", repeats, 10_000, "must be in [1, 10000]")?;

@@ -584,7 +584,7 @@ pub fn simulate_ship(
     atol: Option<&Bound<'_, PyAny>>,
     max_step: Option<f64>,
     first_step: Option<f64>,
-    max_steps: Option<i64>,
+    max_steps: Option<super::convert::Count>,
     events: Option<&Bound<'_, PyAny>>,
     dense_output: bool,
 ) -> PyResult<PyShipTrajectory> {
@@ -733,9 +733,9 @@ pub fn simulate_ship_batch<'py>(
     atol: Option<&Bound<'py, PyAny>>,
     max_step: Option<f64>,
     first_step: Option<f64>,
-    max_steps: Option<i64>,
+    max_steps: Option<super::convert::Count>,
     keep: &str,
-    threads: Option<i64>,
+    threads: Option<super::convert::Count>,
 ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
     use crate::batch::{simulate_ships, Control, Keep, PerTrajectory, ShipBatch};
     let states = super::batch::parse_states::<9>(states0)?;

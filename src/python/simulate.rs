@@ -232,7 +232,7 @@ pub fn options_from(
     atol: Option<&Bound<'_, PyAny>>,
     max_step: Option<f64>,
     first_step: Option<f64>,
-    max_steps: Option<i64>,
+    max_steps: Option<super::convert::Count>,
     dense_output: bool,
 ) -> PyResult<(Options, (f64, f64))> {
     let t_span = pair(t_span, "t_span")?;
@@ -307,7 +307,7 @@ pub fn simulate(
     atol: Option<&Bound<'_, PyAny>>,
     max_step: Option<f64>,
     first_step: Option<f64>,
-    max_steps: Option<i64>,
+    max_steps: Option<super::convert::Count>,
     events: Option<&Bound<'_, PyAny>>,
     dense_output: bool,
 ) -> PyResult<PyTrajectory> {

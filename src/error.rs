@@ -204,6 +204,11 @@ mod tests {
         assert_eq!(positive("mass", 2.0), Ok(2.0));
         assert!(non_negative("k", -1e-300).is_err());
         assert_eq!(non_negative("k", 0.0), Ok(0.0));
+        assert_eq!(non_negative("k", 2.5), Ok(2.5));
+        for bad in [f64::INFINITY, f64::NAN] {
+            let e = non_negative("k", bad).unwrap_err();
+            assert!(e.to_string().contains("must be finite and >= 0"), "{e}");
+        }
         let e = finite_entries("state", &[0.0, f64::NEG_INFINITY]).unwrap_err();
         assert!(e.to_string().contains("state[1]"), "{e}");
     }

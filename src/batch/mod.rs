@@ -519,3 +519,124 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `n` trajectories of one V1 vessel from rest.
+    fn of<'a>(
+        vessel: &'a Vessel,
+        states0: &'a [State],
+        t_span: PerTrajectory<'a, (f64, f64)>,
+        options: &'a Options,
+        keep: Keep,
+    ) -> Batch<'a> {
+        Batch {
+            vessels: PerTrajectory::Shared(vessel),
+            states0,
+            t_span,
+            options: PerTrajectory::Shared(options),
+            keep,
+        }
+    }
+
+    fn field(e: Error) -> String {
+        e.field().unwrap().to_owned()
+    }
+
+    #[test]
+    fn validation_gives_the_shared_grid_of_a_full_batch() {
+        let v1 = crate::reference::v1_with_thrust(1e5, 0.0).unwrap();
+        let states = vec![State::zeros(); 3];
+        let span = (0.0, 0.9);
+        let shared = PerTrajectory::Shared(&span);
+        let rk4 = Options::rk4(0.25);
+        // Final states: no grid, even with a span per trajectory.
+        let spans = [span; 3];
+        let each = PerTrajectory::Each(&spans[..]);
+        for t_span in [shared, each] {
+            assert_eq!(
+                of(&v1, &states, t_span, &rk4, Keep::Final).validate(),
+                Ok(None)
+            );
+        }
+        // Full: the RK4 grid, its last step short, or the shared output times.
+        let grid = of(&v1, &states, shared, &rk4, Keep::Full).validate();
+        assert_eq!(grid, Ok(Some(vec![0.0, 0.25, 0.5, 0.75, 0.9])));
+        let outputs = Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 0.3, 0.9]);
+        let grid = of(&v1, &states, shared, &outputs, Keep::Full).validate();
+        assert_eq!(grid, Ok(Some(vec![0.0, 0.3, 0.9])));
+        // An empty batch keeps nothing.
+        assert_eq!(of(&v1, &[], shared, &rk4, Keep::Full).validate(), Ok(None));
+        // No shared grid: Dormand-Prince without output times, or a span
+        // per trajectory.
+        let rk45 = Options::rk45(1e-8, 1e-8);
+        let e = of(&v1, &states, shared, &rk45, Keep::Full).validate();
+        assert_eq!(field(e.unwrap_err()), "keep");
+        let e = of(&v1, &states, each, &rk4, Keep::Full).validate();
+        assert_eq!(field(e.unwrap_err()), "keep");
+    }
+
+    #[test]
+    fn validation_bounds_what_a_full_batch_keeps() {
+        // 2,000 x 40,001 RK4 states (20,000 s at dt = 0.5) are past the
+        // bound of 50 million, 2,000 x 10,001 states within it.
+        let v1 = crate::reference::v1_with_thrust(1e5, 0.0).unwrap();
+        let states = vec![State::zeros(); 2_000];
+        let rk4 = Options::rk4(0.5);
+        let long = (0.0, 2.0e4);
+        let e = of(&v1, &states, PerTrajectory::Shared(&long), &rk4, Keep::Full).validate();
+        let e = e.unwrap_err().to_string();
+        assert!(e.contains("2000 trajectories x 40001 output times"), "{e}");
+        let short = (0.0, 5.0e3);
+        let grid = of(
+            &v1,
+            &states,
+            PerTrajectory::Shared(&short),
+            &rk4,
+            Keep::Full,
+        )
+        .validate();
+        assert_eq!(grid.unwrap().unwrap().len(), 10_001);
+        // Output times: 2,000 x 30,000 refused, 2,000 x 20,000 kept.
+        let times =
+            |k: usize| Options::rk4(0.5).with_t_eval((0..k).map(|i| i as f64 * 0.1).collect());
+        let span = PerTrajectory::Shared(&long);
+        let e = of(&v1, &states, span, &times(30_000), Keep::Full).validate();
+        assert_eq!(field(e.unwrap_err()), "keep");
+        let grid = of(&v1, &states, span, &times(20_000), Keep::Full).validate();
+        assert_eq!(grid.unwrap().unwrap().len(), 20_000);
+    }
+
+    #[test]
+    fn validation_names_the_input_that_fails() {
+        let v1 = crate::reference::v1_with_thrust(1e5, 0.0).unwrap();
+        let mut states = vec![State::zeros(); 3];
+        let span = (0.0, 1.0);
+        let rk4 = Options::rk4(0.25);
+        let shared = PerTrajectory::Shared(&span);
+        let spans = [span; 2];
+        let e = of(
+            &v1,
+            &states,
+            PerTrajectory::Each(&spans[..]),
+            &rk4,
+            Keep::Final,
+        )
+        .validate();
+        assert_eq!(field(e.unwrap_err()), "t_span");
+        let vessels = [v1.clone(), v1.clone()];
+        let batch = Batch {
+            vessels: PerTrajectory::Each(&vessels[..]),
+            ..of(&v1, &states, shared, &rk4, Keep::Final)
+        };
+        assert_eq!(field(batch.validate().unwrap_err()), "vessels");
+        let bad_dt = Options::rk4(-0.25);
+        let e = of(&v1, &states, shared, &bad_dt, Keep::Final).validate();
+        assert_eq!(field(e.unwrap_err()), "trajectory 0");
+        states[1][4] = f64::NAN;
+        let e = of(&v1, &states, shared, &rk4, Keep::Final).validate();
+        assert_eq!(field(e.unwrap_err()), "states0[1][4]");
+    }
+}

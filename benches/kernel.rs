@@ -130,16 +130,19 @@ fn w2_rk45(c: &mut Criterion) {
         ("101 times, last kept, one by one", each(&every_second)),
     ] {
         g.bench_function(format!("rk45 1e-8 10000 x 100 s, 1 thread, {name}"), |b| {
-            b.iter(|| {
-                let control = Control {
-                    threads: Some(1),
-                    ..Control::default()
-                };
-                simulate_batch(&batch, &control).unwrap()
-            })
+            b.iter(|| one_thread(&batch))
         });
     }
     g.finish();
+}
+
+/// `batch` run on one thread.
+fn one_thread(batch: &Batch<'_>) -> hydrobody::batch::BatchResult {
+    let control = Control {
+        threads: Some(1),
+        ..Control::default()
+    };
+    simulate_batch(batch, &control).unwrap()
 }
 
 fn kvlcc2_turning(c: &mut Criterion) {
@@ -165,5 +168,54 @@ fn kvlcc2_turning(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, single_evaluations, w1, w2, w2_rk45, kvlcc2_turning);
+/// 256 KVLCC2 models (MMG) at rudder angles across +-35 deg from the
+/// service speed, 100 s, final states, one thread: in SIMD lanes (a shared
+/// span) and one trajectory at a time (the same span given per
+/// trajectory, which keeps the batch out of the lanes), by RK4 (dt = 0.05 s,
+/// 2,000 steps) and by Dormand-Prince (rtol = atol = 1e-8).
+fn kvlcc2_batch(c: &mut Criterion) {
+    use hydrobody::batch::PerTrajectory;
+    use hydrobody::manoeuvre::with_rudder;
+    use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+    let ship = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let m = 256;
+    let vessels: Vec<_> = (0..m)
+        .map(|i| {
+            let delta = 35f64.to_radians() * (2.0 * i as f64 / (m - 1) as f64 - 1.0);
+            with_rudder(&ship, delta).unwrap()
+        })
+        .collect();
+    let states = vec![State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]); m];
+    let span = (0.0, 100.0);
+    let spans = vec![span; m];
+    let mut g = c.benchmark_group("KVLCC2 batch");
+    g.sample_size(10);
+    for (method, opts) in [
+        ("rk4 dt=0.05", Options::rk4(0.05)),
+        ("rk45 1e-8", Options::rk45(1e-8, 1e-8)),
+    ] {
+        let lanes = Batch::each(&vessels, &states, &span, &opts, Keep::Final);
+        let one_by_one = Batch {
+            t_span: PerTrajectory::Each(&spans),
+            ..lanes
+        };
+        for (name, batch) in [("lanes", lanes), ("one by one", one_by_one)] {
+            g.bench_function(format!("{method}, 256 x 100 s, 1 thread, {name}"), |b| {
+                b.iter(|| one_thread(&batch))
+            });
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    single_evaluations,
+    w1,
+    w2,
+    w2_rk45,
+    kvlcc2_turning,
+    kvlcc2_batch
+);
 criterion_main!(benches);

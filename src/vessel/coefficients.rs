@@ -12,6 +12,9 @@
 //! entries of `C(nu) nu` is `p = K nu` and in the yaw entry `p = K_N nu`, with
 //! `K` and `K_N` set by the vessel's [`AddedMassTerms`](super::AddedMassTerms)
 //! (both `M` for the full terms, `M` and `M_RB` for MMG, both `M_RB` for none).
+//! A vessel whose one other force is an MMG model carries it here too (its
+//! [`Terms`], one model a lane): [`Coefficients::rhs`] adds its force to
+//! `tau`, so that batches of such ships run in lanes as well.
 
 use nalgebra::{Matrix3, Vector3};
 

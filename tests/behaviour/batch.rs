@@ -95,6 +95,35 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
     }
 }
 
+/// Every trajectory of `batch` (a vessel each, one span and one set of
+/// options) has in
+/// `res` what its solo run gives: the final state, or every kept state (a
+/// failed run's rows past its end NaN); its status, message, counters and
+/// final time.
+fn each_ends_as_its_solo_run(batch: &Batch<'_>, res: &hydrobody::batch::BatchResult) {
+    let (PerTrajectory::Each(vessels), PerTrajectory::Shared(span), PerTrajectory::Shared(opts)) =
+        (batch.vessels, batch.t_span, batch.options)
+    else {
+        panic!("a vessel per trajectory, one span and one set of options")
+    };
+    let per = res.states.len() / batch.states0.len();
+    for (i, (vessel, state0)) in vessels.iter().zip(batch.states0).enumerate() {
+        let solo = simulate(vessel, *state0, *span, opts, &[]).unwrap();
+        let rows = &res.states[i * per..(i + 1) * per];
+        match batch.keep {
+            Keep::Final => assert_eq!(rows, [*solo.last().unwrap()], "trajectory {i}"),
+            Keep::Full => {
+                assert_eq!(&rows[..solo.y.len()], &solo.y[..], "trajectory {i}");
+                assert!(rows[solo.y.len()..].iter().all(|s| s[0].is_nan()));
+            }
+        }
+        assert_eq!(res.status[i], solo.status, "trajectory {i}");
+        assert_eq!(res.message[i], solo.message, "trajectory {i}");
+        assert_eq!(res.counts[i], solo.counts, "trajectory {i}");
+        assert_eq!(res.t_final[i], *solo.t.last().unwrap(), "trajectory {i}");
+    }
+}
+
 #[test]
 fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
     // RK4 runs over one span go in blocks of 32 through SIMD lanes when the
@@ -133,23 +162,7 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
     for (opts, keep) in cases {
         let batch = Batch::each(&vessels, &states, &SPAN, &opts, keep);
         let res = run(&batch, 2);
-        let per = res.states.len() / states.len();
-        for i in 0..states.len() {
-            let solo = simulate(&vessels[i], states[i], SPAN, &opts, &[]).unwrap();
-            match keep {
-                Keep::Final => assert_eq!(res.states[i], *solo.last().unwrap(), "trajectory {i}"),
-                Keep::Full => {
-                    // A failed run's rows past its end are NaN.
-                    let rows = &res.states[i * per..(i + 1) * per];
-                    assert_eq!(&rows[..solo.y.len()], &solo.y[..], "trajectory {i}");
-                    assert!(rows[solo.y.len()..].iter().all(|s| s[0].is_nan()));
-                }
-            }
-            assert_eq!(res.status[i], solo.status, "trajectory {i}");
-            assert_eq!(res.message[i], solo.message, "trajectory {i}");
-            assert_eq!(res.counts[i], solo.counts, "trajectory {i}");
-            assert_eq!(res.t_final[i], *solo.t.last().unwrap(), "trajectory {i}");
-        }
+        each_ends_as_its_solo_run(&batch, &res);
         // (Ten adaptive steps end before the overflowing run is judged
         // unstable, as they do alone.)
         let overflow = if opts.max_steps == Some(10) {
@@ -217,19 +230,7 @@ fn mmg_ships_in_a_batch_end_as_their_solo_runs() {
     for (opts, keep) in cases {
         let batch = Batch::each(&vessels, &states, &SPAN, &opts, keep);
         let res = run(&batch, 2);
-        let per = res.states.len() / states.len();
-        for i in 0..states.len() {
-            let solo = simulate(&vessels[i], states[i], SPAN, &opts, &[]).unwrap();
-            let rows = &res.states[i * per..(i + 1) * per];
-            match keep {
-                Keep::Final => assert_eq!(rows, [*solo.last().unwrap()], "trajectory {i}"),
-                Keep::Full if i == 3 => assert!(rows.iter().skip(1).all(|s| s[0].is_nan())),
-                Keep::Full => assert_eq!(rows, &solo.y[..], "trajectory {i}"),
-            }
-            assert_eq!(res.status[i], solo.status, "trajectory {i}");
-            assert_eq!(res.message[i], solo.message, "trajectory {i}");
-            assert_eq!(res.counts[i], solo.counts, "trajectory {i}");
-        }
+        each_ends_as_its_solo_run(&batch, &res);
         assert_eq!(res.status[3], Status::Unstable);
         assert!(
             res.message[3].contains("valid ahead only"),

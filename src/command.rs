@@ -321,6 +321,20 @@ impl Command {
         }
     }
 
+    /// The command at `(t, s)` as a stretch of a run that starts at
+    /// `from <= t` sees it: [`value`](Self::value), except that a stepped
+    /// schedule keeps the value it has at `from` up to the stretch's end,
+    /// which is at most its next point ([`next_break`](Self::next_break)):
+    /// there `value` already gives the next step, which belongs to the next
+    /// stretch. (A linear schedule is continuous at its points: `value`.)
+    #[inline]
+    pub(crate) fn value_from(&self, from: f64, t: f64, s: &ShipState) -> f64 {
+        match self {
+            Self::Schedule(sc) if sc.interpolation == Interpolation::Step => sc.value(from),
+            _ => self.value(t, s),
+        }
+    }
+
     /// The command's slope at `t`, when it is known in advance (`None` for
     /// one evaluated on the state).
     #[must_use]
@@ -393,6 +407,15 @@ mod tests {
         assert_eq!(s.value(9.999), 0.3);
         assert_eq!(s.value(10.0), -0.3);
         assert_eq!(s.slope(5.0), 0.0);
+        // A stretch from 2 s to the step at 10 s sees 0.3 up to its end;
+        // the next stretch, from 10 s, sees -0.3.
+        let c = Command::Schedule(s);
+        let y = ShipState::zeros();
+        assert_eq!(c.value_from(2.0, 10.0, &y), 0.3);
+        assert_eq!(c.value_from(10.0, 10.0, &y), -0.3);
+        // A ramp is continuous at its points: its value at t.
+        let ramp = Command::Schedule(Schedule::ramp(0.0, 0.0, 1.0, 0.5).unwrap());
+        assert_eq!(ramp.value_from(0.0, 1.0, &y), 0.5);
     }
 
     #[test]

@@ -273,34 +273,43 @@ impl Ship {
         self.eval::<Separate>(t, s, None)
     }
 
-    /// The held commands `[delta_c*, n_c*]` at `(t, s)`.
+    /// The held commands `[delta_c*, n_c*]` at `(t, s)` as a stretch that
+    /// starts at `from` sees them ([`Command::value_from`]; `from = t` at a
+    /// stretch's start, or outside one).
     #[inline]
-    fn commands(&self, t: f64, s: &ShipState) -> [f64; 2] {
+    fn commands(&self, from: f64, t: f64, s: &ShipState) -> [f64; 2] {
         [
-            self.steering.limited(self.rudder.value(t, s)),
-            self.shaft.limited(self.propeller.value(t, s)),
+            self.steering.limited(self.rudder.value_from(from, t, s)),
+            self.shaft.limited(self.propeller.value_from(from, t, s)),
         ]
     }
 
     /// The regimes of both actuators at `(t, s)`.
     fn regimes(&self, t: f64, s: &ShipState) -> [Regime; 2] {
-        let [cd, cn] = self.commands(t, s);
+        let [cd, cn] = self.commands(t, t, s);
         [
             self.steering.regime(s[6], cd, self.rudder.slope(t)),
             self.shaft.regime(s[7], cn, self.propeller.slope(t)),
         ]
     }
 
-    /// The derivative, in `regimes` if given.
+    /// The derivative; on a stretch `(regimes, from)`, in its actuators'
+    /// `regimes` with the commands as the stretch that starts at `from`
+    /// sees them.
     #[inline(always)]
-    fn eval<A: MulAdd>(&self, t: f64, s: &ShipState, regimes: Option<[Regime; 2]>) -> ShipState {
+    fn eval<A: MulAdd>(
+        &self,
+        t: f64,
+        s: &ShipState,
+        stretch: Option<([Regime; 2], f64)>,
+    ) -> ShipState {
         let body = State::from(s.fixed_rows::<6>(0));
         // (In a current the model sees the velocity through the water.)
         let water = self.vessel.water_state(t, &body);
         let extra: Vector3<f64> = self.model.force_with_controls(&water, s[6], s[7]);
         let d = self.vessel.derivative_with::<A>(t, &body, &extra);
-        let [cd, cn] = self.commands(t, s);
-        let [rd, rn] = regimes.unwrap_or_else(|| self.regimes(t, s));
+        let [cd, cn] = self.commands(stretch.map_or(t, |(_, from)| from), t, s);
+        let [rd, rn] = stretch.map_or_else(|| self.regimes(t, s), |(r, _)| r);
         let mut out = ShipState::zeros();
         out.fixed_rows_mut::<6>(0).copy_from(&d);
         out[6] = self.steering.speed_in(rd, s[6], cd);
@@ -348,16 +357,18 @@ impl OdeSystem<9> for Ship {
     }
 }
 
-/// The ship with its actuators' regimes fixed: what one stretch integrates.
+/// The ship with its actuators' regimes fixed, from `from` on: what one
+/// stretch integrates.
 struct Stretch<'a> {
     ship: &'a Ship,
     regimes: [Regime; 2],
+    from: f64,
 }
 
 impl Rhs<9> for Stretch<'_> {
     #[inline(always)]
     fn eval<A: MulAdd>(&self, t: f64, y: &ShipState) -> ShipState {
-        self.ship.eval::<A>(t, y, Some(self.regimes))
+        self.ship.eval::<A>(t, y, Some((self.regimes, self.from)))
     }
     fn name(&self, i: usize) -> Option<&'static str> {
         SHIP_STATE_NAMES.get(i).copied()
@@ -444,14 +455,15 @@ pub fn simulate_ship(
             .map(|(e, &k)| e.borrowed(e.terminal_count().map(|c| c - k)))
             .collect();
         let mut switches = [None; 2];
-        let c = ship.commands(t, &y);
+        let c = ship.commands(t, t, &y);
+        let from = t;
         for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
             let regime = regimes[a];
             if let Some((_, direction)) = actuator.switch(regime, y[6 + a], c[a]) {
                 switches[a] = Some(list.len());
                 list.push(
                     Event::new(move |t, y: &ShipState| {
-                        let c = ship.commands(t, y)[a];
+                        let c = ship.commands(from, t, y)[a];
                         actuator.switch(regime, y[6 + a], c).map_or(1.0, |s| s.0)
                     })
                     .direction(direction)
@@ -475,7 +487,11 @@ pub fn simulate_ship(
             stretch_options.max_steps = Some(max.saturating_sub(o.counts.steps).max(1));
         }
         let mut run = integrate_rhs(
-            &Stretch { ship, regimes },
+            &Stretch {
+                ship,
+                regimes,
+                from,
+            },
             ((t, stop), y),
             &stretch_options,
             &list,
@@ -521,7 +537,7 @@ pub fn simulate_ship(
         }
         (t, y) = (t1, y1);
         let fresh = ship.regimes(t, &y);
-        let c = ship.commands(t, &y);
+        let c = ship.commands(t, t, &y);
         let slopes = [ship.rudder.slope(t), ship.propeller.slope(t)];
         for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
             regimes[a] = if switched[a] {
@@ -561,7 +577,7 @@ fn near_command(actuator: &Actuator, x: f64, c: f64, slope: Option<f64>) -> Opti
 
 /// An actuator that follows its command is put exactly on it.
 fn snap(ship: &Ship, t: f64, y: &mut ShipState, regimes: &[Regime; 2]) {
-    let c = ship.commands(t, y);
+    let c = ship.commands(t, t, y);
     for (a, c) in c.into_iter().enumerate() {
         if matches!(regimes[a], Regime::Following(_)) {
             y[6 + a] = c;

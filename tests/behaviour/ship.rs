@@ -265,6 +265,56 @@ fn a_schedule_is_followed_where_the_gear_can_and_chased_where_it_cannot() {
 }
 
 #[test]
+fn a_step_that_comes_while_the_gear_slews_turns_it_back_at_once() {
+    // Steps to 20 deg at 5 s and to -10 deg at 12 s, a gear of 2.32 deg/s
+    // and no lag: at 12 s the gear is at 2.32 * 7 = 16.24 deg, still on its
+    // way to 20, and turns back at its rate to -10 (reached at 12 + 26.24 /
+    // 2.32 s). The angle is piecewise linear: both methods integrate it
+    // exactly, on each side of the step. (A stretch ending at a step must
+    // see its own command up to its end: seen from the next stretch, the
+    // gear's last stage ran the wrong way, and Dormand-Prince found a
+    // regime switch at the jump itself and stalled before it.)
+    let sched = Schedule::new(
+        vec![0.0, 5.0, 12.0],
+        vec![0.0, 20.0 * DEG, -10.0 * DEG],
+        Interpolation::Step,
+    )
+    .unwrap();
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Schedule(sched))
+        .unwrap();
+    let expected = |t: f64| {
+        if t < 5.0 {
+            0.0
+        } else if t <= 12.0 {
+            2.32 * (t - 5.0)
+        } else {
+            (2.32 * 7.0 - 2.32 * (t - 12.0)).max(-10.0)
+        }
+    };
+    for options in [Options::rk45(1e-8, 1e-8), Options::rk4(0.05)] {
+        let r = simulate_ship(&s, start(&s), (0.0, 30.0), &options, &[]).unwrap();
+        assert_eq!(
+            r.status,
+            Status::Success,
+            "{:?}: {}",
+            options.method,
+            r.message
+        );
+        assert_eq!(*r.t.last().unwrap(), 30.0);
+        for (&t, y) in r.t.iter().zip(&r.y) {
+            assert!(
+                (y[6] - expected(t) * DEG).abs() < 1e-9,
+                "{:?}, t {t}: {} vs {} deg",
+                options.method,
+                y[6] / DEG,
+                expected(t)
+            );
+        }
+    }
+}
+
+#[test]
 fn an_autopilot_with_integral_action_holds_its_heading_against_a_yaw_moment() {
     let v = kvlcc2(1.0).unwrap();
     // A steady yaw moment of the order of what 3 deg of rudder gives.

@@ -19,6 +19,8 @@
 //! that no step straddles a kink. The stretches are joined into one
 //! trajectory; the user's events are carried across them.
 
+use std::rc::Rc;
+
 use nalgebra::Vector3;
 
 use crate::actuator::{Actuator, Regime};
@@ -413,56 +415,133 @@ pub fn simulate_ship(
     options: &Options,
     events: &[Event<'_, 9>],
 ) -> Result<ShipTrajectory> {
-    let (t0, t_end) = t_span;
-    if !(t_end > t0) {
-        return Err(Error::InvalidArgument {
-            field: "t_span".into(),
-            reason: format!("({t0}, {t_end}): a ship is simulated forward, t_end > t0"),
-        });
-    }
-    for (i, actuator) in [(6, &ship.steering), (7, &ship.shaft)] {
-        if !actuator.contains(state0[i]) {
-            return Err(Error::InvalidParameter {
-                field: format!("state0[{i}]"),
-                value: state0[i],
-                rule: "must be within its actuator's range [min, max]",
-            });
+    let mut voyage = Voyage::new(ship, state0, t_span, options, events)?;
+    loop {
+        let leg = voyage.leg(events);
+        let run = integrate_rhs(
+            &voyage.stretch(&leg),
+            (leg.span, leg.y0),
+            &voyage.stretch_options,
+            &leg.events,
+        )?;
+        if let Some(done) = voyage.end(leg, run) {
+            return Ok(done);
         }
     }
-    crate::integrate::check_options(options, t_span, &state0)?;
-    // The ship as it runs: the zig-zag logic flips its rudder command.
-    let mut now = ship.clone();
-    let mut stretch_options = options.clone();
-    stretch_options.t_eval = None;
-    stretch_options.dense_output |= options.t_eval.is_some();
-    let mut fired = vec![0usize; events.len()];
-    let (mut t, mut y) = (t0, state0);
-    let mut regimes = ship.regimes(t, &y);
-    let mut out: Option<ShipTrajectory> = None;
-    let mut stalled = 0;
-    for _ in 0..MAX_STRETCHES {
-        let ship: &Ship = &now;
-        snap(ship, t, &mut y, &regimes);
+}
+
+/// A ship's run in the making, one stretch at a time: the stretches
+/// integrated so far, joined, and where the next one starts. Each
+/// [`leg`](Self::leg) is integrated with its events and handed back to
+/// [`end`](Self::end), which decides the regimes of the next one or ends
+/// the run.
+struct Voyage<'o> {
+    /// The ship as it runs: the zig-zag logic flips its rudder command.
+    /// (Shared with the events of the stretch under way.)
+    ship: Rc<Ship>,
+    t_end: f64,
+    options: &'o Options,
+    /// The options of every stretch: no output times (the joined run is
+    /// sampled at its end), dense output if those are asked for, and what
+    /// is left of the step limit.
+    stretch_options: Options,
+    /// The user's events' terminal counts, and how often each occurred.
+    terminal: Vec<Option<usize>>,
+    fired: Vec<usize>,
+    /// Where the next stretch starts, and its actuators' regimes.
+    t: f64,
+    y: ShipState,
+    regimes: [Regime; 2],
+    out: Option<ShipTrajectory>,
+    /// Stretches so far, and those in a row that ended where they began.
+    stretches: usize,
+    stalled: usize,
+}
+
+/// One stretch of a ship's run: its span and start, its actuators'
+/// regimes, and its events: the user's, with what is left of their
+/// terminal counts, then the end of each actuator's regime and the
+/// zig-zag's next reversal.
+struct Leg<'u> {
+    span: (f64, f64),
+    y0: ShipState,
+    regimes: [Regime; 2],
+    events: Vec<Event<'u, 9>>,
+    switches: [Option<usize>; 2],
+    reversal: Option<usize>,
+}
+
+impl<'o> Voyage<'o> {
+    /// The run of `ship` from `state0` over `t_span` with `options` and
+    /// the user's `events`, checked.
+    fn new(
+        ship: &Ship,
+        state0: ShipState,
+        t_span: (f64, f64),
+        options: &'o Options,
+        events: &[Event<'_, 9>],
+    ) -> Result<Self> {
+        let (t0, t_end) = t_span;
+        if !(t_end > t0) {
+            return Err(Error::InvalidArgument {
+                field: "t_span".into(),
+                reason: format!("({t0}, {t_end}): a ship is simulated forward, t_end > t0"),
+            });
+        }
+        for (i, actuator) in [(6, &ship.steering), (7, &ship.shaft)] {
+            if !actuator.contains(state0[i]) {
+                return Err(Error::InvalidParameter {
+                    field: format!("state0[{i}]"),
+                    value: state0[i],
+                    rule: "must be within its actuator's range [min, max]",
+                });
+            }
+        }
+        crate::integrate::check_options(options, t_span, &state0)?;
+        let mut stretch_options = options.clone();
+        stretch_options.t_eval = None;
+        stretch_options.dense_output |= options.t_eval.is_some();
+        Ok(Self {
+            ship: Rc::new(ship.clone()),
+            t_end,
+            options,
+            stretch_options,
+            terminal: events.iter().map(Event::terminal_count).collect(),
+            fired: vec![0; events.len()],
+            t: t0,
+            y: state0,
+            regimes: ship.regimes(t0, &state0),
+            out: None,
+            stretches: 0,
+            stalled: 0,
+        })
+    }
+
+    /// The next stretch, `events` being the user's.
+    fn leg<'u>(&mut self, events: &'u [Event<'_, 9>]) -> Leg<'u> {
+        let (t, regimes) = (self.t, self.regimes);
+        snap(&self.ship, t, &mut self.y, &regimes);
+        let y = self.y;
+        let ship = &self.ship;
         let stop = [ship.rudder.next_break(t), ship.propeller.next_break(t)]
             .into_iter()
             .flatten()
-            .fold(t_end, f64::min);
-        // The user's events with what is left of their terminal counts,
-        // then the end of each actuator's regime.
-        let mut list: Vec<Event<'_, 9>> = events
+            .fold(self.t_end, f64::min);
+        let mut list: Vec<Event<'u, 9>> = events
             .iter()
-            .zip(&fired)
+            .zip(&self.fired)
             .map(|(e, &k)| e.borrowed(e.terminal_count().map(|c| c - k)))
             .collect();
         let mut switches = [None; 2];
         let c = ship.commands(t, t, &y);
-        let from = t;
         for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
             let regime = regimes[a];
             if let Some((_, direction)) = actuator.switch(regime, y[6 + a], c[a]) {
                 switches[a] = Some(list.len());
+                let (ship, from) = (Rc::clone(ship), t);
                 list.push(
                     Event::new(move |t, y: &ShipState| {
+                        let actuator = if a == 0 { &ship.steering } else { &ship.shaft };
                         let c = ship.commands(from, t, y)[a];
                         actuator.switch(regime, y[6 + a], c).map_or(1.0, |s| s.0)
                     })
@@ -471,7 +550,6 @@ pub fn simulate_ship(
                 );
             }
         }
-        // The zig-zag's next reversal.
         let reversal = match ship.rudder {
             Command::ZigZag(z) => {
                 list.push(
@@ -483,49 +561,72 @@ pub fn simulate_ship(
             }
             _ => None,
         };
-        if let (Some(max), Some(o)) = (options.max_steps, &out) {
-            stretch_options.max_steps = Some(max.saturating_sub(o.counts.steps).max(1));
+        if let (Some(max), Some(o)) = (self.options.max_steps, &self.out) {
+            self.stretch_options.max_steps = Some(max.saturating_sub(o.counts.steps).max(1));
         }
-        let mut run = integrate_rhs(
-            &Stretch {
-                ship,
-                regimes,
-                from,
-            },
-            ((t, stop), y),
-            &stretch_options,
-            &list,
-        )?;
-        let (t1, y1) = (*run.t.last().unwrap_or(&t), *run.y.last().unwrap_or(&y));
+        Leg {
+            span: (t, stop),
+            y0: y,
+            regimes,
+            events: list,
+            switches,
+            reversal,
+        }
+    }
+
+    /// What a leg integrates: the ship in the leg's regimes.
+    fn stretch(&self, leg: &Leg<'_>) -> Stretch<'_> {
+        Stretch {
+            ship: &self.ship,
+            regimes: leg.regimes,
+            from: leg.span.0,
+        }
+    }
+
+    /// Takes the run of `leg`: the whole run, sampled at the options'
+    /// output times, when it ends here; `None` when the next leg follows.
+    fn end(&mut self, leg: Leg<'_>, mut run: ShipTrajectory) -> Option<ShipTrajectory> {
+        let Leg {
+            switches, reversal, ..
+        } = leg;
+        // The stretch's events (which share the ship) are gone.
+        drop(leg.events);
+        let t = self.t;
+        let (t1, y1) = (
+            *run.t.last().unwrap_or(&t),
+            *run.y.last().unwrap_or(&self.y),
+        );
         let fired_now =
             |i: usize| run.status == Status::Event && run.events[i].t.last() == Some(&t1);
         let switched = switches.map(|i| i.is_some_and(fired_now));
         let reversed = reversal.is_some_and(fired_now);
         let mut user_stop = false;
-        for ((k, e), rec) in fired.iter_mut().zip(events).zip(&run.events) {
+        for ((k, count), rec) in self.fired.iter_mut().zip(&self.terminal).zip(&run.events) {
             *k += rec.t.len();
-            user_stop |= e.terminal_count().is_some_and(|c| *k >= c);
+            user_stop |= count.is_some_and(|c| *k >= c);
         }
-        run.events.truncate(events.len());
+        run.events.truncate(self.terminal.len());
         let status = run.status;
-        match &mut out {
-            None => out = Some(run),
-            Some(o) => o.append(run),
-        }
-        let out = out.as_mut().expect("set above");
-        stalled = if t1 > t { 0 } else { stalled + 1 };
-        if stalled > MAX_STALLED {
+        let out = match &mut self.out {
+            None => self.out.insert(run),
+            Some(o) => {
+                o.append(run);
+                o
+            }
+        };
+        self.stalled = if t1 > t { 0 } else { self.stalled + 1 };
+        if self.stalled > MAX_STALLED {
             out.status = Status::StepTooSmall;
             out.message = format!(
                 "the actuators' regimes switched {MAX_STALLED} times at t = {t1} without the \
                  run advancing"
             );
-            return Ok(sampled(out.clone(), options));
+            return Some(sampled(out.clone(), self.options));
         }
         let go_on =
             if user_stop || !(status == Status::Success || switched.contains(&true) || reversed) {
                 false
-            } else if t1 >= t_end {
+            } else if t1 >= self.t_end {
                 out.status = Status::Success;
                 out.message = crate::integrate::REACHED_END.into();
                 false
@@ -533,38 +634,44 @@ pub fn simulate_ship(
                 true
             };
         if !go_on {
-            return Ok(sampled(out.clone(), options));
+            return Some(sampled(out.clone(), self.options));
         }
-        (t, y) = (t1, y1);
+        let (t, y) = (t1, y1);
+        (self.t, self.y) = (t, y);
+        let ship = &self.ship;
         let fresh = ship.regimes(t, &y);
         let c = ship.commands(t, t, &y);
         let slopes = [ship.rudder.slope(t), ship.propeller.slope(t)];
         for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
-            regimes[a] = if switched[a] {
-                actuator.after_switch(regimes[a], y[6 + a], c[a], slopes[a])
+            self.regimes[a] = if switched[a] {
+                actuator.after_switch(self.regimes[a], y[6 + a], c[a], slopes[a])
             } else if status == Status::Success {
                 // A schedule's point: the command's slope or value changed.
                 near_command(actuator, y[6 + a], c[a], slopes[a]).unwrap_or(fresh[a])
             } else {
-                regimes[a]
+                self.regimes[a]
             };
         }
-        drop(list);
         if reversed {
+            let now = Rc::make_mut(&mut self.ship);
             if let Command::ZigZag(z) = now.rudder {
                 now.rudder = Command::ZigZag(z.reversed());
             }
             // The command jumped: the gear's regime toward the new side.
-            regimes[0] = now.regimes(t, &y)[0];
+            self.regimes[0] = now.regimes(t, &y)[0];
         }
+        self.stretches += 1;
+        if self.stretches < MAX_STRETCHES {
+            return None;
+        }
+        let mut out = self.out.take().expect("a stretch was run");
+        out.status = Status::MaxSteps;
+        out.message = format!(
+            "more than {MAX_STRETCHES} stretches (actuator regime changes and schedule points) \
+             needed; stopped at t = {t}"
+        );
+        Some(sampled(out, self.options))
     }
-    let mut out = out.expect("MAX_STRETCHES > 0");
-    out.status = Status::MaxSteps;
-    out.message = format!(
-        "more than {MAX_STRETCHES} stretches (actuator regime changes and schedule points) \
-         needed; stopped at t = {t}"
-    );
-    Ok(sampled(out, options))
 }
 
 /// A rate-limited actuator that follows its command at a schedule's point

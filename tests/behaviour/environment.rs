@@ -1,7 +1,9 @@
 //! The environment held to independent truths: a ship in a steady wind
 //! drifts to the velocity where the wind load balances its damping, solved
-//! by hand.
+//! by hand (in still water and in a current, where the wind acts on the
+//! velocity over ground and the damping on the velocity through the water).
 
+use hydrobody::current::Current;
 use hydrobody::forces::{LinearDamping, Wind, WindCoefficients, WindParameters};
 use hydrobody::integrate::Options;
 use hydrobody::{simulate, AddedMass, RigidBody, State, Vessel};
@@ -39,25 +41,40 @@ fn a_ship_in_a_beam_wind_drifts_to_where_the_wind_balances_the_damping() {
     .unwrap()
     .with_force(LinearDamping::diagonal(3.0e4, d, 1.0e7).unwrap())
     .with_force(wind);
-    let run = simulate(
-        &vessel,
-        State::zeros(),
-        (0.0, 3000.0),
-        &Options::rk45(1e-10, 1e-12),
-        &[],
-    )
-    .unwrap();
-    let last = run.last().unwrap();
     let k = 0.5 * 1.224 * c * a_l;
     let b = v_w + d / (2.0 * k);
-    let v_ss = b - (b * b - v_w * v_w).sqrt();
-    assert!(
-        (last[4] - v_ss).abs() < 1e-8 * v_ss,
-        "{} vs {v_ss}",
-        last[4]
-    );
-    // Pure drift: no surge, no yaw.
-    assert!(last[3].abs() < 1e-12 && last[2].abs() < 1e-12 && last[5].abs() < 1e-12);
+    let still = b - (b * b - v_w * v_w).sqrt();
+    // In a beam current c_y (toward +y) the damping acts on the velocity
+    // through the water and the wind on the velocity over ground:
+    // D (v - c_y) = k w^2 with w = V - v, so
+    // w = (sqrt(D^2 + 4 k D (V - c_y)) - D) / (2 k).
+    let c_y = 1.5;
+    let w = ((d * d + 4.0 * k * d * (v_w - c_y)).sqrt() - d) / (2.0 * k);
+    let in_current = v_w - w;
+    for (vessel, v_ss) in [
+        (vessel.clone(), still),
+        (
+            vessel.with_current(Current::velocity(0.0, c_y).unwrap()),
+            in_current,
+        ),
+    ] {
+        let run = simulate(
+            &vessel,
+            State::zeros(),
+            (0.0, 3000.0),
+            &Options::rk45(1e-10, 1e-12),
+            &[],
+        )
+        .unwrap();
+        let last = run.last().unwrap();
+        assert!(
+            (last[4] - v_ss).abs() < 1e-8 * v_ss,
+            "{} vs {v_ss}",
+            last[4]
+        );
+        // Pure drift: no surge, no yaw.
+        assert!(last[3].abs() < 1e-12 && last[2].abs() < 1e-12 && last[5].abs() < 1e-12);
+    }
 }
 
 mod current {

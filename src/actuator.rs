@@ -197,11 +197,17 @@ impl Actuator {
 
     /// The function whose root is where `regime` ends, and the direction
     /// in which it crosses zero there (`None`: the regime lasts):
-    /// `|c* - x| - rate T` rising for a lag, falling for a lag at its
-    /// limit; `c* - x` toward zero for a rate-limited actuator on its way
-    /// (`sign` is +-1, never 0). The direction
-    /// keeps a root located a few ulp early from being found again at the
-    /// start of the next regime.
+    /// `|c* - x| - rate T` rising for a lag; `sign (c* - x) - rate T`
+    /// falling for a lag at its limit `sign rate`; `c* - x` toward zero for
+    /// a rate-limited actuator on its way (`sign` is +-1, never 0). The
+    /// direction keeps a root located a few ulp early from being found
+    /// again at the start of the next regime.
+    ///
+    /// At its limit the gap is signed, not `|c* - x|`: an actuator that
+    /// moved past `c* - sign rate T` in a long step and on past the command
+    /// would have `|c* - x| - rate T` positive at both ends of the step, a
+    /// root no scan can find (the gear then ran on at its rate past its
+    /// command). The signed gap only falls while the regime lasts.
     #[inline]
     pub(crate) fn switch(&self, regime: Regime, x: f64, c: f64) -> Option<(f64, Direction)> {
         match regime {
@@ -212,8 +218,8 @@ impl Actuator {
                     Direction::Rising,
                 )
             }),
-            Regime::AtRate(_) if self.time_constant > 0.0 => Some((
-                (c - x).abs() - self.rate * self.time_constant,
+            Regime::AtRate(sign) if self.time_constant > 0.0 => Some((
+                sign * (c - x) - self.rate * self.time_constant,
                 Direction::Falling,
             )),
             Regime::AtRate(sign) => Some((
@@ -261,6 +267,20 @@ mod tests {
         );
         assert_eq!(
             a.switch(Regime::AtRate(1.0), -0.9, 0.9),
+            Some((1.8 - 1.0, Direction::Falling))
+        );
+        // Past its command the gap at the limit is negative (the regime is
+        // over), on either side: not |c - x| - rate T, positive again.
+        assert_eq!(
+            a.switch(Regime::AtRate(1.0), 0.9, -0.9),
+            Some((-1.8 - 1.0, Direction::Falling))
+        );
+        assert_eq!(
+            a.switch(Regime::AtRate(-1.0), -0.9, 0.9),
+            Some((-1.8 - 1.0, Direction::Falling))
+        );
+        assert_eq!(
+            a.switch(Regime::AtRate(-1.0), 0.9, -0.9),
             Some((1.8 - 1.0, Direction::Falling))
         );
     }

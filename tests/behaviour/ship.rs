@@ -315,6 +315,35 @@ fn a_step_that_comes_while_the_gear_slews_turns_it_back_at_once() {
 }
 
 #[test]
+fn a_lagged_gear_in_long_steps_stops_at_its_command() {
+    // A zig-zag of 26.6 deg / 2 deg on a gear of 4.48 deg/s with a lag of
+    // 0.1 s, at rtol = 1e-6: the gear runs at its rate for seconds, in
+    // steps of about 2 s, and its limit's end (0.45 deg before the
+    // command) lasts 0.2 s. Found by the random-command property below: the
+    // gear ran on at its rate past its command to 60 deg, because the
+    // switch function |c - x| - rate T was positive at both ends of the
+    // step that held its root. Beyond the reversal at -2 deg the command is
+    // +26.6 deg: the gear never passes it.
+    let a = 0.463_692_541_668_908_9;
+    let s = Ship::new(
+        &kvlcc2(1.0).unwrap(),
+        Actuator::steering_gear(35.0 * DEG, 4.475 * DEG, 0.1).unwrap(),
+        Actuator::shaft(40.0, 0.2, 0.0).unwrap(),
+    )
+    .unwrap()
+    .with_rudder_command(Command::ZigZag(
+        ZigZagLogic::new(a, 2.0 * DEG, false).unwrap(),
+    ))
+    .unwrap();
+    let r = simulate_ship(&s, start(&s), (0.0, 40.0), &Options::rk45(1e-6, 1e-6), &[]).unwrap();
+    assert_eq!(r.status, Status::Success, "{}", r.message);
+    let widest = r.y.iter().map(|y| y[6].abs()).fold(0.0, f64::max);
+    assert!(widest <= a, "the rudder reached {} deg", widest / DEG);
+    // It did reach the command (the lag's tail: within 1e-6 rad).
+    assert!(widest > a - 1e-6, "the rudder reached {} deg", widest / DEG);
+}
+
+#[test]
 fn an_autopilot_with_integral_action_holds_its_heading_against_a_yaw_moment() {
     let v = kvlcc2(1.0).unwrap();
     // A steady yaw moment of the order of what 3 deg of rudder gives.
@@ -709,5 +738,123 @@ fn a_shaft_lag_falls_behind_a_fast_ramp_and_then_moves_at_its_rate() {
             x_s - rate * (t - t_s)
         };
         assert!((y[7] - n).abs() < 1e-9 * n0, "t {t}: {} vs {n}", y[7]);
+    }
+}
+
+/// Ships under random commands, gears and methods, held to what any run
+/// must give: it reaches its end, and its rudder and propeller stay within
+/// their actuators' ranges and rates at every step.
+mod random_commands {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A rudder command: constant, a schedule (linear or stepped) over the
+    /// run, or the zig-zag logic.
+    fn rudder() -> impl Strategy<Value = Command> {
+        let angle = -35.0..35.0f64;
+        prop_oneof![
+            angle.clone().prop_map(|a| Command::Constant(a * DEG)),
+            (
+                proptest::collection::vec((0.5..10.0f64, angle), 1..6),
+                any::<bool>()
+            )
+                .prop_map(|(points, stepped)| schedule(&points, DEG, stepped)),
+            (5.0..35.0f64, 2.0..20.0f64, any::<bool>()).prop_map(|(a, b, side)| {
+                Command::ZigZag(ZigZagLogic::new(a * DEG, b * DEG, side).unwrap())
+            }),
+        ]
+    }
+
+    /// A propeller command: the model's own speed, or a schedule of
+    /// speeds from 70 % to 120 % of it.
+    fn propeller() -> impl Strategy<Value = Option<Command>> {
+        prop_oneof![
+            Just(None),
+            (
+                proptest::collection::vec((0.5..10.0f64, 0.7..1.2f64), 1..5),
+                any::<bool>()
+            )
+                .prop_map(|(points, stepped)| Some(schedule(&points, n0(), stepped))),
+        ]
+    }
+
+    /// The schedule through `(t_i, scale c_i)`, `t_i` the running sums of
+    /// the gaps given.
+    fn schedule(points: &[(f64, f64)], scale: f64, stepped: bool) -> Command {
+        let mut t = 0.0;
+        let (times, values) = points
+            .iter()
+            .map(|&(gap, c)| {
+                t += gap;
+                (t, c * scale)
+            })
+            .unzip();
+        let interpolation = if stepped {
+            Interpolation::Step
+        } else {
+            Interpolation::Linear
+        };
+        Command::Schedule(Schedule::new(times, values, interpolation).unwrap())
+    }
+
+    fn method() -> impl Strategy<Value = Options> {
+        prop_oneof![
+            proptest::sample::select(vec![1e-6, 1e-8, 1e-10])
+                .prop_map(|tol| Options::rk45(tol, tol)),
+            proptest::sample::select(vec![0.02, 0.05, 0.1]).prop_map(Options::rk4),
+        ]
+    }
+
+    /// A gear's or a shaft's rate and time constant (none, or 0.1-3 s).
+    fn law(rates: std::ops::Range<f64>) -> impl Strategy<Value = (f64, f64)> {
+        (rates, prop_oneof![Just(0.0), 0.1..3.0f64])
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+
+        #[test]
+        fn every_run_ends_within_its_actuators_ranges_and_rates(
+            rudder in rudder(),
+            propeller in propeller(),
+            (gear_rate, gear_lag) in law(0.5..10.0),
+            (shaft_rate, shaft_lag) in law(0.2..5.0),
+            options in method(),
+        ) {
+            let (max_angle, max_speed) = (35.0 * DEG, 40.0);
+            let mut s = Ship::new(
+                &kvlcc2(1.0).unwrap(),
+                Actuator::steering_gear(max_angle, gear_rate * DEG, gear_lag).unwrap(),
+                Actuator::shaft(max_speed, shaft_rate, shaft_lag).unwrap(),
+            )
+            .unwrap()
+            .with_rudder_command(rudder)
+            .unwrap();
+            if let Some(p) = propeller {
+                s = s.with_propeller_command(p).unwrap();
+            }
+            let t_end = 40.0;
+            let r = simulate_ship(&s, start(&s), (0.0, t_end), &options, &[]).unwrap();
+            prop_assert_eq!(r.status, Status::Success, "{}", r.message);
+            prop_assert_eq!(*r.t.last().unwrap(), t_end);
+            // Within the range at every step, and no faster than the rate
+            // between steps (to the integration's error).
+            let slack = 1e-5;
+            for (i, y) in r.y.iter().enumerate() {
+                prop_assert!(y[6].abs() <= max_angle && (0.0..=max_speed).contains(&y[7]));
+                if i > 0 {
+                    let dt = r.t[i] - r.t[i - 1];
+                    let prev = &r.y[i - 1];
+                    prop_assert!(
+                        (y[6] - prev[6]).abs() <= gear_rate * DEG * dt + slack,
+                        "the rudder moved {} rad in {dt} s at t = {}", y[6] - prev[6], r.t[i]
+                    );
+                    prop_assert!(
+                        (y[7] - prev[7]).abs() <= shaft_rate * dt + slack * n0(),
+                        "the shaft moved {} /s in {dt} s at t = {}", y[7] - prev[7], r.t[i]
+                    );
+                }
+            }
+        }
     }
 }

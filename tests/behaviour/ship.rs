@@ -749,7 +749,7 @@ mod random_commands {
     use proptest::prelude::*;
 
     /// A rudder command: constant, a schedule (linear or stepped) over the
-    /// run, or the zig-zag logic.
+    /// run, the zig-zag logic, or a heading autopilot.
     fn rudder() -> impl Strategy<Value = Command> {
         let angle = -35.0..35.0f64;
         prop_oneof![
@@ -762,6 +762,11 @@ mod random_commands {
             (5.0..35.0f64, 2.0..20.0f64, any::<bool>()).prop_map(|(a, b, side)| {
                 Command::ZigZag(ZigZagLogic::new(a * DEG, b * DEG, side).unwrap())
             }),
+            (-40.0..40.0f64, 0.5..4.0f64, 0.0..30.0f64, 0.0..0.1f64).prop_map(
+                |(heading, kp, kd, ki)| {
+                    Command::Autopilot(Autopilot::new(heading * DEG, kp, kd, ki).unwrap())
+                }
+            ),
         ]
     }
 
@@ -811,7 +816,7 @@ mod random_commands {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(48))]
+        #![proptest_config(ProptestConfig::with_cases(64))]
 
         #[test]
         fn every_run_ends_within_its_actuators_ranges_and_rates(
@@ -822,6 +827,8 @@ mod random_commands {
             options in method(),
         ) {
             let (max_angle, max_speed) = (35.0 * DEG, 40.0);
+            // (An autopilot needs a gear with a lag.)
+            prop_assume!(gear_lag > 0.0 || !matches!(rudder, Command::Autopilot(_)));
             let mut s = Ship::new(
                 &kvlcc2(1.0).unwrap(),
                 Actuator::steering_gear(max_angle, gear_rate * DEG, gear_lag).unwrap(),

@@ -315,6 +315,22 @@ fn a_step_that_comes_while_the_gear_slews_turns_it_back_at_once() {
 }
 
 #[test]
+fn a_ship_runs_output_times_are_checked_before_it_starts() {
+    // Each stretch runs without output times (the joined run is sampled at
+    // the end), so they are checked over the whole span up front.
+    let s = ship(2.32, 0.0, 0.0);
+    let bad = [vec![0.0, 50.0], vec![0.0, 20.0, 10.0], vec![f64::NAN]];
+    for (t_eval, field) in bad.into_iter().zip(["t_eval[1]", "t_eval[2]", "t_eval[0]"]) {
+        let options = Options::rk45(1e-8, 1e-8).with_t_eval(t_eval);
+        let e = simulate_ship(&s, start(&s), (0.0, 40.0), &options, &[]).unwrap_err();
+        assert_eq!(e.field(), Some(field), "{e}");
+    }
+    let fine = Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 20.0, 40.0]);
+    let r = simulate_ship(&s, start(&s), (0.0, 40.0), &fine, &[]).unwrap();
+    assert_eq!(r.t, [0.0, 20.0, 40.0]);
+}
+
+#[test]
 fn a_lagged_gear_in_long_steps_stops_at_its_command() {
     // A zig-zag of 26.6 deg / 2 deg on a gear of 4.48 deg/s with a lag of
     // 0.1 s, at rtol = 1e-6: the gear runs at its rate for seconds, in

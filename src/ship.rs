@@ -706,3 +706,60 @@ fn sampled(mut run: ShipTrajectory, options: &Options) -> ShipTrajectory {
     }
     run
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrate::{Counts, EventRecord};
+    use crate::ships::kvlcc2;
+
+    /// A voyage whose stretches keep ending where they began, each at its
+    /// gear's switch, stops after [`MAX_STALLED`] of them, saying so. (No
+    /// real run is known to do this; the guard keeps one from looping.)
+    #[test]
+    fn a_voyage_that_stops_advancing_ends_after_its_stall_limit() {
+        let deg = f64::to_radians;
+        let gear = Actuator::steering_gear(deg(35.0), deg(2.32), 0.0).unwrap();
+        let shaft = Actuator::shaft(20.0, 1.0, 0.0).unwrap();
+        let ship = Ship::new(&kvlcc2(1.0).unwrap(), gear, shaft)
+            .unwrap()
+            .with_rudder_command(Command::Constant(deg(20.0)))
+            .unwrap();
+        let y0 = ship.state(&State::from([0.0, 0.0, 0.0, 1.0, 0.0, 0.0]));
+        let options = Options::rk45(1e-8, 1e-8);
+        let mut voyage = Voyage::new(&ship, y0, (0.0, 10.0), &options, &[]).unwrap();
+        for k in 0..=MAX_STALLED {
+            let leg = voyage.leg(&[]);
+            let switch = leg.switches[0].expect("the gear is on its way to 20 deg");
+            let (t, y) = (leg.span.0, leg.y0);
+            // The stretch "ended" at its start, at the gear's switch.
+            let mut events = vec![EventRecord::default(); leg.events.len()];
+            events[switch] = EventRecord {
+                t: vec![t],
+                y: vec![y],
+            };
+            let run = Solution {
+                t: vec![t],
+                y: vec![y],
+                status: Status::Event,
+                message: String::new(),
+                counts: Counts::default(),
+                events,
+                dense: None,
+                stiffness_detected_at: None,
+                warnings: Vec::new(),
+            };
+            match voyage.end(leg, run) {
+                None => assert!(k < MAX_STALLED, "still going after {k} stalls"),
+                Some(out) => {
+                    assert_eq!(k, MAX_STALLED, "stopped after {k} stalls");
+                    assert_eq!(out.status, Status::StepTooSmall);
+                    assert!(out.message.contains("without the run advancing"));
+                }
+            }
+            // The regime after the (pretended) switch follows the command;
+            // put it back on its way, as the stall would have it.
+            voyage.regimes[0] = Regime::AtRate(1.0);
+        }
+    }
+}

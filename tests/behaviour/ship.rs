@@ -331,6 +331,24 @@ fn a_ship_runs_output_times_are_checked_before_it_starts() {
 }
 
 #[test]
+fn a_users_terminal_event_at_a_regime_switch_still_ends_the_run() {
+    // The user stops the run when the rudder reaches 15 deg: the very
+    // instant the gear's own switch (c - x = 0) ends its ramp, the root
+    // found on the same interpolant from the same bracket. The regime's
+    // switch must not carry the run on past the user's stop.
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Constant(15.0 * DEG))
+        .unwrap();
+    let reached = [Event::new(|_t, y: &ShipState| y[6] - 15.0 * DEG).terminal(1)];
+    let options = Options::rk45(1e-8, 1e-8);
+    let r = simulate_ship(&s, start(&s), (0.0, 40.0), &options, &reached).unwrap();
+    assert_eq!(r.status, Status::Event, "{}", r.message);
+    let t = *r.t.last().unwrap();
+    assert!((t - 15.0 / 2.32).abs() < 1e-9, "stopped at {t}");
+    assert_eq!(r.events[0].t, [t]);
+}
+
+#[test]
 fn a_lagged_gear_in_long_steps_stops_at_its_command() {
     // A zig-zag of 26.6 deg / 2 deg on a gear of 4.48 deg/s with a lag of
     // 0.1 s, at rtol = 1e-6: the gear runs at its rate for seconds, in

@@ -349,6 +349,27 @@ fn a_users_terminal_event_at_a_regime_switch_still_ends_the_run() {
 }
 
 #[test]
+fn a_schedule_of_many_points_is_followed_through_every_stretch() {
+    // 150 points, 1 s apart, the rudder between 0 and 1 deg: slopes of
+    // 1 deg/s, which a 2.32 deg/s gear follows exactly. Each point ends a
+    // stretch: 150 stretches, all advancing (the guard against stretches
+    // that stop advancing must not count them).
+    let times: Vec<f64> = (0..150).map(f64::from).collect();
+    let values: Vec<f64> = (0..150).map(|i| f64::from(i % 2) * DEG).collect();
+    let sched = Schedule::new(times.clone(), values.clone(), Interpolation::Linear).unwrap();
+    let s = ship(2.32, 0.0, 0.0)
+        .with_rudder_command(Command::Schedule(sched))
+        .unwrap();
+    let options = Options::rk45(1e-8, 1e-8).with_t_eval(times.clone());
+    let r = simulate_ship(&s, start(&s), (0.0, 149.0), &options, &[]).unwrap();
+    assert_eq!(r.status, Status::Success, "{}", r.message);
+    assert_eq!(r.t, times);
+    for ((&t, y), c) in r.t.iter().zip(&r.y).zip(&values) {
+        assert!((y[6] - c).abs() < 1e-12, "t {t}: {} vs {c}", y[6]);
+    }
+}
+
+#[test]
 fn a_lagged_gear_in_long_steps_stops_at_its_command() {
     // A zig-zag of 26.6 deg / 2 deg on a gear of 4.48 deg/s with a lag of
     // 0.1 s, at rtol = 1e-6: the gear runs at its rate for seconds, in

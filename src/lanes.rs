@@ -57,6 +57,8 @@ pub(crate) trait StateVector: Copy {
     fn axpy_step<A: MulAdd>(h: Self::Step, x: &Self, y: &Self) -> Self;
     /// `h x` with the step size `h` (per lane for lanes).
     fn scaled_step(&self, h: Self::Step) -> Self;
+    /// `x` as a step size or a time (in every lane for lanes).
+    fn step_of(x: f64) -> Self::Step;
 }
 
 impl<const N: usize> StateVector for SVector<f64, N> {
@@ -68,6 +70,10 @@ impl<const N: usize> StateVector for SVector<f64, N> {
     #[inline(always)]
     fn scaled_step(&self, h: f64) -> Self {
         self * h
+    }
+    #[inline(always)]
+    fn step_of(x: f64) -> f64 {
+        x
     }
     #[inline(always)]
     fn axpy<A: MulAdd>(a: f64, x: &Self, y: &Self) -> Self {
@@ -104,6 +110,10 @@ impl<const L: usize, const N: usize> StateVector for [Lanes<L>; N] {
     #[inline(always)]
     fn scaled(&self, w: f64) -> Self {
         self.scaled_step(Lanes::splat(w))
+    }
+    #[inline(always)]
+    fn step_of(x: f64) -> Lanes<L> {
+        Lanes::splat(x)
     }
 }
 

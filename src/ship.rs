@@ -417,12 +417,12 @@ pub fn simulate_ship(
 ) -> Result<ShipTrajectory> {
     let mut voyage = Voyage::new(ship, state0, t_span, options, events)?;
     loop {
-        let leg = voyage.leg(events);
+        let (leg, leg_events) = voyage.leg(events);
         let run = integrate_rhs(
             &voyage.stretch(&leg),
             (leg.span, leg.y0),
             &voyage.stretch_options,
-            &leg.events,
+            leg_events,
         )?;
         if let Some(done) = voyage.end(leg, run) {
             return Ok(done);
@@ -459,14 +459,12 @@ struct Voyage<'o> {
 }
 
 /// One stretch of a ship's run: its span and start, its actuators'
-/// regimes, and its events: the user's, with what is left of their
-/// terminal counts, then the end of each actuator's regime and the
-/// zig-zag's next reversal.
-struct Leg<'u> {
-    span: (f64, f64),
-    y0: ShipState,
+/// regimes, and where its events (see [`Voyage::leg`]) hold the end of
+/// each actuator's regime and the zig-zag's next reversal.
+pub(crate) struct Leg {
+    pub(crate) span: (f64, f64),
+    pub(crate) y0: ShipState,
     regimes: [Regime; 2],
-    events: Vec<Event<'u, 9>>,
     switches: [Option<usize>; 2],
     reversal: Option<usize>,
 }
@@ -517,8 +515,12 @@ impl<'o> Voyage<'o> {
         })
     }
 
-    /// The next stretch, `events` being the user's.
-    fn leg<'u>(&mut self, events: &'u [Event<'_, 9>]) -> Leg<'u> {
+    /// The next stretch, `events` being the user's, and the stretch's
+    /// events: the user's, with what is left of their terminal counts, then
+    /// the end of each actuator's regime and the zig-zag's next reversal.
+    /// (The events share the ship: they are to be dropped before the leg
+    /// [ends](Self::end).)
+    pub(crate) fn leg<'u>(&mut self, events: &'u [Event<'_, 9>]) -> (Leg, Vec<Event<'u, 9>>) {
         let (t, regimes) = (self.t, self.regimes);
         snap(&self.ship, t, &mut self.y, &regimes);
         let y = self.y;
@@ -564,18 +566,18 @@ impl<'o> Voyage<'o> {
         if let (Some(max), Some(o)) = (self.options.max_steps, &self.out) {
             self.stretch_options.max_steps = Some(max.saturating_sub(o.counts.steps).max(1));
         }
-        Leg {
+        let leg = Leg {
             span: (t, stop),
             y0: y,
             regimes,
-            events: list,
             switches,
             reversal,
-        }
+        };
+        (leg, list)
     }
 
     /// What a leg integrates: the ship in the leg's regimes.
-    fn stretch(&self, leg: &Leg<'_>) -> Stretch<'_> {
+    pub(crate) fn stretch(&self, leg: &Leg) -> Stretch<'_> {
         Stretch {
             ship: &self.ship,
             regimes: leg.regimes,
@@ -585,12 +587,10 @@ impl<'o> Voyage<'o> {
 
     /// Takes the run of `leg`: the whole run, sampled at the options'
     /// output times, when it ends here; `None` when the next leg follows.
-    fn end(&mut self, leg: Leg<'_>, mut run: ShipTrajectory) -> Option<ShipTrajectory> {
+    pub(crate) fn end(&mut self, leg: Leg, mut run: ShipTrajectory) -> Option<ShipTrajectory> {
         let Leg {
             switches, reversal, ..
         } = leg;
-        // The stretch's events (which share the ship) are gone.
-        drop(leg.events);
         let t = self.t;
         let (t1, y1) = (
             *run.t.last().unwrap_or(&t),
@@ -729,11 +729,12 @@ mod tests {
         let options = Options::rk45(1e-8, 1e-8);
         let mut voyage = Voyage::new(&ship, y0, (0.0, 10.0), &options, &[]).unwrap();
         for k in 0..=MAX_STALLED {
-            let leg = voyage.leg(&[]);
+            let (leg, leg_events) = voyage.leg(&[]);
             let switch = leg.switches[0].expect("the gear is on its way to 20 deg");
             let (t, y) = (leg.span.0, leg.y0);
             // The stretch "ended" at its start, at the gear's switch.
-            let mut events = vec![EventRecord::default(); leg.events.len()];
+            let mut events = vec![EventRecord::default(); leg_events.len()];
+            drop(leg_events);
             events[switch] = EventRecord {
                 t: vec![t],
                 y: vec![y],

@@ -2,7 +2,7 @@
 //! along it.
 
 use crate::error::Result;
-use crate::integrate::{integrate_rhs, DenseOutput, Event, Options, Solution};
+use crate::integrate::{borrow_all, integrate_rhs, DenseOutput, Event, Options, Solution};
 use crate::state::State;
 use crate::Vessel;
 
@@ -43,7 +43,7 @@ pub fn simulate(
     options: &Options,
     events: &[Event<'_, 6>],
 ) -> Result<Trajectory> {
-    integrate_rhs(vessel, (t_span, state0), options, events)
+    integrate_rhs(vessel, (t_span, state0), options, borrow_all(events))
 }
 
 /// The total energy `E = 1/2 nu^T M nu + V(q)` (J) at each output state.

@@ -34,9 +34,10 @@
 //! take more steps than allowed, is run again one trajectory at a time, which
 //! reports the failure as a single run does.
 
+use super::lane_run::{lane, set_lane, LaneRun, Taken};
 use crate::integrate::{
-    all_finite, dopri_stages, dopri_start, error_norm, h_lambda, rk4_stages, stretch, too_small,
-    Checked, Controller, Counts, Options, Recorder, Rhs, Schedule, Segment, StageRhs, Stiffness,
+    dopri_stages, dopri_start, rk4_stages, Checked, Counts, Options, Recorder, Rhs, Schedule,
+    StageRhs,
 };
 use crate::lanes::{Lanes, Real};
 use crate::mul_add::{Fused, MulAdd, Separate};
@@ -174,7 +175,7 @@ type Y<const L: usize> = [Lanes<L>; 6];
 /// The vessels' right-hand side over lanes: the scalar one, lane by lane.
 impl<const L: usize> StageRhs<Y<L>> for Coefficients<Lanes<L>> {
     #[inline(always)]
-    fn at<A: MulAdd>(&self, _t: f64, y: &Y<L>) -> Y<L> {
+    fn at<A: MulAdd>(&self, _t: Lanes<L>, y: &Y<L>) -> Y<L> {
         self.rhs::<A>(y)
     }
 }
@@ -220,7 +221,7 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
     // A loop, not `map`: a closure left out of line would lose the FMA.
     let mut f: Vec<Y<L>> = Vec::with_capacity(groups);
     for (k, y) in coef.iter().zip(&y) {
-        f.push(k.at::<A>(t, y));
+        f.push(k.at::<A>(Lanes::splat(t), y));
     }
     // `bad + 0 x` over every state reached: NaN in a lane once any of its
     // states was not finite.
@@ -243,7 +244,7 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
                 bad[g] = x.mul_add::<Separate>(zero, bad[g]);
             }
             if more {
-                f[g] = k.at::<A>(t_new, &y_new);
+                f[g] = k.at::<A>(Lanes::splat(t_new), &y_new);
             }
             y[g] = y_new;
         }
@@ -289,38 +290,17 @@ impl Rhs<6> for Member<'_> {
     }
 }
 
-/// Lane `l` of a group's state as one state.
-#[inline(always)]
-fn lane<const L: usize>(y: &Y<L>, l: usize) -> State {
-    State::from_fn(|i, _| y[i].0[l])
-}
-
-/// Writes `x` into lane `l` of a group's state.
-#[inline(always)]
-fn set_lane<const L: usize>(y: &mut Y<L>, l: usize, x: &State) {
-    for i in 0..6 {
-        y[i].0[l] = x[i];
-    }
-}
-
 /// Groups of lanes a Dormand-Prince block runs at once: enough for the
 /// processor to overlap their chains, fewer than a block holds, so that a
 /// lane whose member ends has the block's next member to take.
-const DOPRI_GROUPS: usize = 4;
+pub(crate) const DOPRI_GROUPS: usize = 4;
 
-/// A member's run in a lane: its time, next step size, controller,
-/// counters and, with output times, its record (the scalar loop's, one per
-/// lane).
+/// A member's run in a lane: the scalar loop's, one per lane
+/// ([`LaneRun`]), with the solo run's recorder when there are output times
+/// (it interpolates them inside each step).
 struct Running<'a> {
     member: usize,
-    t: f64,
-    h: f64,
-    control: Controller,
-    stiffness: Stiffness,
-    counts: Counts,
-    /// The solo run's recorder, which interpolates the output times inside
-    /// each step (`None` without output times: the final state only).
-    record: Option<Recorder<'a, 'static, 6>>,
+    run: LaneRun<'a, 6>,
 }
 
 /// A group of `L` lanes of a Dormand-Prince block: each lane runs its own
@@ -339,11 +319,11 @@ struct Group<'a, const L: usize> {
 /// are computed for all `L` lanes at once, each with its own step size
 /// ([`dopri_stages`]); everything else a step decides (the error norm, the
 /// controller, the stiffness test, the last step's stretch) is the scalar
-/// loop's own code applied lane by lane. A lane's member therefore takes
-/// exactly the steps of its solo run and ends on the same bits. Output
-/// times are recorded by the solo run's own recorder, one per lane, fed
-/// each accepted step's interpolant built from the lane's stages: the same
-/// numbers at the same times.
+/// loop's own code applied lane by lane ([`LaneRun`]). A lane's member
+/// therefore takes exactly the steps of its solo run and ends on the same
+/// bits. Output times are recorded by the solo run's own recorder, one per
+/// lane, fed each accepted step's interpolant built from the lane's stages:
+/// the same numbers at the same times.
 ///
 /// Members differ in their number of steps. A lane whose member reaches
 /// the end is refilled with the block's next member (its first derivative
@@ -363,24 +343,13 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<Ended>> {
     let start = |j: usize| -> Option<(State, State, Running<'_>)> {
         let y0 = b.y0[j];
         let record = match b.options.t_eval {
-            Some(_) => Some(Recorder::new(c.t0, &y0, d, b.options, &[], true, 0).ok()?),
+            Some(_) => Some(Recorder::new(c.t0, &y0, d, b.options, Vec::new(), true, 0).ok()?),
             None => None,
         };
         let (f0, h, evaluations) = dopri_start::<A, _, 6>(&Member(b.coefs[j]), &y0, c, h_max);
-        let counts = Counts {
-            rhs_evaluations: evaluations,
-            ..Counts::default()
-        };
-        let run = Running {
-            member: j,
-            t: c.t0,
-            h,
-            control: Controller::new(),
-            stiffness: Stiffness::new(b.options.stiffness_check_interval),
-            counts,
-            record,
-        };
-        Some((y0, f0, run))
+        let interval = b.options.stiffness_check_interval;
+        let run = LaneRun::new(c, h, evaluations, interval, record);
+        Some((y0, f0, Running { member: j, run }))
     };
     let groups = m.div_ceil(L).min(DOPRI_GROUPS);
     let mut group: Vec<Group<L>> = (0..groups)
@@ -413,18 +382,16 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<Ended>> {
     }
     let mut next = groups * L;
     let mut active = groups;
-    let times = [f64::NAN; 5]; // the lanes' right-hand side is autonomous
     while active > 0 {
         active = 0;
         for g in &mut group {
             // Each lane's step: its stretch to the end, or its member
             // handed to a solo run and the lane refilled.
-            let mut h = [0.0; L];
-            let mut ends = [(0.0, false); L];
+            let mut plans = [None; L];
             let mut refilled = false;
-            for l in 0..L {
+            for (l, plan) in plans.iter_mut().enumerate() {
                 loop {
-                    let Some(run) = &mut g.lanes[l] else {
+                    let Some(running) = &mut g.lanes[l] else {
                         if next >= m {
                             break;
                         }
@@ -438,15 +405,11 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<Ended>> {
                         }
                         continue;
                     };
-                    if run.counts.steps >= c.max_steps || too_small(run.t, run.h) {
+                    *plan = running.run.plan(c);
+                    if plan.is_none() {
                         g.lanes[l] = None;
                         continue;
                     }
-                    let (h_step, t_end, last) = stretch(run.t, run.h, c);
-                    run.h = h_step;
-                    run.counts.steps += 1;
-                    h[l] = h_step;
-                    ends[l] = (t_end, last);
                     break;
                 }
             }
@@ -457,51 +420,35 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<Ended>> {
                 continue;
             }
             active += 1;
-            let (y1, y_sti, err) =
-                dopri_stages::<A, Y<L>>(&g.coef, times, &g.y, Lanes(h), &mut g.k);
-            for (l, &(t_end, last)) in ends.iter().enumerate() {
-                let Some(run) = &mut g.lanes[l] else {
+            let h = Lanes(plans.map(|p| p.map_or(0.0, |p| p.h)));
+            // (The lanes' right-hand side is autonomous.)
+            let times = [Lanes::splat(f64::NAN); 5];
+            let (y1, y_sti, err) = dopri_stages::<A, Y<L>>(&g.coef, times, &g.y, h, &mut g.k);
+            for (l, plan) in plans.iter().enumerate() {
+                let (Some(running), Some(plan)) = (&mut g.lanes[l], plan) else {
                     continue;
                 };
-                run.counts.rhs_evaluations += 6;
-                let (y, y1_l, k7) = (lane(&g.y, l), lane(&y1, l), lane(&g.k[6], l));
-                let e = error_norm(c, &y, &y1_l, &lane(&err, l));
-                if !e.is_finite() || !all_finite(&y1_l) || !all_finite(&k7) {
-                    g.lanes[l] = None;
-                    continue;
-                }
-                let (accepted, h_new) = run.control.judge(e, run.h, h_max, d);
-                if !accepted {
-                    run.counts.rejected += 1;
-                    run.h = h_new;
-                    continue;
-                }
-                run.counts.accepted += 1;
-                if run.stiffness.advance() {
-                    let k6 = lane(&g.k[5], l);
-                    let stiff = h_lambda(run.h, &k7, &k6, &y1_l, &lane(&y_sti, l));
-                    if run.stiffness.check(stiff) {
+                let (y, y1_l) = (lane(&g.y, l), lane(&y1, l));
+                let stages = (&y, y1_l, &lane(&y_sti, l));
+                let k = |i: usize| lane(&g.k[i], l);
+                match running.run.judge(c, plan, stages, &lane(&err, l), k) {
+                    Taken::Rejected => continue,
+                    Taken::Accepted => {}
+                    Taken::Ended(None) => {}
+                    Taken::Ended(Some(_)) | Taken::Solo => {
                         g.lanes[l] = None;
                         continue;
                     }
                 }
-                if let Some(record) = &mut run.record {
-                    let seg = record.needs_segment(t_end).then(|| {
-                        let k = std::array::from_fn(|i| lane(&g.k[i], l));
-                        Segment::dormand_prince(run.t, run.h, &y, &y1_l, &k)
-                    });
-                    if record.step(t_end, y1_l, seg.as_ref()).end().is_some() {
-                        g.lanes[l] = None;
-                        continue;
-                    }
-                }
+                let k7 = lane(&g.k[6], l);
                 set_lane(&mut g.y, l, &y1_l);
                 set_lane(&mut g.k[0], l, &k7);
-                run.t = t_end;
-                run.h = h_new;
-                if last {
-                    let (member, counts) = (run.member, run.counts);
-                    out[member] = Some(match g.lanes[l].take().and_then(|r| r.record) {
+                if plan.last {
+                    let Some(Running { member, run }) = g.lanes[l].take() else {
+                        unreachable!("the lane's run was judged above")
+                    };
+                    let (counts, t_end) = (run.counts, run.t);
+                    out[member] = Some(match run.record {
                         Some(record) => {
                             let parts = record.finish(t_end, y1_l);
                             Ended {
@@ -614,7 +561,7 @@ mod tests {
                 c: &c,
                 y0: states[j],
                 options: &options,
-                events: &[],
+                events: Vec::new(),
             }
             .run::<A>()
         };
@@ -725,7 +672,7 @@ mod tests {
                 c: &c,
                 y0: states[j],
                 options: &last_only,
-                events: &[],
+                events: Vec::new(),
             }
             .run::<A>();
             if let Some(run) = got {

@@ -30,6 +30,7 @@
 //! batch through [`simulate_ships`], each run as [`simulate_ship`](crate::ship::simulate_ship)
 //! runs it alone.
 
+mod lane_run;
 mod lanes;
 mod ships;
 

@@ -435,8 +435,8 @@ fn stages<A: MulAdd, S: Rhs<N>, const N: usize>(
 /// nodes `t + c_i h` of stages 2 to 5, then the step's end for stages 6
 /// and 7): fills `k[1..7]` and returns the 5th-order solution, the sixth
 /// stage's state and the error estimate. Written over any [`StateVector`],
-/// with a step size per lane for lanes (whose right-hand side is
-/// autonomous), so that a batch's lanes take exactly the scalar steps.
+/// with a step size and times per lane for lanes, so that a batch's lanes
+/// take exactly the scalar steps.
 ///
 /// The stages are locals, stored into the caller's array at the end: a
 /// derivative stored into the array and read back by the next stage made
@@ -445,7 +445,7 @@ fn stages<A: MulAdd, S: Rhs<N>, const N: usize>(
 #[inline(always)]
 pub(crate) fn dopri_stages<A: MulAdd, V: StateVector>(
     rhs: &impl StageRhs<V>,
-    times: [f64; 5],
+    times: [V::Step; 5],
     y: &V,
     h: V::Step,
     k: &mut [V; 7],

@@ -108,9 +108,10 @@ pub(crate) enum Scan<const N: usize> {
     Failed(String),
 }
 
-/// The running state of the event functions over a run.
-pub(crate) struct Tracker<'a, 'e, const N: usize> {
-    events: &'a [Event<'e, N>],
+/// The running state of the event functions over a run (which owns them:
+/// a run of a batch's lane keeps its events beside its state).
+pub(crate) struct Tracker<'e, const N: usize> {
+    events: Vec<Event<'e, N>>,
     /// Last sampled value and its sign (-1, 0, +1) per event.
     last: Vec<(f64, i8)>,
     counts: Vec<usize>,
@@ -134,9 +135,9 @@ fn failed(i: usize, t: f64, g: f64) -> String {
     format!("event function {i} returned {g} at t = {t}")
 }
 
-impl<'a, 'e, const N: usize> Tracker<'a, 'e, N> {
+impl<'e, const N: usize> Tracker<'e, N> {
     pub fn new(
-        events: &'a [Event<'e, N>],
+        events: Vec<Event<'e, N>>,
         t0: f64,
         y0: &SVector<f64, N>,
         samples: usize,
@@ -150,11 +151,12 @@ impl<'a, 'e, const N: usize> Tracker<'a, 'e, N> {
             }
             last.push((g, sign(g)));
         }
+        let n = events.len();
         Ok(Self {
             events,
             last,
-            counts: vec![0; events.len()],
-            records: vec![EventRecord::default(); events.len()],
+            counts: vec![0; n],
+            records: vec![EventRecord::default(); n],
             roots: Vec::new(),
             samples,
             direction,

@@ -118,7 +118,15 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
     options: &Options,
     events: &[Event<'_, N>],
 ) -> Result<Solution<N>> {
-    integrate_rhs(&Plain(sys), (t_span, y0), options, events)
+    integrate_rhs(&Plain(sys), (t_span, y0), options, borrow_all(events))
+}
+
+/// The user's `events`, borrowed, as a run owns its events.
+pub(crate) fn borrow_all<'a, const N: usize>(events: &'a [Event<'_, N>]) -> Vec<Event<'a, N>> {
+    events
+        .iter()
+        .map(|e| e.borrowed(e.terminal_count()))
+        .collect()
 }
 
 /// [`integrate`] for any [`Rhs`]: what [`simulate`](crate::simulate()) calls
@@ -128,7 +136,7 @@ pub(crate) fn integrate_rhs<S: Rhs<N>, const N: usize>(
     sys: &S,
     (t_span, y0): ((f64, f64), SVector<f64, N>),
     options: &Options,
-    events: &[Event<'_, N>],
+    events: Vec<Event<'_, N>>,
 ) -> Result<Solution<N>> {
     let c: Checked<N> = options::check(options, t_span, y0.as_slice())?;
     // A note left by an earlier run on this thread is not this run's.
@@ -153,14 +161,14 @@ pub(crate) fn check_options<const N: usize>(
 }
 
 /// One run: the system, the checked options, the initial state, the options
-/// and the events; what [`fastest`](crate::mul_add::fastest) runs and the
-/// steppers take.
+/// and the events (the run's own); what [`fastest`](crate::mul_add::fastest)
+/// runs and the steppers take.
 pub(crate) struct Run<'a, 'e, S, const N: usize> {
     pub sys: &'a S,
     pub c: &'a Checked<N>,
     pub y0: SVector<f64, N>,
     pub options: &'a Options,
-    pub events: &'a [Event<'e, N>],
+    pub events: Vec<Event<'e, N>>,
 }
 
 impl<S: Rhs<N>, const N: usize> crate::mul_add::Job for Run<'_, '_, S, N> {
@@ -213,7 +221,8 @@ impl<const N: usize> Finished<N> {
         }
     }
 
-    fn into_solution(self, warnings: Vec<String>) -> Solution<N> {
+    /// The run as a [`Solution`], with the options' `warnings`.
+    pub(crate) fn into_solution(self, warnings: Vec<String>) -> Solution<N> {
         Solution {
             t: self.parts.t,
             y: self.parts.y,
@@ -260,7 +269,7 @@ mod tests {
             c: &c,
             y0: w1_initial_state(),
             options,
-            events: &[],
+            events: Vec::new(),
         };
         crate::mul_add::Job::run::<A>(run).into_solution(vec![])
     }

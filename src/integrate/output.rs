@@ -41,7 +41,7 @@ pub(crate) struct Recorder<'a, 'e, const N: usize> {
     /// The last point reached, when steps are not kept.
     last: Option<(f64, SVector<f64, N>)>,
     segments: Option<Vec<Segment<N>>>,
-    tracker: Tracker<'a, 'e, N>,
+    tracker: Tracker<'e, N>,
 }
 
 impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
@@ -53,7 +53,7 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
         y0: &SVector<f64, N>,
         direction: f64,
         options: &'a Options,
-        events: &'a [Event<'e, N>],
+        events: Vec<Event<'e, N>>,
         t_eval_inside_steps: bool,
         steps_hint: usize,
     ) -> Result<Self, String> {

@@ -192,12 +192,13 @@ impl<'a> Schedule<'a> {
     }
 }
 
-/// A right-hand side over the state vectors `V` the stages are written over.
-/// (A trait, not a closure: a closure is compiled on its own, without the
-/// FMA of the copy of the loop that calls it.)
-pub(crate) trait StageRhs<V> {
+/// A right-hand side over the state vectors `V` the stages are written over,
+/// at a time per lane for lanes. (A trait, not a closure: a closure is
+/// compiled on its own, without the FMA of the copy of the loop that calls
+/// it.)
+pub(crate) trait StageRhs<V: StateVector> {
     /// The derivative at `(t, y)`, with `a b + c` evaluated by `A`.
-    fn at<A: MulAdd>(&self, t: f64, y: &V) -> V;
+    fn at<A: MulAdd>(&self, t: V::Step, y: &V) -> V;
 }
 
 impl<S: Rhs<N>, const N: usize> StageRhs<SVector<f64, N>> for S {
@@ -223,11 +224,12 @@ pub(crate) fn stages<A: MulAdd, V: StateVector>(
     let half = 0.5 * h;
     // The weighted sum b1 k1 + .. + b4 k4 is accumulated as the stages come,
     // so that only y, the sum and the latest stage stay live.
-    let k2 = rhs.at::<A>(t + half, &V::axpy::<A>(half, &k1, y));
+    let t_half = V::step_of(t + half);
+    let k2 = rhs.at::<A>(t_half, &V::axpy::<A>(half, &k1, y));
     let sum = V::axpy::<A>(B[1], &k2, &k1.scaled(B[0]));
-    let k3 = rhs.at::<A>(t + half, &V::axpy::<A>(half, &k2, y));
+    let k3 = rhs.at::<A>(t_half, &V::axpy::<A>(half, &k2, y));
     let sum = V::axpy::<A>(B[2], &k3, &sum);
-    let k4 = rhs.at::<A>(t_end, &V::axpy::<A>(h, &k3, y));
+    let k4 = rhs.at::<A>(V::step_of(t_end), &V::axpy::<A>(h, &k3, y));
     let sum = V::axpy::<A>(B[3], &k4, &sum);
     let y_new = V::axpy::<A>(h, &sum, y);
     (y_new, [k1, k2, k3, k4])

@@ -32,6 +32,7 @@
 
 mod lane_run;
 mod lanes;
+mod ship_lanes;
 mod ships;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};

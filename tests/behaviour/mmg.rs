@@ -594,3 +594,165 @@ fn a_turn_is_steady_only_when_its_yaw_rate_has_settled_over_the_last_90_deg() {
     assert_eq!(tc.drift_angle, (-end[4]).atan2(end[3]));
     assert!(tc.drift_angle > deg(5.0), "{}", tc.drift_angle.to_degrees());
 }
+
+/// A zig-zag to port first puts the rudder to port first: the first swing
+/// of the heading is to port, and every reversal's heading is the mirror
+/// of a starboard-first run's.
+#[test]
+fn a_port_first_zigzag_swings_to_port_first() {
+    use hydrobody::manoeuvre::zigzag;
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let (a, b) = (10f64.to_radians(), 10f64.to_radians());
+    let z = zigzag(&v, u, a, b, false, 2, None).unwrap();
+    assert!(!z.starboard_first);
+    let run = &z.trajectory;
+    // The rudder at -a until the first reversal, the heading at -b there.
+    let first = run.t.iter().position(|&t| t == z.reversals[0]).unwrap();
+    assert!(run.y[1..first].iter().all(|s| s[6] == -a));
+    assert!((run.y[first][2] + b).abs() < 1e-9, "{}", run.y[first][2]);
+    assert!(
+        z.extremes[0].1 < -b && z.extremes[1].1 > b,
+        "{:?}",
+        z.extremes
+    );
+}
+
+/// A zig-zag whose heading never reaches `b` stops at the leg's time limit,
+/// `100 L / U`, and says so.
+#[test]
+fn a_zigzag_that_never_reaches_its_heading_stops_at_100_lengths() {
+    use hydrobody::manoeuvre::zigzag;
+    let v = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    // A twentieth of a degree of rudder does not turn KVLCC2 by 170 degrees
+    // in 100 lengths.
+    let (a, b) = (0.05f64.to_radians(), 170f64.to_radians());
+    let e = zigzag(&v, u, a, b, true, 1, None).unwrap_err();
+    let limit = 100.0 * 7.0 / u;
+    assert!(
+        e.to_string().contains(&format!("within {limit:.1} s")),
+        "{e}"
+    );
+}
+
+/// The IMO criteria between `L/V` = 10 s and 30 s, where the limits grow
+/// with `L/V`: 10/10 first overshoot `5 + (L/V)/2` deg, second
+/// `17.5 + 0.75 L/V` deg (MSC.137(76) 5.4); `L/V` taken at full scale
+/// (`sqrt(scale)` times the run's).
+#[test]
+fn the_zigzag_limits_grow_with_l_over_v_between_10_and_30_seconds() {
+    use hydrobody::manoeuvre::ZigZag;
+    let deg = f64::to_radians;
+    let z = ZigZag {
+        rudder: deg(10.0),
+        switch_heading: deg(10.0),
+        starboard_first: true,
+        rudder_rate: None,
+        length: 50.0,
+        approach_speed: 4.0,
+        reversals: vec![1.0, 2.0],
+        extremes: vec![(1.5, deg(21.0)), (2.5, deg(-40.0))],
+        overshoots: vec![deg(11.0), deg(30.0)],
+        trajectory: hydrobody::ship::ShipTrajectory {
+            t: vec![0.0],
+            y: vec![hydrobody::command::ShipState::zeros()],
+            status: Status::Success,
+            message: String::new(),
+            counts: Default::default(),
+            events: Vec::new(),
+            dense: None,
+            stiffness_detected_at: None,
+            warnings: Vec::new(),
+        },
+    };
+    // L/V = 12.5 s at scale 1, and 25 s for a run at a quarter of the size.
+    for (scale, l_over_v) in [(1.0, 12.5), (4.0, 25.0)] {
+        let c = z.imo_criteria(scale);
+        let limits: Vec<f64> = c.iter().map(|c| c.limit).collect();
+        assert_eq!(limits, [5.0 + l_over_v / 2.0, 17.5 + 0.75 * l_over_v]);
+        // 11 deg passes 11.25 and fails nothing at 25 s; 30 deg fails 26.875
+        // and passes 36.25.
+        let pass: Vec<bool> = c.iter().map(|c| c.pass).collect();
+        assert_eq!(pass, [true, scale > 1.0]);
+    }
+}
+
+/// A turn is steady when the yaw rate stayed within 0.1 % of its last
+/// value over the last 90 deg of heading: a change 80 deg before the end
+/// counts, one of exactly 0.1 % is not within it, and a run that did not
+/// end at its heading event (540 deg) is not steady.
+#[test]
+fn a_turn_is_steady_over_its_last_90_degrees_only() {
+    use hydrobody::manoeuvre::TurningCircle;
+    use std::f64::consts::PI;
+    let deg = f64::to_radians;
+    // Headings up to 540 deg; the yaw rate `r_at(heading)`.
+    let turn = |r_at: &dyn Fn(f64) -> f64, status| {
+        let headings: Vec<f64> = (0..=540).step_by(5).map(|h| deg(h as f64)).collect();
+        let y = headings
+            .iter()
+            .map(|&h| {
+                let mut s = hydrobody::command::ShipState::zeros();
+                (s[2], s[5]) = (h, r_at(h));
+                s
+            })
+            .collect();
+        TurningCircle {
+            rudder: deg(35.0),
+            rudder_rate: None,
+            approach_speed: 1.0,
+            length: 7.0,
+            advance: 0.0,
+            transfer: 0.0,
+            tactical_diameter: 0.0,
+            steady_diameter: 0.0,
+            time_to_90: 0.0,
+            time_to_180: 0.0,
+            steady_speed: 0.0,
+            drift_angle: 0.0,
+            trajectory: hydrobody::ship::ShipTrajectory {
+                t: (0..headings.len()).map(|i| i as f64).collect(),
+                y,
+                status,
+                message: String::new(),
+                counts: Default::default(),
+                events: Vec::new(),
+                dense: None,
+                stiffness_detected_at: None,
+                warnings: Vec::new(),
+            },
+        }
+    };
+    let end = 3.0 * PI;
+    let steady = |h: f64| if h < end - deg(95.0) { 0.9 } else { 1000.0 };
+    assert!(turn(&steady, Status::Event).is_steady());
+    assert!(!turn(&steady, Status::Success).is_steady());
+    // 1 % off at 80 deg before the end: not steady (it would be over the
+    // last 65 deg).
+    let late = |h: f64| {
+        if (h - (end - deg(80.0))).abs() < 1e-9 {
+            1010.0
+        } else {
+            steady(h)
+        }
+    };
+    assert!(!turn(&late, Status::Event).is_steady());
+    // 0.1 % off exactly at 30 deg before the end.
+    let edge = |h: f64| {
+        if (h - (end - deg(30.0))).abs() < 1e-9 {
+            1001.0
+        } else {
+            steady(h)
+        }
+    };
+    assert!(!turn(&edge, Status::Event).is_steady());
+    let inside = |h: f64| {
+        if (h - (end - deg(30.0))).abs() < 1e-9 {
+            1000.9
+        } else {
+            steady(h)
+        }
+    };
+    assert!(turn(&inside, Status::Event).is_steady());
+}

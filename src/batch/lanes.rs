@@ -99,7 +99,7 @@ pub(crate) fn dopri_block(block: &Block<'_>) -> Vec<Option<Ended>> {
 }
 
 /// Work over lanes of any width and either arithmetic, for [`widest`].
-pub(super) trait LaneJob {
+trait LaneJob {
     type Output;
     fn run<A: MulAdd, const L: usize>(&self) -> Self::Output;
 }
@@ -130,7 +130,7 @@ impl LaneJob for Dopri<'_> {
 /// aarch64, `L = 2` [`Separate`] elsewhere. The arithmetic is the one
 /// [`fastest`](crate::mul_add::fastest) gives the scalar integrator, so the
 /// lanes reproduce its runs.
-pub(super) fn widest<J: LaneJob>(job: &J) -> J::Output {
+fn widest<J: LaneJob>(job: &J) -> J::Output {
     #[cfg(target_arch = "x86_64")]
     {
         if avx512_available() {

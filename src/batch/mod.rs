@@ -32,7 +32,6 @@
 
 mod lane_run;
 mod lanes;
-mod ship_lanes;
 mod ships;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};

@@ -522,6 +522,100 @@ mod ships {
         }
     }
 
+    /// A batch of ships of every kind, each with its own span and options:
+    /// MMG ships turning, zig-zagging and under an autopilot, by
+    /// tolerances of their own; an Abkowitz ship (the Mariner), a ship in a
+    /// current and ships by RK4; a ship that reaches its step limit and one
+    /// with a bad initial state. Each run is its solo run, to the bit.
+    #[test]
+    fn a_mixed_batch_of_ships_is_each_ship_alone_to_the_bit() {
+        use hydrobody::command::{Autopilot, ZigZagLogic};
+        use hydrobody::current::Current;
+        use hydrobody::integrate::Status;
+        let deg = f64::to_radians;
+        let gear = |lag| Actuator::steering_gear(deg(35.0), deg(2.32), lag).unwrap();
+        let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
+        let u = kvlcc2_service_speed(1.0);
+        let mmg = kvlcc2(1.0).unwrap();
+        let n = 41;
+        let mut ships = Vec::new();
+        let mut options = Vec::new();
+        for i in 0..n {
+            let lag = if i % 2 == 0 { 0.0 } else { 0.5 };
+            let vessel = match i {
+                5 => hydrobody::ships::mariner().unwrap(),
+                6 => mmg
+                    .clone()
+                    .with_current(Current::velocity(0.2, -0.1).unwrap()),
+                _ => mmg.clone(),
+            };
+            let rudder = match i % 3 {
+                0 => Command::Constant(deg(-35.0 + 1.7 * i as f64)),
+                1 => Command::ZigZag(ZigZagLogic::new(deg(10.0), deg(5.0), i % 4 == 1).unwrap()),
+                _ if lag > 0.0 => Command::Autopilot(
+                    Autopilot::new(deg(i as f64 - 20.0), 2.0, 10.0, 0.0).unwrap(),
+                ),
+                _ => Command::Constant(deg(20.0)),
+            };
+            let ship = Ship::new(&vessel, gear(lag), shaft)
+                .unwrap()
+                .with_rudder_command(rudder)
+                .unwrap();
+            ships.push(ship);
+            let tol = [1e-6, 1e-8, 1e-9][i % 3];
+            options.push(match i {
+                7 | 8 => Options::rk4(0.05),
+                9 => Options {
+                    max_steps: Some(30),
+                    ..Options::rk45(tol, tol)
+                },
+                _ => Options::rk45(tol, tol),
+            });
+        }
+        let mut states: Vec<ShipState> = ships
+            .iter()
+            .map(|s| s.state(&State::from([0.0, 0.0, 0.0, u, 0.0, 0.0])))
+            .collect();
+        states[5][3] = 7.0; // the Mariner at its own speed
+        states[10][6] = 1.0; // beyond the gear's range
+        let spans: Vec<(f64, f64)> = (0..n).map(|i| (0.0, 30.0 + i as f64)).collect();
+        let batch = ShipBatch {
+            ships: PerTrajectory::Each(&ships),
+            states0: &states,
+            t_span: PerTrajectory::Each(&spans),
+            options: PerTrajectory::Each(&options),
+            keep: Keep::Final,
+        };
+        let runs = simulate_ships(&batch, &Control::default()).unwrap();
+        for (i, run) in runs.iter().enumerate() {
+            let last_only = Options {
+                keep_steps: false,
+                ..options[i].clone()
+            };
+            let solo = simulate_ship(&ships[i], states[i], spans[i], &last_only, &[]);
+            match (run, solo) {
+                (Ok(run), Ok(mut solo)) => {
+                    // (The batch keeps the final state.)
+                    solo.t.drain(..solo.t.len() - 1);
+                    solo.y.drain(..solo.y.len() - 1);
+                    assert_eq!(run.counts, solo.counts, "ship {i}");
+                    assert!(run == &solo, "ship {i}: {run:?} against {solo:?}");
+                    let want = if i == 9 {
+                        Status::MaxSteps
+                    } else {
+                        Status::Success
+                    };
+                    assert_eq!(run.status, want, "ship {i}: {}", run.message);
+                }
+                (Err(e), Err(solo)) => {
+                    assert_eq!(i, 10);
+                    assert_eq!(e.to_string(), solo.to_string());
+                }
+                (run, solo) => panic!("ship {i}: {run:?} against {solo:?}"),
+            }
+        }
+    }
+
     #[test]
     fn a_ship_batch_keeps_up_to_its_state_limit_and_not_one_more() {
         use hydrobody::batch::MAX_BATCH_STATES;

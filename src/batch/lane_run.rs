@@ -1,16 +1,16 @@
 //! One lane's Dormand-Prince run: the scalar integrator's decisions (the
 //! step's stretch to the span's end, the error norm, the controller, the
 //! stiffness test, the record) for the member a lane runs, its stages having
-//! been computed with the other lanes'. Shared by the vessels' lanes
-//! ([`dopri_block`](super::lanes::dopri_block)) and the ships' lanes
-//! ([`ship_lanes`](super::ship_lanes)), so that a member in a lane takes
-//! exactly the steps of its solo run.
+//! been computed with the other lanes' ([`dopri_block`](super::lanes::dopri_block)),
+//! so that a member in a lane takes exactly the steps of its solo run.
+//! Written apart from the lanes that use it, for any state size, so that
+//! other lanes (of ships, say) take the same decisions.
 
 use nalgebra::SVector;
 
 use crate::integrate::{
-    all_finite, error_norm, h_lambda, stretch, tableau::dopri5 as tb, too_small, Checked,
-    Controller, Counts, Recorder, Segment, Status, Stiffness,
+    all_finite, error_norm, h_lambda, stretch, too_small, Checked, Controller, Counts, Recorder,
+    Segment, Status, Stiffness,
 };
 use crate::lanes::Lanes;
 
@@ -47,12 +47,12 @@ pub(crate) struct LaneRun<'a, const N: usize> {
     pub record: Option<Recorder<'a, 'static, N>>,
 }
 
-/// The step a lane takes next: its size, the times of its stages
-/// (`t + c_i h` for stages 2 to 5, then its end) and whether it is the last.
+/// The step a lane takes next: its size, its end (the span's end exactly
+/// for the last step) and whether it is the last.
 #[derive(Clone, Copy)]
 pub(crate) struct Planned {
     pub h: f64,
-    pub times: [f64; 5],
+    pub t_end: f64,
     pub last: bool,
 }
 
@@ -106,18 +106,7 @@ impl<'a, const N: usize> LaneRun<'a, N> {
         let (h, t_end, last) = stretch(self.t, self.h, c);
         self.h = h;
         self.counts.steps += 1;
-        let t = self.t;
-        Some(Planned {
-            h,
-            times: [
-                t + tb::C2 * h,
-                t + tb::C3 * h,
-                t + tb::C4 * h,
-                t + tb::C5 * h,
-                t_end,
-            ],
-            last,
-        })
+        Some(Planned { h, t_end, last })
     }
 
     /// Judges the planned step `p` from `y` to `y1`, with its sixth stage's
@@ -153,7 +142,7 @@ impl<'a, const N: usize> LaneRun<'a, N> {
                 return Taken::Solo;
             }
         }
-        let t_end = p.times[4];
+        let t_end = p.t_end;
         if let Some(record) = &mut self.record {
             let seg = record.needs_segment(t_end).then(|| {
                 let k = std::array::from_fn(&k);

@@ -4,8 +4,10 @@
 //! and the full-scale ship give the same non-dimensional motion (Froude
 //! scaling), and outside its range of validity a run says so.
 
+use hydrobody::command::ShipState;
 use hydrobody::forces::{Described, Force, ForceModel, Mmg, MmgParameters};
 use hydrobody::integrate::{Options, Status};
+use hydrobody::ship::ShipTrajectory;
 use hydrobody::ships::{kvlcc2, kvlcc2_mmg_model_scale, kvlcc2_service_speed, KVLCC2_FULL_SCALE};
 use hydrobody::{simulate, State, Trajectory, Vessel};
 
@@ -595,6 +597,22 @@ fn a_turn_is_steady_only_when_its_yaw_rate_has_settled_over_the_last_90_deg() {
     assert!(tc.drift_angle > deg(5.0), "{}", tc.drift_angle.to_degrees());
 }
 
+/// A ship's trajectory of the states `y` at the times `t`, ended with
+/// `status`, and nothing else: what a trial's figures are read off.
+fn ship_trajectory(t: Vec<f64>, y: Vec<ShipState>, status: Status) -> ShipTrajectory {
+    ShipTrajectory {
+        t,
+        y,
+        status,
+        message: String::new(),
+        counts: Default::default(),
+        events: Vec::new(),
+        dense: None,
+        stiffness_detected_at: None,
+        warnings: Vec::new(),
+    }
+}
+
 /// A zig-zag to port first puts the rudder to port first: the first swing
 /// of the heading is to port, and every reversal's heading is the mirror
 /// of a starboard-first run's.
@@ -654,17 +672,7 @@ fn the_zigzag_limits_grow_with_l_over_v_between_10_and_30_seconds() {
         reversals: vec![1.0, 2.0],
         extremes: vec![(1.5, deg(21.0)), (2.5, deg(-40.0))],
         overshoots: vec![deg(11.0), deg(30.0)],
-        trajectory: hydrobody::ship::ShipTrajectory {
-            t: vec![0.0],
-            y: vec![hydrobody::command::ShipState::zeros()],
-            status: Status::Success,
-            message: String::new(),
-            counts: Default::default(),
-            events: Vec::new(),
-            dense: None,
-            stiffness_detected_at: None,
-            warnings: Vec::new(),
-        },
+        trajectory: ship_trajectory(vec![0.0], vec![ShipState::zeros()], Status::Success),
     };
     // L/V = 12.5 s at scale 1, and 25 s for a run at a quarter of the size.
     for (scale, l_over_v) in [(1.0, 12.5), (4.0, 25.0)] {
@@ -693,7 +701,7 @@ fn a_turn_is_steady_over_its_last_90_degrees_only() {
         let y = headings
             .iter()
             .map(|&h| {
-                let mut s = hydrobody::command::ShipState::zeros();
+                let mut s = ShipState::zeros();
                 (s[2], s[5]) = (h, r_at(h));
                 s
             })
@@ -711,17 +719,7 @@ fn a_turn_is_steady_over_its_last_90_degrees_only() {
             time_to_180: 0.0,
             steady_speed: 0.0,
             drift_angle: 0.0,
-            trajectory: hydrobody::ship::ShipTrajectory {
-                t: (0..headings.len()).map(|i| i as f64).collect(),
-                y,
-                status,
-                message: String::new(),
-                counts: Default::default(),
-                events: Vec::new(),
-                dense: None,
-                stiffness_detected_at: None,
-                warnings: Vec::new(),
-            },
+            trajectory: ship_trajectory((0..headings.len()).map(|i| i as f64).collect(), y, status),
         }
     };
     let end = 3.0 * PI;

@@ -600,6 +600,18 @@ mod tests {
         )
         .validate();
         assert_eq!(grid.unwrap().unwrap().len(), 10_001);
+        // The bound counts the span's length, not where it starts: 10,001
+        // states from 10,000 s to 15,000 s (from 15,000 s down to 10,000 s
+        // as well) are within it, as from 0 s.
+        for late in [(1.0e4, 1.5e4), (1.5e4, 1.0e4)] {
+            let span = PerTrajectory::Shared(&late);
+            let grid = of(&v1, &states, span, &rk4, Keep::Full).validate();
+            let grid = grid.unwrap().unwrap();
+            assert_eq!(
+                (grid.len(), grid[0], grid[10_000]),
+                (10_001, late.0, late.1)
+            );
+        }
         // Output times: 2,000 x 30,000 refused, 2,000 x 20,000 kept.
         let times =
             |k: usize| Options::rk4(0.5).with_t_eval((0..k).map(|i| i as f64 * 0.1).collect());

@@ -487,3 +487,122 @@ pub fn otter_propellers(n_left: f64, n_right: f64) -> Result<BodyForce> {
     let (t_l, t_r) = (thrust("n_left", n_left)?, thrust("n_right", n_right)?);
     BodyForce::new(t_l + t_r, 0.0, OTTER_Y_PROPELLER * (t_l - t_r))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Matrix3;
+
+    /// Every KVLCC2 coefficient as Yasukawa & Yoshimura (2015) tabulate it,
+    /// by its name in the paper, checked against a second transcription:
+    /// shipmmg's KVLCC2 example (`shipmmg/mmg_3dof.py`), which holds the
+    /// same values for all but `x'_P` (-0.650 there; see the preset's doc)
+    /// and `C_1`, `C_2`, which it does not carry.
+    #[test]
+    fn kvlcc2_coefficients_are_the_published_tables() {
+        let p = kvlcc2_mmg_model_scale();
+        let (h, pr, r) = (p.hull, p.propeller, p.rudder);
+        let published = [
+            ("L_pp", p.l, 7.00),
+            ("d", p.d, 0.46),
+            ("R'_0", h.r_0, 0.022),
+            ("X'_vv", h.x_vv, -0.040),
+            ("X'_vr", h.x_vr, 0.002),
+            ("X'_rr", h.x_rr, 0.011),
+            ("X'_vvvv", h.x_vvvv, 0.771),
+            ("Y'_v", h.y_v, -0.315),
+            ("Y'_r", h.y_r, 0.083),
+            ("Y'_vvv", h.y_vvv, -1.607),
+            ("Y'_vvr", h.y_vvr, 0.379),
+            ("Y'_vrr", h.y_vrr, -0.391),
+            ("Y'_rrr", h.y_rrr, 0.008),
+            ("N'_v", h.n_v, -0.137),
+            ("N'_r", h.n_r, -0.049),
+            ("N'_vvv", h.n_vvv, -0.030),
+            ("N'_vvr", h.n_vvr, -0.294),
+            ("N'_vrr", h.n_vrr, 0.055),
+            ("N'_rrr", h.n_rrr, -0.013),
+            ("D_P", pr.d_p, 0.216),
+            ("t_P", pr.t_p, 0.220),
+            ("w_P0", pr.w_p0, 0.40),
+            ("x'_P", pr.x_p, -0.48),
+            ("k_0", pr.k_0, 0.2931),
+            ("k_1", pr.k_1, -0.2753),
+            ("k_2", pr.k_2, -0.1385),
+            ("C_1", pr.c_1, 2.0),
+            ("C_2 (beta_P > 0)", pr.c_2_plus, 1.6),
+            ("C_2 (beta_P < 0)", pr.c_2_minus, 1.1),
+            ("A_R", r.area, 0.0539),
+            ("H_R", r.h_r, 0.345),
+            ("t_R", r.t_r, 0.387),
+            ("a_H", r.a_h, 0.312),
+            ("x'_H", r.x_h, -0.464),
+            ("x'_R", r.x_r, -0.500),
+            ("epsilon", r.epsilon, 1.09),
+            ("kappa", r.kappa, 0.50),
+            ("l'_R", r.l_r, -0.710),
+            ("gamma_R (beta_R > 0)", r.gamma_plus, 0.640),
+            ("gamma_R (beta_R < 0)", r.gamma_minus, 0.395),
+            ("f_alpha", r.f_alpha, 2.747),
+        ];
+        for (name, preset, paper) in published {
+            assert_eq!(preset, paper, "{name}");
+        }
+    }
+
+    /// KVLCC2's mass matrix `M_RB + M_A` about midship, worked by hand at
+    /// model scale from its doc formulas (rho = 1025, L = 7 m, d = 0.46 m:
+    /// m = 3351.75 kg, `1/2 rho L^2 d` = 11551.75 kg), and Froude-scaled:
+    /// masses by `s^3`, the sway-yaw coupling `m x_G` by `s^4`, the yaw
+    /// inertia by `s^5`.
+    #[test]
+    fn kvlcc2_mass_matrix_is_its_formulas_and_scales_as_froude_says() {
+        let model = kvlcc2(1.0).unwrap().mass_matrix();
+        let m = 3351.75;
+        let i_zg = m * 1.75 * 1.75;
+        let j_mid = i_zg + m * 0.25 * 0.25;
+        let q = 11551.75;
+        let by_hand = Matrix3::new(
+            m + 0.022 * q,
+            0.0,
+            0.0,
+            0.0,
+            m + 0.223 * q,
+            m * 0.25,
+            0.0,
+            m * 0.25,
+            j_mid + 0.011 * q * 49.0,
+        );
+        assert!(
+            (model - by_hand).abs().max() < 1e-9 * by_hand.abs().max(),
+            "{model} against {by_hand}"
+        );
+        let s: f64 = KVLCC2_FULL_SCALE;
+        let ship = kvlcc2(s).unwrap().mass_matrix();
+        for (i, j) in [(0, 0), (1, 1), (1, 2), (2, 1), (2, 2)] {
+            let k = 3 + i32::from(i == 2) + i32::from(j == 2);
+            let want = model[(i, j)] * s.powi(k);
+            assert!(
+                (ship[(i, j)] - want).abs() < 1e-12 * want.abs(),
+                "({i}, {j}): {} against {want}",
+                ship[(i, j)]
+            );
+        }
+        for (i, j) in [(0, 1), (0, 2), (1, 0), (2, 0)] {
+            assert_eq!(ship[(i, j)], 0.0, "({i}, {j})");
+        }
+    }
+
+    /// KVLCC2's gear rate and service speed: 2.32 deg/s and 15.5 kn (7.974
+    /// m/s) at full scale, the SIMMAN 2008 values, and Froude-scaled to the
+    /// 7 m model by `sqrt(45.714)` = 6.7612: 15.686 deg/s and 1.1794 m/s.
+    #[test]
+    fn kvlcc2_gear_rate_and_service_speed_at_both_scales() {
+        let full = KVLCC2_FULL_SCALE;
+        let deg = |x: f64| x.to_degrees();
+        assert!((deg(kvlcc2_rudder_rate(full)) - 2.32).abs() < 1e-12);
+        assert!((deg(kvlcc2_rudder_rate(1.0)) - 15.686).abs() < 1e-3);
+        assert!((kvlcc2_service_speed(full) - 7.974).abs() < 1e-3);
+        assert!((kvlcc2_service_speed(1.0) - 1.1794).abs() < 1e-4);
+    }
+}

@@ -81,9 +81,12 @@ fn a_spring_stores_half_k_stretch_squared_and_the_energy_is_their_sum() {
     // energy T + V of the free vessel on the spring is conserved.
     assert_eq!(v.power(0.0, &s), 0.0);
     let run = simulate(&v, s, (0.0, 30.0), &Options::rk45(1e-11, 1e-12), &[]).unwrap();
-    let e0 = v.energy(&s);
-    for y in &run.y {
-        assert!((v.energy(y) - e0).abs() < 1e-7 * e0);
+    // T = 1/2 M11 u^2 at the start (pure surge).
+    let e0 = 0.5 * v.mass_matrix()[(0, 0)] * 0.3 * 0.3 + expected_v;
+    let along = hydrobody::simulate::energy_along(&v, &run);
+    assert_eq!(along.len(), run.y.len());
+    for e in along {
+        assert!((e - e0).abs() < 1e-7 * e0, "{e} against {e0}");
     }
     // And it moved (the potential changed), so the check above had work to do.
     assert!((v.potential_energy(run.last().unwrap()) - expected_v).abs() > 1e-3 * expected_v);

@@ -341,3 +341,73 @@ pub(crate) fn check<const N: usize>(
         warnings,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `check` of a 2-component run over `span` from (1, 0).
+    fn checked(options: &Options, span: (f64, f64)) -> Result<Checked<2>> {
+        check::<2>(options, span, &[1.0, 0.0])
+    }
+
+    /// The message of `check`'s refusal.
+    fn refusal(options: &Options, span: (f64, f64)) -> String {
+        checked(options, span).err().expect("refused").to_string()
+    }
+
+    #[test]
+    fn a_first_step_is_in_the_open_closed_span_length_wherever_the_span_starts() {
+        let with = |h: f64| Options {
+            first_step: Some(h),
+            ..Options::default()
+        };
+        // The span (10, 11) is 1 long: 1 is the largest first step, ...
+        assert!(checked(&with(1.0), (10.0, 11.0)).is_ok());
+        assert!(checked(&with(1.0), (11.0, 10.0)).is_ok());
+        // ... 1.5 too long (not measured from t = 0), and 0 too short.
+        assert!(refusal(&with(1.5), (10.0, 11.0)).starts_with("first_step = 1.5"));
+        assert!(refusal(&with(1.5), (-10.0, -11.0)).starts_with("first_step = 1.5"));
+        assert!(refusal(&with(0.0), (10.0, 11.0)).starts_with("first_step = 0"));
+    }
+
+    #[test]
+    fn rtol_at_100_eps_stands_and_below_it_is_raised_with_a_warning() {
+        let floor = 100.0 * f64::EPSILON;
+        let at = checked(&Options::rk45(floor, 1e-9), (0.0, 1.0)).unwrap();
+        assert_eq!((at.rtol, at.warnings.len()), (floor, 0));
+        let below = checked(&Options::rk45(0.5 * floor, 1e-9), (0.0, 1.0)).unwrap();
+        assert_eq!((below.rtol, below.warnings.len()), (floor, 1));
+        // RK4 has no tolerance to raise.
+        let mut rk4 = Options::rk4(0.1);
+        rk4.rtol = 0.0;
+        assert!(checked(&rk4, (0.0, 1.0)).unwrap().warnings.is_empty());
+    }
+
+    #[test]
+    fn each_tolerance_of_a_component_is_finite_and_not_negative() {
+        let per = |a: Vec<f64>| Options {
+            atol: Atol::PerComponent(a),
+            ..Options::default()
+        };
+        assert_eq!(
+            checked(&per(vec![0.0, 1e-3]), (0.0, 1.0)).unwrap().atol,
+            [0.0, 1e-3]
+        );
+        assert!(refusal(&per(vec![1e-9, f64::INFINITY]), (0.0, 1.0)).starts_with("atol[1] = inf"));
+        assert!(refusal(&per(vec![-1e-9, 1e-9]), (0.0, 1.0)).starts_with("atol[0] = -0.000000001"));
+        assert!(refusal(&Options::rk45(1e-6, f64::INFINITY), (0.0, 1.0)).starts_with("atol = inf"));
+    }
+
+    #[test]
+    fn t_eval_may_hold_max_output_points_and_not_one_more() {
+        let n = MAX_OUTPUT_POINTS;
+        let times: Vec<f64> = (0..n).map(|i| i as f64 / n as f64).collect();
+        let opts = Options::default().with_t_eval(times);
+        assert!(checked(&opts, (0.0, 1.0)).is_ok());
+        let mut more = opts;
+        more.t_eval.as_mut().unwrap().push(1.0);
+        let e = refusal(&more, (0.0, 1.0));
+        assert!(e.contains("10000001 output times"), "{e}");
+    }
+}

@@ -17,6 +17,10 @@ pub const MAX_DENSE_SEGMENTS: usize = 2_000_000;
 /// two of RK4 for a vessel), so that no setting runs for days.
 pub const MAX_STEPS: usize = 1_000_000_000;
 
+/// The smallest relative tolerance RK45 runs at, `100 eps` (about
+/// 2.2e-14), as in scipy: a smaller `rtol` is raised to it with a warning.
+const RTOL_FLOOR: f64 = 100.0 * f64::EPSILON;
+
 /// The integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
@@ -221,7 +225,7 @@ pub(crate) fn check<const N: usize>(
     if !(rtol.is_finite() && rtol >= 0.0) {
         return Err(invalid("rtol", rtol, "must be finite and >= 0"));
     }
-    let floor = 100.0 * f64::EPSILON;
+    let floor = RTOL_FLOOR;
     if options.method == Method::Rk45 && rtol < floor {
         warnings.push(format!(
             "rtol = {rtol} is below 100 eps; raised to {floor:e} (as scipy does)"

@@ -414,4 +414,19 @@ mod tests {
         let e = refusal(&more, (0.0, 1.0));
         assert!(e.contains("10000001 output times"), "{e}");
     }
+
+    #[test]
+    fn max_steps_runs_from_1_to_max_steps() {
+        let with = |n: usize| Options {
+            max_steps: Some(n),
+            ..Options::default()
+        };
+        assert_eq!(checked(&with(1), (0.0, 1.0)).unwrap().max_steps, 1);
+        assert_eq!(
+            checked(&with(MAX_STEPS), (0.0, 1.0)).unwrap().max_steps,
+            MAX_STEPS
+        );
+        assert!(refusal(&with(MAX_STEPS + 1), (0.0, 1.0)).starts_with("max_steps = 1000000001"));
+        assert!(refusal(&with(0), (0.0, 1.0)).starts_with("max_steps = 0"));
+    }
 }

@@ -393,4 +393,54 @@ mod tests {
         assert_eq!(DenseOutput::from_flat(&d.to_flat()), Some(d.clone()));
         assert_eq!(DenseOutput::<2>::from_flat(&d.to_flat()[..7]), None);
     }
+
+    /// A run of two components through the points `(t_i, (t_i, -t_i))`.
+    fn run(t: &[f64], counts: Counts, status: Status, warnings: &[&str]) -> Solution<2> {
+        let at = |t: f64| SVector::<f64, 2>::new(t, -t);
+        Solution {
+            t: t.to_vec(),
+            y: t.iter().map(|&t| at(t)).collect(),
+            status,
+            message: status.name().to_string(),
+            counts,
+            events: vec![EventRecord {
+                t: vec![t[0] + 0.5],
+                y: vec![at(t[0] + 0.5)],
+            }],
+            dense: None,
+            stiffness_detected_at: None,
+            warnings: warnings.iter().map(|w| (*w).to_string()).collect(),
+        }
+    }
+
+    #[test]
+    fn a_run_appended_adds_its_points_events_counters_and_new_warnings() {
+        let counts = |rhs_evaluations, steps, accepted, rejected| Counts {
+            rhs_evaluations,
+            steps,
+            accepted,
+            rejected,
+        };
+        let mut first = run(&[0.0, 1.0], counts(7, 2, 2, 0), Status::Success, &["w1"]);
+        let mut next = run(
+            &[1.0, 2.0, 3.0],
+            counts(13, 4, 3, 1),
+            Status::MaxSteps,
+            &["w1", "w2"],
+        );
+        // The junction: the run went on from a state a rounding away.
+        next.y[0].x += 1e-15;
+        let junction = next.y[0];
+        first.append(next);
+        assert_eq!(first.t, [0.0, 1.0, 2.0, 3.0]);
+        assert_eq!(first.y[1], junction);
+        assert_eq!(first.y[3], SVector::<f64, 2>::new(3.0, -3.0));
+        assert_eq!(first.events[0].t, [0.5, 1.5]);
+        assert_eq!(first.counts, counts(20, 6, 5, 1));
+        assert_eq!(
+            (first.status, first.message.as_str()),
+            (Status::MaxSteps, Status::MaxSteps.name())
+        );
+        assert_eq!(first.warnings, ["w1", "w2"]);
+    }
 }

@@ -443,4 +443,29 @@ mod tests {
         );
         assert_eq!(first.warnings, ["w1", "w2"]);
     }
+
+    #[test]
+    fn a_hermite_segment_of_a_cubic_is_that_cubic() {
+        // y(t) = 1 - 2 t + 3 t^2 + 4 t^3 and its negative, over (0.5, 0.75):
+        // a cubic Hermite interpolant of its ends' values and slopes is the
+        // cubic itself, inside the step and at both ends.
+        let y = |t: f64| 1.0 - 2.0 * t + 3.0 * t * t + 4.0 * t * t * t;
+        let dy = |t: f64| -2.0 + 6.0 * t + 12.0 * t * t;
+        let v = |a: f64| SVector::<f64, 2>::new(a, -a);
+        let (t0, h) = (0.5, 0.25);
+        let seg = Segment::Hermite {
+            t_old: t0,
+            h,
+            ends: [v(y(t0)), v(y(t0 + h)), v(dy(t0)), v(dy(t0 + h))],
+        };
+        assert_eq!((seg.t_old(), seg.t_new()), (0.5, 0.75));
+        for t in [0.5, 0.55, 0.6, 0.625, 0.7, 0.75] {
+            let got = seg.eval(t);
+            assert!(
+                (got - v(y(t))).abs().max() < 1e-14,
+                "at {t}: {got} against {}",
+                y(t)
+            );
+        }
+    }
 }

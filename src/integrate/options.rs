@@ -357,7 +357,7 @@ mod tests {
 
     /// The message of `check`'s refusal.
     fn refusal(options: &Options, span: (f64, f64)) -> String {
-        checked(options, span).err().expect("refused").to_string()
+        checked(options, span).expect_err("refused").to_string()
     }
 
     #[test]

@@ -84,6 +84,37 @@ pub fn w2_spread(n: usize) -> (Vec<Vessel>, Vec<State>) {
 
 #[cfg(test)]
 mod tests {
+    use crate::state::State;
+
+    /// W2's spread stays inside its documented ranges, starts mid-range
+    /// (`frac(0.5 + 0 a) = 0.5`), and covers each quarter of every range in
+    /// 64 members (a low-discrepancy sequence). The thrust is read back from
+    /// the generalized force at rest, where the damping is zero.
+    #[test]
+    fn w2_spread_fills_its_ranges() {
+        let (vessels, states) = super::w2_spread(64);
+        assert_eq!((vessels.len(), states.len()), (64, 64));
+        let mut bins = [[false; 4]; 3];
+        for (i, (vessel, state)) in vessels.iter().zip(&states).enumerate() {
+            let tau = vessel.generalized_force(0.0, &State::from([0.0; 6]));
+            let (x, y, n, u) = (tau[0], tau[1], tau[2], state[3]);
+            assert_eq!(y, 2.0e4, "member {i}: V1's sway force");
+            assert!((1e5..=5e5).contains(&x), "member {i}: X = {x}");
+            assert!((-5e6..=5e6).contains(&n), "member {i}: N = {n}");
+            assert!((0.0..=3.0).contains(&u), "member {i}: u0 = {u}");
+            assert_eq!(&state.as_slice()[..3], &[0.0; 3]);
+            assert_eq!(&state.as_slice()[4..], &[0.0; 2]);
+            if i == 0 {
+                assert_eq!((x, n, u), (3e5, 0.0, 1.5), "the first member is mid-range");
+            }
+            let unit = [(x - 1e5) / 4e5, (n + 5e6) / 1e7, u / 3.0];
+            for (bin, f) in bins.iter_mut().zip(unit) {
+                bin[((4.0 * f) as usize).min(3)] = true;
+            }
+        }
+        assert_eq!(bins, [[true; 4]; 3], "every quarter of every range is hit");
+    }
+
     #[test]
     fn non_finite_thrust_is_an_error_not_a_panic() {
         let e = super::v1_with_thrust(f64::NAN, 0.0).unwrap_err();

@@ -225,12 +225,11 @@ pub(crate) fn check<const N: usize>(
     if !(rtol.is_finite() && rtol >= 0.0) {
         return Err(invalid("rtol", rtol, "must be finite and >= 0"));
     }
-    let floor = RTOL_FLOOR;
-    if options.method == Method::Rk45 && rtol < floor {
+    if options.method == Method::Rk45 && rtol < RTOL_FLOOR {
         warnings.push(format!(
-            "rtol = {rtol} is below 100 eps; raised to {floor:e} (as scipy does)"
+            "rtol = {rtol} is below 100 eps; raised to {RTOL_FLOOR:e} (as scipy does)"
         ));
-        rtol = floor;
+        rtol = RTOL_FLOOR;
     }
     let atol: [f64; N] = match &options.atol {
         Atol::Scalar(a) => {

@@ -572,6 +572,7 @@ fn output_times((t0, t_end): (f64, f64), dt: f64) -> Result<Vec<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::{PI, TAU};
 
     /// The error of a scenario that must be refused, as a message.
     fn refused(text: &str) -> String {
@@ -704,6 +705,66 @@ mod tests {
                 Error::Scenario { path, .. } => assert_eq!(path, "current", "{bad}"),
                 other => panic!("{other}"),
             }
+        }
+    }
+
+    /// A preset brings its own body and added mass: either beside it is
+    /// refused, naming the table.
+    #[test]
+    fn a_preset_refuses_a_body_or_an_added_mass_beside_it() {
+        let preset = "[vessel]\npreset = \"kvlcc2\"\n[time]\nend = 1.0\n";
+        assert!(Scenario::from_toml(preset).is_ok());
+        for (extra, table) in [
+            ("[added_mass]\nm11 = 1.0\n", "added_mass"),
+            ("[body]\nmass = 1000.0\nj_g = 500.0\n", "body"),
+        ] {
+            match Scenario::from_toml(&format!("{preset}{extra}")).unwrap_err() {
+                Error::Scenario { path, .. } => assert_eq!(path, table),
+                other => panic!("{other}"),
+            }
+        }
+    }
+
+    /// Without `[time]` a manoeuvre's plain run lasts a hundred ship
+    /// lengths at the approach speed: KVLCC2's 7 m model at 0.5 m/s, 1400 s.
+    #[test]
+    fn a_manoeuvre_without_a_time_runs_a_hundred_ship_lengths() {
+        let text = "[vessel]\npreset = \"kvlcc2\"\n[manoeuvre]\ntrial = \"turning\"\n\
+                    approach_speed = 0.5\n";
+        let s = Scenario::from_toml(text).unwrap();
+        assert!((s.t_span.1 - 1400.0).abs() < 1e-9, "{:?}", s.t_span);
+        assert_eq!(s.t_span.0, 0.0);
+        assert_eq!(s.state0[3], 0.5, "it starts from its straight approach");
+    }
+
+    /// Exactly a full turn of heading, and exactly half a turn a second, are
+    /// still radians.
+    #[test]
+    fn a_heading_of_exactly_a_turn_is_accepted() {
+        let text = format!("{MINIMAL}\n[initial]\nheading = {:?}\nr = {:?}\n", -TAU, PI);
+        let s = Scenario::from_toml(&text).unwrap();
+        assert_eq!((s.state0[2], s.state0[5]), (-TAU, PI));
+    }
+
+    /// An added mass is given one way: entries, derivatives or a shape.
+    #[test]
+    fn an_added_mass_given_two_ways_is_refused() {
+        let entries = "m11 = 1.0\n";
+        let derivatives = "[added_mass.derivatives]\nx_udot = -1.0\nx_vdot = 0.0\nx_rdot = 0.0\n\
+                           y_udot = 0.0\ny_vdot = -1.0\ny_rdot = 0.0\n\
+                           n_udot = 0.0\nn_vdot = 0.0\nn_rdot = -1.0\n";
+        let shape = "[added_mass.shape]\nkind = \"circle\"\nradius = 1.0\nrho = 1025.0\n";
+        for one in [entries, derivatives, shape] {
+            let text = format!("{MINIMAL}\n[added_mass]\n{one}");
+            assert!(Scenario::from_toml(&text).is_ok(), "{one}");
+        }
+        for (a, b) in [
+            (entries, derivatives),
+            (entries, shape),
+            (derivatives, shape),
+        ] {
+            let e = refused(&format!("{MINIMAL}\n[added_mass]\n{a}{b}"));
+            assert!(e.contains("added_mass") && e.contains("only one"), "{e}");
         }
     }
 

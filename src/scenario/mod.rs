@@ -746,6 +746,27 @@ mod tests {
         assert_eq!((s.state0[2], s.state0[5]), (-TAU, PI));
     }
 
+    /// A force table's errors name the table, or the key within it.
+    #[test]
+    fn a_force_tables_errors_name_their_path() {
+        let path_of =
+            |table: &str| match Scenario::from_toml(&format!("{MINIMAL}\n[[forces]]\n{table}\n")) {
+                Err(Error::Scenario { path, .. }) => path,
+                other => panic!("{table}: {other:?}"),
+            };
+        assert_eq!(
+            path_of("type = \"spring\"\npoint = [0, 0]\nanchor = [1, 1]"),
+            "forces[0]"
+        );
+        assert_eq!(path_of("x = 1.0"), "forces[0]");
+        assert_eq!(path_of("type = \"sprung\""), "forces[0].type");
+        assert_eq!(path_of("type = 3"), "forces[0].type");
+        assert_eq!(
+            path_of("type = \"spring\"\npoint = [0, \"a\"]\nanchor = [1, 1]\nstiffness = 1.0"),
+            "forces[0].point[1]"
+        );
+    }
+
     /// An added mass is given one way: entries, derivatives or a shape.
     #[test]
     fn an_added_mass_given_two_ways_is_refused() {

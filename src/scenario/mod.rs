@@ -548,7 +548,9 @@ fn options(i: &IntegratorSpec, o: &OutputSpec, t_span: (f64, f64)) -> Result<Opt
 /// bounded by [`MAX_OUTPUT_POINTS`] before anything is allocated.
 fn output_times((t0, t_end): (f64, f64), dt: f64) -> Result<Vec<f64>> {
     let span = t_end - t0;
-    let count = (span.abs() / dt * (1.0 + 1e-12)).floor();
+    // A span just short of a whole number of intervals (by rounding) loses
+    // its last grid time here, and gets `t_end` in its place below.
+    let count = (span.abs() / dt).floor();
     // `count + 2` points at most (both ends).
     if !(count + 2.0 <= MAX_OUTPUT_POINTS as f64) {
         return Err(Error::InvalidParameter {
@@ -559,7 +561,7 @@ fn output_times((t0, t_end): (f64, f64), dt: f64) -> Result<Vec<f64>> {
         });
     }
     let n = count as usize;
-    let step = dt * span.signum();
+    let step = dt.copysign(span);
     let mut t: Vec<f64> = (0..=n).map(|k| t0 + k as f64 * step).collect();
     if t.last().is_some_and(|&l| (l - t_end).abs() > 1e-9 * dt) {
         t.push(t_end);
@@ -787,6 +789,50 @@ mod tests {
             let e = refused(&format!("{MINIMAL}\n[added_mass]\n{a}{b}"));
             assert!(e.contains("added_mass") && e.contains("only one"), "{e}");
         }
+    }
+
+    /// Every `[integrator]` key reaches the options.
+    #[test]
+    fn the_integrator_table_sets_the_options() {
+        let rk45 = "method = \"rk45\"\nrtol = 1e-7\natol = 3e-8\nmax_step = 2.5\n\
+                    first_step = 0.01\nmax_steps = 1234";
+        let s = Scenario::from_toml(&format!("{MINIMAL}\n[integrator]\n{rk45}\n")).unwrap();
+        let o = &s.options;
+        assert_eq!((o.method, o.rtol, o.max_step), (Method::Rk45, 1e-7, 2.5));
+        assert_eq!((o.first_step, o.max_steps), (Some(0.01), Some(1234)));
+        assert_eq!(o.atol, Atol::Scalar(3e-8));
+        let s = Scenario::from_toml(&format!(
+            "{MINIMAL}\n[integrator]\nmethod = \"rk4\"\ndt = 0.125\n"
+        ))
+        .unwrap();
+        assert_eq!((s.options.method, s.options.dt), (Method::Rk4, Some(0.125)));
+    }
+
+    /// 0.3 / 0.1 rounds to just under 3, 0.6000000000000001 (6 x 0.1) / 0.1
+    /// to just over 6: both grids end at `t_end`, with no extra point.
+    #[test]
+    fn output_times_end_on_a_whole_number_of_intervals() {
+        let times = output_times((0.0, 0.3), 0.1).unwrap();
+        assert_eq!(times.len(), 4);
+        assert_eq!(times[3], 0.3);
+        let end = 6.0 * 0.1;
+        let times = output_times((0.0, end), 0.1).unwrap();
+        assert_eq!(times.len(), 7);
+        assert_eq!(times[6], end);
+        let back = output_times((0.3, 0.0), 0.1).unwrap();
+        assert_eq!((back.len(), back[1], back[3]), (4, 0.3 - 0.1, 0.0));
+    }
+
+    /// `count + 2` points at most: a span of `MAX_OUTPUT_POINTS - 2`
+    /// intervals is kept, one more is refused.
+    #[test]
+    fn output_times_stop_at_the_run_limit() {
+        let most = (MAX_OUTPUT_POINTS - 2) as f64;
+        assert_eq!(
+            output_times((0.0, most), 1.0).unwrap().len(),
+            MAX_OUTPUT_POINTS - 1
+        );
+        assert!(output_times((0.0, most + 1.0), 1.0).is_err());
     }
 
     #[test]

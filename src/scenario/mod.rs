@@ -543,13 +543,14 @@ fn options(i: &IntegratorSpec, o: &OutputSpec, t_span: (f64, f64)) -> Result<Opt
     })
 }
 
-/// `t0, t0 + dt, ...` up to and including `t_end` (which is always included).
-/// The span and `dt` are finite and `dt > 0` (checked before); the count is
-/// bounded by [`MAX_OUTPUT_POINTS`] before anything is allocated.
+/// `t0, t0 + dt, ...` up to and including `t_end` (which is always included;
+/// a grid time within `2^-30 dt` of it is taken as it). The span and `dt`
+/// are finite and `dt > 0` (checked before); the count is bounded by
+/// [`MAX_OUTPUT_POINTS`] before anything is allocated.
 fn output_times((t0, t_end): (f64, f64), dt: f64) -> Result<Vec<f64>> {
     let span = t_end - t0;
     // A span just short of a whole number of intervals (by rounding) loses
-    // its last grid time here, and gets `t_end` in its place below.
+    // its last grid time here, and gets `t_end` in its place.
     let count = (span.abs() / dt).floor();
     // `count + 2` points at most (both ends).
     if !(count + 2.0 <= MAX_OUTPUT_POINTS as f64) {
@@ -563,10 +564,13 @@ fn output_times((t0, t_end): (f64, f64), dt: f64) -> Result<Vec<f64>> {
     let n = count as usize;
     let step = dt.copysign(span);
     let mut t: Vec<f64> = (0..=n).map(|k| t0 + k as f64 * step).collect();
-    if t.last().is_some_and(|&l| (l - t_end).abs() > 1e-9 * dt) {
+    // A last grid time past t0 that is t_end but for rounding gives way to
+    // it; t0 stays, even on a span far shorter than dt.
+    if n > 0 && (t[n] - t_end).abs() <= dt * 2f64.powi(-30) {
+        t.pop();
+    }
+    if t_end != t0 {
         t.push(t_end);
-    } else if let Some(l) = t.last_mut() {
-        *l = t_end;
     }
     Ok(t)
 }
@@ -821,6 +825,22 @@ mod tests {
         assert_eq!(times[6], end);
         let back = output_times((0.3, 0.0), 0.1).unwrap();
         assert_eq!((back.len(), back[1], back[3]), (4, 0.3 - 0.1, 0.0));
+    }
+
+    /// A span far shorter than `dt` keeps both ends; an empty span is its
+    /// one time; a grid time exactly `2^-30 dt` from `t_end` is taken as
+    /// it, one twice as far is kept.
+    #[test]
+    fn output_times_keep_both_ends_of_any_span() {
+        assert_eq!(output_times((0.0, 1e-9), 1.0).unwrap(), vec![0.0, 1e-9]);
+        assert_eq!(output_times((5.0, 5.0), 1.0).unwrap(), vec![5.0]);
+        let eps = 2f64.powi(-30);
+        assert_eq!(
+            output_times((0.0, 1.0 + eps), 1.0).unwrap(),
+            vec![0.0, 1.0 + eps]
+        );
+        let far = 1.0 + 2.0 * eps;
+        assert_eq!(output_times((0.0, far), 1.0).unwrap(), vec![0.0, 1.0, far]);
     }
 
     /// `count + 2` points at most: a span of `MAX_OUTPUT_POINTS - 2`

@@ -120,3 +120,41 @@ pub fn simulate_ships(
         (0..n).into_par_iter().map(run_one).collect()
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::actuator::Actuator;
+    use crate::integrate::MAX_OUTPUT_POINTS;
+    use crate::state::State;
+
+    /// `MAX_BATCH_STATES` states in all are kept (5 ships of
+    /// `MAX_OUTPUT_POINTS` output times), one more run's worth is refused;
+    /// keeping final states only counts one a run.
+    #[test]
+    fn a_full_batch_keeps_at_most_max_batch_states() {
+        let gear = Actuator::steering_gear(0.6, 0.04, 0.5).unwrap();
+        let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
+        let ship = Ship::new(&crate::ships::kvlcc2(1.0).unwrap(), gear, shaft).unwrap();
+        let span = (0.0, 1.0);
+        let t_eval: Vec<f64> = (0..MAX_OUTPUT_POINTS)
+            .map(|k| k as f64 / (MAX_OUTPUT_POINTS - 1) as f64)
+            .collect();
+        let options = Options::rk4(0.5).with_t_eval(t_eval);
+        assert_eq!(5 * MAX_OUTPUT_POINTS, MAX_BATCH_STATES);
+        let states: Vec<ShipState> = vec![ship.state(&State::zeros()); 6];
+        let batch = |n: usize, keep| ShipBatch {
+            ships: PerTrajectory::Shared(&ship),
+            states0: &states[..n],
+            t_span: PerTrajectory::Shared(&span),
+            options: PerTrajectory::Shared(&options),
+            keep,
+        };
+        assert!(batch(5, Keep::Full).validate().is_ok());
+        let e = batch(6, Keep::Full)
+            .validate()
+            .expect_err("60 million states");
+        assert!(e.to_string().contains("60000000 states"), "{e}");
+        assert!(batch(6, Keep::Final).validate().is_ok());
+    }
+}

@@ -52,3 +52,21 @@ where
         self.in_water
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The closure is called with the time and state as given; `new` and
+    /// `in_water` differ only in what a current hands it.
+    #[test]
+    fn a_closure_force_is_the_closure() {
+        let over_ground = FnForce::new(|t, s: &State| Vector3::new(t, s[3], -s[5]));
+        let state = State::from([0.0, 0.0, 0.0, 3.0, 0.0, 4.0]);
+        assert_eq!(over_ground.force(2.0, &state), Vector3::new(2.0, 3.0, -4.0));
+        assert!(!over_ground.sees_water());
+        let in_water = FnForce::in_water(|_, s: &State| Vector3::new(s[4], 0.0, 0.0));
+        assert!(in_water.sees_water());
+        assert_eq!(format!("{over_ground:?}"), "FnForce(<closure>)");
+    }
+}

@@ -266,3 +266,46 @@ fn a_turning_circle_in_a_current_drifts_with_the_water() {
     assert!((moving.steady_diameter - still.steady_diameter).abs() < 1e-6 * still.steady_diameter);
     assert!((moving.steady_speed - still.steady_speed).abs() < 1e-9);
 }
+
+/// A user force made with `FnForce::in_water` is handed the velocity through
+/// the water, as the built-in damping is: `-D nu_r` by a closure gives the
+/// derivative `LinearDamping` gives. One made with `FnForce::new` is handed
+/// the velocity over ground, so the same closure damps `nu` instead.
+#[test]
+fn a_user_force_in_the_water_sees_the_velocity_through_it() {
+    use hydrobody::forces::{FnForce, Force};
+    use nalgebra::Vector3;
+    use std::sync::Arc;
+    let d = [6.3e4, 5.4e5, 1.78e8];
+    let damp = move |_: f64, s: &State| Vector3::new(-d[0] * s[3], -d[1] * s[4], -d[2] * s[5]);
+    let bare = Vessel::new(
+        RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).unwrap(),
+        AddedMass::symmetric_body(3.0e5, 4.8e6, 9.12e6, 1.386e9).unwrap(),
+    )
+    .unwrap()
+    .with_current(Current::velocity(0.7, -0.4).unwrap());
+    let built_in = bare
+        .clone()
+        .with_force(LinearDamping::diagonal(d[0], d[1], d[2]).unwrap());
+    let in_water = bare
+        .clone()
+        .with_force(Force::Custom(Arc::new(FnForce::in_water(damp))));
+    let over_ground = bare.with_force(Force::Custom(Arc::new(FnForce::new(damp))));
+    let state = State::from([10.0, -5.0, 0.6, 3.0, 0.4, 0.02]);
+    let reference = built_in.derivative(0.0, &state);
+    let close = |a: &State| (a - reference).norm() <= 1e-12 * reference.norm();
+    assert!(close(&in_water.derivative(0.0, &state)), "{reference}");
+    assert!(!close(&over_ground.derivative(0.0, &state)));
+    // Over ground the closure damps nu itself, -D nu = -D nu_r - D nu_c:
+    // the accelerations differ by M^-1 (-D nu_c).
+    let nu = Vector3::new(state[3], state[4], state[5]);
+    let nu_c = nu - built_in.water_velocity(0.0, &state);
+    let extra = -Vector3::new(d[0] * nu_c.x, d[1] * nu_c.y, d[2] * nu_c.z);
+    let expected = built_in.mass_matrix().lu().solve(&extra).unwrap();
+    let got = over_ground.derivative(0.0, &state) - reference;
+    assert_eq!(&got.as_slice()[..3], &[0.0; 3]);
+    assert!(
+        (got.fixed_rows::<3>(3) - expected).norm() <= 1e-12 * expected.norm(),
+        "{got}"
+    );
+}

@@ -276,11 +276,9 @@ impl<const N: usize> DenseOutput<N> {
         if !((t - a) * d >= 0.0 && (t - b) * d <= 0.0) {
             return None;
         }
-        // First segment whose end is at or past t.
-        let i = self
-            .segments
-            .partition_point(|s| (s.t_new() - t) * d < 0.0)
-            .min(self.segments.len() - 1);
+        // First segment whose end is at or past t: there is one, the last
+        // segment's end being the span's.
+        let i = self.segments.partition_point(|s| (s.t_new() - t) * d < 0.0);
         Some(self.segments[i].eval(t))
     }
 }
@@ -467,5 +465,71 @@ mod tests {
                 y(t)
             );
         }
+    }
+
+    /// Two Hermite segments of a broken line, `y = 2 t` over (0.5, 1) and
+    /// `y = 2 + 3 (t - 1)` over (1, 2), forwards and the same span
+    /// backwards: the dense output is the line on its span, ends included
+    /// (each segment continued past its own end would be off it), and `None`
+    /// on either side of the span.
+    #[test]
+    fn dense_output_is_the_segments_on_their_span_and_none_outside() {
+        let v = |a: f64| SVector::<f64, 2>::new(a, -a);
+        let y = |t: f64| {
+            if t <= 1.0 {
+                2.0 * t
+            } else {
+                2.0 + 3.0 * (t - 1.0)
+            }
+        };
+        let piece = |t0: f64, h: f64| {
+            let slope = if t0.min(t0 + h) < 1.0 { 2.0 } else { 3.0 };
+            Segment::Hermite {
+                t_old: t0,
+                h,
+                ends: [v(y(t0)), v(y(t0 + h)), v(slope), v(slope)],
+            }
+        };
+        let forward = DenseOutput {
+            segments: vec![piece(0.5, 0.5), piece(1.0, 1.0)],
+            direction: 1.0,
+        };
+        let backward = DenseOutput {
+            segments: vec![piece(2.0, -1.0), piece(1.0, -0.5)],
+            direction: -1.0,
+        };
+        assert_eq!(forward.span(), Some((0.5, 2.0)));
+        assert_eq!(backward.span(), Some((2.0, 0.5)));
+        for d in [&forward, &backward] {
+            for t in [0.5, 0.75, 1.0, 1.5, 2.0] {
+                let got = d.eval(t).expect("inside the span");
+                assert!((got - v(y(t))).abs().max() < 1e-14, "{t}: {got}");
+            }
+            for t in [0.25, 0.4999, 2.0001, 3.0] {
+                assert_eq!(d.eval(t), None, "{t} is outside");
+            }
+        }
+        // At a junction, the segment ending there: made-up segments that
+        // disagree there (y jumps to 5 + 3 (t - 1) at t = 1) show which.
+        let jump = |t0: f64, h: f64, y0: f64| Segment::Hermite {
+            t_old: t0,
+            h,
+            ends: [v(y0), v(y0 + 3.0 * h), v(3.0), v(3.0)],
+        };
+        let forward = DenseOutput {
+            segments: vec![piece(0.5, 0.5), jump(1.0, 1.0, 5.0)],
+            direction: 1.0,
+        };
+        assert_eq!(forward.eval(1.0), Some(v(2.0)));
+        let backward = DenseOutput {
+            segments: vec![jump(2.0, -1.0, 8.0), piece(1.0, -0.5)],
+            direction: -1.0,
+        };
+        assert_eq!(backward.eval(1.0), Some(v(5.0)));
+        let empty = DenseOutput::<2> {
+            segments: Vec::new(),
+            direction: 1.0,
+        };
+        assert_eq!(empty.eval(0.0), None);
     }
 }

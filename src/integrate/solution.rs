@@ -411,6 +411,22 @@ mod tests {
         }
     }
 
+    /// A run succeeds when it reached its span's end or a terminal event,
+    /// and only then; its last state and dense output are what it holds.
+    #[test]
+    fn a_run_succeeds_only_at_its_end_or_a_terminal_event() {
+        for status in Status::ALL {
+            let r = run(&[0.0, 1.0], Counts::default(), status, &[]);
+            let want = matches!(status, Status::Success | Status::Event);
+            assert_eq!(r.success(), want, "{status:?}");
+            assert_eq!(r.last(), Some(&SVector::<f64, 2>::new(1.0, -1.0)));
+            assert_eq!(r.sol(0.5), None, "no dense output kept");
+        }
+        let mut empty = run(&[0.0], Counts::default(), Status::Success, &[]);
+        empty.y.clear();
+        assert_eq!(empty.last(), None);
+    }
+
     #[test]
     fn a_run_appended_adds_its_points_events_counters_and_new_warnings() {
         let counts = |rhs_evaluations, steps, accepted, rejected| Counts {

@@ -856,6 +856,91 @@ mod tests {
     }
 
     #[test]
+    fn added_mass_terms_are_read_by_name_in_any_case() {
+        use AddedMassTerms::{Full, Mmg, None, Taylor};
+        for (name, terms, c_a) in [
+            ("full", Full, true),
+            ("MMG", Mmg, true),
+            ("None", None, false),
+            ("taylor", Taylor, false),
+        ] {
+            assert_eq!(AddedMassTerms::from_name(name).unwrap(), terms);
+            assert_eq!(terms.name(), name.to_ascii_lowercase());
+            assert_eq!(terms.has_c_a(), c_a, "{name}");
+        }
+        let e = AddedMassTerms::from_name("fossen").unwrap_err();
+        assert!(
+            e.to_string().starts_with("added_mass_terms: \"fossen\""),
+            "{e}"
+        );
+    }
+
+    /// Through the water: `nu_r = nu - (B^T V_c, 0)`. Heading 90 deg in a
+    /// current of 1 m/s toward +x (north): the current is 1 m/s to port,
+    /// `v_c = -1`.
+    #[test]
+    fn the_velocity_through_the_water_is_the_velocity_less_the_current() {
+        let state = State::from([0.0, 0.0, std::f64::consts::FRAC_PI_2, 3.0, 0.5, 0.01]);
+        assert_eq!(
+            v1_like().water_velocity(0.0, &state),
+            Vector3::new(3.0, 0.5, 0.01)
+        );
+        let moving = v1_like().with_current(Current::velocity(1.0, 0.0).unwrap());
+        let nu_r = moving.water_velocity(0.0, &state);
+        assert_relative_eq!(nu_r, Vector3::new(3.0, 1.5, 0.01), epsilon = 1e-15);
+    }
+
+    /// Replacing the forces keeps the body, the added mass, its terms and the
+    /// current, and holds only the new forces (the built-in damping's
+    /// coefficients included).
+    #[test]
+    fn forces_replaced_keep_everything_else() {
+        let damped = v1_like()
+            .with_added_mass_terms(AddedMassTerms::Mmg)
+            .unwrap()
+            .with_current(Current::velocity(0.3, 0.0).unwrap())
+            .with_force(crate::forces::LinearDamping::diagonal(1e5, 1e6, 1e8).unwrap());
+        let thrust = crate::forces::BodyForce::new(2e5, 0.0, 0.0).unwrap();
+        let replaced = damped.with_forces_replaced([Force::from(thrust)]);
+        let built = v1_like()
+            .with_added_mass_terms(AddedMassTerms::Mmg)
+            .unwrap()
+            .with_current(Current::velocity(0.3, 0.0).unwrap())
+            .with_force(thrust);
+        assert_eq!(replaced, built);
+        let state = State::from([0.0, 0.0, 0.4, 2.0, 0.1, 0.01]);
+        assert_eq!(
+            replaced.derivative(0.0, &state),
+            built.derivative(0.0, &state)
+        );
+    }
+
+    /// The batch lanes take a vessel's numbers only when they are its whole
+    /// right-hand side: built-in forces, or those and one MMG model, in
+    /// still water.
+    #[test]
+    fn coefficients_are_given_only_for_a_whole_right_hand_side() {
+        let damping = crate::forces::LinearDamping::diagonal(1e5, 1e6, 1e8).unwrap();
+        let plain = v1_like().with_force(damping.clone());
+        assert!(plain.coefficients().is_some());
+        let spring = crate::forces::Spring::new((1.0, 0.0), (0.0, 0.0), 1e3, 0.0).unwrap();
+        assert!(plain.clone().with_force(spring).coefficients().is_none());
+        let current = Current::velocity(0.3, 0.0).unwrap();
+        assert!(plain.clone().with_current(current).coefficients().is_none());
+        let mmg = crate::forces::Mmg::try_from(crate::ships::kvlcc2_mmg_model_scale()).unwrap();
+        assert!(plain
+            .clone()
+            .with_force(mmg.clone())
+            .coefficients()
+            .is_some());
+        let both = plain.with_force(mmg).with_force(spring);
+        assert!(
+            both.coefficients().is_none(),
+            "an MMG model beside another force"
+        );
+    }
+
+    #[test]
     fn added_mass_coriolis_matches_the_closed_form_of_physics_md() {
         // physics.md: the added-mass part of C(nu) nu for the symmetric M_A is
         // (-(m22 v + m23 r) r, m11 u r, (m22 - m11) u v + m23 u r).

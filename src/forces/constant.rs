@@ -176,6 +176,15 @@ mod tests {
     }
 
     #[test]
+    fn an_inertial_force_gives_back_its_force_and_point() {
+        let f = InertialForce::new(100.0, -20.0, 10.0, 3.0).unwrap();
+        assert_eq!(
+            (f.inertial_force(), f.point()),
+            ((100.0, -20.0), (10.0, 3.0))
+        );
+    }
+
+    #[test]
     fn rejects_non_finite() {
         assert!(BodyForce::new(f64::NAN, 0.0, 0.0)
             .unwrap_err()

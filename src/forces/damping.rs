@@ -178,11 +178,14 @@ mod tests {
     #[test]
     fn damping_opposes_motion() {
         let q = QuadraticDamping::new(2.0, 3.0, 4.0).unwrap();
-        let s = State::from([0.0, 0.0, 0.0, -2.0, 1.0, 0.5]);
-        assert_eq!(q.force(0.0, &s), Vector3::new(8.0, -3.0, -1.0));
+        // No speed of 1 (where |v| v = v / |v| too).
+        let s = State::from([0.0, 0.0, 0.0, -2.0, 1.5, 0.5]);
+        assert_eq!(q.force(0.0, &s), Vector3::new(8.0, -6.75, -1.0));
         let l =
             LinearDamping::new(Matrix3::new(1.0, 0.0, 0.0, 0.0, 2.0, 3.0, 0.0, 3.0, 4.0)).unwrap();
-        assert_eq!(l.force(0.0, &s), Vector3::new(2.0, -3.5, -5.0));
+        assert_eq!(l.force(0.0, &s), Vector3::new(2.0, -4.5, -6.5));
+        // Both damp the motion through the water.
+        assert!(q.sees_water() && l.sees_water());
     }
 
     #[test]

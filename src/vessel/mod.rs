@@ -921,18 +921,14 @@ mod tests {
     #[test]
     fn coefficients_are_given_only_for_a_whole_right_hand_side() {
         let damping = crate::forces::LinearDamping::diagonal(1e5, 1e6, 1e8).unwrap();
-        let plain = v1_like().with_force(damping.clone());
+        let plain = v1_like().with_force(damping);
         assert!(plain.coefficients().is_some());
         let spring = crate::forces::Spring::new((1.0, 0.0), (0.0, 0.0), 1e3, 0.0).unwrap();
         assert!(plain.clone().with_force(spring).coefficients().is_none());
         let current = Current::velocity(0.3, 0.0).unwrap();
         assert!(plain.clone().with_current(current).coefficients().is_none());
         let mmg = crate::forces::Mmg::try_from(crate::ships::kvlcc2_mmg_model_scale()).unwrap();
-        assert!(plain
-            .clone()
-            .with_force(mmg.clone())
-            .coefficients()
-            .is_some());
+        assert!(plain.clone().with_force(mmg).coefficients().is_some());
         let both = plain.with_force(mmg).with_force(spring);
         assert!(
             both.coefficients().is_none(),

@@ -256,6 +256,28 @@ mod tests {
         assert_relative_eq!(a, b, max_relative = 1e-12);
     }
 
+    /// A rudder gives back what it was built from; its stall angle is in
+    /// `(0, pi/2]`, both ends tested.
+    #[test]
+    fn a_rudder_gives_back_its_parameters_and_bounds_its_stall() {
+        let rud = Rudder::new((-30.0, 1.5), 10.0, 1025.0, 3.0, 0.1).unwrap();
+        assert_eq!(rud.point(), (-30.0, 1.5));
+        assert_eq!(
+            (rud.area(), rud.rho(), rud.lift_slope()),
+            (10.0, 1025.0, 3.0)
+        );
+        assert_eq!((rud.angle(), rud.stall_angle()), (0.1, 35f64.to_radians()));
+        let half_turn = std::f64::consts::FRAC_PI_2;
+        assert_eq!(
+            rud.with_stall_angle(half_turn).unwrap().stall_angle(),
+            half_turn
+        );
+        for bad in [0.0, -0.1, half_turn + 1e-12, f64::NAN] {
+            let e = rud.with_stall_angle(bad).unwrap_err();
+            assert!(e.to_string().starts_with("stall_angle = "), "{e}");
+        }
+    }
+
     #[test]
     fn rejects_bad_parameters() {
         assert!(Rudder::new((0.0, 0.0), 0.0, 1025.0, 3.0, 0.0)

@@ -1,5 +1,7 @@
 //! A rudder: a lifting surface at a body point, set at a fixed angle.
 
+use std::f64::consts::{PI, TAU};
+
 use nalgebra::Vector3;
 
 use serde::{Deserialize, Serialize};
@@ -194,13 +196,13 @@ impl ForceModel for Rudder {
     fn force(&self, _t: f64, state: &State) -> Vector3<f64> {
         let (u, v, r) = (state[3], state[4], state[5]);
         let (ur, vr) = (u - r * self.y_r, v + r * self.x_r);
+        // At rest the inflow has no angle (atan2(0, 0) = 0) and the load is
+        // zero through `speed`.
         let speed = ur.hypot(vr);
-        if !(speed > 0.0) {
-            return Vector3::zeros();
-        }
         let beta = vr.atan2(ur);
-        let alpha = (self.angle - beta + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-            - std::f64::consts::PI;
+        // delta - beta wrapped to [-pi, pi) (pi first: with the wrap's
+        // period 2 pi, `x + pi` and `x - pi` would wrap alike).
+        let alpha = (PI + (self.angle - beta)).rem_euclid(TAU) - PI;
         // The angle of attack that produces lift, held at stall beyond it:
         // C_L = lift_slope * alpha_lift, and |F| = gain alpha_lift V^2
         // along (-v_r, u_r) / V.
@@ -254,6 +256,33 @@ mod tests {
         let a = stern_rudder(0.7).force(0.0, &State::from([0.0, 0.0, 0.0, 5.0, 0.0, 0.0]));
         let b = stern_rudder(1.2).force(0.0, &State::from([0.0, 0.0, 0.0, 5.0, 0.0, 0.0]));
         assert_relative_eq!(a, b, max_relative = 1e-12);
+    }
+
+    /// Off the centreline with a yaw rate and a drift: the inflow at the
+    /// rudder is `(u - r y_r, v + r x_r)` = (4.96, -0.1) m/s, its angle
+    /// `beta` = -0.0201586 rad, the angle of attack `delta - beta`, the lift
+    /// `1/2 rho A C_La alpha V^2` across the inflow. The figures were worked
+    /// apart from the code (in Python).
+    #[test]
+    fn lift_takes_the_inflow_at_the_rudder() {
+        let rud = Rudder::new((-30.0, 2.0), 10.0, 1025.0, 3.0, 0.1).unwrap();
+        let tau = rud.force(0.0, &State::from([0.0, 0.0, 0.0, 5.0, 0.5, 0.02]));
+        let want = Vector3::new(
+            916.515_387_833_781_6,
+            45_459.163_236_555_57,
+            -1_365_607.927_872_334_8,
+        );
+        assert_relative_eq!(tau, want, max_relative = 1e-12);
+        // Astern, at delta = -0.3: delta - beta = -3.2927 rad is the angle
+        // of attack 2.9905 rad, past stall, so held at +35 deg.
+        let rud = Rudder::new((-30.0, 2.0), 10.0, 1025.0, 3.0, -0.3).unwrap();
+        let tau = rud.force(0.0, &State::from([0.0, 0.0, 0.0, -2.0, 0.3, 0.0]));
+        let want = Vector3::new(
+            -5_698.275_532_123_318,
+            -37_988.503_547_488_785,
+            1_151_051.657_488_91,
+        );
+        assert_relative_eq!(tau, want, max_relative = 1e-12);
     }
 
     /// A rudder gives back what it was built from; its stall angle is in

@@ -185,6 +185,25 @@ mod tests {
         assert_relative_eq!(s.force(0.0, &near), Vector3::new(5.0, 0.0, 0.0));
     }
 
+    /// Worked by hand: the point (2, 1) of a body at (4, 3) heading 90 deg
+    /// is at (3, 5); the anchor (10, 5) is 7 m ahead of it along X. With
+    /// `k = 10`, `l0 = 2`: 50 N toward +X, which is the body's -y, at a
+    /// lever of 2 m: `(0, -50, -100)`, and `V = 1/2 k 5^2 = 125` J.
+    #[test]
+    fn an_off_centre_spring_at_a_heading_worked_by_hand() {
+        let s = Spring::new((2.0, 1.0), (10.0, 5.0), 10.0, 2.0).unwrap();
+        assert_eq!((s.point(), s.anchor()), ((2.0, 1.0), (10.0, 5.0)));
+        assert_eq!((s.stiffness(), s.rest_length()), (10.0, 2.0));
+        assert!(!s.is_tension_only() && s.tension_only(true).is_tension_only());
+        let st = State::from([4.0, 3.0, std::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0]);
+        assert_relative_eq!(
+            s.force(0.0, &st),
+            Vector3::new(0.0, -50.0, -100.0),
+            epsilon = 1e-12
+        );
+        assert_relative_eq!(s.potential(&st).unwrap(), 125.0, epsilon = 1e-12);
+    }
+
     #[test]
     fn rejects_negative_stiffness_and_rest_length() {
         let e = Spring::new((0.0, 0.0), (0.0, 0.0), -1.0, 0.0).unwrap_err();

@@ -202,6 +202,19 @@ mod tests {
             epsilon = 1e-12
         );
         assert_relative_eq!(s.potential(&st).unwrap(), 125.0, epsilon = 1e-12);
+        assert!(s.is_conservative());
+        // With no rest length, F = -k d: 70 N toward the anchor.
+        let taut = Spring::new((2.0, 1.0), (10.0, 5.0), 10.0, 0.0).unwrap();
+        assert_relative_eq!(
+            taut.force(0.0, &st),
+            Vector3::new(0.0, -70.0, -140.0),
+            epsilon = 1e-12
+        );
+        // On its anchor a spring with a rest length has no direction to
+        // push along: no force (and not NaN).
+        let on_anchor = State::from([3.0, 5.0, 0.0, 0.0, 0.0, 0.0]);
+        let pushed = Spring::new((7.0, 0.0), (10.0, 5.0), 10.0, 2.0).unwrap();
+        assert_eq!(pushed.force(0.0, &on_anchor), Vector3::zeros());
     }
 
     #[test]

@@ -291,7 +291,10 @@ mod tests {
     fn a_rudder_gives_back_its_parameters_and_bounds_its_stall() {
         let rud = Rudder::new((-30.0, 1.5), 10.0, 1025.0, 3.0, 0.1).unwrap();
         assert_eq!(rud.point(), (-30.0, 1.5));
-        assert!(rud.sees_water(), "its lift takes the flow through the water");
+        assert!(
+            rud.sees_water(),
+            "its lift takes the flow through the water"
+        );
         assert_eq!(
             (rud.area(), rud.rho(), rud.lift_slope()),
             (10.0, 1025.0, 3.0)

@@ -210,6 +210,40 @@ mod current {
     }
 
     #[test]
+    fn a_body_carried_by_a_current_accelerating_along_one_axis_goes_with_it() {
+        // V_c = a t along inertial x only, then along y only. A body at rest
+        // with the water at t = 0 must take the water's acceleration,
+        // nudot = B^T a = (a_x c + a_y s, -a_x s + a_y c, 0) at heading psi
+        // (the Froude-Krylov force M_RB B^T a pushes it; no added-mass
+        // force, as nu_r stays 0), and stay with it: x = a t^2 / 2.
+        let heading = 0.6f64;
+        let (s, c) = heading.sin_cos();
+        for (ax, ay) in [(0.1, 0.0), (0.0, -0.08)] {
+            let v = Vessel::new(
+                RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).unwrap(),
+                AddedMass::symmetric_body(3.0e5, 4.8e6, 9.12e6, 1.386e9).unwrap(),
+            )
+            .unwrap()
+            .with_force(LinearDamping::diagonal(6.3e4, 5.4e5, 1.78e8).unwrap())
+            .with_current(Current::Function(std::sync::Arc::new(move |t: f64| {
+                ([ax * t, ay * t], [ax, ay])
+            })));
+            let s0 = State::from([0.0, 0.0, heading, 0.0, 0.0, 0.0]);
+            let d = v.derivative(0.0, &s0);
+            let expected = [ax * c + ay * s, -ax * s + ay * c, 0.0];
+            for (i, e) in expected.iter().enumerate() {
+                assert!((d[3 + i] - e).abs() < 1e-15, "a ({ax}, {ay}): {d:?}");
+            }
+            let run = simulate(&v, s0, (0.0, 100.0), &Options::rk45(1e-10, 1e-10), &[]).unwrap();
+            let last = run.last().unwrap();
+            assert!(v.water_velocity(100.0, last).amax() < 1e-10, "{last}");
+            assert!((last[0] - 0.5 * ax * 1.0e4).abs() < 1e-7, "{last}");
+            assert!((last[1] - 0.5 * ay * 1.0e4).abs() < 1e-7, "{last}");
+            assert!((last[2] - heading).abs() < 1e-12);
+        }
+    }
+
+    #[test]
     fn a_free_body_keeps_its_energy_through_the_water() {
         // In the frame moving with the water a free body (added mass only)
         // moves as in still water: 1/2 nu_r^T M nu_r is conserved.

@@ -249,7 +249,11 @@ mod tests {
         let lost = 550.0 * ((-2.0f64).exp() - 1.0);
         assert!((s.work - lost).abs() < 1e-8 * lost.abs(), "{s:?}");
         assert!((s.energy.0 - 550.0).abs() < 1e-9);
-        assert!((s.energy_residual - (s.energy.1 - s.energy.0 - s.work)).abs() < 1e-12);
+        // u = e^(-t/10) (d / (m + X_udot) = 110 / 1100): E(10) = 550 e^-2.
+        assert!(
+            (s.energy.1 - 550.0 * (-2.0f64).exp()).abs() < 1e-8 * 550.0,
+            "{s:?}"
+        );
         assert!(s.energy_residual.abs() < 1e-8 * lost.abs(), "{s:?}");
         assert_eq!(s.counts, run.counts);
         assert!(s.counts.accepted > 0);

@@ -274,13 +274,25 @@ mod tests {
         crate::mul_add::Job::run::<A>(run).into_solution(vec![])
     }
 
+    /// The rule, stated apart from the code that applies it: fused on
+    /// x86_64 with AVX and FMA, and on aarch64 (FMA is part of it).
+    fn processor_has_fma() -> bool {
+        #[cfg(target_arch = "x86_64")]
+        return std::arch::is_x86_feature_detected!("avx")
+            && std::arch::is_x86_feature_detected!("fma");
+        #[cfg(target_arch = "aarch64")]
+        return true;
+        #[allow(unreachable_code)]
+        false
+    }
+
     #[test]
     fn simulate_runs_fused_exactly_where_the_processor_has_fma() {
         for options in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {
             let sol = crate::simulate(&v1(), w1_initial_state(), W1_SPAN, &options, &[]).unwrap();
             let fused = w1_with::<Fused>(&options);
             let separate = w1_with::<Separate>(&options);
-            let expected = if crate::mul_add::fused_available() {
+            let expected = if processor_has_fma() {
                 &fused
             } else {
                 &separate

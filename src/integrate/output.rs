@@ -259,3 +259,104 @@ pub(crate) struct Parts<const N: usize> {
     pub events: Vec<EventRecord<N>>,
     pub dense: Option<DenseOutput<N>>,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type Y = SVector<f64, 1>;
+
+    fn y(x: f64) -> Y {
+        Y::new(x)
+    }
+
+    fn recorder<'a>(
+        options: &'a Options,
+        events: bool,
+        inside: bool,
+        direction: f64,
+    ) -> Recorder<'a, 'static, 1> {
+        let events = if events {
+            vec![Event::new(|_, y: &Y| y[0] - 0.5)]
+        } else {
+            Vec::new()
+        };
+        Recorder::new(0.0, &y(0.0), direction, options, events, inside, 4).unwrap()
+    }
+
+    #[test]
+    fn the_interpolant_is_needed_for_dense_output_events_or_output_inside_steps() {
+        for bits in 0..16u8 {
+            let (dense, events, t_eval, inside) =
+                (bits & 1 != 0, bits & 2 != 0, bits & 4 != 0, bits & 8 != 0);
+            let mut options = Options::rk4(0.1);
+            options.dense_output = dense;
+            if t_eval {
+                options.t_eval = Some(vec![0.0, 1.0]);
+            }
+            let rec = recorder(&options, events, inside, 1.0);
+            let expected = dense || events || (t_eval && inside);
+            assert_eq!(rec.needs_interpolant(), expected, "bits {bits:04b}");
+        }
+    }
+
+    #[test]
+    fn a_step_needs_its_segment_when_the_next_output_time_is_in_it() {
+        // t0 = 0 is recorded at once, so the next output time is the second.
+        for d in [1.0, -1.0] {
+            let options = Options::rk45(1e-6, 1e-9).with_t_eval(vec![0.0, d, 2.0 * d]);
+            let rec = recorder(&options, false, true, d);
+            assert_eq!(rec.t, vec![0.0]);
+            assert!(!rec.needs_segment(0.5 * d), "d {d}");
+            assert!(rec.needs_segment(d), "d {d}: on the step's end");
+            assert!(rec.needs_segment(1.5 * d), "d {d}");
+            // With no output times, only dense output or events need it.
+            let plain = Options::rk45(1e-6, 1e-9);
+            assert!(!recorder(&plain, false, true, d).needs_segment(0.5 * d));
+            assert!(recorder(&plain, true, true, d).needs_segment(0.5 * d));
+            let dense = Options::rk45(1e-6, 1e-9).with_dense_output();
+            assert!(recorder(&dense, false, true, d).needs_segment(0.5 * d));
+        }
+        // Past the last output time, none is needed.
+        let options = Options::rk45(1e-6, 1e-9).with_t_eval(vec![0.0, 1.0]);
+        let mut rec = recorder(&options, false, true, 1.0);
+        let _ = rec.step(1.0, y(1.0), None);
+        assert!(!rec.needs_segment(2.0));
+    }
+
+    #[test]
+    fn a_step_without_a_segment_records_the_output_times_it_reaches() {
+        for d in [1.0, -1.0] {
+            let options = Options::rk4(0.5).with_t_eval(vec![0.0, d, 2.0 * d, 3.0 * d]);
+            let mut rec = recorder(&options, false, false, d);
+            let _ = rec.step(0.5 * d, y(0.5), None);
+            assert_eq!(rec.t, vec![0.0], "d {d}");
+            let _ = rec.step(d, y(1.0), None);
+            let _ = rec.step(2.5 * d, y(2.5), None);
+            assert_eq!(rec.t, vec![0.0, d, 2.0 * d], "d {d}");
+            // The output at a time inside the step is its end's state.
+            assert_eq!(rec.y, vec![y(0.0), y(1.0), y(2.5)], "d {d}");
+            let parts = rec.finish(3.0 * d, y(3.0));
+            assert_eq!(parts.t, vec![0.0, d, 2.0 * d], "d {d}: finish adds none");
+        }
+    }
+
+    #[test]
+    fn without_output_times_every_step_end_or_only_the_last_is_kept() {
+        let mut options = Options::rk4(0.5);
+        let mut rec = recorder(&options, false, false, 1.0);
+        for k in 1..=3 {
+            let _ = rec.step(0.5 * f64::from(k), y(f64::from(k)), None);
+        }
+        assert_eq!(rec.t, vec![0.0, 0.5, 1.0, 1.5]);
+        assert_eq!(rec.finish(1.5, y(3.0)).t.len(), 4);
+        options.keep_steps = false;
+        let mut rec = recorder(&options, false, false, 1.0);
+        for k in 1..=3 {
+            let _ = rec.step(0.5 * f64::from(k), y(f64::from(k)), None);
+        }
+        assert_eq!(rec.t, vec![0.0]);
+        let parts = rec.finish(1.5, y(3.0));
+        assert_eq!((parts.t, parts.y), (vec![0.0, 1.5], vec![y(0.0), y(3.0)]));
+    }
+}

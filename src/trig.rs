@@ -432,6 +432,96 @@ mod tests {
         });
     }
 
+    /// `a + b` as a double-double `(hi, lo)`, exactly (Knuth's two-sum).
+    fn two_sum(a: f64, b: f64) -> (f64, f64) {
+        let s = a + b;
+        let bb = s - a;
+        (s, (a - (s - bb)) + (b - bb))
+    }
+
+    fn dd_add(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+        let (s, e) = two_sum(a.0, b.0);
+        two_sum(s, e + a.1 + b.1)
+    }
+
+    /// The product's rounding error comes exact from a fused multiply-add.
+    fn dd_mul(a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+        let p = a.0 * b.0;
+        two_sum(p, a.0.mul_add(b.0, -p) + (a.0 * b.1 + a.1 * b.0))
+    }
+
+    fn dd_div(a: (f64, f64), d: f64) -> (f64, f64) {
+        let q = a.0 / d;
+        let r = dd_add(a, dd_mul((q, 0.0), (-d, 0.0)));
+        two_sum(q, r.0 / d)
+    }
+
+    /// `(sin x, cos x)` to about 1e-30, independent of the code under test:
+    /// `x` reduced by `pi/2` held in three doubles, then the Taylor series
+    /// (20 terms, where 14 reach 1e-32 at `pi/4`) in double-double.
+    fn exact_sin_cos(x: f64) -> ((f64, f64), (f64, f64)) {
+        const PIO2: [f64; 3] = [
+            1.570_796_326_794_896_6,
+            6.123_233_995_736_766e-17,
+            -1.497_384_904_859_169_8e-33,
+        ];
+        let n = (x / std::f64::consts::FRAC_PI_2).round();
+        let n_pio2 = dd_add(dd_mul((n, 0.0), (PIO2[0], PIO2[1])), (n * PIO2[2], 0.0));
+        let r = dd_add((x, 0.0), (-n_pio2.0, -n_pio2.1));
+        let r2 = dd_mul(r, r);
+        let (mut s, mut c, mut ts, mut tc) = (r, (1.0, 0.0), r, (1.0, 0.0));
+        for k in 1..=20 {
+            let k = f64::from(k);
+            tc = dd_div(dd_mul(tc, r2), -(2.0 * k - 1.0) * (2.0 * k));
+            ts = dd_div(dd_mul(ts, r2), -(2.0 * k) * (2.0 * k + 1.0));
+            c = dd_add(c, tc);
+            s = dd_add(s, ts);
+        }
+        let neg = |a: (f64, f64)| (-a.0, -a.1);
+        match (n as i64).rem_euclid(4) {
+            0 => (s, c),
+            1 => (c, neg(s)),
+            2 => (neg(s), neg(c)),
+            _ => (neg(c), s),
+        }
+    }
+
+    /// The distance from `got` to the exact value `(hi, lo)`, in ulps of it.
+    fn error_ulps(got: f64, (hi, lo): (f64, f64)) -> f64 {
+        ((got - hi) - lo).abs() / (hi.abs().next_up() - hi.abs())
+    }
+
+    /// fdlibm's bound, held against the exact value rather than another
+    /// library: less than 1 ulp, over |x| <= 60 (quadrants up to 38). (Seen:
+    /// at most 0.78 ulp. A kernel that drops a compensation term, such as
+    /// cos's `(1 - (1 - z/2)) - z/2` or its `-y0 y1`, reaches 1.4.)
+    #[test]
+    fn is_within_one_ulp_of_the_exact_value() {
+        fn worst<A: MulAdd>() -> f64 {
+            let mut next = uniform(5);
+            let mut worst = 0.0f64;
+            for _ in 0..60_000 {
+                let x = (next() - 0.5) * 120.0;
+                let (s, c) = sin_cos_with::<A>(x);
+                let (es, ec) = exact_sin_cos(x);
+                worst = worst.max(error_ulps(s, es)).max(error_ulps(c, ec));
+            }
+            worst
+        }
+        let (separate, fused) = (worst::<Separate>(), worst::<crate::mul_add::Fused>());
+        assert!(separate < 1.0 && fused < 1.0, "{separate} {fused}");
+        // The reference is itself checked: exact at 0; and at x = pi/3 + e
+        // (the double nearest pi/3, e = 1.0720817664510910e-16 above it),
+        // cos x = 1/2 - (sqrt 3 / 2) e to 1e-32 (the next term is e^2 / 4).
+        assert_eq!(exact_sin_cos(0.0), ((0.0, 0.0), (1.0, 0.0)));
+        let (hi, lo) = exact_sin_cos(std::f64::consts::FRAC_PI_3).1;
+        let e = 1.072_081_766_451_091e-16;
+        assert!(
+            ((hi - 0.5) + lo + 0.75f64.sqrt() * e).abs() < 1e-31,
+            "{hi} {lo}"
+        );
+    }
+
     #[test]
     fn special_values() {
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
@@ -439,6 +529,9 @@ mod tests {
         assert!(s.is_nan() && c.is_nan());
         assert!(sin_cos(f64::INFINITY).0.is_nan());
         assert_eq!(sin_cos(1e7), libm::sincos(1e7));
+        for x in [MEDIUM, -MEDIUM] {
+            assert_eq!(sin_cos(x), libm::sincos(x), "x = {x}");
+        }
         assert!(sin_cos(-0.0).0 == 0.0);
     }
 }

@@ -763,4 +763,117 @@ mod tests {
             voyage.regimes[0] = Regime::AtRate(1.0);
         }
     }
+
+    fn kvlcc2_ship(gear_time_constant: f64) -> Ship {
+        let deg = f64::to_radians;
+        let gear = Actuator::steering_gear(deg(35.0), deg(2.32), gear_time_constant).unwrap();
+        let shaft = Actuator::shaft(20.0, 1.0, 0.0).unwrap();
+        Ship::new(&kvlcc2(1.0).unwrap(), gear, shaft).unwrap()
+    }
+
+    #[test]
+    fn a_command_outside_its_actuator_or_one_it_cannot_follow_is_refused() {
+        let deg = f64::to_radians;
+        let ship = kvlcc2_ship(0.0);
+        for (angle, ok) in [
+            (20.0, true),
+            (35.0, true),
+            (-35.0, true),
+            (40.0, false),
+            (-40.0, false),
+        ] {
+            let got = ship
+                .clone()
+                .with_rudder_command(Command::Constant(deg(angle)));
+            match got {
+                Ok(_) => assert!(ok, "{angle} deg accepted"),
+                Err(Error::InvalidParameter { field, value, .. }) => {
+                    assert!(!ok, "{angle} deg refused");
+                    assert_eq!((field.as_str(), value), ("rudder", deg(angle)));
+                }
+                Err(e) => panic!("{angle} deg: {e}"),
+            }
+        }
+        assert!(ship
+            .clone()
+            .with_rudder_command(Command::Constant(f64::NAN))
+            .is_err());
+        let err = ship
+            .clone()
+            .with_propeller_command(Command::Constant(25.0))
+            .unwrap_err();
+        assert!(
+            matches!(err, Error::InvalidParameter { ref field, value, .. }
+            if field == "propeller" && value == 25.0),
+            "{err}"
+        );
+        // A command evaluated on the state needs a gear with a lag.
+        let follow = || Command::Function(std::sync::Arc::new(|_t: f64, s: &ShipState| -s[2]));
+        let err = ship.clone().with_rudder_command(follow()).unwrap_err();
+        assert!(matches!(err, Error::InvalidArgument { ref field, .. } if field == "rudder"));
+        assert!(kvlcc2_ship(2.0).with_rudder_command(follow()).is_ok());
+    }
+
+    #[test]
+    fn a_ships_state_starts_from_its_models_controls() {
+        let vessel = kvlcc2(1.0).unwrap();
+        let model = Steered::of(&vessel)
+            .unwrap()
+            .with_controls(0.1, 12.0)
+            .unwrap();
+        assert_eq!((model.delta(), model.propeller_speed()), (0.1, 12.0));
+        let others: Vec<Force> = vessel
+            .forces()
+            .iter()
+            .filter(|f| Steered::from_force(f).is_none())
+            .cloned()
+            .collect();
+        let vessel = vessel.with_forces_replaced(others.into_iter().chain([model.into_force()]));
+        let gear = Actuator::steering_gear(0.6, 0.04, 0.0).unwrap();
+        let ship = Ship::new(&vessel, gear, Actuator::shaft(20.0, 1.0, 0.0).unwrap()).unwrap();
+        let s = ship.state(&State::from([1.0, 2.0, 0.3, 0.5, 0.0, 0.0]));
+        assert_eq!((s[6], s[7], s[8]), (0.1, 12.0, 0.0));
+        assert_eq!(s[0], 1.0);
+        // An Abkowitz model has no propeller: its nominal speed stands in.
+        let abk = Steered::of(&crate::ships::mariner().unwrap()).unwrap();
+        assert_eq!(abk.propeller_speed(), Steered::NOMINAL_PROPELLER);
+    }
+
+    /// A state that turns non-finite is reported with the component's name,
+    /// through the voyage's stretches and through a user's own integration
+    /// of the ship (its plain right-hand side).
+    #[test]
+    fn a_failure_names_the_ships_state_component() {
+        use crate::current::Current;
+        use crate::integrate::{integrate, Options};
+        let ship = kvlcc2_ship(0.0);
+        let vessel = ship
+            .vessel()
+            .clone()
+            .with_current(Current::Function(std::sync::Arc::new(|t| {
+                let v = if t < 1.0 { 0.0 } else { f64::NAN };
+                ([v, 0.0], [0.0, 0.0])
+            })));
+        let ship = Ship { vessel, ..ship };
+        let y0 = ship.state(&State::from([0.0, 0.0, 0.0, 0.5, 0.0, 0.0]));
+        let options = Options::rk4(0.25);
+        let voyage = simulate_ship(&ship, y0, (0.0, 3.0), &options, &[]).unwrap();
+        let plain = integrate(&ship, (0.0, 3.0), y0, &options, &[]).unwrap();
+        for (run, status, message) in [
+            ("voyage", voyage.status, &voyage.message),
+            ("plain", plain.status, &plain.message),
+        ] {
+            assert_eq!(status, Status::Unstable, "{run}: {message}");
+            assert!(message.contains("component 3 (u)"), "{run}: {message}");
+        }
+        // The step from 0.75 s has its last stage at 1 s, where the current
+        // fails: both stop at 0.75 s, having integrated the same equations.
+        assert_eq!(
+            (voyage.t.last(), plain.t.last()),
+            (Some(&0.75), Some(&0.75))
+        );
+        let (a, b) = (voyage.y.last().unwrap(), plain.y.last().unwrap());
+        assert!((a - b).amax() < 1e-12, "{a} vs {b}");
+        assert!(a[0] > 0.3, "it moved: {a}");
+    }
 }

@@ -461,7 +461,7 @@ mod tests {
     /// (20 terms, where 14 reach 1e-32 at `pi/4`) in double-double.
     fn exact_sin_cos(x: f64) -> ((f64, f64), (f64, f64)) {
         const PIO2: [f64; 3] = [
-            1.570_796_326_794_896_6,
+            std::f64::consts::FRAC_PI_2,
             6.123_233_995_736_766e-17,
             -1.497_384_904_859_169_8e-33,
         ];

@@ -415,7 +415,12 @@ pub fn simulate_ship(
     options: &Options,
     events: &[Event<'_, 9>],
 ) -> Result<ShipTrajectory> {
-    let mut voyage = Voyage::new(ship, state0, t_span, options, events)?;
+    sail(Voyage::new(ship, state0, t_span, options, events)?, events)
+}
+
+/// Integrates `voyage` one stretch at a time to its end (`events`: the
+/// user's, as the voyage was made with).
+fn sail(mut voyage: Voyage<'_>, events: &[Event<'_, 9>]) -> Result<ShipTrajectory> {
     loop {
         let (leg, leg_events) = voyage.leg(events);
         let run = integrate_rhs(
@@ -875,5 +880,36 @@ mod tests {
         let (a, b) = (voyage.y.last().unwrap(), plain.y.last().unwrap());
         assert!((a - b).amax() < 1e-12, "{a} vs {b}");
         assert!(a[0] > 0.3, "it moved: {a}");
+    }
+
+    /// A run needing more than [`MAX_STRETCHES`] stretches stops at the
+    /// stretch that reaches the limit, saying so: here a rudder schedule
+    /// breaks a stretch every second (a 1 deg/s ramp the gear follows), and
+    /// the voyage starts 5 stretches short of the limit.
+    #[test]
+    fn a_run_stops_at_its_stretch_limit() {
+        let deg = f64::to_radians;
+        let times: Vec<f64> = (0..=20).map(f64::from).collect();
+        let values = times.iter().map(|&t| deg(t % 2.0)).collect();
+        let schedule =
+            crate::command::Schedule::new(times, values, crate::command::Interpolation::Linear)
+                .unwrap();
+        let ship = kvlcc2_ship(0.0)
+            .with_rudder_command(Command::Schedule(schedule))
+            .unwrap();
+        let y0 = ship.state(&State::from([0.0, 0.0, 0.0, 0.5, 0.0, 0.0]));
+        let options = Options::rk45(1e-8, 1e-8);
+        let whole = simulate_ship(&ship, y0, (0.0, 20.0), &options, &[]).unwrap();
+        assert_eq!(whole.status, Status::Success, "{}", whole.message);
+        let mut voyage = Voyage::new(&ship, y0, (0.0, 20.0), &options, &[]).unwrap();
+        voyage.stretches = MAX_STRETCHES - 5;
+        let run = sail(voyage, &[]).unwrap();
+        assert_eq!(run.status, Status::MaxSteps);
+        assert!(
+            run.message.contains("more than 1000000 stretches"),
+            "{}",
+            run.message
+        );
+        assert_eq!(run.t.last(), Some(&5.0));
     }
 }

@@ -669,6 +669,39 @@ mod tests {
         Mmg::try_from(p).unwrap()
     }
 
+    /// The parameters are checked, each error naming its field: the wake
+    /// fraction must be finite and below 1 (at 1 the propeller sees no
+    /// inflow), the sizes positive, every coefficient finite.
+    #[test]
+    fn parameters_are_checked_by_name() {
+        let base = MmgParameters::from(kvlcc2_mmg());
+        let refused = |p: MmgParameters| match Mmg::try_from(p) {
+            Err(Error::InvalidParameter { field, value, .. }) => (field, value),
+            other => panic!("accepted or another error: {other:?}"),
+        };
+        for w in [1.0, 1.5, f64::NEG_INFINITY, f64::NAN] {
+            let mut p = base;
+            p.propeller.w_p0 = w;
+            let (field, value) = refused(p);
+            assert_eq!(field, "propeller.w_p0");
+            assert!(value == w || (w.is_nan() && value.is_nan()));
+        }
+        for w in [0.99, -0.5, 0.0] {
+            let mut p = base;
+            p.propeller.w_p0 = w;
+            assert!(Mmg::try_from(p).is_ok(), "w_p0 = {w}");
+        }
+        let mut p = base;
+        p.rudder.h_r = 0.0;
+        assert_eq!(refused(p).0, "rudder.h_r");
+        let mut p = base;
+        p.hull.n_rrr = f64::INFINITY;
+        assert_eq!(refused(p).0, "hull.n_rrr");
+        let mut p = base;
+        p.delta = Some(f64::NAN);
+        assert_eq!(refused(p).0, "delta");
+    }
+
     /// Lanes of `L` models (KVLCC2's, perturbed) at `L` states, mostly
     /// ahead and some astern, give each lane its model's scalar force and
     /// load bit for bit (NaN for a lane outside the model's validity,

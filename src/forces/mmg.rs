@@ -361,9 +361,9 @@ impl Mmg {
     /// # Errors
     /// `delta` not finite, `n` not finite and > 0.
     pub fn with_controls(self, delta: f64, n: f64) -> Result<Self> {
+        // (`self.p` holds the angle in radians, `delta_deg` None.)
         Self::try_from(MmgParameters {
             delta: Some(delta),
-            delta_deg: None,
             n,
             ..self.p
         })
@@ -700,6 +700,43 @@ mod tests {
         let mut p = base;
         p.delta = Some(f64::NAN);
         assert_eq!(refused(p).0, "delta");
+    }
+
+    /// At the approach speed the propeller's thrust balances the hull's
+    /// resistance: no surge force in straight motion with the rudder
+    /// amidships, a push ahead at a faster propeller and a drag at a slower.
+    #[test]
+    fn the_approach_propeller_speed_balances_the_resistance() {
+        let m = kvlcc2_mmg();
+        for u in [0.3, 1.179, 2.0] {
+            let n = m.approach_propeller_speed(u).unwrap();
+            let ahead = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
+            let x = |n: f64| m.force_with_controls(&ahead, 0.0, n).x;
+            // The resistance 1/2 rho L d u^2 R'_0 sets the scale.
+            let p = &m.p;
+            let scale = 0.5 * p.rho * p.l * p.d * u * u * p.hull.r_0;
+            assert!(x(n).abs() < 1e-12 * scale, "u {u}: X {} at n {n}", x(n));
+            assert!(x(1.01 * n) > 1e-3 * scale && x(0.99 * n) < -1e-3 * scale);
+        }
+        assert!(m.approach_propeller_speed(0.0).is_err());
+    }
+
+    /// An angle given in degrees is held in radians: the parameters read
+    /// back have `delta` and no `delta_deg`, and build the same model.
+    #[test]
+    fn an_angle_in_degrees_is_held_in_radians() {
+        let mut p = MmgParameters::from(kvlcc2_mmg());
+        (p.delta, p.delta_deg) = (None, Some(10.0));
+        let m = Mmg::try_from(p).unwrap();
+        assert_eq!(m.delta(), 10f64.to_radians());
+        let back = MmgParameters::from(m);
+        assert_eq!(
+            (back.delta, back.delta_deg),
+            (Some(10f64.to_radians()), None)
+        );
+        assert_eq!(Mmg::try_from(back).unwrap().delta(), m.delta());
+        let turned = m.with_controls(-0.2, 11.0).unwrap();
+        assert_eq!((turned.delta(), turned.p.n), (-0.2, 11.0));
     }
 
     /// Lanes of `L` models (KVLCC2's, perturbed) at `L` states, mostly

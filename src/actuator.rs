@@ -210,26 +210,28 @@ impl Actuator {
     /// command). The signed gap only falls while the regime lasts.
     #[inline]
     pub(crate) fn switch(&self, regime: Regime, x: f64, c: f64) -> Option<(f64, Direction)> {
+        let direction = self.switch_direction(regime)?;
+        let gap = match regime {
+            Regime::Lag => (c - x).abs() - self.rate * self.time_constant,
+            Regime::AtRate(sign) if self.time_constant > 0.0 => {
+                sign * (c - x) - self.rate * self.time_constant
+            }
+            _ => c - x,
+        };
+        Some((gap, direction))
+    }
+
+    /// The direction of [`switch`](Self::switch) alone: whether `regime`
+    /// ends, and how its function crosses zero there (what a stretch's
+    /// event is made of, before any state is known).
+    #[inline]
+    pub(crate) fn switch_direction(&self, regime: Regime) -> Option<Direction> {
         match regime {
             Regime::Following(_) => None,
-            Regime::Lag => (self.rate.is_finite()).then(|| {
-                (
-                    (c - x).abs() - self.rate * self.time_constant,
-                    Direction::Rising,
-                )
-            }),
-            Regime::AtRate(sign) if self.time_constant > 0.0 => Some((
-                sign * (c - x) - self.rate * self.time_constant,
-                Direction::Falling,
-            )),
-            Regime::AtRate(sign) => Some((
-                c - x,
-                if sign.is_sign_positive() {
-                    Direction::Falling
-                } else {
-                    Direction::Rising
-                },
-            )),
+            Regime::Lag => self.rate.is_finite().then_some(Direction::Rising),
+            Regime::AtRate(_) if self.time_constant > 0.0 => Some(Direction::Falling),
+            Regime::AtRate(sign) if sign.is_sign_positive() => Some(Direction::Falling),
+            Regime::AtRate(_) => Some(Direction::Rising),
         }
     }
 

@@ -540,10 +540,9 @@ impl<'o> Voyage<'o> {
             .map(|(e, &k)| e.borrowed(e.terminal_count().map(|c| c - k)))
             .collect();
         let mut switches = [None; 2];
-        let c = ship.commands(t, t, &y);
         for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
             let regime = regimes[a];
-            if let Some((_, direction)) = actuator.switch(regime, y[6 + a], c[a]) {
+            if let Some(direction) = actuator.switch_direction(regime) {
                 switches[a] = Some(list.len());
                 let (ship, from) = (Rc::clone(ship), t);
                 list.push(

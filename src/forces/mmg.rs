@@ -721,6 +721,52 @@ mod tests {
         assert!(m.approach_propeller_speed(0.0).is_err());
     }
 
+    /// A propeller that needs no speed to hold a speed, or cannot, has no
+    /// approach speed: a hull without resistance and a propeller that
+    /// always thrusts (the root is n = 0), and a propeller whose thrust at
+    /// n = 0 already exceeds the resistance (both roots negative).
+    #[test]
+    fn no_positive_root_no_approach_speed() {
+        let base = MmgParameters::from(kvlcc2_mmg());
+        let mut free = base;
+        // (K_T = k_0 + k_1 J + k_2 J^2 never 0 for J >= 0.)
+        (free.hull.r_0, free.propeller.k_1, free.propeller.k_2) = (0.0, 0.2, 0.0);
+        let mut pushing = base;
+        (pushing.propeller.k_1, pushing.propeller.k_2) = (0.2, 1e3);
+        for p in [free, pushing] {
+            let m = Mmg::try_from(p).unwrap();
+            match m.approach_propeller_speed(1.0) {
+                Err(Error::InvalidArgument { field, .. }) => assert_eq!(field, "u"),
+                other => panic!("{other:?}"),
+            }
+        }
+    }
+
+    /// Outside its validity the force is NaN with the reason noted: astern
+    /// (u <= 0, from u = 0 on), a propeller stopped or astern (n <= 0).
+    #[test]
+    fn outside_its_validity_the_force_says_why() {
+        let m = kvlcc2_mmg();
+        let at = |u: f64| State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
+        let _ = crate::forces::validity_note();
+        for (u, n, why) in [
+            (0.0, 10.0, "valid ahead only"),
+            (-0.5, 10.0, "valid ahead only"),
+            (1.0, 0.0, "propeller ahead only"),
+            (1.0, -3.0, "propeller ahead only"),
+        ] {
+            let f = m.force_with_controls(&at(u), 0.0, n);
+            assert!(f.iter().all(|x| x.is_nan()), "u {u} n {n}: {f}");
+            let note = crate::forces::validity_note();
+            assert!(note.contains(why), "u {u} n {n}: {note}");
+        }
+        assert!(m
+            .force_with_controls(&at(1e-3), 0.0, 1e-3)
+            .iter()
+            .all(|x| x.is_finite()));
+        assert_eq!(crate::forces::validity_note(), "");
+    }
+
     /// An angle given in degrees is held in radians: the parameters read
     /// back have `delta` and no `delta_deg`, and build the same model.
     #[test]

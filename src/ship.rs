@@ -647,11 +647,12 @@ impl<'o> Voyage<'o> {
         let c = ship.commands(t, t, &y);
         let slopes = [ship.rudder.slope(t), ship.propeller.slope(t)];
         for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
+            let x = y[6 + a];
             self.regimes[a] = if switched[a] {
-                actuator.after_switch(self.regimes[a], y[6 + a], c[a], slopes[a])
+                actuator.after_switch(self.regimes[a], x, c[a], slopes[a])
             } else if status == Status::Success {
                 // A schedule's point: the command's slope or value changed.
-                near_command(actuator, y[6 + a], c[a], slopes[a]).unwrap_or(fresh[a])
+                near_command(actuator, x, c[a], slopes[a]).unwrap_or(fresh[a])
             } else {
                 self.regimes[a]
             };

@@ -540,3 +540,62 @@ fn weighted<A: MulAdd, V: StateVector>(terms: &[(f64, &V)]) -> V {
         .iter()
         .fold(x0.scaled(w0), |acc, &(w, x)| V::axpy::<A>(w, x, &acc))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::integrate::{options, Options};
+    use nalgebra::Vector1;
+
+    /// `HINIT` worked by hand for `y' = -10 y + 5 t`, `y0 = 1` at `t = 0`,
+    /// with `sk = atol + rtol |y0|`: `h0 = 0.01 |y|/|f| = 1e-3`; the Euler
+    /// step to `h0` gives `f1 - f0 = 100 h0 + 5 h0`, so `|f'| = 105 / sk`
+    /// above `|f| = 10 / sk`, and `h = min(100 h0, (0.01 sk / 105)^(1/5),
+    /// h_max)`, which is the root here (0.039): both directions (backward,
+    /// `y` rises as `t` falls: `105 / sk` again), and `h_max` when smaller.
+    #[test]
+    fn the_first_step_is_hinits() {
+        let f = |t: f64, y: &Vector1<f64>| -10.0 * y + Vector1::new(5.0 * t);
+        let sys = Plain(&f);
+        let (rtol, atol) = (1e-3, 1e-6);
+        let sk: f64 = atol + rtol;
+        let root = |der: f64| (0.01 * sk / der).powf(0.2);
+        for (t_end, h_max, expected) in [
+            (10.0, 10.0, root(105.0)),
+            (-10.0, 10.0, -root(105.0)),
+            (10.0, 0.01, 0.01),
+            (-10.0, 0.01, -0.01),
+        ] {
+            let y = Vector1::new(1.0);
+            let c = options::check::<1>(&Options::rk45(rtol, atol), (0.0, t_end), y.as_slice())
+                .unwrap();
+            let h = initial_step::<Separate, _, 1>(&sys, 0.0, &y, &f(0.0, &y), &c, h_max);
+            assert!(
+                (h - expected).abs() < 1e-12 * expected.abs(),
+                "{h} vs {expected}"
+            );
+        }
+        // y' = -1000 y: h0 = 1e-5, and 100 h0 = 1e-3 binds, below the root
+        // (0.01 sk / 1e6)^(1/5) = 0.0063.
+        let stiff = |_t: f64, y: &Vector1<f64>| -1000.0 * y;
+        for t_end in [1.0, -1.0] {
+            let y = Vector1::new(1.0);
+            let c = options::check::<1>(&Options::rk45(rtol, atol), (0.0, t_end), y.as_slice())
+                .unwrap();
+            let h =
+                initial_step::<Separate, _, 1>(&Plain(&stiff), 0.0, &y, &stiff(0.0, &y), &c, 1.0);
+            assert!((h - 1e-3 * t_end).abs() < 1e-15, "{h}");
+        }
+        // y' = 1 from y0 = 0: h0 = 1e-6, no second derivative, and the
+        // root (0.01 atol)^(1/5) = 0.025 is above 100 h0.
+        let one = |_t: f64, _y: &Vector1<f64>| Vector1::new(1.0);
+        let y = Vector1::new(0.0);
+        let c = options::check::<1>(&Options::rk45(rtol, atol), (0.0, 1.0), y.as_slice()).unwrap();
+        let h = initial_step::<Separate, _, 1>(&Plain(&one), 0.0, &y, &one(0.0, &y), &c, 10.0);
+        assert!((h - 1e-4).abs() < 1e-18, "{h}");
+        // At rest (y' = 0): no derivative at all, h = max(1e-3 h0, 1e-6).
+        let rest = |_t: f64, _y: &Vector1<f64>| Vector1::new(0.0);
+        let h = initial_step::<Separate, _, 1>(&Plain(&rest), 0.0, &y, &rest(0.0, &y), &c, 10.0);
+        assert_eq!(h, 1e-6);
+    }
+}

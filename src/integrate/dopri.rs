@@ -140,11 +140,17 @@ impl Stiffness {
             self.stiff_checks += 1;
             self.stiff_checks == 15
         } else {
-            self.calm_checks += 1;
-            if self.calm_checks == 6 {
-                self.stiff_checks = 0;
-            }
+            self.calm();
             false
+        }
+    }
+
+    /// A calm check: the 6th in a row clears a suspicion.
+    #[inline(always)]
+    fn calm(&mut self) {
+        self.calm_checks += 1;
+        if self.calm_checks == 6 {
+            self.stiff_checks = 0;
         }
     }
 }
@@ -597,5 +603,49 @@ mod tests {
         let rest = |_t: f64, _y: &Vector1<f64>| Vector1::new(0.0);
         let h = initial_step::<Separate, _, 1>(&Plain(&rest), 0.0, &y, &rest(0.0, &y), &c, 10.0);
         assert_eq!(h, 1e-6);
+    }
+
+    /// `DOPRI5`'s counting: a check every `interval` accepted steps, and at
+    /// every step while a suspicion lasts; stiff at the 15th check above
+    /// 3.25 (`IASTI`), with fewer than 6 calm checks (`NONSTI`) between
+    /// them; 6 calm checks clear the suspicion and the periodic checks
+    /// resume on their schedule.
+    #[test]
+    fn stiffness_is_checked_periodically_and_at_every_step_while_suspected() {
+        let mut s = Stiffness::new(10);
+        let checked: Vec<usize> = (1..=30).filter(|_| s.advance()).collect();
+        assert_eq!(checked, [10, 20, 30]);
+        assert!(!s.check(4.0), "one check above begins a suspicion");
+        assert!((0..5).all(|_| s.advance()), "checked at every step");
+        // 9 more above, 5 calm (the suspicion lasts), then 5 above: the 15th.
+        assert!((0..9).all(|_| !s.check(-3.3)));
+        assert!((0..5).all(|_| !s.check(3.25)));
+        assert!(s.advance());
+        assert!((0..4).all(|_| !s.check(3.3)));
+        assert!(s.check(3.3), "the 15th above");
+        assert!(!s.check(3.3), "reported once");
+        // Six calm checks clear it: back to every 10th step, 6 steps having
+        // passed since the last periodic check (at 30).
+        assert!((0..6).all(|_| !s.check(0.0)));
+        let checked: Vec<usize> = (1..=20).filter(|_| s.advance()).collect();
+        assert_eq!(checked, [4, 14]);
+        // A check above restarts the count of calm ones: 5 calm, one above,
+        // one calm, and the suspicion lasts; 5 more calm (6 in a row) clear
+        // it (the steps here are not periodic ones).
+        assert!(!s.check(4.0));
+        assert!((0..5).all(|_| !s.check(1.0)));
+        assert!(!s.check(4.0) && !s.check(1.0));
+        assert!(s.advance(), "still suspected");
+        assert!((0..5).all(|_| !s.check(1.0)));
+        assert!(!s.advance(), "cleared");
+    }
+
+    /// `h lambda = h |k7 - k6| / |y1 - y_sti|`, and 0 when the states agree.
+    #[test]
+    fn h_lambda_is_the_step_times_the_stages_difference_over_the_states() {
+        let (k7, k6) = (Vector1::new(3.0), Vector1::new(-1.0));
+        let (y1, y_sti) = (Vector1::new(0.5), Vector1::new(0.3));
+        assert!((h_lambda(0.1, &k7, &k6, &y1, &y_sti) - 0.1 * 4.0 / 0.2).abs() < 1e-14);
+        assert_eq!(h_lambda(0.1, &k7, &k6, &y1, &y1), 0.0);
     }
 }

@@ -614,6 +614,62 @@ mod tests {
         assert!((l - r).abs() < 1e-6, "{l} vs {r}");
     }
 
+    /// A table need not start at -180 deg: one from -100 deg on (every 20
+    /// deg) is met at its nodes, whichever turn the angle is given in.
+    #[test]
+    fn a_table_starting_anywhere_is_met_at_its_angles() {
+        let angles: Vec<f64> = (0..18).map(|i| -100.0 + 20.0 * f64::from(i)).collect();
+        let c: Vec<f64> = angles.iter().map(|a| a.to_radians().sin()).collect();
+        let w = Wind::try_from(WindParameters {
+            coefficients: WindCoefficients::Table {
+                angles_deg: angles.clone(),
+                c_x: c.clone(),
+                c_y: c.clone(),
+                c_n: c.clone(),
+            },
+            ..tanker(0.0).parameters()
+        })
+        .unwrap();
+        for (a, want) in angles.iter().zip(&c) {
+            for turn in [-1.0, 0.0, 1.0] {
+                let g = a.to_radians() + turn * TAU;
+                assert!(
+                    (w.coefficients(g).0 - want).abs() < 1e-12,
+                    "{a} deg, turn {turn}"
+                );
+            }
+        }
+    }
+
+    /// Winds in time compare as their series, or as the same function;
+    /// a function is shown by name only.
+    #[test]
+    fn winds_in_time_compare_by_series_or_by_function() {
+        let f: WindFn = std::sync::Arc::new(|t: f64| (20.0, 0.01 * t));
+        let (a, b) = (
+            tanker(0.0).with_wind_fn(f.clone()),
+            tanker(0.0).with_wind_fn(f),
+        );
+        assert_eq!(a, b);
+        let other = tanker(0.0).with_wind_fn(std::sync::Arc::new(|t: f64| (20.0, 0.01 * t)));
+        assert_ne!(a, other);
+        let gusty = |v: f64| {
+            Wind::try_from(WindParameters {
+                gusts: Some(Gusts {
+                    times: vec![0.0, 10.0],
+                    speeds: vec![10.0, v],
+                }),
+                ..tanker(0.0).parameters()
+            })
+            .unwrap()
+        };
+        assert_eq!(gusty(30.0), gusty(30.0));
+        assert_ne!(gusty(30.0), gusty(31.0));
+        assert_ne!(gusty(30.0), a);
+        assert!(format!("{a:?}").contains("Function(..)"));
+        assert!(format!("{:?}", gusty(30.0)).contains("Series("));
+    }
+
     #[test]
     fn gusts_change_the_speed_in_time_and_a_function_changes_both() {
         let gusty = Wind::try_from(WindParameters {

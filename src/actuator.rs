@@ -267,6 +267,11 @@ mod tests {
             a.switch(Regime::Lag, 0.0, 0.8),
             Some((0.8 - 1.0, Direction::Rising))
         );
+        // The gap, not the sum, away from 0: |0.75 - 0.25| - rate T.
+        assert_eq!(
+            a.switch(Regime::Lag, 0.25, 0.75),
+            Some((0.5 - 1.0, Direction::Rising))
+        );
         assert_eq!(
             a.switch(Regime::AtRate(1.0), -0.9, 0.9),
             Some((1.8 - 1.0, Direction::Falling))

@@ -231,11 +231,8 @@ impl Controller {
         let fac11 = err.powf(expo1);
         if err <= 1.0 {
             let fac = (fac11 / self.fac_old_beta / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-            let mut h_new = h / fac;
+            let mut h_new = (h / fac).clamp(-h_max, h_max);
             self.fac_old_beta = err.max(1e-4).powf(BETA);
-            if h_new.abs() > h_max {
-                h_new = h_max * d;
-            }
             if self.reject {
                 h_new = d * h_new.abs().min(h.abs());
             }
@@ -647,5 +644,26 @@ mod tests {
         let (y1, y_sti) = (Vector1::new(0.5), Vector1::new(0.3));
         assert!((h_lambda(0.1, &k7, &k6, &y1, &y_sti) - 0.1 * 4.0 / 0.2).abs() < 1e-14);
         assert_eq!(h_lambda(0.1, &k7, &k6, &y1, &y1), 0.0);
+    }
+
+    /// The step controller worked by hand: a tiny error grows the step by
+    /// the most (10x), within `h_max` (either direction); a rejection
+    /// shrinks it by `err^0.17 / 0.9`; the step after a rejection, for an
+    /// error or a non-finite result, does not grow.
+    #[test]
+    fn the_controller_grows_steps_within_limits_and_not_after_a_rejection() {
+        let mut c = Controller::new();
+        assert_eq!(c.judge(1e-10, 0.1, 10.0, 1.0), (true, 0.1 / 0.1));
+        assert_eq!(c.judge(1e-10, -5.0, 10.0, -1.0), (true, -10.0));
+        let (accepted, h) = c.judge(2.0, 1.0, 10.0, 1.0);
+        assert!(
+            !accepted && (h - 0.9 / 2f64.powf(0.17)).abs() < 1e-15,
+            "{h}"
+        );
+        assert_eq!(c.judge(1e-10, 0.8, 10.0, 1.0), (true, 0.8));
+        assert_eq!(c.judge(1e-10, 0.8, 10.0, 1.0), (true, 8.0), "grows again");
+        let mut c = Controller::new();
+        c.reject_non_finite();
+        assert_eq!(c.judge(1e-10, -0.1, 10.0, -1.0), (true, -0.1));
     }
 }

@@ -194,8 +194,9 @@ pub(crate) fn start<A: MulAdd, S: Rhs<N>, const N: usize>(
         }
     };
     if !(h.abs() > 0.0) {
-        // A NaN derivative at t0 gives a NaN guess: start from the span and let
-        // the error test shrink it.
+        // An infinite derivative at t0 makes HINIT's guess 0 (its norm is
+        // infinite): start from `h_max` and let the run reject the
+        // non-finite steps, so that it names the component (`Unstable`).
         h = h_max * d;
     }
     (f0, h, evaluations)
@@ -665,5 +666,35 @@ mod tests {
         let mut c = Controller::new();
         c.reject_non_finite();
         assert_eq!(c.judge(1e-10, -0.1, 10.0, -1.0), (true, -0.1));
+    }
+
+    /// An infinite derivative at t0: HINIT's first guess is `0.01 |y| /
+    /// |f| = 0` and its root `(0.01 / |f|)^(1/5)` is 0 too, so `start`
+    /// falls back on `h_max` in the run's direction (two evaluations: f0
+    /// and HINIT's Euler step). The run then rejects the non-finite steps
+    /// down to the smallest and names the component, where a zero first
+    /// step would have stopped it at once as a step too small.
+    #[test]
+    fn an_infinite_derivative_at_t0_starts_from_h_max_and_is_reported() {
+        let f = |_t: f64, _y: &Vector1<f64>| Vector1::new(f64::INFINITY);
+        let y = Vector1::new(1.0);
+        for t_end in [10.0, -10.0] {
+            let c = options::check::<1>(&Options::rk45(1e-6, 1e-9), (1.0, t_end), y.as_slice())
+                .unwrap();
+            let f0 = f(1.0, &y);
+            assert_eq!(
+                initial_step::<Separate, _, 1>(&Plain(&f), 1.0, &y, &f0, &c, 2.0),
+                0.0
+            );
+            let (k0, h, evaluations) = start::<Separate, _, 1>(&Plain(&f), &y, &c, 2.0);
+            assert_eq!(
+                (k0[0], h, evaluations),
+                (f64::INFINITY, 2.0 * t_end / 10.0, 2)
+            );
+            let run =
+                crate::integrate(&f, (1.0, t_end), y, &Options::rk45(1e-6, 1e-9), &[]).unwrap();
+            assert_eq!(run.status, crate::Status::Unstable, "{}", run.message);
+            assert!(run.message.contains("component 0 "), "{}", run.message);
+        }
     }
 }

@@ -838,6 +838,9 @@ mod tests {
         let s = State::from([0.0, 0.0, 0.0, 1.0, 0.05, -0.02]);
         let own = m.terms().own_force([s[3], s[4], s[5]]).0;
         assert_eq!(Vector3::from(own), m.force_with_controls(&s, 0.3, 9.0));
+        // Hull, propeller and rudder all act on the velocity through the
+        // water (a current's velocity is taken off before the force).
+        assert!(m.sees_water());
         // Astern, and the propeller stopped: outside the model's validity.
         assert!(m
             .terms()

@@ -827,15 +827,13 @@ mod tests {
             .with_controls(0.1, 12.0)
             .unwrap();
         assert_eq!((model.delta(), model.propeller_speed()), (0.1, 12.0));
-        let others: Vec<Force> = vessel
-            .forces()
-            .iter()
-            .filter(|f| Steered::from_force(f).is_none())
-            .cloned()
-            .collect();
-        let vessel = vessel.with_forces_replaced(others.into_iter().chain([model.into_force()]));
         let gear = Actuator::steering_gear(0.6, 0.04, 0.0).unwrap();
-        let ship = Ship::new(&vessel, gear, Actuator::shaft(20.0, 1.0, 0.0).unwrap()).unwrap();
+        let shaft = Actuator::shaft(20.0, 1.0, 0.0).unwrap();
+        // The vessel's other forces (a ship holds them apart) and the model
+        // at its new controls.
+        let others = Ship::new(&vessel, gear, shaft).unwrap().vessel().clone();
+        let vessel = others.with_force(model.into_force());
+        let ship = Ship::new(&vessel, gear, shaft).unwrap();
         let s = ship.state(&State::from([1.0, 2.0, 0.3, 0.5, 0.0, 0.0]));
         assert_eq!((s[6], s[7], s[8]), (0.1, 12.0, 0.0));
         assert_eq!(s[0], 1.0);

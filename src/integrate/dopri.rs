@@ -697,4 +697,53 @@ mod tests {
             assert!(run.message.contains("component 0 "), "{}", run.message);
         }
     }
+
+    /// A state that overflows while every derivative stays finite: `y' =
+    /// 1e308` from `y0 = 1e308` passes the largest double (1.797e308) at
+    /// `t = (MAX - 1e308) / 1e308 = 0.797693`. The error test alone cannot
+    /// see it (its scale `atol + rtol |y1|` is infinite too, so the error
+    /// is 0): the step is rejected for its state, the run stops there as
+    /// unstable, naming the component, and no infinite state is returned.
+    /// Every step tried is counted as accepted or rejected.
+    #[test]
+    fn an_overflowing_state_is_rejected_and_reported() {
+        let f = |_t: f64, _y: &Vector1<f64>| Vector1::new(1e308);
+        let options = Options::rk45(1e-6, 1e-9);
+        let run = crate::integrate(&f, (0.0, 1.0), Vector1::new(1e308), &options, &[]).unwrap();
+        assert_eq!(run.status, crate::Status::Unstable, "{}", run.message);
+        assert!(run.message.contains("component 0 "), "{}", run.message);
+        assert!(run.y.iter().all(|y| y[0].is_finite()), "{:?}", run.y.last());
+        let t_blow = (f64::MAX - 1e308) / 1e308;
+        assert!(
+            (run.t.last().unwrap() - t_blow).abs() < 1e-9,
+            "{:?}",
+            run.t.last()
+        );
+        let n = run.counts;
+        assert!(
+            n.rejected > 0 && n.steps == n.accepted + n.rejected,
+            "{n:?}"
+        );
+    }
+
+    /// A step is stretched to the span's end when it would leave less than
+    /// 1 % of itself (at exactly 1 % it is not) and cut to the end when it
+    /// passes it, in either direction.
+    #[test]
+    fn a_step_is_stretched_or_cut_to_the_spans_end() {
+        let c = |t_end: f64| {
+            options::check::<1>(&Options::rk45(1e-6, 1e-9), (0.0, t_end), &[1.0]).unwrap()
+        };
+        for d in [1.0, -1.0] {
+            assert_eq!(stretch(0.0, d, &c(3.0 * d)), (d, d, false));
+            assert_eq!(stretch(0.0, d, &c(1.005 * d)), (1.005 * d, 1.005 * d, true));
+            assert_eq!(stretch(0.0, d, &c(1.01 * d)), (d, d, false), "1 % left");
+            assert_eq!(
+                stretch(0.0, 2.0 * d, &c(2.01 * d)),
+                (2.01 * d, 2.01 * d, true)
+            );
+            assert_eq!(stretch(0.0, d, &c(0.5 * d)), (0.5 * d, 0.5 * d, true));
+            assert_eq!(stretch(1.0, d, &c(1.0 + 1.005 * d)).2, true);
+        }
+    }
 }

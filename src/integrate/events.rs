@@ -208,9 +208,7 @@ impl<'e, const N: usize> Tracker<'e, N> {
             }
             self.last[i] = (ga, sa);
         }
-        let d = self.direction;
-        self.roots
-            .sort_by(|a, b| (a.t * d).partial_cmp(&(b.t * d)).expect("roots are finite"));
+        in_run_order(&mut self.roots, self.direction);
         for k in 0..self.roots.len() {
             let Root { t, event } = self.roots[k];
             let y = if t == t_new { *y_new } else { seg.eval(t) };
@@ -223,6 +221,13 @@ impl<'e, const N: usize> Tracker<'e, N> {
         }
         Scan::Continue
     }
+}
+
+/// Sorts a step's roots in the order the run meets them: by `t d` for the
+/// run's direction `d = +-1` (a stable sort: the first event first among
+/// equal times).
+fn in_run_order(roots: &mut [Root], d: f64) {
+    roots.sort_by(|a, b| (a.t * d).partial_cmp(&(b.t * d)).expect("roots are finite"));
 }
 
 /// A root of `f` between `a` and `b`, where `fa` and `fb` are non-zero and of
@@ -306,5 +311,174 @@ mod tests {
         let f = |x: f64| x.powi(9) - 1e-9;
         let r = find_root(f, 0.0, f(0.0), 1.0, f(1.0));
         assert!((r - 0.1).abs() <= 1e-15, "{r}");
+    }
+
+    /// Regula falsi is exact on a straight line: one evaluation, either
+    /// way round, also far from 0. On smooth roots Illinois converges
+    /// superlinearly, in far fewer evaluations than the bisection of a
+    /// bracket of width 1 or 10 to 4 ulp (about 50): cos on [1, 2] in at
+    /// most 8, `e^x = 2` on [0, 10] in at most 30, and `x^9 = 1e-9`, on
+    /// which regula falsi alone crawls, in fewer than 50.
+    #[test]
+    fn illinois_takes_few_evaluations() {
+        let n = std::cell::Cell::new(0usize);
+        let counted = |f: &dyn Fn(f64) -> f64, a: f64, b: f64| {
+            n.set(0);
+            let r = find_root(
+                |x| {
+                    n.set(n.get() + 1);
+                    f(x)
+                },
+                a,
+                f(a),
+                b,
+                f(b),
+            );
+            (r, n.get())
+        };
+        assert_eq!(counted(&|x| x - 0.3, 0.0, 1.0), (0.3, 1));
+        assert_eq!(counted(&|x| x - 0.3, 1.0, 0.0), (0.3, 1));
+        assert_eq!(counted(&|x| x - 1000.3, 1000.0, 1001.0), (1000.3, 1));
+        for (a, b) in [(1.0, 2.0), (2.0, 1.0)] {
+            let (r, evaluations) = counted(&f64::cos, a, b);
+            assert!((r - std::f64::consts::FRAC_PI_2).abs() <= 8.0 * f64::EPSILON);
+            assert!(evaluations <= 8, "{evaluations}");
+        }
+        // Far from 0 the bracket's 4 ulp are relative: cos(x) = 0 at
+        // 318.5 pi on [1000, 1001] (ulp 1.1e-13).
+        let (r, evaluations) = counted(&f64::cos, 1000.0, 1001.0);
+        assert!((r - 318.5 * std::f64::consts::PI).abs() <= 1e-12, "{r}");
+        assert!(evaluations <= 8, "{evaluations}");
+        let (r, evaluations) = counted(&|x: f64| x.exp() - 2.0, 0.0, 10.0);
+        assert!(
+            (r - std::f64::consts::LN_2).abs() <= 4.0 * f64::EPSILON,
+            "{r}"
+        );
+        assert!(evaluations <= 30, "{evaluations}");
+        let (r, evaluations) = counted(&|x: f64| x.powi(9) - 1e-9, 0.0, 1.0);
+        assert!(
+            (r - 0.1).abs() <= 1e-15 && evaluations < 50,
+            "{r} {evaluations}"
+        );
+    }
+
+    /// A bracket that fails to halve is bisected at once: on `(x - 1)^9 =
+    /// 1e-9` over [1, 2] the chord's root is `1 + 1e-9` (by hand: `fa =
+    /// -1e-9`, `fb = 1 - 1e-9`), which moves the bracket's low end by
+    /// 1e-9 only, so the next point evaluated is the new bracket's midpoint.
+    #[test]
+    fn a_bracket_that_fails_to_halve_is_bisected() {
+        let points = std::cell::RefCell::new(Vec::new());
+        let f = |x: f64| (x - 1.0).powi(9) - 1e-9;
+        find_root(
+            |x| {
+                points.borrow_mut().push(x);
+                f(x)
+            },
+            1.0,
+            f(1.0),
+            2.0,
+            f(2.0),
+        );
+        let p = points.into_inner();
+        assert!((p[0] - (1.0 + 1e-9)).abs() < 1e-15, "{p:?}");
+        assert_eq!(p[1], 0.5 * (p[0] + 2.0), "{p:?}");
+    }
+
+    /// `y(t) = t` over one step from `t_old` to `t_old + h`: a cubic
+    /// Hermite segment of a line is that line.
+    fn line(t_old: f64, h: f64) -> Segment<1> {
+        let v = |x: f64| SVector::<f64, 1>::new(x);
+        Segment::Hermite {
+            t_old,
+            h,
+            ends: [v(t_old), v(t_old + h), v(1.0), v(1.0)],
+        }
+    }
+
+    #[test]
+    fn an_event_shows_its_settings_and_a_count_of_0_never_stops() {
+        let e = Event::<1>::new(|t, _| t)
+            .direction(Direction::Rising)
+            .terminal(2);
+        assert_eq!(
+            format!("{e:?}"),
+            "Event { direction: Rising, terminal: Some(2), .. }"
+        );
+        assert_eq!(e.terminal_count(), Some(2));
+        assert_eq!(
+            Event::<1>::new(|t, _| t).terminal(1).terminal_count(),
+            Some(1)
+        );
+        assert_eq!(Event::<1>::new(|t, _| t).terminal(0).terminal_count(), None);
+    }
+
+    #[test]
+    fn the_sign_of_zero_is_zero() {
+        assert_eq!(
+            [2.0, 1e-300, -1e-300, -3.0, 0.0, -0.0].map(sign),
+            [1, 1, -1, -1, 0, 0]
+        );
+    }
+
+    /// A value exactly 0 at a sample is one root there: `(y - 1/2)^2`
+    /// touches 0 at the sample t = 1/2 of a step from 0 to 1 in 4 parts.
+    #[test]
+    fn a_zero_at_a_sample_is_one_root() {
+        let y0 = SVector::<f64, 1>::new(0.0);
+        let touch = Event::new(|_t, y: &SVector<f64, 1>| (y[0] - 0.5).powi(2));
+        let mut tracker = Tracker::new(vec![touch], 0.0, &y0, 4, 1.0).unwrap();
+        let seg = line(0.0, 1.0);
+        assert!(matches!(tracker.scan(&seg, &seg.eval(1.0)), Scan::Continue));
+        assert_eq!(tracker.records[0].t, vec![0.5]);
+    }
+
+    /// Backwards (`y = t` from t = 1 down to 0) the roots of one step come
+    /// in the run's order, falling `t`: `(y - 0.6)(y - 0.8)` at 0.8 then
+    /// 0.6; of two terminal events, the one the run meets first (at 0.8)
+    /// stops it, whatever their order in the list.
+    #[test]
+    fn roots_come_in_the_runs_order_backwards() {
+        let y0 = SVector::<f64, 1>::new(1.0);
+        let seg = line(1.0, -1.0);
+        let y1 = seg.eval(0.0);
+        let near = |t: &[f64], expected: &[f64]| {
+            t.len() == expected.len() && t.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-15)
+        };
+        let two = Event::new(|_t, y: &SVector<f64, 1>| (y[0] - 0.6) * (y[0] - 0.8));
+        let mut tracker = Tracker::new(vec![two], 1.0, &y0, 10, -1.0).unwrap();
+        assert!(matches!(tracker.scan(&seg, &y1), Scan::Continue));
+        assert!(
+            near(&tracker.records[0].t, &[0.8, 0.6]),
+            "{:?}",
+            tracker.records
+        );
+        let at = |x: f64| Event::new(move |_t, y: &SVector<f64, 1>| y[0] - x).terminal(1);
+        let mut tracker = Tracker::new(vec![at(0.6), at(0.8)], 1.0, &y0, 10, -1.0).unwrap();
+        match tracker.scan(&seg, &y1) {
+            Scan::Terminal(t, y) => assert!(near(&[t, y[0]], &[0.8, 0.8]), "{t} {y}"),
+            _ => panic!("no terminal event"),
+        }
+        assert!(tracker.records[0].t.is_empty(), "{:?}", tracker.records);
+    }
+
+    /// An event function that returns a non-finite value is named with the
+    /// time, at the start and within a step.
+    #[test]
+    fn a_non_finite_event_value_is_named() {
+        let y0 = SVector::<f64, 1>::new(0.0);
+        let fine = || Event::new(|t, _: &SVector<f64, 1>| t - 5.0);
+        let bad = Event::new(|_t, _: &SVector<f64, 1>| f64::NAN);
+        let err = Tracker::new(vec![fine(), bad], 2.0, &y0, 4, 1.0).err();
+        assert_eq!(
+            err.as_deref(),
+            Some("event function 1 returned NaN at t = 2")
+        );
+        let late = Event::new(|t, _: &SVector<f64, 1>| if t > 0.6 { f64::INFINITY } else { t });
+        let mut tracker = Tracker::new(vec![fine(), late], 0.0, &y0, 4, 1.0).unwrap();
+        match tracker.scan(&line(0.0, 1.0), &SVector::<f64, 1>::new(1.0)) {
+            Scan::Failed(msg) => assert_eq!(msg, "event function 1 returned inf at t = 0.75"),
+            _ => panic!("no failure"),
+        }
     }
 }

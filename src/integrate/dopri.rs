@@ -743,7 +743,7 @@ mod tests {
                 (2.01 * d, 2.01 * d, true)
             );
             assert_eq!(stretch(0.0, d, &c(0.5 * d)), (0.5 * d, 0.5 * d, true));
-            assert_eq!(stretch(1.0, d, &c(1.0 + 1.005 * d)).2, true);
+            assert!(stretch(1.0, d, &c(1.0 + 1.005 * d)).2);
         }
     }
 }

@@ -359,4 +359,32 @@ mod tests {
         let parts = rec.finish(1.5, y(3.0));
         assert_eq!((parts.t, parts.y), (vec![0.0, 1.5], vec![y(0.0), y(3.0)]));
     }
+
+    /// When steps are not kept, a run of no length ends with its one point
+    /// (t0 is not repeated), and a terminal event's point is the run's last,
+    /// not the end of the step it fell in, whether the event is met in the
+    /// run's first step or a later one.
+    #[test]
+    fn without_kept_steps_the_last_point_is_the_end_or_the_terminal_event() {
+        let mut options = Options::rk4(1.0);
+        options.keep_steps = false;
+        let parts = recorder(&options, false, false, 1.0).finish(0.0, y(0.0));
+        assert_eq!((parts.t, parts.y), (vec![0.0], vec![y(0.0)]));
+        // y = t over steps of 1 from t = 0, an event at y = 1.5 stopping it.
+        let stop = vec![Event::new(|_, y: &Y| y[0] - 1.5).terminal(1)];
+        let mut rec = Recorder::new(0.0, &y(0.0), 1.0, &options, stop, false, 4).unwrap();
+        for k in 0..2 {
+            let t = f64::from(k);
+            let seg = Segment::Hermite {
+                t_old: t,
+                h: 1.0,
+                ends: [y(t), y(t + 1.0), y(1.0), y(1.0)],
+            };
+            let outcome = rec.step(t + 1.0, y(t + 1.0), Some(&seg));
+            assert_eq!(matches!(outcome, Outcome::Terminal), k == 1);
+        }
+        let parts = rec.finish(2.0, y(2.0));
+        assert_eq!(parts.t.len(), 2, "{:?}", parts.t);
+        assert!((parts.t[1] - 1.5).abs() < 1e-15 && (parts.y[1][0] - 1.5).abs() < 1e-15);
+    }
 }

@@ -117,3 +117,29 @@ fn the_right_hand_side_in_a_current_and_a_wind_allocates_nothing() {
     });
     assert_eq!(n, 0);
 }
+
+/// An RK4 run that keeps every step knows its number of steps and sizes its
+/// output once: the same allocations for 600 s and for 2,400 s, at dt = 0.1
+/// and at 0.025 (6,000 to 96,000 points), forwards and backwards, from 0 or
+/// from a time before it.
+#[test]
+fn an_rk4_run_keeping_every_step_sizes_its_output_once() {
+    let vessel = v1();
+    let run = |t0: f64, length: f64, dt: f64| {
+        let o = Options::rk4(dt);
+        allocations_of(|| {
+            let span = (t0, t0 + length);
+            std::hint::black_box(simulate(&vessel, w1_initial_state(), span, &o, &[]).unwrap());
+        })
+    };
+    for (t0, d) in [(0.0, 1.0), (-300.0, 1.0), (300.0, -1.0)] {
+        let short = run(t0, 600.0 * d, 0.1);
+        for (length, dt) in [(2400.0, 0.1), (600.0, 0.025), (2400.0, 0.025)] {
+            let n = run(t0, length * d, dt);
+            assert_eq!(
+                n, short,
+                "from {t0} for {length} s at dt = {dt}: {n} allocations, {short} for 600 s at 0.1"
+            );
+        }
+    }
+}

@@ -250,3 +250,34 @@ pub fn rk4_step<S: OdeSystem<N>, const N: usize>(
 ) -> SVector<f64, N> {
     stages::<Separate, _>(&super::Plain(sys), t, y, f, h, t + h).0
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::integrate::Options;
+    use nalgebra::Vector1;
+
+    /// RK4 evaluates `f` four times a step: its first stage is the last
+    /// step's `f` at its end, then three stages and `f` at the new point.
+    /// The last step skips that one unless an interpolant needs it (dense
+    /// output): `4 n`, or `4 n + 1`, the calls the system really saw.
+    #[test]
+    fn rk4_evaluates_f_four_times_a_step_and_counts_them() {
+        let calls = std::cell::Cell::new(0usize);
+        let f = |_t: f64, y: &Vector1<f64>| {
+            calls.set(calls.get() + 1);
+            -y
+        };
+        for (options, expected) in [
+            (Options::rk4(0.1), 40),
+            (Options::rk4(0.1).with_dense_output(), 41),
+        ] {
+            calls.set(0);
+            let run = crate::integrate(&f, (0.0, 1.0), Vector1::new(1.0), &options, &[]).unwrap();
+            assert_eq!(run.counts.steps, 10);
+            assert_eq!(
+                (run.counts.rhs_evaluations, calls.get()),
+                (expected, expected)
+            );
+        }
+    }
+}

@@ -274,10 +274,24 @@ mod tests {
             calls.set(0);
             let run = crate::integrate(&f, (0.0, 1.0), Vector1::new(1.0), &options, &[]).unwrap();
             assert_eq!(run.counts.steps, 10);
+            assert_eq!((run.counts.accepted, run.counts.rejected), (10, 0));
             assert_eq!(
                 (run.counts.rhs_evaluations, calls.get()),
                 (expected, expected)
             );
         }
+    }
+
+    /// A step whose state turns non-finite is the run's last, counted as
+    /// rejected: `f` NaN from t = 0.55 on fails the 6th step of 0.1.
+    #[test]
+    fn a_non_finite_step_is_counted_as_rejected() {
+        let f = |t: f64, y: &Vector1<f64>| if t > 0.55 { Vector1::new(f64::NAN) } else { -y };
+        let run =
+            crate::integrate(&f, (0.0, 1.0), Vector1::new(1.0), &Options::rk4(0.1), &[]).unwrap();
+        assert_eq!(run.status, crate::Status::Unstable);
+        let n = run.counts;
+        assert_eq!((n.steps, n.accepted, n.rejected), (6, 5, 1), "{n:?}");
+        assert!((run.t.last().unwrap() - 0.5).abs() < 1e-15);
     }
 }

@@ -294,4 +294,30 @@ mod tests {
         assert_eq!((n.steps, n.accepted, n.rejected), (6, 5, 1), "{n:?}");
         assert!((run.t.last().unwrap() - 0.5).abs() < 1e-15);
     }
+
+    /// On `y' = 4 t^3` RK4 is Simpson's rule (its stages at `t`, `t + h/2`
+    /// twice and `t + h`), exact for cubics: `y = t^4` to rounding, here
+    /// from t = 1 to 3 in steps of 0.25.
+    #[test]
+    fn on_a_cubic_in_t_rk4_is_simpsons_rule() {
+        let f = |t: f64, _y: &Vector1<f64>| Vector1::new(4.0 * t.powi(3));
+        let run =
+            crate::integrate(&f, (1.0, 3.0), Vector1::new(1.0), &Options::rk4(0.25), &[]).unwrap();
+        for (t, y) in run.t.iter().zip(&run.y) {
+            assert!((y[0] - t.powi(4)).abs() < 1e-13, "{t}: {}", y[0]);
+        }
+        assert_eq!(run.t.len(), 9);
+    }
+
+    /// Output times that end before the span's end: the run goes on to its
+    /// end (the state there is its last), recording the output times only.
+    #[test]
+    fn output_times_may_end_before_the_span() {
+        let f = |_t: f64, y: &Vector1<f64>| -y;
+        let options = Options::rk4(0.1).with_t_eval(vec![0.0, 0.5]);
+        let run = crate::integrate(&f, (0.0, 1.0), Vector1::new(1.0), &options, &[]).unwrap();
+        assert_eq!(run.t, vec![0.0, 0.5]);
+        assert_eq!(run.counts.steps, 10);
+        assert!((run.y[1][0] - (-0.5f64).exp()).abs() < 1e-6, "{:?}", run.y);
+    }
 }

@@ -320,4 +320,20 @@ mod tests {
         assert_eq!(run.counts.steps, 10);
         assert!((run.y[1][0] - (-0.5f64).exp()).abs() < 1e-6, "{:?}", run.y);
     }
+
+    /// `rk4_step`, the step a user's own loop takes: on `y' = -y` it is the
+    /// Taylor polynomial `1 - h + h^2/2 - h^3/6 + h^4/24` (RK4 on a linear
+    /// system), and on `y' = 4 t^3` from t = 1 Simpson's rule, exact:
+    /// `1 + 1.5^4 - 1`.
+    #[test]
+    fn one_rk4_step_is_the_taylor_polynomial_or_simpsons_rule() {
+        let decay = |_t: f64, y: &Vector1<f64>| -y;
+        let (y, h) = (Vector1::new(1.0), 0.5);
+        let y1 = super::rk4_step(&decay, 0.0, &y, &decay(0.0, &y), h);
+        let taylor = 1.0 - h + h * h / 2.0 - h.powi(3) / 6.0 + h.powi(4) / 24.0;
+        assert!((y1[0] - taylor).abs() < 1e-15, "{y1}");
+        let cubic = |t: f64, _y: &Vector1<f64>| Vector1::new(4.0 * t.powi(3));
+        let y1 = super::rk4_step(&cubic, 1.0, &y, &cubic(1.0, &y), h);
+        assert!((y1[0] - 1.5f64.powi(4)).abs() < 1e-14, "{y1}");
+    }
 }

@@ -755,5 +755,55 @@ mod tests {
             field(table(vec![0.0, 90.0, 180.0, 270.0], 3)).as_deref(),
             Some("coefficients.c_x")
         );
+        // The value named is the offending angle; a table reaching 360
+        // degrees from a first angle below 0 is refused too.
+        let err = Wind::try_from(table(vec![0.0, 90.0, 45.0, 180.0], 4)).unwrap_err();
+        assert!(
+            matches!(err, Error::InvalidParameter { ref field, value, .. }
+                if field == "coefficients.angles_deg[2]" && value == 45.0),
+            "{err}"
+        );
+        assert_eq!(
+            field(table(vec![-90.0, 0.0, 90.0, 270.0], 4)).as_deref(),
+            Some("coefficients.angles_deg[3]")
+        );
+        assert!(Wind::try_from(table(vec![-90.0, 0.0, 90.0, 260.0], 4)).is_ok());
+    }
+
+    /// A wind keeps its parameters as it resolved them: the angle in
+    /// radians (given in degrees here), no degrees left, the air's density
+    /// (the default, none given); built again from them it is the same wind.
+    #[test]
+    fn a_wind_gives_back_its_resolved_parameters() {
+        let given = WindParameters {
+            coming_from: None,
+            coming_from_deg: Some(30.0),
+            rho_air: None,
+            ..tanker(0.0).parameters()
+        };
+        let wind = Wind::try_from(given).unwrap();
+        let back = wind.parameters();
+        assert_eq!(back.coming_from, Some(30f64.to_radians()));
+        assert_eq!(back.coming_from_deg, None);
+        assert_eq!(back.rho_air, Some(RHO_AIR));
+        let again = Wind::try_from(back).unwrap();
+        let s = State::from([0.0, 0.0, 0.3, 2.0, 0.5, 0.01]);
+        assert_eq!(again.force(0.0, &s), wind.force(0.0, &s));
+    }
+
+    /// A gust may fall to a calm (0 m/s), not below.
+    #[test]
+    fn a_gust_may_fall_to_a_calm() {
+        let gusts = |speeds: Vec<f64>| WindParameters {
+            gusts: Some(Gusts {
+                times: vec![0.0, 10.0],
+                speeds,
+            }),
+            ..tanker(0.0).parameters()
+        };
+        let calm = Wind::try_from(gusts(vec![0.0, 5.0])).unwrap();
+        assert_eq!(calm.true_wind(0.0).0, 0.0);
+        assert_eq!(calm.force(0.0, &at_rest()), Vector3::zeros());
+        assert!(Wind::try_from(gusts(vec![-1e-9, 5.0])).is_err());
     }
 }

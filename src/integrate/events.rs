@@ -230,6 +230,11 @@ fn in_run_order(roots: &mut [Root], d: f64) {
     roots.sort_by(|a, b| (a.t * d).partial_cmp(&(b.t * d)).expect("roots are finite"));
 }
 
+/// Whether two non-zero values have the same sign.
+fn same_sign(x: f64, y: f64) -> bool {
+    x.is_sign_negative() == y.is_sign_negative()
+}
+
 /// A root of `f` between `a` and `b`, where `fa` and `fb` are non-zero and of
 /// opposite signs, narrowed until the bracket is 4 ulp wide: Illinois
 /// regula falsi, with a bisection whenever the bracket fails to halve.
@@ -243,7 +248,7 @@ pub(crate) fn find_root(f: impl Fn(f64) -> f64, a: f64, fa: f64, b: f64, fb: f64
             break;
         }
         let mut c = (a * fb - b * fa) / (fb - fa);
-        let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+        let (lo, hi) = (a.min(b), a.max(b));
         if !(c > lo && c < hi) {
             c = 0.5 * (a + b);
         }
@@ -255,7 +260,7 @@ pub(crate) fn find_root(f: impl Fn(f64) -> f64, a: f64, fa: f64, b: f64, fb: f64
             // Nothing better to go on: keep the bracket's midpoint.
             return 0.5 * (a + b);
         }
-        if (fc > 0.0) == (fb > 0.0) {
+        if same_sign(fc, fb) {
             b = c;
             fb = fc;
             if side == -1 {
@@ -278,7 +283,7 @@ pub(crate) fn find_root(f: impl Fn(f64) -> f64, a: f64, fa: f64, b: f64, fb: f64
             if fm == 0.0 || !fm.is_finite() {
                 return m;
             }
-            if (fm > 0.0) == (fb > 0.0) {
+            if same_sign(fm, fb) {
                 b = m;
                 fb = fm;
             } else {
@@ -480,5 +485,63 @@ mod tests {
             Scan::Failed(msg) => assert_eq!(msg, "event function 1 returned inf at t = 0.75"),
             _ => panic!("no failure"),
         }
+    }
+
+    /// The search never evaluates `f` at a point it knows already (an end
+    /// of the bracket, or a point twice), even where the chord falls on an
+    /// end: on a jump from -1e-300 to 1e300 (or the mirror) the chord's
+    /// root underflows onto the bracket's end, and the midpoint is taken
+    /// instead. The root is the jump, to 4 ulp.
+    #[test]
+    fn the_search_never_evaluates_a_known_point() {
+        for (low, high) in [(-1e-300, 1e300), (-1e300, 1e-300)] {
+            let points = std::cell::RefCell::new(vec![0.0, 1.0]);
+            let f = |x: f64| if x < 0.3 { low } else { high };
+            let r = find_root(
+                |x| {
+                    points.borrow_mut().push(x);
+                    f(x)
+                },
+                0.0,
+                low,
+                1.0,
+                high,
+            );
+            let mut p = points.into_inner();
+            assert!((r - 0.3).abs() <= 4.0 * f64::EPSILON, "{r}");
+            let n = p.len();
+            p.sort_by(f64::total_cmp);
+            p.dedup();
+            assert_eq!(p.len(), n, "a point evaluated twice");
+        }
+    }
+
+    /// A non-finite value inside the bracket ends the search at the
+    /// bracket's midpoint: NaN on (0.5, 1.5) from the first chord's root, 1,
+    /// of `x - 1` over [0, 2].
+    #[test]
+    fn a_non_finite_value_ends_the_search_at_the_midpoint() {
+        let f = |x: f64| {
+            if x > 0.5 && x < 1.5 {
+                f64::NAN
+            } else {
+                x - 1.0
+            }
+        };
+        assert_eq!(find_root(f, 0.0, -1.0, 2.0, 1.0), 1.0);
+        let g = |x: f64| {
+            if x > 0.5 && x < 1.5 {
+                f64::INFINITY
+            } else {
+                x - 1.0
+            }
+        };
+        assert_eq!(find_root(g, 2.0, 1.0, 0.0, -1.0), 1.0);
+    }
+
+    #[test]
+    fn same_sign_of_non_zero_values() {
+        assert!(same_sign(1e-300, 2.0) && same_sign(-3.0, -1e-300));
+        assert!(!same_sign(-1.0, 1.0) && !same_sign(1.0, -1.0));
     }
 }

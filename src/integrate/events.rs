@@ -230,6 +230,16 @@ fn in_run_order(roots: &mut [Root], d: f64) {
     roots.sort_by(|a, b| (a.t * d).partial_cmp(&(b.t * d)).expect("roots are finite"));
 }
 
+/// The width of the bracket `[a, b]` (either way round).
+fn width(a: f64, b: f64) -> f64 {
+    (b - a).abs()
+}
+
+/// Whether a bracket now `w` wide is at most half as wide as `before`.
+fn halved(w: f64, before: f64) -> bool {
+    w <= 0.5 * before
+}
+
 /// Whether two non-zero values have the same sign.
 fn same_sign(x: f64, y: f64) -> bool {
     x.is_sign_negative() == y.is_sign_negative()
@@ -237,14 +247,18 @@ fn same_sign(x: f64, y: f64) -> bool {
 
 /// A root of `f` between `a` and `b`, where `fa` and `fb` are non-zero and of
 /// opposite signs, narrowed until the bracket is 4 ulp wide: Illinois
-/// regula falsi, with a bisection whenever the bracket fails to halve.
+/// regula falsi, with a bisection whenever two steps have not halved the
+/// bracket (after one step it would bisect most of the time: regula falsi
+/// moves one end at a time).
 pub(crate) fn find_root(f: impl Fn(f64) -> f64, a: f64, fa: f64, b: f64, fb: f64) -> f64 {
     let (mut a, mut fa, mut b, mut fb) = (a, fa, b, fb);
     let mut side = 0i8;
-    let mut width = (b - a).abs();
+    // The bracket's width at the start of the last step and of this one.
+    let mut width_before = width(a, b);
+    let mut width_now = width_before;
     for _ in 0..200 {
         let tol = 4.0 * f64::EPSILON * a.abs().max(b.abs()).max(f64::MIN_POSITIVE);
-        if (b - a).abs() <= tol {
+        if width(a, b) <= tol {
             break;
         }
         let mut c = (a * fb - b * fa) / (fb - fa);
@@ -275,9 +289,9 @@ pub(crate) fn find_root(f: impl Fn(f64) -> f64, a: f64, fa: f64, b: f64, fb: f64
             }
             side = 1;
         }
-        let new_width = (b - a).abs();
-        if new_width > 0.5 * width {
-            // Slow progress: bisect once.
+        if !halved(width(a, b), width_before) {
+            // Slow progress (two steps have not halved the bracket): bisect
+            // once.
             let m = 0.5 * (a + b);
             let fm = f(m);
             if fm == 0.0 || !fm.is_finite() {
@@ -292,8 +306,14 @@ pub(crate) fn find_root(f: impl Fn(f64) -> f64, a: f64, fa: f64, b: f64, fb: f64
             }
             side = 0;
         }
-        width = (b - a).abs();
+        (width_before, width_now) = (width_now, width(a, b));
     }
+    nearer_zero(a, fa, b, fb)
+}
+
+/// Of two ends `a` and `b` with values `fa` and `fb`, the one whose value is
+/// nearer 0 (`b` on a tie).
+fn nearer_zero(a: f64, fa: f64, b: f64, fb: f64) -> f64 {
     if fa.abs() < fb.abs() {
         a
     } else {
@@ -321,9 +341,10 @@ mod tests {
     /// Regula falsi is exact on a straight line: one evaluation, either
     /// way round, also far from 0. On smooth roots Illinois converges
     /// superlinearly, in far fewer evaluations than the bisection of a
-    /// bracket of width 1 or 10 to 4 ulp (about 50): cos on [1, 2] in at
-    /// most 8, `e^x = 2` on [0, 10] in at most 30, and `x^9 = 1e-9`, on
-    /// which regula falsi alone crawls, in fewer than 50.
+    /// bracket of width 1 or 10 to 4 ulp (about 50): cos on [1, 2] and
+    /// `x^2 = 1/2` on [0, 1] in at most 10, `e^x = 2` on [0, 10] in at most
+    /// 30, and `x^9 = 1e-9`, on which regula falsi alone crawls, in fewer
+    /// than 40.
     #[test]
     fn illinois_takes_few_evaluations() {
         let n = std::cell::Cell::new(0usize);
@@ -354,6 +375,9 @@ mod tests {
         let (r, evaluations) = counted(&f64::cos, 1000.0, 1001.0);
         assert!((r - 318.5 * std::f64::consts::PI).abs() <= 1e-12, "{r}");
         assert!(evaluations <= 8, "{evaluations}");
+        let (r, evaluations) = counted(&|x: f64| x * x - 0.5, 0.0, 1.0);
+        assert!((r - std::f64::consts::FRAC_1_SQRT_2).abs() <= 4.0 * f64::EPSILON);
+        assert!(evaluations <= 10, "{evaluations}");
         let (r, evaluations) = counted(&|x: f64| x.exp() - 2.0, 0.0, 10.0);
         assert!(
             (r - std::f64::consts::LN_2).abs() <= 4.0 * f64::EPSILON,
@@ -362,7 +386,7 @@ mod tests {
         assert!(evaluations <= 30, "{evaluations}");
         let (r, evaluations) = counted(&|x: f64| x.powi(9) - 1e-9, 0.0, 1.0);
         assert!(
-            (r - 0.1).abs() <= 1e-15 && evaluations < 50,
+            (r - 0.1).abs() <= 1e-15 && evaluations < 40,
             "{r} {evaluations}"
         );
     }
@@ -543,5 +567,75 @@ mod tests {
     fn same_sign_of_non_zero_values() {
         assert!(same_sign(1e-300, 2.0) && same_sign(-3.0, -1e-300));
         assert!(!same_sign(-1.0, 1.0) && !same_sign(1.0, -1.0));
+    }
+
+    /// The search is the same at any scale: a problem scaled by a power of
+    /// 2 (exact in binary) takes the same evaluations to the scaled root.
+    #[test]
+    fn the_search_is_the_same_at_any_scale() {
+        let run = |k: f64| {
+            let n = std::cell::Cell::new(0usize);
+            let f = |x: f64| (x / k).powi(2) - 0.5;
+            let r = find_root(
+                |x| {
+                    n.set(n.get() + 1);
+                    f(x)
+                },
+                0.0,
+                f(0.0),
+                k,
+                f(k),
+            );
+            (r / k, n.get())
+        };
+        for k in [1.0 / 1024.0, 1024.0, 2f64.powi(40)] {
+            assert_eq!(run(k), run(1.0), "k = {k}");
+        }
+    }
+
+    /// The search treats its two ends alike: each problem mirrored (`f(-x)`
+    /// over `[-b, -a]`, exact in binary) takes the same evaluations to the
+    /// mirrored root (to the bracket's 4 ulp: a tie between the last ends'
+    /// values goes to `b`).
+    #[test]
+    fn the_search_treats_both_ends_alike() {
+        let run = |f: &dyn Fn(f64) -> f64, a: f64, b: f64| {
+            let n = std::cell::Cell::new(0usize);
+            let r = find_root(
+                |x| {
+                    n.set(n.get() + 1);
+                    f(x)
+                },
+                a,
+                f(a),
+                b,
+                f(b),
+            );
+            (r, n.get())
+        };
+        let problems: [(&dyn Fn(f64) -> f64, f64, f64); 5] = [
+            (&|x: f64| x * x - 0.5, 0.0, 1.0),
+            (&|x: f64| x.exp() - 2.0, 0.0, 10.0),
+            (&|x: f64| x.powi(9) - 1e-9, 0.0, 1.0),
+            (&|x: f64| (x - 1.0).powi(3) + 0.1, 0.0, 2.0),
+            (&f64::cos, 1.0, 2.0),
+        ];
+        for (f, a, b) in problems {
+            let (r, n) = run(f, a, b);
+            let mirrored = |x: f64| f(-x);
+            let (r_m, n_m) = run(&mirrored, -b, -a);
+            assert_eq!(n_m, n, "on [{a}, {b}]");
+            assert!((r_m + r).abs() <= 4.0 * f64::EPSILON * r.abs(), "{r} {r_m}");
+        }
+    }
+
+    /// Of the last bracket's ends, the one whose value is nearer 0: below a
+    /// jump from -1e-3 to 1, above one from -1 to 1e-3.
+    #[test]
+    fn the_root_is_the_end_nearer_zero() {
+        let r = find_root(|x| if x < 0.3 { -1e-3 } else { 1.0 }, 0.0, -1e-3, 1.0, 1.0);
+        assert!(r < 0.3 && r > 0.3 - 1e-15, "{r}");
+        let r = find_root(|x| if x < 0.3 { -1.0 } else { 1e-3 }, 0.0, -1.0, 1.0, 1e-3);
+        assert!((0.3..0.3 + 1e-15).contains(&r), "{r}");
     }
 }

@@ -593,6 +593,9 @@ mod tests {
         }
     }
 
+    /// A function and a bracket `[a, b]` of its root.
+    type Problem<'a> = (&'a dyn Fn(f64) -> f64, f64, f64);
+
     /// The search treats its two ends alike: each problem mirrored (`f(-x)`
     /// over `[-b, -a]`, exact in binary) takes the same evaluations to the
     /// mirrored root (to the bracket's 4 ulp: a tie between the last ends'
@@ -613,7 +616,7 @@ mod tests {
             );
             (r, n.get())
         };
-        let problems: [(&dyn Fn(f64) -> f64, f64, f64); 5] = [
+        let problems: [Problem; 5] = [
             (&|x: f64| x * x - 0.5, 0.0, 1.0),
             (&|x: f64| x.exp() - 2.0, 0.0, 10.0),
             (&|x: f64| x.powi(9) - 1e-9, 0.0, 1.0),

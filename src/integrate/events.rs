@@ -338,6 +338,23 @@ mod tests {
         assert!((r - 0.1).abs() <= 1e-15, "{r}");
     }
 
+    /// The root `find_root` gives on `[a, b]` and how many times it
+    /// evaluated `f`.
+    fn counted(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> (f64, usize) {
+        let n = std::cell::Cell::new(0usize);
+        let r = find_root(
+            |x| {
+                n.set(n.get() + 1);
+                f(x)
+            },
+            a,
+            f(a),
+            b,
+            f(b),
+        );
+        (r, n.get())
+    }
+
     /// Regula falsi is exact on a straight line: one evaluation, either
     /// way round, also far from 0. On smooth roots Illinois converges
     /// superlinearly, in far fewer evaluations than the bisection of a
@@ -347,21 +364,6 @@ mod tests {
     /// than 40.
     #[test]
     fn illinois_takes_few_evaluations() {
-        let n = std::cell::Cell::new(0usize);
-        let counted = |f: &dyn Fn(f64) -> f64, a: f64, b: f64| {
-            n.set(0);
-            let r = find_root(
-                |x| {
-                    n.set(n.get() + 1);
-                    f(x)
-                },
-                a,
-                f(a),
-                b,
-                f(b),
-            );
-            (r, n.get())
-        };
         assert_eq!(counted(&|x| x - 0.3, 0.0, 1.0), (0.3, 1));
         assert_eq!(counted(&|x| x - 0.3, 1.0, 0.0), (0.3, 1));
         assert_eq!(counted(&|x| x - 1000.3, 1000.0, 1001.0), (1000.3, 1));
@@ -574,19 +576,8 @@ mod tests {
     #[test]
     fn the_search_is_the_same_at_any_scale() {
         let run = |k: f64| {
-            let n = std::cell::Cell::new(0usize);
-            let f = |x: f64| (x / k).powi(2) - 0.5;
-            let r = find_root(
-                |x| {
-                    n.set(n.get() + 1);
-                    f(x)
-                },
-                0.0,
-                f(0.0),
-                k,
-                f(k),
-            );
-            (r / k, n.get())
+            let (r, n) = counted(&|x: f64| (x / k).powi(2) - 0.5, 0.0, k);
+            (r / k, n)
         };
         for k in [1.0 / 1024.0, 1024.0, 2f64.powi(40)] {
             assert_eq!(run(k), run(1.0), "k = {k}");
@@ -602,20 +593,6 @@ mod tests {
     /// values goes to `b`).
     #[test]
     fn the_search_treats_both_ends_alike() {
-        let run = |f: &dyn Fn(f64) -> f64, a: f64, b: f64| {
-            let n = std::cell::Cell::new(0usize);
-            let r = find_root(
-                |x| {
-                    n.set(n.get() + 1);
-                    f(x)
-                },
-                a,
-                f(a),
-                b,
-                f(b),
-            );
-            (r, n.get())
-        };
         let problems: [Problem; 5] = [
             (&|x: f64| x * x - 0.5, 0.0, 1.0),
             (&|x: f64| x.exp() - 2.0, 0.0, 10.0),
@@ -624,9 +601,9 @@ mod tests {
             (&f64::cos, 1.0, 2.0),
         ];
         for (f, a, b) in problems {
-            let (r, n) = run(f, a, b);
+            let (r, n) = counted(f, a, b);
             let mirrored = |x: f64| f(-x);
-            let (r_m, n_m) = run(&mirrored, -b, -a);
+            let (r_m, n_m) = counted(&mirrored, -b, -a);
             assert_eq!(n_m, n, "on [{a}, {b}]");
             assert!((r_m + r).abs() <= 4.0 * f64::EPSILON * r.abs(), "{r} {r_m}");
         }

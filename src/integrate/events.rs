@@ -414,6 +414,15 @@ mod tests {
         let p = points.into_inner();
         assert!((p[0] - (1.0 + 1e-9)).abs() < 1e-15, "{p:?}");
         assert_eq!(p[1], 0.5 * (p[0] + 2.0), "{p:?}");
+        // A non-finite value at that midpoint ends the search there.
+        let g = |x: f64| {
+            if (1.4..1.6).contains(&x) {
+                f64::NAN
+            } else {
+                f(x)
+            }
+        };
+        assert_eq!(find_root(g, 1.0, g(1.0), 2.0, g(2.0)), p[1]);
     }
 
     /// `y(t) = t` over one step from `t_old` to `t_old + h`: a cubic

@@ -10,7 +10,7 @@ use super::{
     all_finite, component, first_non_finite, max_steps_reached, Finished, OdeSystem, Rhs, Run,
     REACHED_END,
 };
-use crate::lanes::StateVector;
+use crate::lanes::{Real, StateVector};
 use crate::mul_add::{MulAdd, Separate};
 
 /// Steps closer than this fraction of `dt` to an output time land on it
@@ -24,11 +24,8 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
     let (sys, c, y0, options, events) = (run.sys, run.c, run.y0, run.options, run.events);
     let t_eval = options.t_eval.as_deref();
     let d = c.direction;
-    let dt = c.dt;
     let mut counts = Counts::default();
-    // The grid's length, for sizing the output once (bounded, in case dt is tiny).
-    let n_steps = ((c.t_end - c.t0).abs() / dt).ceil().min(c.max_steps as f64) as usize;
-    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, false, n_steps.min(1 << 22)) {
+    let mut rec = match Recorder::new(c.t0, &y0, d, options, events, false, steps_hint(c)) {
         Ok(r) => r,
         Err(msg) => return Finished::early(c, y0, Status::EventFailed, msg),
     };
@@ -104,6 +101,17 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
         counts,
         stiffness_detected_at: None,
     }
+}
+
+/// The number of steps of the run's grid, `ceil(|t_end - t0| / dt)`, at
+/// most `max_steps` and 2^22: what the recorder sizes its output for once
+/// (bounded, in case `dt` is tiny).
+#[inline]
+pub(crate) fn steps_hint<const N: usize>(c: &Checked<N>) -> usize {
+    let n_steps = ((c.t_end - c.t0).abs() / c.dt)
+        .ceil()
+        .min(c.max_steps as f64) as usize;
+    n_steps.min(1 << 22)
 }
 
 /// The RK4 time grid `t0 + k dt` (in the direction of integration), landing
@@ -219,19 +227,41 @@ pub(crate) fn stages<A: MulAdd, V: StateVector>(
     f: &V,
     h: f64,
     t_end: f64,
-) -> (V, [V; 4]) {
+) -> (V, [V; 4])
+where
+    V::Step: Real,
+{
+    let step = V::step_of;
+    stages_at::<A, V>(rhs, step(t), y, f, step(h), step(t_end))
+}
+
+/// [`stages`] with a time and a step size per lane (`V::Step`): lanes
+/// whose trajectories are at different times on different grids (ships,
+/// each on a stretch of its own), each lane the scalar step of its own.
+#[inline(always)]
+pub(crate) fn stages_at<A: MulAdd, V: StateVector>(
+    rhs: &impl StageRhs<V>,
+    t: V::Step,
+    y: &V,
+    f: &V,
+    h: V::Step,
+    t_end: V::Step,
+) -> (V, [V; 4])
+where
+    V::Step: Real,
+{
     let k1 = *f;
-    let half = 0.5 * h;
+    let half = V::Step::splat(0.5) * h;
     // The weighted sum b1 k1 + .. + b4 k4 is accumulated as the stages come,
     // so that only y, the sum and the latest stage stay live.
-    let t_half = V::step_of(t + half);
-    let k2 = rhs.at::<A>(t_half, &V::axpy::<A>(half, &k1, y));
+    let t_half = t + half;
+    let k2 = rhs.at::<A>(t_half, &V::axpy_step::<A>(half, &k1, y));
     let sum = V::axpy::<A>(B[1], &k2, &k1.scaled(B[0]));
-    let k3 = rhs.at::<A>(t_half, &V::axpy::<A>(half, &k2, y));
+    let k3 = rhs.at::<A>(t_half, &V::axpy_step::<A>(half, &k2, y));
     let sum = V::axpy::<A>(B[2], &k3, &sum);
-    let k4 = rhs.at::<A>(V::step_of(t_end), &V::axpy::<A>(h, &k3, y));
+    let k4 = rhs.at::<A>(t_end, &V::axpy_step::<A>(h, &k3, y));
     let sum = V::axpy::<A>(B[3], &k4, &sum);
-    let y_new = V::axpy::<A>(h, &sum, y);
+    let y_new = V::axpy_step::<A>(h, &sum, y);
     (y_new, [k1, k2, k3, k4])
 }
 

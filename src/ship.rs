@@ -26,11 +26,12 @@ use nalgebra::Vector3;
 use crate::actuator::{Actuator, Regime};
 use crate::command::{Command, ShipState, SHIP_STATE_NAMES};
 use crate::error::{Error, Result};
+use crate::forces::mmg::Terms;
 use crate::forces::{Abkowitz, Force, Mmg};
 use crate::integrate::{integrate_rhs, Event, OdeSystem, Options, Rhs, Solution, Status};
 use crate::mul_add::{MulAdd, Separate};
 use crate::state::State;
-use crate::vessel::Vessel;
+use crate::vessel::{Coefficients, Vessel};
 
 /// A ship's trajectory: times (s) and [`ShipState`]s.
 pub type ShipTrajectory = Solution<9>;
@@ -310,14 +311,44 @@ impl Ship {
         let water = self.vessel.water_state(t, &body);
         let extra: Vector3<f64> = self.model.force_with_controls(&water, s[6], s[7]);
         let d = self.vessel.derivative_with::<A>(t, &body, &extra);
-        let [cd, cn] = self.commands(stretch.map_or(t, |(_, from)| from), t, s);
-        let [rd, rn] = stretch.map_or_else(|| self.regimes(t, s), |(r, _)| r);
         let mut out = ShipState::zeros();
         out.fixed_rows_mut::<6>(0).copy_from(&d);
-        out[6] = self.steering.speed_in(rd, s[6], cd);
-        out[7] = self.shaft.speed_in(rn, s[7], cn);
-        out[8] = self.rudder.integrand(t, s);
+        out.fixed_rows_mut::<3>(6)
+            .copy_from_slice(&self.actuator_rates(t, s, stretch));
         out
+    }
+
+    /// The rates of the actuators and of the heading error,
+    /// `(delta', n', z')`, at `(t, s)`; on a stretch `(regimes, from)`, in
+    /// its actuators' `regimes` with the commands as the stretch that starts
+    /// at `from` sees them.
+    #[inline(always)]
+    fn actuator_rates(
+        &self,
+        t: f64,
+        s: &ShipState,
+        stretch: Option<([Regime; 2], f64)>,
+    ) -> [f64; 3] {
+        let [cd, cn] = self.commands(stretch.map_or(t, |(_, from)| from), t, s);
+        let [rd, rn] = stretch.map_or_else(|| self.regimes(t, s), |(r, _)| r);
+        [
+            self.steering.speed_in(rd, s[6], cd),
+            self.shaft.speed_in(rn, s[7], cn),
+            self.rudder.integrand(t, s),
+        ]
+    }
+
+    /// What a batch's lanes compute of the ship's derivative themselves:
+    /// the vessel's built-in forces and the MMG model's terms (the force
+    /// `tau + F_MMG(delta, n)` of [`derivative`](Self::derivative)); `None`
+    /// for a ship whose right-hand side needs more (an Abkowitz model,
+    /// other force models, a current), which runs on its own.
+    pub(crate) fn lane_terms(&self) -> Option<(&Coefficients<f64>, &Terms<f64>)> {
+        let Steered::Mmg(model) = &self.model else {
+            return None;
+        };
+        let coef = self.vessel.coefficients()?;
+        (!coef.has_mmg()).then_some((coef, model.terms()))
     }
 }
 
@@ -361,10 +392,21 @@ impl OdeSystem<9> for Ship {
 
 /// The ship with its actuators' regimes fixed, from `from` on: what one
 /// stretch integrates.
-struct Stretch<'a> {
+pub(crate) struct Stretch<'a> {
     ship: &'a Ship,
     regimes: [Regime; 2],
     from: f64,
+}
+
+impl Stretch<'_> {
+    /// The rates `(delta', n', z')` on the stretch at `(t, s)`: the last
+    /// three components of its derivative (what a batch's lanes take from
+    /// the ship, lane by lane).
+    #[inline(always)]
+    pub(crate) fn actuator_rates(&self, t: f64, s: &ShipState) -> [f64; 3] {
+        self.ship
+            .actuator_rates(t, s, Some((self.regimes, self.from)))
+    }
 }
 
 impl Rhs<9> for Stretch<'_> {
@@ -440,7 +482,7 @@ fn sail(mut voyage: Voyage<'_>, events: &[Event<'_, 9>]) -> Result<ShipTrajector
 /// [`leg`](Self::leg) is integrated with its events and handed back to
 /// [`end`](Self::end), which decides the regimes of the next one or ends
 /// the run.
-struct Voyage<'o> {
+pub(crate) struct Voyage<'o> {
     /// The ship as it runs: the zig-zag logic flips its rudder command.
     /// (Shared with the events of the stretch under way.)
     ship: Rc<Ship>,
@@ -449,7 +491,7 @@ struct Voyage<'o> {
     /// The options of every stretch: no output times (the joined run is
     /// sampled at its end), dense output if those are asked for, and what
     /// is left of the step limit.
-    stretch_options: Options,
+    pub(crate) stretch_options: Options,
     /// The user's events' terminal counts, and how often each occurred.
     terminal: Vec<Option<usize>>,
     fired: Vec<usize>,
@@ -477,7 +519,7 @@ pub(crate) struct Leg {
 impl<'o> Voyage<'o> {
     /// The run of `ship` from `state0` over `t_span` with `options` and
     /// the user's `events`, checked.
-    fn new(
+    pub(crate) fn new(
         ship: &Ship,
         state0: ShipState,
         t_span: (f64, f64),

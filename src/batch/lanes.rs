@@ -99,7 +99,7 @@ pub(crate) fn dopri_block(block: &Block<'_>) -> Vec<Option<Ended>> {
 }
 
 /// Work over lanes of any width and either arithmetic, for [`widest`].
-trait LaneJob {
+pub(super) trait LaneJob {
     type Output;
     fn run<A: MulAdd, const L: usize>(&self) -> Self::Output;
 }
@@ -130,7 +130,7 @@ impl LaneJob for Dopri<'_> {
 /// aarch64, `L = 2` [`Separate`] elsewhere. The arithmetic is the one
 /// [`fastest`](crate::mul_add::fastest) gives the scalar integrator, so the
 /// lanes reproduce its runs.
-fn widest<J: LaneJob>(job: &J) -> J::Output {
+pub(super) fn widest<J: LaneJob>(job: &J) -> J::Output {
     #[cfg(target_arch = "x86_64")]
     {
         if avx512_available() {
@@ -146,6 +146,23 @@ fn widest<J: LaneJob>(job: &J) -> J::Output {
     return job.run::<Fused, 2>();
     #[allow(unreachable_code)]
     job.run::<Separate, 2>()
+}
+
+/// Runs `job` in one lane copy only, for a job too large to compile at
+/// every width (the ships' RK4, whose copies each add minutes to a release
+/// build): `L = 4` [`Fused`] in the AVX and FMA copy on x86_64 (AVX-512
+/// processors included), `L = 2` [`Fused`] on aarch64; `None` elsewhere,
+/// where the job's members run one by one.
+pub(super) fn one_width<J: LaneJob>(job: &J) -> Option<J::Output> {
+    #[cfg(target_arch = "x86_64")]
+    if crate::mul_add::fused_available() {
+        // SAFETY: the processor has AVX and FMA.
+        return Some(unsafe { lanes_avx(job) });
+    }
+    #[cfg(target_arch = "aarch64")]
+    return Some(job.run::<Fused, 2>());
+    #[allow(unreachable_code)]
+    None
 }
 
 /// Whether the 8-lane AVX-512 copy runs here (with FMA, as the scalar
@@ -290,10 +307,11 @@ impl Rhs<6> for Member<'_> {
     }
 }
 
-/// Groups of lanes a Dormand-Prince block runs at once: enough for the
-/// processor to overlap their chains, fewer than a block holds, so that a
-/// lane whose member ends has the block's next member to take.
-pub(crate) const DOPRI_GROUPS: usize = 4;
+/// Groups of lanes a block whose members end at different steps
+/// (Dormand-Prince runs, ships) runs at once: enough for the processor to
+/// overlap their chains, fewer than a block holds, so that a lane whose
+/// member ends has the block's next member to take.
+pub(crate) const REFILLED_GROUPS: usize = 4;
 
 /// A member's run in a lane: the scalar loop's, one per lane
 /// ([`LaneRun`]), with the solo run's recorder when there are output times
@@ -351,7 +369,7 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<Ended>> {
         let run = LaneRun::new(c, h, evaluations, interval, record);
         Some((y0, f0, Running { member: j, run }))
     };
-    let groups = m.div_ceil(L).min(DOPRI_GROUPS);
+    let groups = m.div_ceil(L).min(REFILLED_GROUPS);
     let mut group: Vec<Group<L>> = (0..groups)
         .map(|g| {
             // The last member repeated to fill the last group.

@@ -1,15 +1,18 @@
 //! Batches of ships with actuators ([`Ship`]): Monte Carlo over commands,
 //! gear settings or perturbed coefficients, run in parallel.
 
+use std::borrow::Cow;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::Ordering;
 
 use rayon::prelude::*;
 
+use super::lanes::BLOCK;
+use super::ship_lanes::{ship_block, Member};
 use super::{in_pool, panic_message, Control, Keep, PerTrajectory, MAX_BATCH_STATES};
 use crate::command::ShipState;
 use crate::error::{Error, Result};
-use crate::integrate::Options;
+use crate::integrate::{Method, Options};
 use crate::ship::{simulate_ship, Ship, ShipTrajectory};
 
 /// A batch of ships to run.
@@ -74,10 +77,18 @@ impl ShipBatch<'_> {
 
 /// Runs every ship of `batch` in parallel on `control.threads` threads,
 /// each exactly as [`simulate_ship`] runs it alone (the results do not
-/// depend on the thread count). A run whose input is bad gets its error,
-/// one that panics (a user's command, say) an error saying so; the others
-/// are untouched. With [`Keep::Final`] each trajectory holds its last state
-/// only (and its events).
+/// depend on the thread count, nor on the lanes below). A run whose input
+/// is bad gets its error, one that panics (a user's command, say) an error
+/// saying so; the others are untouched. With [`Keep::Final`] each
+/// trajectory holds its last state only (and its events).
+///
+/// Ships with an MMG model and built-in forces only (no current), run by
+/// RK4, sail in blocks of 32, one ship per SIMD lane, each lane on its
+/// own voyage (see `ship_lanes`), on processors with AVX and FMA (4 lanes;
+/// AVX-512 ones too) and on aarch64 (2 lanes); each lane ends bit for bit
+/// where the ship's solo run ends. Any other ship (Dormand-Prince runs
+/// among them), any the lanes leave, and every ship on other processors,
+/// runs on its own.
 ///
 /// # Errors
 /// The batch's shape (see [`ShipBatch::validate`]) or `threads` outside
@@ -88,6 +99,23 @@ pub fn simulate_ships(
 ) -> Result<Vec<Result<ShipTrajectory>>> {
     super::check_threads(control.threads)?;
     batch.validate()?;
+    // A run's options: with only the final state kept, its steps are not
+    // recorded (the same result, less memory).
+    let options_of = |i: usize| -> Cow<'_, Options> {
+        let opts = batch.options.get(i);
+        if batch.keep == Keep::Final && opts.t_eval.is_none() && opts.keep_steps {
+            let mut last_only = opts.clone();
+            last_only.keep_steps = false;
+            Cow::Owned(last_only)
+        } else {
+            Cow::Borrowed(opts)
+        }
+    };
+    let kept = |mut run: ShipTrajectory| {
+        run.t = batch.keep.of(run.t);
+        run.y = batch.keep.of(run.y);
+        run
+    };
     let run_one = |i: usize| -> Result<ShipTrajectory> {
         let span = *batch.t_span.get(i);
         if control.cancel.load(Ordering::Relaxed) {
@@ -96,28 +124,56 @@ pub fn simulate_ships(
                 reason: "cancelled".into(),
             });
         }
-        let opts = batch.options.get(i);
+        let opts = options_of(i);
         let outcome = catch_unwind(AssertUnwindSafe(|| {
-            if batch.keep == Keep::Final && opts.t_eval.is_none() && opts.keep_steps {
-                let mut last_only = opts.clone();
-                last_only.keep_steps = false;
-                simulate_ship(batch.ships.get(i), batch.states0[i], span, &last_only, &[])
-            } else {
-                simulate_ship(batch.ships.get(i), batch.states0[i], span, opts, &[])
-            }
+            simulate_ship(batch.ships.get(i), batch.states0[i], span, &opts, &[])
         }));
         control.finished.fetch_add(1, Ordering::Relaxed);
-        let mut run = outcome.map_err(|panic| Error::InvalidArgument {
+        let run = outcome.map_err(|panic| Error::InvalidArgument {
             field: format!("run {i}"),
             reason: format!("panicked: {}", panic_message(panic.as_ref())),
         })??;
-        run.t = batch.keep.of(run.t);
-        run.y = batch.keep.of(run.y);
-        Ok(run)
+        Ok(kept(run))
     };
-    let n = batch.states0.len();
+    // A block of runs: those that may sail in lanes together, the others
+    // (and any the lanes leave, or all of them if a command panicked in
+    // the lanes) one by one.
+    let run_block = |b: usize| -> Vec<Result<ShipTrajectory>> {
+        let ids = b * BLOCK..((b + 1) * BLOCK).min(batch.states0.len());
+        let opts: Vec<Cow<'_, Options>> = ids.clone().map(options_of).collect();
+        let in_lanes = |i: usize| {
+            batch.ships.get(i).lane_terms().is_some() && opts[i - ids.start].method == Method::Rk4
+        };
+        let lane_ids: Vec<usize> = ids.clone().filter(|&i| in_lanes(i)).collect();
+        let mut sailed: Vec<Option<ShipTrajectory>> = Vec::new();
+        if !lane_ids.is_empty() && !control.cancel.load(Ordering::Relaxed) {
+            let members: Vec<Member<'_>> = lane_ids
+                .iter()
+                .map(|&i| Member {
+                    ship: batch.ships.get(i),
+                    state0: batch.states0[i],
+                    span: *batch.t_span.get(i),
+                    options: &opts[i - ids.start],
+                })
+                .collect();
+            sailed = catch_unwind(AssertUnwindSafe(|| ship_block(&members))).unwrap_or_default();
+        }
+        let mut sailed = lane_ids.iter().copied().zip(sailed).peekable();
+        ids.map(|i| match sailed.next_if(|(j, _)| *j == i) {
+            Some((_, Some(run))) => {
+                control.finished.fetch_add(1, Ordering::Relaxed);
+                Ok(kept(run))
+            }
+            _ => run_one(i),
+        })
+        .collect()
+    };
+    let blocks = batch.states0.len().div_ceil(BLOCK);
     in_pool(control.threads, || {
-        (0..n).into_par_iter().map(run_one).collect()
+        (0..blocks)
+            .into_par_iter()
+            .flat_map_iter(run_block)
+            .collect()
     })
 }
 

@@ -477,56 +477,53 @@ mod ships {
     #[test]
     fn a_batch_of_ships_is_each_ship_alone_whatever_the_threads() {
         let (ships, states) = fleet();
-        let opts = Options::rk45(1e-8, 1e-8).with_t_eval(vec![0.0, 10.0, 60.0]);
-        let batch = ShipBatch {
-            ships: PerTrajectory::Each(&ships),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&(0.0, 60.0)),
-            options: PerTrajectory::Shared(&opts),
-            keep: Keep::Full,
-        };
-        let with = |k| {
-            let c = Control {
-                threads: Some(k),
-                ..Control::default()
+        // Dormand-Prince ships run one by one, RK4 ships in SIMD lanes.
+        for method in [Options::rk45(1e-8, 1e-8), Options::rk4(0.05)] {
+            let opts = method.clone().with_t_eval(vec![0.0, 10.0, 60.0]);
+            let batch = ShipBatch {
+                ships: PerTrajectory::Each(&ships),
+                states0: &states,
+                t_span: PerTrajectory::Shared(&(0.0, 60.0)),
+                options: PerTrajectory::Shared(&opts),
+                keep: Keep::Full,
             };
-            simulate_ships(&batch, &c).unwrap()
-        };
-        let (one, two) = (with(1), with(2));
-        for (i, (a, b)) in one.iter().zip(&two).enumerate() {
-            let solo = simulate_ship(&ships[i], states[i], (0.0, 60.0), &opts, &[]).unwrap();
-            assert_eq!(a.as_ref().unwrap(), &solo);
-            assert_eq!(b.as_ref().unwrap(), &solo);
-        }
-        // Final states only: the last state of the same runs.
-        let finals = simulate_ships(
-            &ShipBatch {
-                keep: Keep::Final,
-                options: PerTrajectory::Shared(&Options::rk45(1e-8, 1e-8)),
-                ..batch
-            },
-            &Control::default(),
-        )
-        .unwrap();
-        for (i, f) in finals.iter().enumerate() {
-            let f = f.as_ref().unwrap();
-            let solo = simulate_ship(
-                &ships[i],
-                states[i],
-                (0.0, 60.0),
-                &Options::rk45(1e-8, 1e-8),
-                &[],
+            let with = |k| {
+                let c = Control {
+                    threads: Some(k),
+                    ..Control::default()
+                };
+                simulate_ships(&batch, &c).unwrap()
+            };
+            let (one, two) = (with(1), with(2));
+            for (i, (a, b)) in one.iter().zip(&two).enumerate() {
+                let solo = simulate_ship(&ships[i], states[i], (0.0, 60.0), &opts, &[]).unwrap();
+                assert_eq!(a.as_ref().unwrap(), &solo);
+                assert_eq!(b.as_ref().unwrap(), &solo);
+            }
+            // Final states only: the last state of the same runs.
+            let finals = simulate_ships(
+                &ShipBatch {
+                    keep: Keep::Final,
+                    options: PerTrajectory::Shared(&method),
+                    ..batch
+                },
+                &Control::default(),
             )
             .unwrap();
-            assert_eq!(f.y, vec![*solo.last().unwrap()]);
+            for (i, f) in finals.iter().enumerate() {
+                let f = f.as_ref().unwrap();
+                let solo = simulate_ship(&ships[i], states[i], (0.0, 60.0), &method, &[]).unwrap();
+                assert_eq!(f.y, vec![*solo.last().unwrap()]);
+            }
         }
     }
 
-    /// A batch of ships of every kind, each with its own span and options:
-    /// MMG ships turning, zig-zagging and under an autopilot, by
-    /// tolerances of their own; an Abkowitz ship (the Mariner), a ship in a
-    /// current and ships by RK4; a ship that reaches its step limit and one
-    /// with a bad initial state. Each run is its solo run, to the bit.
+    /// More ships than a block of lanes holds, of every kind: MMG ships
+    /// by RK4 (which sail in lanes) turning, zig-zagging and under an
+    /// autopilot, by step sizes of their own; an Abkowitz ship (the
+    /// Mariner), a ship in a current and ships by Dormand-Prince (which run
+    /// on their own); and MMG ships the lanes hand back (a step limit, a bad
+    /// initial state). Each run is its solo run, to the bit.
     #[test]
     fn a_mixed_batch_of_ships_is_each_ship_alone_to_the_bit() {
         use hydrobody::command::{Autopilot, ZigZagLogic};
@@ -562,14 +559,14 @@ mod ships {
                 .with_rudder_command(rudder)
                 .unwrap();
             ships.push(ship);
-            let tol = [1e-6, 1e-8, 1e-9][i % 3];
+            let dt = [0.05, 0.1, 0.03][i % 3];
             options.push(match i {
-                7 | 8 => Options::rk4(0.05),
+                7 | 8 => Options::rk45(1e-8, 1e-8),
                 9 => Options {
-                    max_steps: Some(30),
-                    ..Options::rk45(tol, tol)
+                    max_steps: Some(300),
+                    ..Options::rk4(dt)
                 },
-                _ => Options::rk45(tol, tol),
+                _ => Options::rk4(dt),
             });
         }
         let mut states: Vec<ShipState> = ships
@@ -649,6 +646,28 @@ mod ships {
                 0.1
             })))
             .unwrap();
+        // By RK4 the ships sail in SIMD lanes, where the panic comes first
+        // (the block is then run again ship by ship); by Dormand-Prince one
+        // by one.
+        for opts in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {
+            let batch = ShipBatch {
+                ships: PerTrajectory::Each(&ships),
+                states0: &states,
+                t_span: PerTrajectory::Shared(&(0.0, 20.0)),
+                options: PerTrajectory::Shared(&opts),
+                keep: Keep::Final,
+            };
+            let runs = simulate_ships(&batch, &Control::default()).unwrap();
+            assert_eq!(runs[2].as_ref().unwrap_err().field(), Some("state0[6]"));
+            let e = runs[4].as_ref().unwrap_err().to_string();
+            assert!(e.contains("panicked") && e.contains("gave up"), "{e}");
+            for (i, run) in runs.iter().enumerate() {
+                if i != 2 && i != 4 {
+                    let solo = simulate_ship(&ships[i], states[i], (0.0, 20.0), &opts, &[]);
+                    assert_eq!(run.as_ref().unwrap().y.last(), solo.unwrap().y.last());
+                }
+            }
+        }
         let opts = Options::rk45(1e-8, 1e-8);
         let batch = ShipBatch {
             ships: PerTrajectory::Each(&ships),
@@ -657,14 +676,6 @@ mod ships {
             options: PerTrajectory::Shared(&opts),
             keep: Keep::Final,
         };
-        let runs = simulate_ships(&batch, &Control::default()).unwrap();
-        assert_eq!(runs[2].as_ref().unwrap_err().field(), Some("state0[6]"));
-        let e = runs[4].as_ref().unwrap_err().to_string();
-        assert!(e.contains("panicked") && e.contains("gave up"), "{e}");
-        assert!(runs
-            .iter()
-            .enumerate()
-            .all(|(i, r)| i == 2 || i == 4 || r.is_ok()));
         let field = |b: ShipBatch<'_>| {
             simulate_ships(&b, &Control::default())
                 .unwrap_err()

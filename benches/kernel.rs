@@ -2,8 +2,10 @@
 //! `benches/README.md`): one right-hand side (still water, in a current, in
 //! a current and a wind), one RK4 step, one RK45 step,
 //! W1 with RK4 and with RK45, the W2 batch on 1 and 2 threads, W2 by RK45 in
-//! lanes and one by one, and KVLCC2's
-//! 35-degree turn (the MMG model) alone and as the whole trial.
+//! lanes and one by one, KVLCC2's
+//! 35-degree turn (the MMG model) alone and as the whole trial, and
+//! batches of KVLCC2 vessels and of KVLCC2 ships (steering gear and shaft)
+//! in lanes and one by one.
 //!
 //!     cargo bench --bench kernel
 
@@ -209,6 +211,77 @@ fn kvlcc2_batch(c: &mut Criterion) {
     g.finish();
 }
 
+/// 256 KVLCC2 ships (MMG model, a rate-limited steering gear and a shaft,
+/// the rudder and propeller speed states) from the service speed, 100 s
+/// by RK4 (dt = 0.05 s), final states, one thread: half of them turning
+/// (rudder commands across +-35 deg), half zig-zagging (10/10 to 20/20
+/// deg), each stretch between the gear's switches ended at a located
+/// event. In SIMD lanes (`simulate_ships`) and one ship at a time
+/// (`simulate_ship` in a loop, what the batch did before the lanes).
+fn kvlcc2_ship_batch(c: &mut Criterion) {
+    use hydrobody::actuator::Actuator;
+    use hydrobody::batch::{simulate_ships, PerTrajectory, ShipBatch};
+    use hydrobody::command::{Command, ZigZagLogic};
+    use hydrobody::ship::{simulate_ship, Ship};
+    use hydrobody::ships::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    let deg = f64::to_radians;
+    let vessel = kvlcc2(1.0).unwrap();
+    let u = kvlcc2_service_speed(1.0);
+    let gear = Actuator::steering_gear(deg(35.0), kvlcc2_rudder_rate(1.0), 0.0).unwrap();
+    let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
+    let m = 256;
+    let ships: Vec<Ship> = (0..m)
+        .map(|i| {
+            let x = i as f64 / (m - 1) as f64;
+            let rudder = if i % 2 == 0 {
+                Command::Constant(deg(35.0) * (2.0 * x - 1.0))
+            } else {
+                let a = deg(10.0 + 10.0 * x);
+                Command::ZigZag(ZigZagLogic::new(a, a, i % 4 == 1).unwrap())
+            };
+            Ship::new(&vessel, gear, shaft)
+                .unwrap()
+                .with_rudder_command(rudder)
+                .unwrap()
+        })
+        .collect();
+    let states: Vec<_> = ships
+        .iter()
+        .map(|s| s.state(&State::from([0.0, 0.0, 0.0, u, 0.0, 0.0])))
+        .collect();
+    let span = (0.0, 100.0);
+    let options = Options {
+        keep_steps: false,
+        ..Options::rk4(0.05)
+    };
+    let batch = ShipBatch {
+        ships: PerTrajectory::Each(&ships),
+        states0: &states,
+        t_span: PerTrajectory::Shared(&span),
+        options: PerTrajectory::Shared(&options),
+        keep: Keep::Final,
+    };
+    let control = Control {
+        threads: Some(1),
+        ..Control::default()
+    };
+    let mut g = c.benchmark_group("KVLCC2 ship batch");
+    g.sample_size(10);
+    g.bench_function("rk4 dt=0.05, 256 x 100 s, 1 thread, lanes", |b| {
+        b.iter(|| simulate_ships(&batch, &control).unwrap())
+    });
+    g.bench_function("rk4 dt=0.05, 256 x 100 s, 1 thread, one by one", |b| {
+        b.iter(|| {
+            ships
+                .iter()
+                .zip(&states)
+                .map(|(s, s0)| simulate_ship(s, *s0, span, &options, &[]).unwrap())
+                .collect::<Vec<_>>()
+        })
+    });
+    g.finish();
+}
+
 criterion_group!(
     benches,
     single_evaluations,
@@ -216,6 +289,7 @@ criterion_group!(
     w2,
     w2_rk45,
     kvlcc2_turning,
-    kvlcc2_batch
+    kvlcc2_batch,
+    kvlcc2_ship_batch
 );
 criterion_main!(benches);

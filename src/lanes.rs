@@ -42,6 +42,16 @@ pub(crate) trait Real:
     /// `a` where `self > 0`, `b` elsewhere (NaN included), lane by lane:
     /// a coefficient chosen by a sign.
     fn where_positive(self, a: Self, b: Self) -> Self;
+    /// The row of `rows` (pairs of a lower bound, ascending, and a row of
+    /// constants) whose interval holds `self`, lane by lane: the row of
+    /// the last bound `<= self`, `below` under the first bound (NaN
+    /// included). A choice among constants by comparisons, without
+    /// branches over lanes.
+    fn by_interval<const B: usize, const R: usize>(
+        self,
+        below: [f64; R],
+        rows: &[(f64, [f64; R]); B],
+    ) -> [Self; R];
 }
 
 /// A state vector the Runge-Kutta stage sums are written over: one state
@@ -158,6 +168,20 @@ impl Real for f64 {
             b
         }
     }
+    #[inline(always)]
+    fn by_interval<const B: usize, const R: usize>(
+        self,
+        below: [f64; R],
+        rows: &[(f64, [f64; R]); B],
+    ) -> [Self; R] {
+        let mut row = below;
+        for (bound, r) in rows {
+            if self >= *bound {
+                row = *r;
+            }
+        }
+        row
+    }
 }
 
 /// `L` numbers, one per trajectory, operated on lane by lane.
@@ -256,6 +280,25 @@ impl<const L: usize> Real for Lanes<L> {
     fn where_positive(self, a: Self, b: Self) -> Self {
         Self::from_fn(|i| if self.0[i] > 0.0 { a.0[i] } else { b.0[i] })
     }
+    #[inline(always)]
+    fn by_interval<const B: usize, const R: usize>(
+        self,
+        below: [f64; R],
+        rows: &[(f64, [f64; R]); B],
+    ) -> [Self; R] {
+        // Each bound compared once, each constant a selection: no branch
+        // a lane (the scalar's chosen row, lane by lane).
+        let mut out = below.map(Self::splat);
+        for (bound, row) in rows {
+            let above = self.0.map(|x| x >= *bound);
+            for (o, &v) in out.iter_mut().zip(row) {
+                for (x, &a) in o.0.iter_mut().zip(&above) {
+                    *x = if a { v } else { *x };
+                }
+            }
+        }
+        out
+    }
 }
 
 /// What the tests of functions written over [`Real`] share.
@@ -339,5 +382,31 @@ mod tests {
         assert_eq!(Real::where_positive(1e-300, 1.0, 2.0), 1.0);
         assert_eq!(Real::where_positive(0.0, 1.0, 2.0), 2.0);
         assert_eq!(Real::where_positive(f64::NAN, 1.0, 2.0), 2.0);
+    }
+
+    /// `by_interval` picks the row of the interval each number lies in
+    /// (its lower bound included), `below` under the first bound and for
+    /// NaN, lanes and scalar alike.
+    #[test]
+    fn by_interval_picks_each_numbers_row() {
+        let below = [0.0, -1.0];
+        let rows = [(1.0, [1.0, -2.0]), (2.0, [2.0, -3.0]), (4.0, [4.0, -5.0])];
+        let cases = [
+            (f64::NEG_INFINITY, below),
+            (0.5, below),
+            (1.0f64.next_down(), below),
+            (1.0, rows[0].1),
+            (1.5, rows[0].1),
+            (2.0, rows[1].1),
+            (4.0f64.next_down(), rows[1].1),
+            (4.0, rows[2].1),
+            (f64::INFINITY, rows[2].1),
+            (f64::NAN, below),
+        ];
+        let lanes = Lanes::<10>(cases.map(|(x, _)| x)).by_interval(below, &rows);
+        for (l, (x, want)) in cases.into_iter().enumerate() {
+            assert_eq!(Real::by_interval(x, below, &rows), want, "scalar at {x}");
+            assert_eq!([lanes[0].0[l], lanes[1].0[l]], want, "lane {l} at {x}");
+        }
     }
 }

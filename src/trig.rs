@@ -204,25 +204,19 @@ const AT: [f64; 11] = [
 /// finite there (so that infinity needs no branch).
 const ATAN_HUGE: f64 = 7.378_697_629_483_821e19;
 
-/// fdlibm's reduction for `a = |x|`: `[a, b, c, d, hi, lo]` with `x' = (a
-/// |x| + b) / (c |x| + d)` and `atan |x| = hi + lo + atan x'`. The intervals
-/// `[0, 7/16)`, `[7/16, 11/16)`, `[11/16, 19/16)`, `[19/16, 39/16)` and
-/// beyond take `x' = |x|`, `(2|x| - 1) / (2 + |x|)`, `(|x| - 1) / (|x| + 1)`,
-/// `(|x| - 1.5) / (1 + 1.5 |x|)` and `-1 / |x|`. (NaN takes the first.)
-#[inline(always)]
-fn atan_reduction(a: f64) -> [f64; 6] {
-    if a >= 2.4375 {
-        [0.0, -1.0, 1.0, 0.0, ATAN_HI[3], ATAN_LO[3]]
-    } else if a >= 1.1875 {
-        [1.0, -1.5, 1.5, 1.0, ATAN_HI[2], ATAN_LO[2]]
-    } else if a >= 0.6875 {
-        [1.0, -1.0, 1.0, 1.0, ATAN_HI[1], ATAN_LO[1]]
-    } else if a >= 0.4375 {
-        [2.0, -1.0, 1.0, 2.0, ATAN_HI[0], ATAN_LO[0]]
-    } else {
-        [1.0, 0.0, 0.0, 1.0, 0.0, 0.0]
-    }
-}
+/// fdlibm's reductions for `a = |x|`, as rows `[a, b, c, d, hi, lo]` with
+/// `x' = (a |x| + b) / (c |x| + d)` and `atan |x| = hi + lo + atan x'`,
+/// each from its interval's lower bound ([`Real::by_interval`]): `[0,
+/// 7/16)` (and NaN) takes `x' = |x|`, `[7/16, 11/16)` `(2|x| - 1) / (2 +
+/// |x|)`, `[11/16, 19/16)` `(|x| - 1) / (|x| + 1)`, `[19/16, 39/16)` `(|x|
+/// - 1.5) / (1 + 1.5 |x|)`, and beyond `-1 / |x|`.
+const ATAN_SMALL: [f64; 6] = [1.0, 0.0, 0.0, 1.0, 0.0, 0.0];
+const ATAN_REDUCTIONS: [(f64, [f64; 6]); 4] = [
+    (0.4375, [2.0, -1.0, 1.0, 2.0, ATAN_HI[0], ATAN_LO[0]]),
+    (0.6875, [1.0, -1.0, 1.0, 1.0, ATAN_HI[1], ATAN_LO[1]]),
+    (1.1875, [1.0, -1.5, 1.5, 1.0, ATAN_HI[2], ATAN_LO[2]]),
+    (2.4375, [0.0, -1.0, 1.0, 0.0, ATAN_HI[3], ATAN_LO[3]]),
+];
 
 /// `atan x` (rad, in `[-pi/2, pi/2]`), lane by lane, equal to `libm::atan`
 /// (see the module docs).
@@ -230,8 +224,7 @@ fn atan_reduction(a: f64) -> [f64; 6] {
 pub(crate) fn atan<T: Real>(x: T) -> T {
     // |x|, held below 2^66 (NaN stays NaN: the comparison is false).
     let ax = x.abs().map(|a| if a > ATAN_HUGE { ATAN_HUGE } else { a });
-    let pick = |j: usize| ax.map(|a| atan_reduction(a)[j]);
-    let (a, b, c, d) = (pick(0), pick(1), pick(2), pick(3));
+    let [a, b, c, d, hi, lo] = ax.by_interval(ATAN_SMALL, &ATAN_REDUCTIONS);
     let y = (a * ax + b) / (c * ax + d);
     let k = T::splat;
     let z = y * y;
@@ -242,7 +235,7 @@ pub(crate) fn atan<T: Real>(x: T) -> T {
     let s2 = w * (k(AT[1]) + w * (k(AT[3]) + w * (k(AT[5]) + w * (k(AT[7]) + w * k(AT[9])))));
     // fdlibm's `hi - ((y s - lo) - y)`; with hi = lo = 0 it is `y - y s`
     // to the bit (`0 - v = -v` and `u - v = -(v - u)` are exact).
-    let magnitude = pick(4) - ((y * (s1 + s2) - pick(5)) - y);
+    let magnitude = hi - ((y * (s1 + s2) - lo) - y);
     magnitude.copysign(x)
 }
 

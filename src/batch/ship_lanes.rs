@@ -245,42 +245,35 @@ fn ship_lanes<'m, A: MulAdd, const L: usize>(
             }));
             let t_new = Lanes(ends.map(|e| e.unwrap_or(0.0)));
             let h = t_new - t;
-            let stretches = |wanted: &dyn Fn(usize) -> bool| -> [Option<Stretch<'_>>; L] {
-                std::array::from_fn(|l| {
-                    let s = g.lanes[l].as_ref().filter(|_| wanted(l))?;
-                    Some(s.voyage.stretch(&s.leg))
-                })
-            };
             let y_new = {
                 let stages = Stages {
                     coef: &g.coef,
                     mmg: &g.mmg,
-                    stretches: stretches(&|_| true),
+                    stretches: stretches(&g.lanes, [true; L]),
                 };
                 rk4_stages_at::<A, Y<L>>(&stages, t, &g.y, &g.f, h, t_new).0
             };
             // The derivative at the step's end, for the lanes that go on
             // or interpolate (as the scalar loop evaluates it).
             let finite: [bool; L] = std::array::from_fn(|l| all_finite(&lane(&y_new, l)));
-            let wants_f = |l: usize| {
+            let wanted: [bool; L] = std::array::from_fn(|l| {
                 g.lanes[l].as_ref().is_some_and(|s| {
                     finite[l] && (s.interpolate || (s.c.t_end - t_new.0[l]) * s.c.direction > 0.0)
                 })
-            };
+            });
             // Not a closure (`then(|| ..)`): a closure is compiled apart,
             // without the lane copy's target features (AVX, FMA), and its
             // stage would call `fma` in software.
-            let f_new = if (0..L).any(wants_f) {
+            let f_new = if wanted.contains(&true) {
                 let stages = Stages {
                     coef: &g.coef,
                     mmg: &g.mmg,
-                    stretches: stretches(&wants_f),
+                    stretches: stretches(&g.lanes, wanted),
                 };
                 Some(stages.at::<A>(t_new, &y_new))
             } else {
                 None
             };
-            let wanted: [bool; L] = std::array::from_fn(wants_f);
             for l in 0..L {
                 let Some(sailing) = &mut g.lanes[l] else {
                     continue;
@@ -360,6 +353,22 @@ fn ship_lanes<'m, A: MulAdd, const L: usize>(
                     }
                 }
             }
+        }
+    }
+    out
+}
+
+/// The stretch under way in each lane where `wanted`. (A function, not a
+/// closure: it runs at every step, and a closure is compiled apart.)
+#[inline(always)]
+fn stretches<'s, const L: usize>(
+    lanes: &'s [Option<Sailing<'_, '_>>; L],
+    wanted: [bool; L],
+) -> [Option<Stretch<'s>>; L] {
+    let mut out = [const { None }; L];
+    for ((o, s), w) in out.iter_mut().zip(lanes).zip(wanted) {
+        if let Some(s) = s.as_ref().filter(|_| w) {
+            *o = Some(s.voyage.stretch(&s.leg));
         }
     }
     out

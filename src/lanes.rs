@@ -174,13 +174,15 @@ impl Real for f64 {
         below: [f64; R],
         rows: &[(f64, [f64; R]); B],
     ) -> [Self; R] {
-        let mut row = below;
-        for (bound, r) in rows {
+        // From the top bound down, as an `if .. else if` chain: branches,
+        // which one number's predictor follows, rather than selections
+        // that would lengthen the chain of dependent operations.
+        for (bound, row) in rows.iter().rev() {
             if self >= *bound {
-                row = *r;
+                return *row;
             }
         }
-        row
+        below
     }
 }
 

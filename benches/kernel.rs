@@ -10,13 +10,21 @@
 //!     cargo bench --bench kernel
 
 use std::hint::black_box;
+use std::sync::LazyLock;
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 
 use hydrobody::batch::{simulate_batch, Batch, Control, Keep};
 use hydrobody::integrate::{dopri5_step, rk4_step, Options};
 use hydrobody::reference::{v1, w1_initial_state, w2_spread, W1_SPAN};
-use hydrobody::{simulate, State};
+use hydrobody::{simulate, State, Vessel};
+
+/// W2's 10,000 vessels and initial states, built the first time a selected
+/// benchmark uses them. Criterion calls every group's function whatever the
+/// filter, and only a selected benchmark's closure: built in a group's
+/// function, the spread (about 250 M instructions) was built twice in every
+/// run, whichever benchmark it measured.
+static W2_SPREAD: LazyLock<(Vec<Vessel>, Vec<State>)> = LazyLock::new(|| w2_spread(10_000));
 
 fn w1_t_eval() -> Vec<f64> {
     (0..=600).map(f64::from).collect()
@@ -77,15 +85,16 @@ fn w1(c: &mut Criterion) {
 }
 
 fn w2(c: &mut Criterion) {
-    let (vessels, states) = w2_spread(10_000);
     let opts = Options::rk4(0.05);
-    let batch = Batch::each(&vessels, &states, &(0.0, 100.0), &opts, Keep::Final);
+    let span = (0.0, 100.0);
     let mut g = c.benchmark_group("W2");
     g.sample_size(10);
     for threads in [1, 2] {
         g.bench_function(
             format!("rk4 10000 x 2000 steps, {threads} thread(s)"),
             |b| {
+                let (vessels, states) = &*W2_SPREAD;
+                let batch = Batch::each(vessels, states, &span, &opts, Keep::Final);
                 b.iter_batched(
                     || Control {
                         threads: Some(threads),
@@ -109,29 +118,41 @@ fn w2(c: &mut Criterion) {
 /// it can be compared with one by one).
 fn w2_rk45(c: &mut Criterion) {
     use hydrobody::batch::PerTrajectory;
-    let (vessels, states) = w2_spread(10_000);
     let opts = Options::rk45(1e-8, 1e-8);
     let every_second = opts.clone().with_t_eval((0..=100).map(f64::from).collect());
     let span = (0.0, 100.0);
-    let spans = vec![span; states.len()];
-    let shared = |opts, keep| Batch::each(&vessels, &states, &span, opts, keep);
-    let each = |opts| Batch {
-        t_span: PerTrajectory::Each(&spans),
-        ..shared(opts, Keep::Final)
-    };
     let mut g = c.benchmark_group("W2 RK45");
     g.sample_size(10);
-    for (name, batch) in [
-        ("final states, lanes", shared(&opts, Keep::Final)),
-        ("final states, one by one", each(&opts)),
-        ("101 times kept, lanes", shared(&every_second, Keep::Full)),
+    // (name, options, what is kept, whether one by one)
+    for (name, opts, keep, one_by_one) in [
+        ("final states, lanes", &opts, Keep::Final, false),
+        ("final states, one by one", &opts, Keep::Final, true),
+        ("101 times kept, lanes", &every_second, Keep::Full, false),
         (
             "101 times, last kept, lanes",
-            shared(&every_second, Keep::Final),
+            &every_second,
+            Keep::Final,
+            false,
         ),
-        ("101 times, last kept, one by one", each(&every_second)),
+        (
+            "101 times, last kept, one by one",
+            &every_second,
+            Keep::Final,
+            true,
+        ),
     ] {
         g.bench_function(format!("rk45 1e-8 10000 x 100 s, 1 thread, {name}"), |b| {
+            let (vessels, states) = &*W2_SPREAD;
+            let spans = vec![span; states.len()];
+            let shared = Batch::each(vessels, states, &span, opts, keep);
+            let batch = if one_by_one {
+                Batch {
+                    t_span: PerTrajectory::Each(&spans),
+                    ..shared
+                }
+            } else {
+                shared
+            };
             b.iter(|| one_thread(&batch))
         });
     }

@@ -204,13 +204,15 @@ const AT: [f64; 11] = [
 /// finite there (so that infinity needs no branch).
 const ATAN_HUGE: f64 = 7.378_697_629_483_821e19;
 
-/// fdlibm's reductions for `a = |x|`, as rows `[a, b, c, d, hi, lo]` with
-/// `x' = (a |x| + b) / (c |x| + d)` and `atan |x| = hi + lo + atan x'`,
-/// each from its interval's lower bound ([`Real::by_interval`]): `[0,
-/// 7/16)` (and NaN) takes `x' = |x|`, `[7/16, 11/16)` `(2|x| - 1) / (2 +
-/// |x|)`, `[11/16, 19/16)` `(|x| - 1) / (|x| + 1)`, `[19/16, 39/16)` `(|x|
-/// - 1.5) / (1 + 1.5 |x|)`, and beyond `-1 / |x|`.
+/// fdlibm's reduction for `|x|` in `[0, 7/16)` (and NaN), as a row `[a, b,
+/// c, d, hi, lo]` of `x' = (a |x| + b) / (c |x| + d)` and `atan |x| = hi +
+/// lo + atan x'`: here `x' = |x|`, `hi = lo = 0`.
 const ATAN_SMALL: [f64; 6] = [1.0, 0.0, 0.0, 1.0, 0.0, 0.0];
+/// fdlibm's other reductions, rows as in [`ATAN_SMALL`], each from its
+/// interval's lower bound ([`Real::by_interval`]): `[7/16, 11/16)` takes
+/// `x' = (2|x| - 1) / (2 + |x|)`, `[11/16, 19/16)` `(|x| - 1) / (|x| + 1)`,
+/// `[19/16, 39/16)` `(|x| - 1.5) / (1 + 1.5 |x|)`, and beyond `-1 / |x|`
+/// (`hi + lo` is `atan` of 1/2, 1, 3/2 and infinity).
 const ATAN_REDUCTIONS: [(f64, [f64; 6]); 4] = [
     (0.4375, [2.0, -1.0, 1.0, 2.0, ATAN_HI[0], ATAN_LO[0]]),
     (0.6875, [1.0, -1.0, 1.0, 1.0, ATAN_HI[1], ATAN_LO[1]]),

@@ -43,6 +43,31 @@ pub(crate) enum Regime {
     Following(f64),
 }
 
+/// An actuator's rate law over a stretch, once its regime and, for a lag,
+/// its held command are known: what the rate is as a function of `x` alone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Law {
+    /// `xdot = k` (per second): at the speed limit, or following a command
+    /// of known slope.
+    Fixed(f64),
+    /// `xdot = (c* - x) / T`: a lag toward the held command `c*`.
+    Lag { command: f64, time_constant: f64 },
+}
+
+impl Law {
+    /// The rate `xdot` at `x`.
+    #[inline(always)]
+    pub(crate) fn rate(self, x: f64) -> f64 {
+        match self {
+            Self::Fixed(k) => k,
+            Self::Lag {
+                command,
+                time_constant,
+            } => (command - x) / time_constant,
+        }
+    }
+}
+
 impl Actuator {
     /// An actuator over `[min, max]` moving at most at `rate` with the time
     /// constant `time_constant` (s; 0 for a pure rate limit).
@@ -147,13 +172,25 @@ impl Actuator {
         self.speed_in(self.regime(x, c, slope), x, c)
     }
 
-    /// The rate in `regime`.
+    /// The rate in `regime` at `x` for the held command `c` (read only by
+    /// a lag).
     #[inline]
     pub(crate) fn speed_in(&self, regime: Regime, x: f64, c: f64) -> f64 {
+        self.law(regime, c).rate(x)
+    }
+
+    /// The law of `regime` with the held command `c` (read only by a lag):
+    /// `xdot = (c* - x) / T` in a lag, `sign rate` at the speed limit,
+    /// the command's slope when following it.
+    #[inline]
+    pub(crate) fn law(&self, regime: Regime, c: f64) -> Law {
         match regime {
-            Regime::Lag => (c - x) / self.time_constant,
-            Regime::AtRate(sign) => sign * self.rate,
-            Regime::Following(slope) => slope,
+            Regime::Lag => Law::Lag {
+                command: c,
+                time_constant: self.time_constant,
+            },
+            Regime::AtRate(sign) => Law::Fixed(sign * self.rate),
+            Regime::Following(slope) => Law::Fixed(slope),
         }
     }
 

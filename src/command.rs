@@ -290,8 +290,12 @@ pub enum Command {
     /// The zig-zag logic (rudder only): piecewise constant, switched on the
     /// heading.
     ZigZag(ZigZagLogic),
-    /// A user function of time and state (evaluated at every right-hand
-    /// side; it must be smooth in the state for the error control to work).
+    /// A user function of time and state, evaluated where a run reads the
+    /// command: at every right-hand side while its actuator lags behind
+    /// it (not while the actuator moves at its speed limit, whose rate does
+    /// not read it), and where the actuator's regime is chosen and its
+    /// switch located. It must be smooth in the state for the error control
+    /// to work.
     Function(CommandFn),
 }
 
@@ -329,9 +333,21 @@ impl Command {
     /// stretch. (A linear schedule is continuous at its points: `value`.)
     #[inline]
     pub(crate) fn value_from(&self, from: f64, t: f64, s: &ShipState) -> f64 {
+        self.held_from(from).unwrap_or_else(|| self.value(t, s))
+    }
+
+    /// The value a stretch that starts at `from` sees all along it
+    /// ([`value_from`](Self::value_from)), where it is known there: a
+    /// constant, the zig-zag's (whose reversal ends the stretch), a stepped
+    /// schedule's at `from`; `None` for a command that changes along a
+    /// stretch (a linear schedule, an autopilot, a function).
+    #[inline]
+    pub(crate) fn held_from(&self, from: f64) -> Option<f64> {
         match self {
-            Self::Schedule(sc) if sc.interpolation == Interpolation::Step => sc.value(from),
-            _ => self.value(t, s),
+            Self::Constant(c) => Some(*c),
+            Self::ZigZag(z) => Some(z.sign * z.a),
+            Self::Schedule(sc) if sc.interpolation == Interpolation::Step => Some(sc.value(from)),
+            _ => None,
         }
     }
 
@@ -359,9 +375,16 @@ impl Command {
     #[inline]
     pub(crate) fn integrand(&self, t: f64, s: &ShipState) -> f64 {
         match self {
-            Self::Autopilot(a) if a.ki != 0.0 => a.error(t, s[2]),
+            Self::Autopilot(a) if self.integrates() => a.error(t, s[2]),
             _ => 0.0,
         }
+    }
+
+    /// Whether [`integrand`](Self::integrand) can be other than 0 (an
+    /// autopilot with integral action).
+    #[inline]
+    pub(crate) fn integrates(&self) -> bool {
+        matches!(self, Self::Autopilot(a) if a.ki != 0.0)
     }
 
     /// The least and the greatest value of a command known in advance.

@@ -23,7 +23,7 @@ use std::rc::Rc;
 
 use nalgebra::Vector3;
 
-use crate::actuator::{Actuator, Regime};
+use crate::actuator::{Actuator, Law, Regime};
 use crate::command::{Command, ShipState, SHIP_STATE_NAMES};
 use crate::error::{Error, Result};
 use crate::forces::mmg::Terms;
@@ -329,11 +329,21 @@ impl Ship {
         s: &ShipState,
         stretch: Option<([Regime; 2], f64)>,
     ) -> [f64; 3] {
-        let [cd, cn] = self.commands(stretch.map_or(t, |(_, from)| from), t, s);
-        let [rd, rn] = stretch.map_or_else(|| self.regimes(t, s), |(r, _)| r);
+        let ([rd, rn], from) = stretch.unwrap_or_else(|| (self.regimes(t, s), t));
+        // A command is read only where its actuator's law reads it (a lag),
+        // as a batch's lanes read it ([`Stretch::laws`]).
+        let held = |actuator: &Actuator, regime: Regime, command: &Command| {
+            if regime == Regime::Lag {
+                actuator.limited(command.value_from(from, t, s))
+            } else {
+                0.0
+            }
+        };
         [
-            self.steering.speed_in(rd, s[6], cd),
-            self.shaft.speed_in(rn, s[7], cn),
+            self.steering
+                .speed_in(rd, s[6], held(&self.steering, rd, &self.rudder)),
+            self.shaft
+                .speed_in(rn, s[7], held(&self.shaft, rn, &self.propeller)),
             self.rudder.integrand(t, s),
         ]
     }
@@ -406,6 +416,34 @@ impl Stretch<'_> {
     pub(crate) fn actuator_rates(&self, t: f64, s: &ShipState) -> [f64; 3] {
         self.ship
             .actuator_rates(t, s, Some((self.regimes, self.from)))
+    }
+}
+
+impl Stretch<'_> {
+    /// The actuators' laws over the whole stretch, where they need neither
+    /// the time nor the state beyond each actuator's own `x` (a lag's
+    /// command held all along it, [`Command::held_from`]; no autopilot's
+    /// integral): what a batch's lanes evaluate at each stage instead of
+    /// [`actuator_rates`](Self::actuator_rates), to the same bits (whose
+    /// heading-error rate is then 0). `None` for a stretch whose rates
+    /// need more.
+    pub(crate) fn laws(&self) -> Option<[Law; 2]> {
+        let ship = self.ship;
+        if ship.rudder.integrates() {
+            return None;
+        }
+        let law = |actuator: &Actuator, regime: Regime, command: &Command| {
+            let held = if regime == Regime::Lag {
+                actuator.limited(command.held_from(self.from)?)
+            } else {
+                0.0
+            };
+            Some(actuator.law(regime, held))
+        };
+        Some([
+            law(&ship.steering, self.regimes[0], &ship.rudder)?,
+            law(&ship.shaft, self.regimes[1], &ship.propeller)?,
+        ])
     }
 }
 
@@ -587,10 +625,20 @@ impl<'o> Voyage<'o> {
             if let Some(direction) = actuator.switch_direction(regime) {
                 switches[a] = Some(list.len());
                 let (ship, from) = (Rc::clone(ship), t);
+                // The held command, where the stretch holds it (as
+                // `commands` gives it), is read once.
+                let command = [&ship.rudder, &ship.propeller][a];
+                let held = command.held_from(from).map(|c| actuator.limited(c));
                 list.push(
                     Event::new(move |t, y: &ShipState| {
                         let actuator = if a == 0 { &ship.steering } else { &ship.shaft };
-                        let c = ship.commands(from, t, y)[a];
+                        let command = if a == 0 {
+                            &ship.rudder
+                        } else {
+                            &ship.propeller
+                        };
+                        let c = held
+                            .unwrap_or_else(|| actuator.limited(command.value_from(from, t, y)));
                         actuator.switch(regime, y[6 + a], c).map_or(1.0, |s| s.0)
                     })
                     .direction(direction)
@@ -757,6 +805,7 @@ fn sampled(mut run: ShipTrajectory, options: &Options) -> ShipTrajectory {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::command::{Autopilot, Interpolation, Schedule, ZigZagLogic};
     use crate::integrate::{Counts, EventRecord};
     use crate::ships::kvlcc2;
 
@@ -951,5 +1000,118 @@ mod tests {
             run.message
         );
         assert_eq!(run.t.last(), Some(&5.0));
+    }
+
+    /// A ship whose gear and shaft both lag (`T` = 2 s and 1 s) under
+    /// `rudder` and `propeller`.
+    fn lagged_ship(rudder: Command, propeller: Command) -> Ship {
+        let deg = f64::to_radians;
+        let gear = Actuator::steering_gear(deg(35.0), deg(2.32), 2.0).unwrap();
+        let shaft = Actuator::shaft(20.0, 1.0, 1.0).unwrap();
+        Ship::new(&kvlcc2(1.0).unwrap(), gear, shaft)
+            .unwrap()
+            .with_rudder_command(rudder)
+            .unwrap()
+            .with_propeller_command(propeller)
+            .unwrap()
+    }
+
+    /// A stretch's laws, worked by hand: a lag toward its held command, a
+    /// gear at its limit, a shaft following a ramp; and none where a lag's
+    /// command moves along the stretch or an autopilot integrates.
+    #[test]
+    fn a_stretchs_laws_are_its_actuators_rates_by_hand() {
+        let deg = f64::to_radians;
+        let stretch = |ship, regimes| Stretch {
+            ship,
+            regimes,
+            from: 3.0,
+        };
+        let ramp = || Command::Schedule(Schedule::ramp(0.0, 5.0, 10.0, 0.5).unwrap());
+        let held = lagged_ship(Command::Constant(deg(10.0)), ramp());
+        let [d, n] = stretch(&held, [Regime::Lag, Regime::Following(0.5)])
+            .laws()
+            .unwrap();
+        assert_eq!(d.rate(deg(4.0)), (deg(10.0) - deg(4.0)) / 2.0);
+        assert_eq!(n.rate(7.0), 0.5);
+        let [d, _] = stretch(&held, [Regime::AtRate(-1.0), Regime::AtRate(1.0)])
+            .laws()
+            .unwrap();
+        assert_eq!(d.rate(deg(4.0)), -deg(2.32));
+        // A stepped schedule holds its value at the stretch's start (3 s).
+        let steps = Command::Schedule(
+            Schedule::new(
+                vec![0.0, 4.0],
+                vec![deg(5.0), deg(-5.0)],
+                Interpolation::Step,
+            )
+            .unwrap(),
+        );
+        let stepped = lagged_ship(steps, Command::Constant(8.0));
+        let [d, n] = stretch(&stepped, [Regime::Lag, Regime::Lag])
+            .laws()
+            .unwrap();
+        assert_eq!(d.rate(0.0), deg(5.0) / 2.0);
+        assert_eq!(n.rate(6.0), 2.0);
+        // The ramp moves along the stretch: a lag toward it has no law.
+        let lag = [Regime::Lag, Regime::Lag];
+        assert_eq!(stretch(&held, lag).laws(), None);
+        let autopilot = |ki| Command::Autopilot(Autopilot::new(0.1, 2.0, 10.0, ki).unwrap());
+        let steered = lagged_ship(autopilot(0.0), Command::Constant(8.0));
+        let at_rate = [Regime::AtRate(1.0), Regime::AtRate(1.0)];
+        assert!(stretch(&steered, at_rate).laws().is_some());
+        assert_eq!(stretch(&steered, lag).laws(), None);
+        let integrating = lagged_ship(autopilot(0.01), Command::Constant(8.0));
+        assert_eq!(stretch(&integrating, at_rate).laws(), None);
+    }
+
+    proptest::proptest! {
+        /// Wherever a stretch has laws, they give the rates its actuators
+        /// have on the commands read at `(t, s)`, to the bit, and the
+        /// heading error's rate is 0: the batch's lanes and a solo run
+        /// agree.
+        #[test]
+        fn a_stretchs_laws_give_the_rates_read_on_its_commands(
+            kind in 0usize..5,
+            regimes in proptest::array::uniform2(0usize..4),
+            slope in -0.5f64..0.5,
+            from in 0.0f64..20.0,
+            dt in 0.0f64..5.0,
+            body in proptest::array::uniform6(-3.0f64..3.0),
+            delta in -0.6f64..0.6,
+            n in 0.0f64..20.0,
+        ) {
+            let rudder = match kind {
+                0 => Command::Constant(0.2),
+                1 => Command::ZigZag(ZigZagLogic::new(0.2, 0.1, true).unwrap()),
+                2 => Command::Schedule(
+                    Schedule::new(vec![0.0, 5.0, 12.0], vec![0.1, -0.3, 0.4], Interpolation::Step)
+                        .unwrap(),
+                ),
+                3 => Command::Schedule(Schedule::ramp(1.0, -0.2, 0.3, 0.02).unwrap()),
+                _ => Command::Autopilot(Autopilot::new(0.3, 2.0, 10.0, 0.0).unwrap()),
+            };
+            let ship = lagged_ship(rudder, Command::Constant(8.0));
+            let regime = |r: usize| match r {
+                0 => Regime::Lag,
+                1 => Regime::AtRate(1.0),
+                2 => Regime::AtRate(-1.0),
+                _ => Regime::Following(slope),
+            };
+            let stretch = Stretch { ship: &ship, regimes: regimes.map(regime), from };
+            let mut y = ShipState::zeros();
+            y.fixed_rows_mut::<6>(0).copy_from_slice(&body);
+            (y[6], y[7]) = (delta, n);
+            let t = from + dt;
+            if let Some([ld, ln]) = stretch.laws() {
+                let [rd, rn, rz] = stretch.actuator_rates(t, &y);
+                proptest::prop_assert_eq!(ld.rate(delta).to_bits(), rd.to_bits());
+                proptest::prop_assert_eq!(ln.rate(n).to_bits(), rn.to_bits());
+                proptest::prop_assert_eq!(rz, 0.0);
+            } else {
+                // Only a lag toward a rudder command that moves has none.
+                proptest::prop_assert!(regimes[0] == 0 && kind >= 3);
+            }
+        }
     }
 }

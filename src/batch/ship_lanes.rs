@@ -8,8 +8,10 @@
 //! voyage: the stages of a step are computed for all lanes at once, each
 //! lane at its own time and with its own step (the hull, propeller and
 //! rudder forces of the MMG model and the vessel's accelerations in vector
-//! instructions; the commands and the actuators' laws, which branch on each
-//! lane's regime, lane by lane), and everything else a step does is the
+//! instructions; the actuators' rates lane by lane, from their laws where
+//! the stretch fixes them ([`Stretch::laws`]: a held command, no
+//! autopilot's integral), otherwise from the commands read on the lane's
+//! time and state), and everything else a step does is the
 //! scalar loop's own code applied lane by lane (its grid, its counters, its
 //! record with the events located on the step's cubic Hermite
 //! interpolant). A stretch that ends is handed to the voyage, which plans
@@ -33,6 +35,7 @@
 
 use super::lane_run::{lane, set_lane};
 use super::lanes::{one_width, LaneJob, REFILLED_GROUPS};
+use crate::actuator::Law;
 use crate::command::ShipState;
 use crate::forces::mmg::Terms;
 use crate::integrate::{
@@ -90,6 +93,9 @@ struct Sailing<'a, 'o> {
     record: Recorder<'a, 'static, 9>,
     /// Whether the steps need their interpolant (events, dense output).
     interpolate: bool,
+    /// The actuators' laws over the stretch, where they need only the
+    /// actuators' own states ([`Stretch::laws`]).
+    laws: Option<[Law; 2]>,
     counts: Counts,
 }
 
@@ -112,7 +118,15 @@ struct Fleet<'a, 'o, const L: usize> {
 struct Stages<'s, const L: usize> {
     coef: &'s Coefficients<Lanes<L>>,
     mmg: &'s Terms<Lanes<L>>,
-    stretches: [Option<Stretch<'s>>; L],
+    rates: [Option<Rates<'s>>; L],
+}
+
+/// How a lane's actuators' rates are evaluated on its stretch: by their
+/// laws, from the lane's rudder angle and propeller speed alone, or by the
+/// stretch itself (commands read on the time and state).
+enum Rates<'s> {
+    Laws([Law; 2]),
+    Stretch(Stretch<'s>),
 }
 
 impl<const L: usize> StageRhs<Y<L>> for Stages<'_, L> {
@@ -133,12 +147,15 @@ impl<const L: usize> StageRhs<Y<L>> for Stages<'_, L> {
             .derivative::<A>(&[y[0], y[1], y[2], y[3], y[4], y[5]], tau);
         let mut out = [Lanes::splat(0.0); 9];
         out[..6].copy_from_slice(&body);
-        for (l, stretch) in self.stretches.iter().enumerate() {
-            if let Some(stretch) = stretch {
-                let rates = stretch.actuator_rates(t.0[l], &lane(y, l));
-                for (o, r) in out[6..].iter_mut().zip(rates) {
-                    o.0[l] = r;
-                }
+        for (l, rates) in self.rates.iter().enumerate() {
+            let rates = match rates {
+                // (The heading error's rate is 0 where the laws hold.)
+                Some(Rates::Laws([d, n])) => [d.rate(y[6].0[l]), n.rate(y[7].0[l]), 0.0],
+                Some(Rates::Stretch(stretch)) => stretch.actuator_rates(t.0[l], &lane(y, l)),
+                None => continue,
+            };
+            for (o, r) in out[6..].iter_mut().zip(rates) {
+                o.0[l] = r;
             }
         }
         out
@@ -249,7 +266,7 @@ fn ship_lanes<'m, A: MulAdd, const L: usize>(
                 let stages = Stages {
                     coef: &g.coef,
                     mmg: &g.mmg,
-                    stretches: stretches(&g.lanes, [true; L]),
+                    rates: rates(&g.lanes, [true; L]),
                 };
                 rk4_stages_at::<A, Y<L>>(&stages, t, &g.y, &g.f, h, t_new).0
             };
@@ -268,7 +285,7 @@ fn ship_lanes<'m, A: MulAdd, const L: usize>(
                 let stages = Stages {
                     coef: &g.coef,
                     mmg: &g.mmg,
-                    stretches: stretches(&g.lanes, wanted),
+                    rates: rates(&g.lanes, wanted),
                 };
                 Some(stages.at::<A>(t_new, &y_new))
             } else {
@@ -358,17 +375,21 @@ fn ship_lanes<'m, A: MulAdd, const L: usize>(
     out
 }
 
-/// The stretch under way in each lane where `wanted`. (A function, not a
-/// closure: it runs at every step, and a closure is compiled apart.)
+/// How the actuators' rates of the stretch under way in each lane where
+/// `wanted` are evaluated. (A function, not a closure: it runs at every
+/// step, and a closure is compiled apart.)
 #[inline(always)]
-fn stretches<'s, const L: usize>(
+fn rates<'s, const L: usize>(
     lanes: &'s [Option<Sailing<'_, '_>>; L],
     wanted: [bool; L],
-) -> [Option<Stretch<'s>>; L] {
+) -> [Option<Rates<'s>>; L] {
     let mut out = [const { None }; L];
     for ((o, s), w) in out.iter_mut().zip(lanes).zip(wanted) {
         if let Some(s) = s.as_ref().filter(|_| w) {
-            *o = Some(s.voyage.stretch(&s.leg));
+            *o = Some(match s.laws {
+                Some(laws) => Rates::Laws(laws),
+                None => Rates::Stretch(s.voyage.stretch(&s.leg)),
+            });
         }
     }
     out
@@ -399,11 +420,13 @@ fn begin<'a, 'o, A: MulAdd>(
         steps_hint(&c),
     )
     .ok()?;
-    let f0 = voyage.stretch(&leg).eval::<A>(c.t0, &leg.y0);
+    let stretch = voyage.stretch(&leg);
+    let (f0, laws) = (stretch.eval::<A>(c.t0, &leg.y0), stretch.laws());
     let y0 = leg.y0;
     let sailing = Sailing {
         member: j,
         interpolate: record.needs_interpolant(),
+        laws,
         schedule: Schedule::new(&c, None),
         t: c.t0,
         record,

@@ -287,6 +287,17 @@ impl Ship {
         ]
     }
 
+    /// Actuator `a` (0: the steering gear, 1: the propeller shaft) and its
+    /// command.
+    #[inline]
+    fn actuated(&self, a: usize) -> (&Actuator, &Command) {
+        if a == 0 {
+            (&self.steering, &self.rudder)
+        } else {
+            (&self.shaft, &self.propeller)
+        }
+    }
+
     /// The regimes of both actuators at `(t, s)`.
     fn regimes(&self, t: f64, s: &ShipState) -> [Regime; 2] {
         let [cd, cn] = self.commands(t, t, s);
@@ -417,9 +428,7 @@ impl Stretch<'_> {
         self.ship
             .actuator_rates(t, s, Some((self.regimes, self.from)))
     }
-}
 
-impl Stretch<'_> {
     /// The actuators' laws over the whole stretch, where they need neither
     /// the time nor the state beyond each actuator's own `x` (a lag's
     /// command held all along it, [`Command::held_from`]; no autopilot's
@@ -625,18 +634,16 @@ impl<'o> Voyage<'o> {
             if let Some(direction) = actuator.switch_direction(regime) {
                 switches[a] = Some(list.len());
                 let (ship, from) = (Rc::clone(ship), t);
-                // The held command, where the stretch holds it (as
-                // `commands` gives it), is read once.
-                let command = [&ship.rudder, &ship.propeller][a];
-                let held = command.held_from(from).map(|c| actuator.limited(c));
+                // A command the stretch holds (as `commands` gives it) is
+                // read once.
+                let held = ship
+                    .actuated(a)
+                    .1
+                    .held_from(from)
+                    .map(|c| actuator.limited(c));
                 list.push(
                     Event::new(move |t, y: &ShipState| {
-                        let actuator = if a == 0 { &ship.steering } else { &ship.shaft };
-                        let command = if a == 0 {
-                            &ship.rudder
-                        } else {
-                            &ship.propeller
-                        };
+                        let (actuator, command) = ship.actuated(a);
                         let c = held
                             .unwrap_or_else(|| actuator.limited(command.value_from(from, t, y)));
                         actuator.switch(regime, y[6 + a], c).map_or(1.0, |s| s.0)

@@ -143,7 +143,13 @@ fn w2_rk45(c: &mut Criterion) {
     ] {
         g.bench_function(format!("rk45 1e-8 10000 x 100 s, 1 thread, {name}"), |b| {
             let (vessels, states) = &*W2_SPREAD;
-            let spans = vec![span; states.len()];
+            // Spans given one per trajectory make the batch run them one by
+            // one (built only for those variants).
+            let spans = if one_by_one {
+                vec![span; states.len()]
+            } else {
+                Vec::new()
+            };
             let shared = Batch::each(vessels, states, &span, opts, keep);
             let batch = if one_by_one {
                 Batch {

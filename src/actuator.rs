@@ -169,14 +169,7 @@ impl Actuator {
     #[inline]
     #[must_use]
     pub fn speed(&self, x: f64, c: f64, slope: Option<f64>) -> f64 {
-        self.speed_in(self.regime(x, c, slope), x, c)
-    }
-
-    /// The rate in `regime` at `x` for the held command `c` (read only by
-    /// a lag).
-    #[inline]
-    pub(crate) fn speed_in(&self, regime: Regime, x: f64, c: f64) -> f64 {
-        self.law(regime, c).rate(x)
+        self.law(self.regime(x, c, slope), c).rate(x)
     }
 
     /// The law of `regime` with the held command `c` (read only by a lag):
@@ -192,6 +185,22 @@ impl Actuator {
             Regime::AtRate(sign) => Law::Fixed(sign * self.rate),
             Regime::Following(slope) => Law::Fixed(slope),
         }
+    }
+
+    /// The law of `regime` for the command `read` gives, held within the
+    /// range: `read` is called only where the law reads the command (a
+    /// lag), and where it gives `None` there, so does this.
+    #[inline(always)]
+    pub(crate) fn law_read(
+        &self,
+        regime: Regime,
+        read: impl FnOnce() -> Option<f64>,
+    ) -> Option<Law> {
+        let c = match regime {
+            Regime::Lag => self.limited(read()?),
+            Regime::AtRate(_) | Regime::Following(_) => 0.0,
+        };
+        Some(self.law(regime, c))
     }
 
     /// The regime at `x` for the held command `c` (slope `slope`, if known).
@@ -283,6 +292,40 @@ impl Actuator {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A law reads its command only in a lag, and holds it within the
+    /// range there; a command it does not know (`None`) leaves no law.
+    #[test]
+    fn a_law_reads_its_command_only_in_a_lag_held_in_range() {
+        let a = Actuator::new(-1.0, 1.0, 0.5, 2.0).unwrap();
+        let calls = std::cell::Cell::new(0);
+        let read = |c: Option<f64>| {
+            let calls = &calls;
+            move || {
+                calls.set(calls.get() + 1);
+                c
+            }
+        };
+        assert_eq!(
+            a.law_read(Regime::AtRate(-1.0), read(None)),
+            Some(Law::Fixed(-0.5))
+        );
+        assert_eq!(
+            a.law_read(Regime::Following(0.25), read(None)),
+            Some(Law::Fixed(0.25))
+        );
+        assert_eq!(calls.get(), 0);
+        let lag = |command| {
+            Some(Law::Lag {
+                command,
+                time_constant: 2.0,
+            })
+        };
+        assert_eq!(a.law_read(Regime::Lag, read(Some(3.0))), lag(1.0));
+        assert_eq!(a.law_read(Regime::Lag, read(Some(-0.25))), lag(-0.25));
+        assert_eq!(a.law_read(Regime::Lag, read(None)), None);
+        assert_eq!(calls.get(), 3);
+    }
 
     #[test]
     fn a_lag_is_limited_by_its_rate_and_otherwise_linear() {

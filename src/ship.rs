@@ -340,23 +340,17 @@ impl Ship {
         s: &ShipState,
         stretch: Option<([Regime; 2], f64)>,
     ) -> [f64; 3] {
-        let ([rd, rn], from) = stretch.unwrap_or_else(|| (self.regimes(t, s), t));
+        let (regimes, from) = stretch.unwrap_or_else(|| (self.regimes(t, s), t));
         // A command is read only where its actuator's law reads it (a lag),
-        // as a batch's lanes read it ([`Stretch::laws`]).
-        let held = |actuator: &Actuator, regime: Regime, command: &Command| {
-            if regime == Regime::Lag {
-                actuator.limited(command.value_from(from, t, s))
-            } else {
-                0.0
-            }
+        // as a batch's lanes read it ([`Stretch::laws`]); `value_from`
+        // always gives one, so the law is always there.
+        let rate = |a: usize| {
+            let (actuator, command) = self.actuated(a);
+            actuator
+                .law_read(regimes[a], || Some(command.value_from(from, t, s)))
+                .map_or(0.0, |law| law.rate(s[6 + a]))
         };
-        [
-            self.steering
-                .speed_in(rd, s[6], held(&self.steering, rd, &self.rudder)),
-            self.shaft
-                .speed_in(rn, s[7], held(&self.shaft, rn, &self.propeller)),
-            self.rudder.integrand(t, s),
-        ]
+        [rate(0), rate(1), self.rudder.integrand(t, s)]
     }
 
     /// What a batch's lanes compute of the ship's derivative themselves:
@@ -441,18 +435,11 @@ impl Stretch<'_> {
         if ship.rudder.integrates() {
             return None;
         }
-        let law = |actuator: &Actuator, regime: Regime, command: &Command| {
-            let held = if regime == Regime::Lag {
-                actuator.limited(command.held_from(self.from)?)
-            } else {
-                0.0
-            };
-            Some(actuator.law(regime, held))
+        let law = |a: usize| {
+            let (actuator, command) = ship.actuated(a);
+            actuator.law_read(self.regimes[a], || command.held_from(self.from))
         };
-        Some([
-            law(&ship.steering, self.regimes[0], &ship.rudder)?,
-            law(&ship.shaft, self.regimes[1], &ship.propeller)?,
-        ])
+        Some([law(0)?, law(1)?])
     }
 }
 

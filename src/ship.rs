@@ -628,16 +628,21 @@ impl<'o> Voyage<'o> {
                     .1
                     .held_from(from)
                     .map(|c| actuator.limited(c));
-                list.push(
-                    Event::new(move |t, y: &ShipState| {
-                        let (actuator, command) = ship.actuated(a);
-                        let c = held
-                            .unwrap_or_else(|| actuator.limited(command.value_from(from, t, y)));
-                        actuator.switch(regime, y[6 + a], c).map_or(1.0, |s| s.0)
-                    })
-                    .direction(direction)
-                    .terminal(1),
-                );
+                let mut switch = Event::new(move |t, y: &ShipState| {
+                    let (actuator, command) = ship.actuated(a);
+                    let c =
+                        held.unwrap_or_else(|| actuator.limited(command.value_from(from, t, y)));
+                    actuator.switch(regime, y[6 + a], c).map_or(1.0, |s| s.0)
+                })
+                .direction(direction)
+                .terminal(1);
+                // At the speed limit toward a held command the switch
+                // function is the gap to the command, affine in `x` alone.
+                // (A lag's `|c* - x| - rate T` is not monotone in `x`.)
+                if held.is_some() && matches!(regime, Regime::AtRate(_)) {
+                    switch = switch.monotone_in(6 + a);
+                }
+                list.push(switch);
             }
         }
         let reversal = match ship.rudder {
@@ -645,7 +650,8 @@ impl<'o> Voyage<'o> {
                 list.push(
                     Event::new(move |_t, y: &ShipState| z.reversal(y))
                         .direction(crate::integrate::Direction::Rising)
-                        .terminal(1),
+                        .terminal(1)
+                        .monotone_in(2),
                 );
                 Some(list.len() - 1)
             }

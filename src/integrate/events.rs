@@ -34,6 +34,9 @@ pub struct Event<'e, const N: usize> {
     function: EventFn<'e, N>,
     direction: Direction,
     terminal: Option<usize>,
+    /// The state component through which alone `g` varies, monotonically
+    /// (see [`Event::monotone_in`]).
+    monotone_in: Option<usize>,
 }
 
 impl<const N: usize> std::fmt::Debug for Event<'_, N> {
@@ -41,6 +44,7 @@ impl<const N: usize> std::fmt::Debug for Event<'_, N> {
         f.debug_struct("Event")
             .field("direction", &self.direction)
             .field("terminal", &self.terminal)
+            .field("monotone_in", &self.monotone_in)
             .finish_non_exhaustive()
     }
 }
@@ -52,6 +56,7 @@ impl<'e, const N: usize> Event<'e, N> {
             function: Box::new(function),
             direction: Direction::Either,
             terminal: None,
+            monotone_in: None,
         }
     }
 
@@ -69,6 +74,22 @@ impl<'e, const N: usize> Event<'e, N> {
         self
     }
 
+    /// Declares that `g` depends on `(t, y)` through `y[component]` alone,
+    /// monotonically (`sign psi - b` of a zig-zag's heading, the gap
+    /// `c* - x` of a gear toward a held command). On a step over which the
+    /// interpolant of that component is shown monotone
+    /// ([`Segment::is_monotone`]) `g` then changes sign at most once, and
+    /// where its ends have one sign (or it moves off a zero) the step has
+    /// no root: its [`event_samples`](super::Options::event_samples)
+    /// interior points are not read. Any other step is scanned at its
+    /// samples as an undeclared event's is, so a root is located from the
+    /// same bracket, to the same bits.
+    #[must_use]
+    pub(crate) fn monotone_in(mut self, component: usize) -> Self {
+        self.monotone_in = Some(component);
+        self
+    }
+
     /// The number of occurrences that stops the run, if it is terminal.
     #[must_use]
     pub fn terminal_count(&self) -> Option<usize> {
@@ -83,6 +104,7 @@ impl<'e, const N: usize> Event<'e, N> {
             function: Box::new(move |t, y| (self.function)(t, y)),
             direction: self.direction,
             terminal: count,
+            monotone_in: self.monotone_in,
         }
     }
 
@@ -117,7 +139,9 @@ pub(crate) struct Tracker<'e, const N: usize> {
     counts: Vec<usize>,
     pub records: Vec<EventRecord<N>>,
     roots: Vec<Root>,
-    samples: usize,
+    /// The interior sample points as fractions `j / samples` of a step,
+    /// `j = 1 .. samples - 1` (computed once: no division per sample).
+    fractions: Vec<f64>,
     direction: f64,
 }
 
@@ -158,7 +182,7 @@ impl<'e, const N: usize> Tracker<'e, N> {
             counts: vec![0; n],
             records: vec![EventRecord::default(); n],
             roots: Vec::new(),
-            samples,
+            fractions: (1..samples).map(|j| j as f64 / samples as f64).collect(),
             direction,
         })
     }
@@ -176,12 +200,27 @@ impl<'e, const N: usize> Tracker<'e, N> {
         self.roots.clear();
         for (i, ev) in self.events.iter().enumerate() {
             let (mut ta, (mut ga, mut sa)) = (t_old, self.last[i]);
-            for j in 1..=self.samples {
-                let (tb, yb) = if j == self.samples {
-                    (t_new, *y_new)
-                } else {
-                    let tb = t_old + (t_new - t_old) * (j as f64 / self.samples as f64);
-                    (tb, seg.eval(tb))
+            if let Some(k) = ev.monotone_in {
+                // Shown monotone over the step, a function that keeps its
+                // sign (or moves off a zero) has no root in it: its
+                // interior is not sampled.
+                let gb = ev.value(t_new, y_new);
+                if !gb.is_finite() {
+                    return Scan::Failed(failed(i, t_new, gb));
+                }
+                let sb = sign(gb);
+                if (sa == 0 || sb == sa) && seg.is_monotone(k) {
+                    self.last[i] = (gb, sb);
+                    continue;
+                }
+            }
+            for j in 0..=self.fractions.len() {
+                let (tb, yb) = match self.fractions.get(j) {
+                    None => (t_new, *y_new),
+                    Some(f) => {
+                        let tb = t_old + (t_new - t_old) * f;
+                        (tb, seg.eval(tb))
+                    }
                 };
                 let gb = ev.value(tb, &yb);
                 if !gb.is_finite() {
@@ -443,7 +482,7 @@ mod tests {
             .terminal(2);
         assert_eq!(
             format!("{e:?}"),
-            "Event { direction: Rising, terminal: Some(2), .. }"
+            "Event { direction: Rising, terminal: Some(2), monotone_in: None, .. }"
         );
         assert_eq!(e.terminal_count(), Some(2));
         assert_eq!(
@@ -471,6 +510,58 @@ mod tests {
         let seg = line(0.0, 1.0);
         assert!(matches!(tracker.scan(&seg, &seg.eval(1.0)), Scan::Continue));
         assert_eq!(tracker.records[0].t, vec![0.5]);
+    }
+
+    /// An event declared monotone in a component is read at a step's ends
+    /// alone where the step's interpolant of that component is monotone
+    /// and the ends have one sign, and sampled elsewhere. Over `y = t` from
+    /// 0 to 1, `(y - 0.3)(y - 0.6)` (which breaks the declaration: it is
+    /// not monotone in `y`) has the same sign at both ends, so its two
+    /// roots are found only undeclared; `y - 0.3` changes sign, so the
+    /// step is sampled and its root is the undeclared one's, bit for bit.
+    /// Over `y = theta - theta^2`, which is not monotone, `y - 0.2`
+    /// declared monotone in `y` is sampled, and both its roots `(1 -+ sqrt
+    /// 0.2) / 2` are found.
+    #[test]
+    fn a_monotone_event_is_read_at_the_ends_of_a_monotone_step_alone() {
+        let v = |x: f64| SVector::<f64, 1>::new(x);
+        let near = |t: &[f64], expected: &[f64]| {
+            t.len() == expected.len()
+                && t.iter()
+                    .zip(expected)
+                    .all(|(a, b)| (a - b).abs() <= 4.0 * f64::EPSILON)
+        };
+        let seg = line(0.0, 1.0);
+        let two = || Event::new(|_t, y: &SVector<f64, 1>| (y[0] - 0.3) * (y[0] - 0.6));
+        let one = || Event::new(|_t, y: &SVector<f64, 1>| y[0] - 0.3);
+        let events = vec![two(), two().monotone_in(0), one(), one().monotone_in(0)];
+        let mut tracker = Tracker::new(events, 0.0, &v(0.0), 4, 1.0).unwrap();
+        assert!(matches!(tracker.scan(&seg, &seg.eval(1.0)), Scan::Continue));
+        let t: Vec<&[f64]> = tracker.records.iter().map(|r| r.t.as_slice()).collect();
+        assert!(near(t[0], &[0.3, 0.6]), "{t:?}");
+        assert!(t[1].is_empty(), "{t:?}");
+        assert!(near(t[2], &[0.3]), "{t:?}");
+        assert_eq!(t[3], t[2], "the same bracket, the same bits");
+        // A borrowed event keeps its declaration.
+        let m = two().monotone_in(0);
+        assert!(format!("{:?}", m.borrowed(None)).contains("monotone_in: Some(0)"));
+
+        let arch = Segment::Hermite {
+            t_old: 0.0,
+            h: 1.0,
+            ends: [v(0.0), v(0.0), v(1.0), v(-1.0)],
+        };
+        let low = Event::new(|_t, y: &SVector<f64, 1>| y[0] - 0.2).monotone_in(0);
+        let mut tracker = Tracker::new(vec![low], 0.0, &v(0.0), 4, 1.0).unwrap();
+        assert!(matches!(tracker.scan(&arch, &v(0.0)), Scan::Continue));
+        let r = 0.2f64.sqrt();
+        let found = &tracker.records[0].t;
+        assert!(
+            found.len() == 2
+                && (found[0] - (1.0 - r) / 2.0).abs() < 1e-14
+                && (found[1] - (1.0 + r) / 2.0).abs() < 1e-14,
+            "{found:?}"
+        );
     }
 
     /// Backwards (`y = t` from t = 1 down to 0) the roots of one step come

@@ -17,6 +17,11 @@ pub const MAX_DENSE_SEGMENTS: usize = 2_000_000;
 /// two of RK4 for a vessel), so that no setting runs for days.
 pub const MAX_STEPS: usize = 1_000_000_000;
 
+/// The largest [`Options::event_samples`]: 1000 subintervals of a step, far
+/// more than any event needs, so that no setting makes a step's scan
+/// endless or its sample table huge.
+pub const MAX_EVENT_SAMPLES: usize = 1000;
+
 /// The smallest relative tolerance RK45 runs at, `100 eps` (about
 /// 2.2e-14), as in scipy: a smaller `rtol` is raised to it with a warning.
 const RTOL_FLOOR: f64 = 100.0 * f64::EPSILON;
@@ -111,7 +116,11 @@ pub struct Options {
     /// detected (default `false`: it is only reported).
     pub stop_on_stiffness: bool,
     /// Subintervals of each step on which event functions are sampled, so that
-    /// two roots inside one step are both found (default 4).
+    /// two roots inside one step are both found (default 4, at most
+    /// [`MAX_EVENT_SAMPLES`]). With 1 an event function is read at the
+    /// step's ends alone: the cheapest scan, right for functions that cross
+    /// zero at most once in a step (a sign change between the ends is
+    /// found; a root and its return inside one step are not).
     pub event_samples: usize,
 }
 
@@ -314,6 +323,13 @@ pub(crate) fn check<const N: usize>(
     if options.event_samples == 0 {
         return Err(invalid("event_samples", 0.0, "must be >= 1"));
     }
+    if options.event_samples > MAX_EVENT_SAMPLES {
+        return Err(invalid(
+            "event_samples",
+            options.event_samples as f64,
+            "must be <= 1000 (hydrobody::integrate::MAX_EVENT_SAMPLES)",
+        ));
+    }
     if options.stiffness_check_interval == 0 {
         return Err(invalid("stiffness_check_interval", 0.0, "must be >= 1"));
     }
@@ -427,5 +443,22 @@ mod tests {
         );
         assert!(refusal(&with(MAX_STEPS + 1), (0.0, 1.0)).starts_with("max_steps = 1000000001"));
         assert!(refusal(&with(0), (0.0, 1.0)).starts_with("max_steps = 0"));
+    }
+
+    #[test]
+    fn event_samples_run_from_1_to_max_event_samples() {
+        let with = |n: usize| Options {
+            event_samples: n,
+            ..Options::default()
+        };
+        assert!(checked(&with(1), (0.0, 1.0)).is_ok());
+        assert!(checked(&with(MAX_EVENT_SAMPLES), (0.0, 1.0)).is_ok());
+        assert_eq!(
+            refusal(&with(MAX_EVENT_SAMPLES + 1), (0.0, 1.0)),
+            "event_samples = 1001: must be <= 1000 (hydrobody::integrate::MAX_EVENT_SAMPLES)"
+        );
+        assert!(refusal(&with(0), (0.0, 1.0)).starts_with("event_samples = 0: must be >= 1"));
+        assert!(refusal(&with(usize::MAX), (0.0, 1.0))
+            .starts_with("event_samples = 18446744073709552000"));
     }
 }

@@ -166,6 +166,36 @@ impl<const N: usize> Segment<N> {
         }
     }
 
+    /// Whether component `i` of the interpolant is strictly monotone over
+    /// the step, shown on a cubic Hermite segment: with `theta = (t -
+    /// t_old) / h`, `d = y1 - y0` and `m = h f` at each end, its slope
+    /// `A theta^2 + B theta + C` (`A = 3 (m0 + m1) - 6 d`, `B = 6 d - 4 m0 -
+    /// 2 m1`, `C = m0`) keeps one sign on `[0, 1]`, clear of zero by more
+    /// than its rounding at both ends and at its vertex. `false` where it
+    /// cannot be shown: a slope that touches zero, a Dormand-Prince
+    /// segment, `i` out of range.
+    pub(crate) fn is_monotone(&self, i: usize) -> bool {
+        let Self::Hermite { h, ends, .. } = self else {
+            return false;
+        };
+        if i >= N {
+            return false;
+        }
+        let [y0, y1, f0, f1] = ends;
+        let (d, m0, m1) = (y1[i] - y0[i], f0[i] * h, f1[i] * h);
+        let (a, b, c) = (3.0 * (m0 + m1) - 6.0 * d, 6.0 * d - 4.0 * m0 - 2.0 * m1, m0);
+        let tol = 16.0 * f64::EPSILON * (a.abs() + b.abs() + c.abs());
+        let vertex = -b / (2.0 * a);
+        // The slope's least and greatest values on [0, 1]; a vertex outside
+        // (0, 1), or none (a = 0: NaN), leaves the ends.
+        let (mut lo, mut hi) = (m0.min(m1), m0.max(m1));
+        if vertex > 0.0 && vertex < 1.0 {
+            let at = c + vertex * (b + vertex * a);
+            (lo, hi) = (lo.min(at), hi.max(at));
+        }
+        lo > tol || hi < -tol
+    }
+
     /// The interpolated state at `t`.
     pub(crate) fn eval(&self, t: f64) -> SVector<f64, N> {
         match self {
@@ -361,6 +391,35 @@ impl<const N: usize> Solution<N> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A Hermite segment's component is shown monotone where its slope
+    /// keeps one sign: a line and `theta + theta^2 / 4` are, forward and
+    /// backward in time. Not shown: `3 theta^2 - 2 theta^3` (its slope
+    /// `6 theta (1 - theta)` is 0 at the ends), `theta - theta^2` (a
+    /// maximum at 1/2), a slope of 1 at both ends and -0.35 at its vertex,
+    /// a component out of range, a Dormand-Prince segment.
+    #[test]
+    fn a_hermite_component_is_monotone_where_its_slope_keeps_one_sign() {
+        let v = |x: f64| SVector::<f64, 1>::new(x);
+        let hermite = |h: f64, y0: f64, y1: f64, m0: f64, m1: f64| Segment::Hermite {
+            t_old: 0.0,
+            h,
+            ends: [v(y0), v(y1), v(m0 / h), v(m1 / h)],
+        };
+        assert!(hermite(0.5, 1.0, 3.0, 2.0, 2.0).is_monotone(0));
+        assert!(hermite(0.5, 1.0, -1.0, -2.0, -2.0).is_monotone(0));
+        assert!(hermite(0.5, 0.0, 1.25, 1.0, 1.5).is_monotone(0));
+        assert!(hermite(-0.5, 0.0, 1.25, 1.0, 1.5).is_monotone(0));
+        assert!(!hermite(0.5, 0.0, 1.0, 0.0, 0.0).is_monotone(0));
+        assert!(!hermite(0.5, 0.0, 0.0, 1.0, -1.0).is_monotone(0));
+        // Slopes of one sign at both ends, and of the other at the vertex:
+        // `theta - 3 theta^2 + 2.1 theta^3`-like, 1 at both ends.
+        assert!(!hermite(0.5, 0.0, 0.1, 1.0, 1.0).is_monotone(0));
+        assert!(!hermite(0.5, 1.0, 3.0, 2.0, 2.0).is_monotone(1));
+        let k = [SVector::<f64, 1>::new(1.0); 7];
+        let dp = Segment::dormand_prince(0.0, 0.5, &v(0.0), &v(0.5), &k);
+        assert!(!dp.is_monotone(0));
+    }
 
     #[test]
     fn status_names_round_trip() {

@@ -616,18 +616,14 @@ impl<'o> Voyage<'o> {
             .map(|(e, &k)| e.borrowed(e.terminal_count().map(|c| c - k)))
             .collect();
         let mut switches = [None; 2];
-        for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
-            let regime = regimes[a];
+        for a in 0..2 {
+            let ((actuator, command), regime) = (ship.actuated(a), regimes[a]);
             if let Some(direction) = actuator.switch_direction(regime) {
                 switches[a] = Some(list.len());
-                let (ship, from) = (Rc::clone(ship), t);
                 // A command the stretch holds (as `commands` gives it) is
                 // read once.
-                let held = ship
-                    .actuated(a)
-                    .1
-                    .held_from(from)
-                    .map(|c| actuator.limited(c));
+                let held = command.held_from(t).map(|c| actuator.limited(c));
+                let (ship, from) = (Rc::clone(ship), t);
                 let mut switch = Event::new(move |t, y: &ShipState| {
                     let (actuator, command) = ship.actuated(a);
                     let c =
@@ -735,14 +731,14 @@ impl<'o> Voyage<'o> {
         let ship = &self.ship;
         let fresh = ship.regimes(t, &y);
         let c = ship.commands(t, t, &y);
-        let slopes = [ship.rudder.slope(t), ship.propeller.slope(t)];
-        for (a, actuator) in [&ship.steering, &ship.shaft].into_iter().enumerate() {
-            let x = y[6 + a];
+        for a in 0..2 {
+            let ((actuator, command), x) = (ship.actuated(a), y[6 + a]);
+            let slope = command.slope(t);
             self.regimes[a] = if switched[a] {
-                actuator.after_switch(self.regimes[a], x, c[a], slopes[a])
+                actuator.after_switch(self.regimes[a], x, c[a], slope)
             } else if status == Status::Success {
                 // A schedule's point: the command's slope or value changed.
-                near_command(actuator, x, c[a], slopes[a]).unwrap_or(fresh[a])
+                near_command(actuator, x, c[a], slope).unwrap_or(fresh[a])
             } else {
                 self.regimes[a]
             };

@@ -167,33 +167,36 @@ impl<const N: usize> Segment<N> {
     }
 
     /// Whether component `i` of the interpolant is strictly monotone over
-    /// the step, shown on a cubic Hermite segment: with `theta = (t -
-    /// t_old) / h`, `d = y1 - y0` and `m = h f` at each end, its slope
-    /// `A theta^2 + B theta + C` (`A = 3 (m0 + m1) - 6 d`, `B = 6 d - 4 m0 -
-    /// 2 m1`, `C = m0`) keeps one sign on `[0, 1]`, clear of zero by more
-    /// than its rounding at both ends and at its vertex. `false` where it
-    /// cannot be shown: a slope that touches zero, a Dormand-Prince
-    /// segment, `i` out of range.
+    /// the step, shown by its slope's Bernstein coefficients on `theta =
+    /// (t - t_old) / h` in `[0, 1]` all having one sign, clear of zero by
+    /// more than their rounding (a polynomial lies within the hull of its
+    /// Bernstein coefficients). For the cubic Hermite (`d = y1 - y0`, `m =
+    /// h f` at each end) they are `m0, 3 d - m0 - m1, m1`; for the quartic
+    /// Dormand-Prince `y = r0 + theta r1 + theta u r2 + theta^2 u r3 +
+    /// theta^2 u^2 r4` (`u = 1 - theta`), `r1 + r2`, `r1 + (r2 + 2 r3 + 2
+    /// r4) / 3`, `r1 - (r2 - r3 + 2 r4) / 3`, `r1 - r2 - r3`. `false`
+    /// where it cannot be shown (a slope that touches zero) and for `i`
+    /// out of range.
     pub(crate) fn is_monotone(&self, i: usize) -> bool {
-        let Self::Hermite { h, ends, .. } = self else {
-            return false;
-        };
         if i >= N {
             return false;
         }
-        let [y0, y1, f0, f1] = ends;
-        let (d, m0, m1) = (y1[i] - y0[i], f0[i] * h, f1[i] * h);
-        let (a, b, c) = (3.0 * (m0 + m1) - 6.0 * d, 6.0 * d - 4.0 * m0 - 2.0 * m1, m0);
-        let tol = 16.0 * f64::EPSILON * (a.abs() + b.abs() + c.abs());
-        let vertex = -b / (2.0 * a);
-        // The slope's least and greatest values on [0, 1]; a vertex outside
-        // (0, 1), or none (a = 0: NaN), leaves the ends.
-        let (mut lo, mut hi) = (m0.min(m1), m0.max(m1));
-        if vertex > 0.0 && vertex < 1.0 {
-            let at = c + vertex * (b + vertex * a);
-            (lo, hi) = (lo.min(at), hi.max(at));
+        match self {
+            Self::Hermite { h, ends, .. } => {
+                let [y0, y1, f0, f1] = ends;
+                let (d, m0, m1) = (y1[i] - y0[i], f0[i] * h, f1[i] * h);
+                one_sign(&[m0, 3.0 * d - m0 - m1, m1])
+            }
+            Self::DormandPrince { r, .. } => {
+                let [r1, r2, r3, r4] = [r[1][i], r[2][i], r[3][i], r[4][i]];
+                one_sign(&[
+                    r1 + r2,
+                    r1 + (r2 + 2.0 * r3 + 2.0 * r4) / 3.0,
+                    r1 - (r2 - r3 + 2.0 * r4) / 3.0,
+                    r1 - r2 - r3,
+                ])
+            }
         }
-        lo > tol || hi < -tol
     }
 
     /// The interpolated state at `t`.
@@ -217,6 +220,13 @@ impl<const N: usize> Segment<N> {
             }
         }
     }
+}
+
+/// Whether the values `c` all have one sign, each clear of zero by more
+/// than `16 eps` of their sum of magnitudes (the rounding of a few sums).
+fn one_sign(c: &[f64]) -> bool {
+    let tol = 16.0 * f64::EPSILON * c.iter().map(|x| x.abs()).sum::<f64>();
+    c.iter().all(|&x| x > tol) || c.iter().all(|&x| x < -tol)
 }
 
 /// The continuous solution over a whole run: evaluate it anywhere in the span.
@@ -392,14 +402,16 @@ impl<const N: usize> Solution<N> {
 mod tests {
     use super::*;
 
-    /// A Hermite segment's component is shown monotone where its slope
-    /// keeps one sign: a line and `theta + theta^2 / 4` are, forward and
-    /// backward in time. Not shown: `3 theta^2 - 2 theta^3` (its slope
-    /// `6 theta (1 - theta)` is 0 at the ends), `theta - theta^2` (a
-    /// maximum at 1/2), a slope of 1 at both ends and -0.35 at its vertex,
-    /// a component out of range, a Dormand-Prince segment.
+    /// A segment's component is shown monotone where its slope keeps one
+    /// sign: on a Hermite segment a line and `theta + theta^2 / 4` are,
+    /// forward and backward in time. Not shown: `3 theta^2 - 2 theta^3`
+    /// (its slope `6 theta (1 - theta)` is 0 at the ends), `theta -
+    /// theta^2` (a maximum at 1/2), a slope of 1 at both ends and -0.35 at
+    /// its vertex, a component out of range. On a Dormand-Prince segment:
+    /// a step of `y' = 1` is a line, shown; `theta + theta u / 2` (slope
+    /// `1.5 - theta`) is shown, `theta u` (slope `1 - 2 theta`) is not.
     #[test]
-    fn a_hermite_component_is_monotone_where_its_slope_keeps_one_sign() {
+    fn a_component_is_monotone_where_its_slopes_bernstein_coefficients_keep_one_sign() {
         let v = |x: f64| SVector::<f64, 1>::new(x);
         let hermite = |h: f64, y0: f64, y1: f64, m0: f64, m1: f64| Segment::Hermite {
             t_old: 0.0,
@@ -417,8 +429,17 @@ mod tests {
         assert!(!hermite(0.5, 0.0, 0.1, 1.0, 1.0).is_monotone(0));
         assert!(!hermite(0.5, 1.0, 3.0, 2.0, 2.0).is_monotone(1));
         let k = [SVector::<f64, 1>::new(1.0); 7];
-        let dp = Segment::dormand_prince(0.0, 0.5, &v(0.0), &v(0.5), &k);
-        assert!(!dp.is_monotone(0));
+        let line = Segment::dormand_prince(0.0, 0.5, &v(0.0), &v(0.5), &k);
+        assert!(line.is_monotone(0));
+        assert!(!line.is_monotone(1));
+        let quartic = |r1: f64, r2: f64| Segment::DormandPrince {
+            t_old: 0.0,
+            h: 1.0,
+            r: [v(0.0), v(r1), v(r2), v(0.0), v(0.0)],
+        };
+        assert!(quartic(1.0, 0.5).is_monotone(0));
+        assert!(quartic(-1.0, -0.5).is_monotone(0));
+        assert!(!quartic(0.0, 1.0).is_monotone(0));
     }
 
     #[test]

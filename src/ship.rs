@@ -1000,6 +1000,48 @@ mod tests {
 
     /// A ship whose gear and shaft both lag (`T` = 2 s and 1 s) under
     /// `rudder` and `propeller`.
+    /// Which of a leg's events are declared monotone (their interior
+    /// samples skipped on monotone steps), worked by hand: the zig-zag's
+    /// reversal `sign psi - b` in the heading, and the gap `c* - x` of an
+    /// actuator at its speed limit toward a held command in that actuator's
+    /// state; not a lag's `|c* - x| - rate T`, nor the gap to a command
+    /// that moves along the stretch (a ramp).
+    #[test]
+    fn a_legs_monotone_events_are_the_reversal_and_a_gap_at_rate_to_a_held_command() {
+        let deg = f64::to_radians;
+        let declared = |ship: &Ship, delta0: f64, n0: Option<f64>| {
+            let mut y0 = ship.state(&State::from([0.0, 0.0, 0.0, 1.0, 0.0, 0.0]));
+            y0[6] = delta0;
+            if let Some(n) = n0 {
+                y0[7] = n;
+            }
+            let options = Options::rk4(0.05);
+            let mut voyage = Voyage::new(ship, y0, (0.0, 10.0), &options, &[]).unwrap();
+            let (_, events) = voyage.leg(&[]);
+            events
+                .iter()
+                .map(|e| {
+                    let shown = format!("{e:?}");
+                    let at = shown.find("monotone_in: ").expect("shown") + 13;
+                    shown[at..].split(',').next().unwrap().to_string()
+                })
+                .collect::<Vec<_>>()
+        };
+        // The gear at its rate toward the zig-zag's 10 deg, then the reversal.
+        let zigzag = Command::ZigZag(ZigZagLogic::new(deg(10.0), deg(10.0), true).unwrap());
+        let zigzagging = kvlcc2_ship(0.0).with_rudder_command(zigzag).unwrap();
+        assert_eq!(declared(&zigzagging, 0.0, None), ["Some(6)", "Some(2)"]);
+        // A lag (3 deg from its command, within rate T = 4.64 deg) is not
+        // declared; the shaft 5 rpm above its command of 8, at its limit
+        // (rate T = 1), is.
+        let lagging = lagged_ship(Command::Constant(deg(3.0)), Command::Constant(8.0));
+        assert_eq!(declared(&lagging, 0.0, Some(13.0)), ["None", "Some(7)"]);
+        // A rate-limited gear 10 deg below a ramp that moves along the stretch.
+        let ramp = Command::Schedule(Schedule::ramp(0.0, 0.0, deg(20.0), deg(1.0)).unwrap());
+        let chasing = kvlcc2_ship(0.0).with_rudder_command(ramp).unwrap();
+        assert_eq!(declared(&chasing, deg(-10.0), None), ["None"]);
+    }
+
     fn lagged_ship(rudder: Command, propeller: Command) -> Ship {
         let deg = f64::to_radians;
         let gear = Actuator::steering_gear(deg(35.0), deg(2.32), 2.0).unwrap();

@@ -402,6 +402,77 @@ impl<const N: usize> Solution<N> {
 mod tests {
     use super::*;
 
+    /// `sum_k P_k C(n, k) theta^k (1 - theta)^(n - k)`: a polynomial of
+    /// degree `n` in Bernstein form.
+    fn bernstein(p: &[f64], theta: f64) -> f64 {
+        let n = p.len() - 1;
+        let choose = |k: usize| (0..k).fold(1.0, |c, j| c * (n - j) as f64 / (j + 1) as f64);
+        p.iter()
+            .enumerate()
+            .map(|(k, pk)| {
+                pk * choose(k) * theta.powi(k as i32) * (1.0 - theta).powi((n - k) as i32)
+            })
+            .sum()
+    }
+
+    proptest::proptest! {
+        /// Segments built from their slope's Bernstein coefficients `D`
+        /// (control points `P_(k+1) = P_k + D_k / n` for degree `n`): a
+        /// cubic Hermite from `D0..D2` (`m0 = D0`, `m1 = D2`, `y1 - y0 =
+        /// (D0 + D1 + D2) / 3`), a quartic Dormand-Prince from `D0..D3`
+        /// (`r1 = P4 - P0`, `r2 = 4 (P1 - P0) - r1`, `r3 = 4 (P3 - P0) - 3
+        /// r1 - r2`, `r4 = 6 (P2 - P0) - 3 r1 - 2 r2 - r3`, from the
+        /// expansion of `r0 + theta r1 + theta u r2 + theta^2 u r3 +
+        /// theta^2 u^2 r4`). Each takes its Bernstein form's values; each
+        /// is shown monotone where its `D` are of one sign and clear of
+        /// zero (by a thousandth of the largest), and never where its
+        /// slope has opposite signs at the ends (`D0` and the last).
+        #[test]
+        fn a_segment_from_its_slopes_bernstein_coefficients_is_judged_by_them(
+            d in proptest::array::uniform4(-1.0f64..1.0),
+            y0 in -10.0f64..10.0,
+            h in 0.01f64..2.0,
+            backwards: bool,
+        ) {
+            let v = |x: f64| SVector::<f64, 1>::new(x);
+            let h = if backwards { -h } else { h };
+            let hp: Vec<f64> = std::iter::once(y0)
+                .chain(d[..3].iter().scan(y0, |p, dk| { *p += dk / 3.0; Some(*p) }))
+                .collect();
+            let hermite = Segment::Hermite {
+                t_old: 1.0,
+                h,
+                ends: [v(hp[0]), v(hp[3]), v(d[0] / h), v(d[2] / h)],
+            };
+            let p: Vec<f64> = std::iter::once(y0)
+                .chain(d.iter().scan(y0, |p, dk| { *p += dk / 4.0; Some(*p) }))
+                .collect();
+            let r1 = p[4] - p[0];
+            let r2 = 4.0 * (p[1] - p[0]) - r1;
+            let r3 = 4.0 * (p[3] - p[0]) - 3.0 * r1 - r2;
+            let r4 = 6.0 * (p[2] - p[0]) - 3.0 * r1 - 2.0 * r2 - r3;
+            let quartic = Segment::DormandPrince {
+                t_old: 1.0,
+                h,
+                r: [v(y0), v(r1), v(r2), v(r3), v(r4)],
+            };
+            for (seg, coef, control) in [(&hermite, &d[..3], &hp), (&quartic, &d[..], &p)] {
+                for theta in [0.0, 0.2, 0.5, 0.7, 1.0] {
+                    let y = seg.eval(1.0 + theta * h)[0];
+                    proptest::prop_assert!((y - bernstein(control, theta)).abs() < 1e-12 * (1.0 + y0.abs()));
+                }
+                let big = coef.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+                let clear = |sign: f64| coef.iter().all(|c| c * sign > 1e-3 * big);
+                if clear(1.0) || clear(-1.0) {
+                    proptest::prop_assert!(seg.is_monotone(0), "{coef:?}");
+                }
+                if coef[0] * coef[coef.len() - 1] < 0.0 {
+                    proptest::prop_assert!(!seg.is_monotone(0), "{coef:?}");
+                }
+            }
+        }
+    }
+
     /// A segment's component is shown monotone where its slope keeps one
     /// sign: on a Hermite segment a line and `theta + theta^2 / 4` are,
     /// forward and backward in time. Not shown: `3 theta^2 - 2 theta^3`
@@ -428,6 +499,15 @@ mod tests {
         // `theta - 3 theta^2 + 2.1 theta^3`-like, 1 at both ends.
         assert!(!hermite(0.5, 0.0, 0.1, 1.0, 1.0).is_monotone(0));
         assert!(!hermite(0.5, 1.0, 3.0, 2.0, 2.0).is_monotone(1));
+        // Clear of zero by more than rounding: a constant is not shown, nor
+        // `-theta - theta^2 + 2 theta^3 / 3`-like slopes `-1, 0, -1`, nor
+        // a middle coefficient of 1e-12 beside ends of 1e6 (within 16 eps
+        // of their sum); 1e-3 there is.
+        assert!(!hermite(0.5, 2.0, 2.0, 0.0, 0.0).is_monotone(0));
+        assert!(!hermite(0.5, 0.0, -2.0 / 3.0, -1.0, -1.0).is_monotone(0));
+        let mid = |c: f64| hermite(1.0, 0.0, (2e6 + c) / 3.0, 1e6, 1e6);
+        assert!(!mid(1e-12).is_monotone(0));
+        assert!(mid(1e-3).is_monotone(0));
         let k = [SVector::<f64, 1>::new(1.0); 7];
         let line = Segment::dormand_prince(0.0, 0.5, &v(0.0), &v(0.5), &k);
         assert!(line.is_monotone(0));

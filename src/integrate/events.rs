@@ -7,7 +7,10 @@
 //! interpolant to a few ulp in `t` by the Illinois variant of regula falsi
 //! with a bisection safeguard. A value exactly 0 at a sample point is a root
 //! there, reported once: the next interval, which starts at that zero, cannot
-//! report it again.
+//! report it again. The crate's own events that vary monotonically with one
+//! state component (a ship's zig-zag reversal, a gear's arrival at a held
+//! command) skip the interior samples of a step on which that component is
+//! shown monotone and their value keeps its sign: they cannot cross there.
 
 use nalgebra::SVector;
 

@@ -261,6 +261,13 @@ impl ZigZagLogic {
         })
     }
 
+    /// The rudder command on the current side: `sign a` (rad).
+    #[inline]
+    #[must_use]
+    pub fn rudder(&self) -> f64 {
+        self.sign * self.a
+    }
+
     /// The function whose rising root is the reversal: `sign phi - b`.
     #[inline]
     #[must_use]
@@ -320,7 +327,7 @@ impl Command {
             Self::Constant(c) => *c,
             Self::Schedule(sc) => sc.value(t),
             Self::Autopilot(a) => a.command(t, s),
-            Self::ZigZag(z) => z.sign * z.a,
+            Self::ZigZag(z) => z.rudder(),
             Self::Function(f) => f(t, s),
         }
     }
@@ -345,7 +352,7 @@ impl Command {
     pub(crate) fn held_from(&self, from: f64) -> Option<f64> {
         match self {
             Self::Constant(c) => Some(*c),
-            Self::ZigZag(z) => Some(z.sign * z.a),
+            Self::ZigZag(z) => Some(z.rudder()),
             Self::Schedule(sc) if sc.interpolation == Interpolation::Step => Some(sc.value(from)),
             _ => None,
         }
@@ -401,6 +408,28 @@ impl Command {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A 10/5 zig-zag puts the rudder at +10 deg (starboard first) or -10
+    /// deg, each held as the command all along a leg, and a reversal puts
+    /// it on the other side; its reversal function is 0 at 5 deg of heading
+    /// change toward that side.
+    #[test]
+    fn a_zigzag_holds_its_rudder_on_one_side_until_reversed() {
+        let deg = f64::to_radians;
+        let starboard = ZigZagLogic::new(deg(10.0), deg(5.0), true).unwrap();
+        let port = ZigZagLogic::new(deg(10.0), deg(5.0), false).unwrap();
+        assert_eq!([starboard.rudder(), port.rudder()], [deg(10.0), -deg(10.0)]);
+        assert_eq!(starboard.reversed().rudder(), -deg(10.0));
+        let (c, s) = (Command::ZigZag(port), ShipState::zeros());
+        assert_eq!(
+            [c.value(3.0, &s), c.held_from(1.0).unwrap()],
+            [-deg(10.0); 2]
+        );
+        let mut turned = ShipState::zeros();
+        turned[2] = -deg(5.0);
+        assert_eq!(port.reversal(&turned), 0.0);
+        assert!(starboard.reversal(&turned) < 0.0);
+    }
 
     #[test]
     fn a_linear_schedule_interpolates_and_holds_its_ends() {

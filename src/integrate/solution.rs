@@ -167,34 +167,42 @@ impl<const N: usize> Segment<N> {
     }
 
     /// Whether component `i` of the interpolant is strictly monotone over
-    /// the step, shown by its slope's Bernstein coefficients on `theta =
-    /// (t - t_old) / h` in `[0, 1]` all having one sign, clear of zero by
-    /// more than their rounding (a polynomial lies within the hull of its
-    /// Bernstein coefficients). For the cubic Hermite (`d = y1 - y0`, `m =
-    /// h f` at each end) they are `m0, 3 d - m0 - m1, m1`; for the quartic
-    /// Dormand-Prince `y = r0 + theta r1 + theta u r2 + theta^2 u r3 +
-    /// theta^2 u^2 r4` (`u = 1 - theta`), `r1 + r2`, `r1 + (r2 + 2 r3 + 2
-    /// r4) / 3`, `r1 - (r2 - r3 + 2 r4) / 3`, `r1 - r2 - r3`. `false`
-    /// where it cannot be shown (a slope that touches zero) and for `i`
-    /// out of range.
+    /// the step, shown by its slope's Bernstein coefficients
+    /// ([`slope_coefficients`](Self::slope_coefficients)) all having one
+    /// sign, clear of zero by more than their rounding (a polynomial lies
+    /// within the hull of its Bernstein coefficients). `false` where it
+    /// cannot be shown (a slope that touches zero) and for `i` out of range.
     pub(crate) fn is_monotone(&self, i: usize) -> bool {
         if i >= N {
             return false;
         }
+        let (c, n) = self.slope_coefficients(i);
+        one_sign(&c[..n])
+    }
+
+    /// The Bernstein coefficients of component `i`'s slope `dy/dtheta` on
+    /// `theta = (t - t_old) / h` in `[0, 1]`, and how many there are. For
+    /// the cubic Hermite (`d = y1 - y0`, `m = h f` at each end), 3: `m0, 3
+    /// d - m0 - m1, m1`. For the quartic Dormand-Prince `y = r0 + theta r1
+    /// + theta u r2 + theta^2 u r3 + theta^2 u^2 r4` (`u = 1 - theta`), 4:
+    /// `r1 + r2`, `r1 + (r2 + 2 r3 + 2 r4) / 3`, `r1 - (r2 - r3 + 2 r4) /
+    /// 3`, `r1 - r2 - r3`. (`i < N`.)
+    fn slope_coefficients(&self, i: usize) -> ([f64; 4], usize) {
         match self {
             Self::Hermite { h, ends, .. } => {
                 let [y0, y1, f0, f1] = ends;
                 let (d, m0, m1) = (y1[i] - y0[i], f0[i] * h, f1[i] * h);
-                one_sign(&[m0, 3.0 * d - m0 - m1, m1])
+                ([m0, 3.0 * d - m0 - m1, m1, 0.0], 3)
             }
             Self::DormandPrince { r, .. } => {
                 let [r1, r2, r3, r4] = [r[1][i], r[2][i], r[3][i], r[4][i]];
-                one_sign(&[
+                let c = [
                     r1 + r2,
                     r1 + (r2 + 2.0 * r3 + 2.0 * r4) / 3.0,
                     r1 - (r2 - r3 + 2.0 * r4) / 3.0,
                     r1 - r2 - r3,
-                ])
+                ];
+                (c, 4)
             }
         }
     }
@@ -423,10 +431,12 @@ mod tests {
         /// (`r1 = P4 - P0`, `r2 = 4 (P1 - P0) - r1`, `r3 = 4 (P3 - P0) - 3
         /// r1 - r2`, `r4 = 6 (P2 - P0) - 3 r1 - 2 r2 - r3`, from the
         /// expansion of `r0 + theta r1 + theta u r2 + theta^2 u r3 +
-        /// theta^2 u^2 r4`). Each takes its Bernstein form's values; each
+        /// theta^2 u^2 r4`). Each takes its Bernstein form's values and
+        /// gives back its `D` as its slope's coefficients; each
         /// is shown monotone where its `D` are of one sign and clear of
         /// zero (by a thousandth of the largest), and never where its
-        /// slope has opposite signs at the ends (`D0` and the last).
+        /// slope (the Bernstein form of `D`, at 65 points) takes both
+        /// signs.
         #[test]
         fn a_segment_from_its_slopes_bernstein_coefficients_is_judged_by_them(
             d in proptest::array::uniform4(-1.0f64..1.0),
@@ -457,6 +467,11 @@ mod tests {
                 r: [v(y0), v(r1), v(r2), v(r3), v(r4)],
             };
             for (seg, coef, control) in [(&hermite, &d[..3], &hp), (&quartic, &d[..], &p)] {
+                let (c, n) = seg.slope_coefficients(0);
+                proptest::prop_assert_eq!(n, coef.len());
+                for (ck, dk) in c.iter().zip(coef) {
+                    proptest::prop_assert!((ck - dk).abs() < 1e-12, "{c:?} against {coef:?}");
+                }
                 for theta in [0.0, 0.2, 0.5, 0.7, 1.0] {
                     let y = seg.eval(1.0 + theta * h)[0];
                     proptest::prop_assert!((y - bernstein(control, theta)).abs() < 1e-12 * (1.0 + y0.abs()));
@@ -466,7 +481,11 @@ mod tests {
                 if clear(1.0) || clear(-1.0) {
                     proptest::prop_assert!(seg.is_monotone(0), "{coef:?}");
                 }
-                if coef[0] * coef[coef.len() - 1] < 0.0 {
+                // The slope is the Bernstein form of `D`: where it takes
+                // both signs on the step, the step is not monotone.
+                let slope: Vec<f64> = (0..=64).map(|j| bernstein(coef, j as f64 / 64.0)).collect();
+                let takes = |sign: f64| slope.iter().any(|x| x * sign > 1e-9);
+                if takes(1.0) && takes(-1.0) {
                     proptest::prop_assert!(!seg.is_monotone(0), "{coef:?}");
                 }
             }

@@ -182,11 +182,11 @@ impl<const N: usize> Segment<N> {
 
     /// The Bernstein coefficients of component `i`'s slope `dy/dtheta` on
     /// `theta = (t - t_old) / h` in `[0, 1]`, and how many there are. For
-    /// the cubic Hermite (`d = y1 - y0`, `m = h f` at each end), 3: `m0, 3
-    /// d - m0 - m1, m1`. For the quartic Dormand-Prince `y = r0 + theta r1
-    /// + theta u r2 + theta^2 u r3 + theta^2 u^2 r4` (`u = 1 - theta`), 4:
-    /// `r1 + r2`, `r1 + (r2 + 2 r3 + 2 r4) / 3`, `r1 - (r2 - r3 + 2 r4) /
-    /// 3`, `r1 - r2 - r3`. (`i < N`.)
+    /// the cubic Hermite (`d = y1 - y0`, `m = h f` at each end), 3: `m0,
+    /// 3 d - m0 - m1, m1`. For the quartic Dormand-Prince (with `u = 1 -
+    /// theta`, `y = r0 + theta r1 + theta u r2 + theta^2 u r3 + theta^2 u^2
+    /// r4`), 4: `r1 + r2`, `r1 + (r2 + 2 r3 + 2 r4) / 3`, `r1 - (r2 - r3 +
+    /// 2 r4) / 3`, `r1 - r2 - r3`. (`i < N`.)
     fn slope_coefficients(&self, i: usize) -> ([f64; 4], usize) {
         match self {
             Self::Hermite { h, ends, .. } => {

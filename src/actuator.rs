@@ -189,18 +189,19 @@ impl Actuator {
 
     /// The law of `regime` for the command `read` gives, held within the
     /// range: `read` is called only where the law reads the command (a
-    /// lag), and where it gives `None` there, so does this.
+    /// lag), and where it fails there, so does this (a read that cannot
+    /// fail has the error type [`Infallible`](std::convert::Infallible)).
     #[inline(always)]
-    pub(crate) fn law_read(
+    pub(crate) fn law_read<E>(
         &self,
         regime: Regime,
-        read: impl FnOnce() -> Option<f64>,
-    ) -> Option<Law> {
+        read: impl FnOnce() -> std::result::Result<f64, E>,
+    ) -> std::result::Result<Law, E> {
         let c = match regime {
             Regime::Lag => self.limited(read()?),
             Regime::AtRate(_) | Regime::Following(_) => 0.0,
         };
-        Some(self.law(regime, c))
+        Ok(self.law(regime, c))
     }
 
     /// The regime at `x` for the held command `c` (slope `slope`, if known).
@@ -294,12 +295,12 @@ mod tests {
     use super::*;
 
     /// A law reads its command only in a lag, and holds it within the
-    /// range there; a command it does not know (`None`) leaves no law.
+    /// range there; a command it cannot read (`Err`) leaves no law.
     #[test]
     fn a_law_reads_its_command_only_in_a_lag_held_in_range() {
         let a = Actuator::new(-1.0, 1.0, 0.5, 2.0).unwrap();
         let calls = std::cell::Cell::new(0);
-        let read = |c: Option<f64>| {
+        let read = |c: std::result::Result<f64, &'static str>| {
             let calls = &calls;
             move || {
                 calls.set(calls.get() + 1);
@@ -307,23 +308,23 @@ mod tests {
             }
         };
         assert_eq!(
-            a.law_read(Regime::AtRate(-1.0), read(None)),
-            Some(Law::Fixed(-0.5))
+            a.law_read(Regime::AtRate(-1.0), read(Err("unread"))),
+            Ok(Law::Fixed(-0.5))
         );
         assert_eq!(
-            a.law_read(Regime::Following(0.25), read(None)),
-            Some(Law::Fixed(0.25))
+            a.law_read(Regime::Following(0.25), read(Err("unread"))),
+            Ok(Law::Fixed(0.25))
         );
         assert_eq!(calls.get(), 0);
         let lag = |command| {
-            Some(Law::Lag {
+            Ok(Law::Lag {
                 command,
                 time_constant: 2.0,
             })
         };
-        assert_eq!(a.law_read(Regime::Lag, read(Some(3.0))), lag(1.0));
-        assert_eq!(a.law_read(Regime::Lag, read(Some(-0.25))), lag(-0.25));
-        assert_eq!(a.law_read(Regime::Lag, read(None)), None);
+        assert_eq!(a.law_read(Regime::Lag, read(Ok(3.0))), lag(1.0));
+        assert_eq!(a.law_read(Regime::Lag, read(Ok(-0.25))), lag(-0.25));
+        assert_eq!(a.law_read(Regime::Lag, read(Err("moves"))), Err("moves"));
         assert_eq!(calls.get(), 3);
     }
 

@@ -19,6 +19,7 @@
 //! that no step straddles a kink. The stretches are joined into one
 //! trajectory; the user's events are carried across them.
 
+use std::convert::Infallible;
 use std::rc::Rc;
 
 use nalgebra::Vector3;
@@ -343,12 +344,13 @@ impl Ship {
         let (regimes, from) = stretch.unwrap_or_else(|| (self.regimes(t, s), t));
         // A command is read only where its actuator's law reads it (a lag),
         // as a batch's lanes read it ([`Stretch::laws`]); `value_from`
-        // always gives one, so the law is always there.
+        // always gives one.
         let rate = |a: usize| {
             let (actuator, command) = self.actuated(a);
-            actuator
-                .law_read(regimes[a], || Some(command.value_from(from, t, s)))
-                .map_or(0.0, |law| law.rate(s[6 + a]))
+            let Ok(law) = actuator.law_read(regimes[a], || {
+                Ok::<_, Infallible>(command.value_from(from, t, s))
+            });
+            law.rate(s[6 + a])
         };
         [rate(0), rate(1), self.rudder.integrand(t, s)]
     }
@@ -437,7 +439,9 @@ impl Stretch<'_> {
         }
         let law = |a: usize| {
             let (actuator, command) = ship.actuated(a);
-            actuator.law_read(self.regimes[a], || command.held_from(self.from))
+            actuator
+                .law_read(self.regimes[a], || command.held_from(self.from).ok_or(()))
+                .ok()
         };
         Some([law(0)?, law(1)?])
     }
@@ -1020,26 +1024,22 @@ mod tests {
             let (_, events) = voyage.leg(&[]);
             events
                 .iter()
-                .map(|e| {
-                    let shown = format!("{e:?}");
-                    let at = shown.find("monotone_in: ").expect("shown") + 13;
-                    shown[at..].split(',').next().unwrap().to_string()
-                })
+                .map(Event::declared_monotone_in)
                 .collect::<Vec<_>>()
         };
         // The gear at its rate toward the zig-zag's 10 deg, then the reversal.
         let zigzag = Command::ZigZag(ZigZagLogic::new(deg(10.0), deg(10.0), true).unwrap());
         let zigzagging = kvlcc2_ship(0.0).with_rudder_command(zigzag).unwrap();
-        assert_eq!(declared(&zigzagging, 0.0, None), ["Some(6)", "Some(2)"]);
+        assert_eq!(declared(&zigzagging, 0.0, None), [Some(6), Some(2)]);
         // A lag (3 deg from its command, within rate T = 4.64 deg) is not
         // declared; the shaft 5 rpm above its command of 8, at its limit
         // (rate T = 1), is.
         let lagging = lagged_ship(Command::Constant(deg(3.0)), Command::Constant(8.0));
-        assert_eq!(declared(&lagging, 0.0, Some(13.0)), ["None", "Some(7)"]);
+        assert_eq!(declared(&lagging, 0.0, Some(13.0)), [None, Some(7)]);
         // A rate-limited gear 10 deg below a ramp that moves along the stretch.
         let ramp = Command::Schedule(Schedule::ramp(0.0, 0.0, deg(20.0), deg(1.0)).unwrap());
         let chasing = kvlcc2_ship(0.0).with_rudder_command(ramp).unwrap();
-        assert_eq!(declared(&chasing, deg(-10.0), None), ["None"]);
+        assert_eq!(declared(&chasing, deg(-10.0), None), [None]);
     }
 
     fn lagged_ship(rudder: Command, propeller: Command) -> Ship {

@@ -93,6 +93,13 @@ impl<'e, const N: usize> Event<'e, N> {
         self
     }
 
+    /// The component `g` is declared monotone in, if any
+    /// ([`monotone_in`](Self::monotone_in)).
+    #[cfg(test)]
+    pub(crate) fn declared_monotone_in(&self) -> Option<usize> {
+        self.monotone_in
+    }
+
     /// The number of occurrences that stops the run, if it is terminal.
     #[must_use]
     pub fn terminal_count(&self) -> Option<usize> {
@@ -203,6 +210,8 @@ impl<'e, const N: usize> Tracker<'e, N> {
         self.roots.clear();
         for (i, ev) in self.events.iter().enumerate() {
             let (mut ta, (mut ga, mut sa)) = (t_old, self.last[i]);
+            // The value at the step's end, where it was read already.
+            let mut g_new = None;
             if let Some(k) = ev.monotone_in {
                 // Shown monotone over the step, a function that keeps its
                 // sign (or moves off a zero) has no root in it: its
@@ -216,16 +225,16 @@ impl<'e, const N: usize> Tracker<'e, N> {
                     self.last[i] = (gb, sb);
                     continue;
                 }
+                g_new = Some(gb);
             }
             for j in 0..=self.fractions.len() {
-                let (tb, yb) = match self.fractions.get(j) {
-                    None => (t_new, *y_new),
+                let (tb, gb) = match self.fractions.get(j) {
+                    None => (t_new, g_new.unwrap_or_else(|| ev.value(t_new, y_new))),
                     Some(f) => {
                         let tb = t_old + (t_new - t_old) * f;
-                        (tb, seg.eval(tb))
+                        (tb, ev.value(tb, &seg.eval(tb)))
                     }
                 };
-                let gb = ev.value(tb, &yb);
                 if !gb.is_finite() {
                     return Scan::Failed(failed(i, tb, gb));
                 }
@@ -547,7 +556,7 @@ mod tests {
         assert_eq!(t[3], t[2], "the same bracket, the same bits");
         // A borrowed event keeps its declaration.
         let m = two().monotone_in(0);
-        assert!(format!("{:?}", m.borrowed(None)).contains("monotone_in: Some(0)"));
+        assert_eq!(m.borrowed(None).declared_monotone_in(), Some(0));
 
         let arch = Segment::Hermite {
             t_old: 0.0,

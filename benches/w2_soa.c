@@ -17,6 +17,13 @@
  * call, which it cannot vectorise).
  * Every number the right-hand side needs is an argument (compare.py passes
  * V1's), so nothing about the workload is folded in at compile time.
+ *
+ * With -DW2_MAIN it is a program of its own, the C twin of
+ * `cargo run --release --example w2 -- THREADS RUNS` (the same spread,
+ * reference::w2_spread; the same two lines printed), for timing the two in
+ * turn without Python:
+ *     cc -DW2_MAIN <the flags above but -shared -fPIC> w2_soa.c -o w2_soa -lmvec -lm
+ *     ./w2_soa THREADS RUNS
  */
 #include <math.h>
 #include <string.h>
@@ -115,3 +122,62 @@ void w2_rk4(long n, const double *y0, const double *tx, const double *tn, const 
         }
     }
 }
+
+#ifdef W2_MAIN
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+/* frac(0.5 + a i), the low-discrepancy sequence of reference::w2_spread. */
+static double frac(long i, double a) {
+    double x = 0.5 + a * (double)i;
+    return x - floor(x);
+}
+
+static double seconds(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* V1 (hydrobody::reference::v1, as compare.py writes it out) and W2's shape:
+ * 10,000 trajectories over 100 s at dt = 0.05 s; prints the mean final
+ * surge and the best of RUNS wall-clock times on THREADS threads. */
+int main(int argc, char **argv) {
+    int threads = argc > 1 ? atoi(argv[1]) : 1, runs = argc > 2 ? atoi(argv[2]) : 3;
+    const long n = 10000;
+    const double M = 6.0e6, XG = 1.5, YG = 0.2, JG = 2.166e9;
+    const double M11 = 3.0e5, M22 = 4.8e6, M23 = 9.12e6, M33 = 1.386e9;
+    const double JA = JG + M * (XG * XG + YG * YG);
+    double m[9] = {M + M11, 0.0, -M * YG, 0.0, M + M22, M * XG + M23, -M * YG, M * XG + M23, JA + M33};
+    double d[9] = {6.3e4, 0.0, 0.0, 0.0, 5.4e5, 1.0e6, 0.0, 1.0e6, 1.78e8};
+    /* The inverse of the symmetric M by its cofactors. */
+    double c00 = m[4] * m[8] - m[5] * m[7], c01 = m[5] * m[6] - m[3] * m[8];
+    double c02 = m[3] * m[7] - m[4] * m[6], det = m[0] * c00 + m[1] * c01 + m[2] * c02;
+    double minv[9] = {
+        c00 / det, (m[2] * m[7] - m[1] * m[8]) / det, (m[1] * m[5] - m[2] * m[4]) / det,
+        c01 / det, (m[0] * m[8] - m[2] * m[6]) / det, (m[2] * m[3] - m[0] * m[5]) / det,
+        c02 / det, (m[1] * m[6] - m[0] * m[7]) / det, (m[0] * m[4] - m[1] * m[3]) / det,
+    };
+    double *y0 = calloc(6 * n, sizeof *y0), *tx = malloc(n * sizeof *tx);
+    double *tn = malloc(n * sizeof *tn), *out = malloc(6 * n * sizeof *out);
+    if (!y0 || !tx || !tn || !out) return 1;
+    for (long i = 0; i < n; ++i) {
+        tx[i] = 1e5 + 4e5 * frac(i, 0.754877666246693);
+        tn[i] = -5e6 + 1e7 * frac(i, 0.569840290998053);
+        y0[6 * i + 3] = 3.0 * frac(i, 0.430159709001947);
+    }
+    double best = INFINITY;
+    for (int r = 0; r < (runs > 0 ? runs : 1); ++r) {
+        double start = seconds();
+        w2_rk4(n, y0, tx, tn, m, minv, d, 2.0e4, 2.0e4, 2000, 0.05, threads, out);
+        double took = seconds() - start;
+        best = took < best ? took : best;
+    }
+    double mean_u = 0.0;
+    for (long i = 0; i < n; ++i) mean_u += out[6 * i + 3];
+    printf("W2 shape (C), %d thread(s): mean final surge %.6f m/s\n", threads, mean_u / (double)n);
+    printf("best of %d runs: %.1f ms (%.1f ns a step)\n", runs, 1e3 * best, best / 2e7 * 1e9);
+    return 0;
+}
+#endif

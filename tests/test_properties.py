@@ -145,6 +145,7 @@ SIMULATE_ARGS = {
     "max_steps": None,
     "events": None,
     "dense_output": False,
+    "event_samples": None,
 }
 
 

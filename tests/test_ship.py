@@ -94,6 +94,26 @@ def test_events_and_t_eval_span_the_whole_run():
     assert run.state_events[0].shape == (1, 9)
 
 
+def test_a_ships_events_take_event_samples():
+    # Two roots of a function of time alone inside one RK4 step (see the
+    # vessel's test in test_simulate.py): found at 20 parts a step, not
+    # at the default 4; a count beyond the bound is refused by name.
+    s = ship(rudder=math.radians(35.0))
+
+    def twice(t, y):
+        return (t - 3.3) * (t - 3.7)
+
+    def run(**samples):
+        return hb.simulate_ship(
+            s, s.state(body()), (0.0, 10.0), method="rk4", dt=10.0, events=twice, **samples
+        )
+
+    assert len(run().t_events[0]) == 0
+    np.testing.assert_allclose(run(event_samples=20).t_events[0], [3.3, 3.7], rtol=0, atol=1e-9)
+    with pytest.raises(ValueError, match="event_samples = 1001: must be <= 1000"):
+        run(event_samples=1001)
+
+
 def test_bad_ships_and_runs_are_refused_by_name():
     gear = hb.Actuator.steering_gear(35.0, 2.32)
     shaft = hb.Actuator.shaft(40.0, 1.0)

@@ -149,6 +149,24 @@ def test_events_follow_the_solve_ivp_convention():
     assert gap == pytest.approx(2 * math.pi / omega, rel=1e-3)
 
 
+def test_two_roots_in_one_step_are_found_where_event_samples_part_them():
+    # g = (t - 3.3)(t - 3.7) crosses zero twice inside the one RK4 step of
+    # 10 s. Read at the step's ends alone (scipy's way, event_samples = 1)
+    # or at its quarters (the default, 4: g > 0 at 2.5 and 5) it never
+    # changes sign; at 20 parts (0.5 s) the sample at 3.5 lies between the
+    # roots, which are then both located.
+    def twice(t, s):
+        return (t - 3.3) * (t - 3.7)
+
+    def run(**samples):
+        return hb.simulate(V, W1_STATE, (0.0, 10.0), method="rk4", dt=10.0, events=twice, **samples)
+
+    assert len(run().t_events[0]) == 0
+    assert len(run(event_samples=1).t_events[0]) == 0
+    found = run(event_samples=20).t_events[0]
+    np.testing.assert_allclose(found, [3.3, 3.7], rtol=0, atol=1e-9)
+
+
 def test_python_force_functions_are_used_alongside_built_ins():
     base = hb.reference_v1()
     thrust = 3.0e5
@@ -359,6 +377,10 @@ BAD_SIMULATE = [
     ({"max_steps": -(2**70)}, ValueError, "max_steps = -1180591620717411300000: must be >= 1"),
     ({"max_steps": 10**400}, ValueError, r"max_steps = inf: must be < 2\^63"),
     ({"max_steps": 2.5}, TypeError, "max_steps"),
+    ({"event_samples": 0}, ValueError, "event_samples = 0: must be >= 1"),
+    ({"event_samples": 1001}, ValueError, "event_samples = 1001: must be <= 1000"),
+    ({"event_samples": 2**64}, ValueError, "event_samples = 18446744073709552000"),
+    ({"event_samples": 4.0}, TypeError, "event_samples"),
 ]
 
 

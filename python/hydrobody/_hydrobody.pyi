@@ -500,6 +500,7 @@ def simulate(
     max_steps: int | None = None,
     events: _EventFn | Sequence[_EventFn] | None = None,
     dense_output: bool = False,
+    event_samples: int | None = None,
 ) -> Trajectory: ...
 def _trajectory_from_parts(
     vessel: Vessel,
@@ -806,6 +807,7 @@ def simulate_ship(
     max_steps: int | None = None,
     events: _EventFn | Sequence[_EventFn] | None = None,
     dense_output: bool = False,
+    event_samples: int | None = None,
 ) -> ShipTrajectory: ...
 def simulate_ship_batch(
     ships: Ship | Sequence[Ship],

@@ -554,7 +554,8 @@ impl PyShip {
 
 /// Integrates a ``Ship`` from ``state0`` (shape (9,); ``ship.state(body)``
 /// makes one) over ``t_span = (t0, t_end)`` (s, forward), with the options
-/// of ``simulate``. Each actuator's kink (a gear reaching its command, a lag
+/// of ``simulate`` (``event_samples`` too: the actuators' switches that
+/// end a stretch are read at the same samples as the user's events). Each actuator's kink (a gear reaching its command, a lag
 /// at or off its rate limit) and each point of a schedule is located and
 /// made a step end; events and ``t_eval`` span the whole run.
 ///
@@ -570,7 +571,8 @@ impl PyShip {
 #[pyfunction]
 #[pyo3(signature = (ship, state0, t_span, *, method = "rk45", t_eval = None, dt = None,
                     rtol = 1e-6, atol = None, max_step = None, first_step = None,
-                    max_steps = None, events = None, dense_output = false))]
+                    max_steps = None, events = None, dense_output = false,
+                    event_samples = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate_ship(
     py: Python<'_>,
@@ -587,9 +589,10 @@ pub fn simulate_ship(
     max_steps: Option<super::convert::Count>,
     events: Option<&Bound<'_, PyAny>>,
     dense_output: bool,
+    event_samples: Option<super::convert::Count>,
 ) -> PyResult<PyShipTrajectory> {
     let state0: ShipState = vector(state0, "state0")?;
-    let (options, t_span) = options_from(
+    let (mut options, t_span) = options_from(
         t_span,
         method,
         t_eval,
@@ -601,6 +604,7 @@ pub fn simulate_ship(
         max_steps,
         dense_output,
     )?;
+    options.event_samples = super::simulate::event_samples_from(event_samples)?;
     let py_events = events_from(events)?;
     let events = kernel_events::<9>(&py_events);
     let vessel = ship.vessel.bind(py).get();
@@ -705,6 +709,10 @@ impl PyShipTrajectory {
 /// alone, whatever the thread count. ``keep="final"`` keeps each run's last
 /// state, ``"full"`` its states at ``t_eval`` (required then). Ships with
 /// Python command callables run one at a time, holding the interpreter.
+/// With ``method="rk4"``, ships with an MMG model and built-in forces only
+/// sail several at once in SIMD lanes (4 with AVX and FMA, 2 on aarch64),
+/// each lane bit for bit its ship's solo run; ``"rk45"`` ships run one by
+/// one (on every thread).
 ///
 /// Returns:
 ///     dict: ``states`` (n, 9), or (n, len(t_eval), 9) with NaN rows past a

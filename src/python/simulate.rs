@@ -253,6 +253,13 @@ pub fn options_from(
     Ok((options, t_span))
 }
 
+/// ``event_samples`` from Python: the subintervals of each step at which
+/// the events are read (the kernel's options bound it to
+/// `[1, MAX_EVENT_SAMPLES]`); `None` keeps the default, 4.
+pub fn event_samples_from(n: Option<super::convert::Count>) -> PyResult<usize> {
+    Ok(super::convert::count("event_samples", n)?.unwrap_or(Options::default().event_samples))
+}
+
 /// Integrates a vessel from ``state0`` over ``t_span = (t0, t_end)`` (s).
 ///
 /// In the spirit of ``scipy.integrate.solve_ivp``: the same names, meanings
@@ -277,6 +284,12 @@ pub fn options_from(
 ///   "unstable"``, and the message names the time and the component; no NaN
 ///   is ever returned as a result.
 /// * A terminal event may stop after N occurrences: ``terminal = N``.
+/// * ``event_samples`` (default 4, at most 1000): each step is cut into
+///   that many parts and the events are read at their ends, so that two
+///   roots in one step (a value that crosses zero and back) are both found
+///   where they fall in different parts; scipy reads the step's ends only,
+///   which is ``event_samples = 1`` (the cheapest, right for an event that
+///   cannot cross twice in a step).
 ///
 /// The interpreter is released while the vessel integrates when all its
 /// forces are built-in models and there are no events.
@@ -293,7 +306,8 @@ pub fn options_from(
 #[pyfunction]
 #[pyo3(signature = (vessel, state0, t_span, *, method = "rk45", t_eval = None, dt = None,
                     rtol = 1e-6, atol = None, max_step = None, first_step = None,
-                    max_steps = None, events = None, dense_output = false))]
+                    max_steps = None, events = None, dense_output = false,
+                    event_samples = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate(
     py: Python<'_>,
@@ -310,9 +324,10 @@ pub fn simulate(
     max_steps: Option<super::convert::Count>,
     events: Option<&Bound<'_, PyAny>>,
     dense_output: bool,
+    event_samples: Option<super::convert::Count>,
 ) -> PyResult<PyTrajectory> {
     let state0: State = vector(state0, "state0")?;
-    let (options, t_span) = options_from(
+    let (mut options, t_span) = options_from(
         t_span,
         method,
         t_eval,
@@ -324,6 +339,7 @@ pub fn simulate(
         max_steps,
         dense_output,
     )?;
+    options.event_samples = event_samples_from(event_samples)?;
     let py_events = events_from(events)?;
     let events = kernel_events::<6>(&py_events);
     let v = vessel.get();

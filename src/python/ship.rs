@@ -555,9 +555,10 @@ impl PyShip {
 /// Integrates a ``Ship`` from ``state0`` (shape (9,); ``ship.state(body)``
 /// makes one) over ``t_span = (t0, t_end)`` (s, forward), with the options
 /// of ``simulate`` (``event_samples`` too: the actuators' switches that
-/// end a stretch are read at the same samples as the user's events). Each actuator's kink (a gear reaching its command, a lag
-/// at or off its rate limit) and each point of a schedule is located and
-/// made a step end; events and ``t_eval`` span the whole run.
+/// end a stretch are read at the same samples as the user's events). Each
+/// actuator's kink (a gear reaching its command, a lag at or off its rate
+/// limit) and each point of a schedule is located and made a step end;
+/// events and ``t_eval`` span the whole run.
 ///
 /// Returns:
 ///     ShipTrajectory: ``t``, ``state`` (n, 9) with the columns ``x, y,

@@ -240,7 +240,8 @@ fn kvlcc2_batch(c: &mut Criterion) {
 
 /// 256 KVLCC2 ships (MMG model, a rate-limited steering gear and a shaft,
 /// the rudder and propeller speed states) from the service speed, 100 s
-/// by RK4 (dt = 0.05 s), final states, one thread: half of them turning
+/// by RK4 (dt = 0.05 s) and by Dormand-Prince (rtol = atol = 1e-8), final
+/// states, one thread: half of them turning
 /// (rudder commands across +-35 deg), half zig-zagging (10/10 to 20/20
 /// deg), each stretch between the gear's switches ended at a located
 /// event. In SIMD lanes (`simulate_ships`) and one ship at a time
@@ -277,35 +278,40 @@ fn kvlcc2_ship_batch(c: &mut Criterion) {
         .map(|s| s.state(&State::from([0.0, 0.0, 0.0, u, 0.0, 0.0])))
         .collect();
     let span = (0.0, 100.0);
-    let options = Options {
-        keep_steps: false,
-        ..Options::rk4(0.05)
-    };
-    let batch = ShipBatch {
-        ships: PerTrajectory::Each(&ships),
-        states0: &states,
-        t_span: PerTrajectory::Shared(&span),
-        options: PerTrajectory::Shared(&options),
-        keep: Keep::Final,
-    };
     let control = Control {
         threads: Some(1),
         ..Control::default()
     };
     let mut g = c.benchmark_group("KVLCC2 ship batch");
     g.sample_size(10);
-    g.bench_function("rk4 dt=0.05, 256 x 100 s, 1 thread, lanes", |b| {
-        b.iter(|| simulate_ships(&batch, &control).unwrap())
-    });
-    g.bench_function("rk4 dt=0.05, 256 x 100 s, 1 thread, one by one", |b| {
-        b.iter(|| {
-            ships
-                .iter()
-                .zip(&states)
-                .map(|(s, s0)| simulate_ship(s, *s0, span, &options, &[]).unwrap())
-                .collect::<Vec<_>>()
-        })
-    });
+    for (name, method) in [
+        ("rk4 dt=0.05", Options::rk4(0.05)),
+        ("rk45 rtol=atol=1e-8", Options::rk45(1e-8, 1e-8)),
+    ] {
+        let options = Options {
+            keep_steps: false,
+            ..method
+        };
+        let batch = ShipBatch {
+            ships: PerTrajectory::Each(&ships),
+            states0: &states,
+            t_span: PerTrajectory::Shared(&span),
+            options: PerTrajectory::Shared(&options),
+            keep: Keep::Final,
+        };
+        g.bench_function(format!("{name}, 256 x 100 s, 1 thread, lanes"), |b| {
+            b.iter(|| simulate_ships(&batch, &control).unwrap())
+        });
+        g.bench_function(format!("{name}, 256 x 100 s, 1 thread, one by one"), |b| {
+            b.iter(|| {
+                ships
+                    .iter()
+                    .zip(&states)
+                    .map(|(s, s0)| simulate_ship(s, *s0, span, &options, &[]).unwrap())
+                    .collect::<Vec<_>>()
+            })
+        });
+    }
     g.finish();
 }
 

@@ -28,9 +28,10 @@
 //!
 //! Ships whose rudder and propeller are states ([`Ship`](crate::ship::Ship))
 //! batch through [`simulate_ships`], each run as [`simulate_ship`](crate::ship::simulate_ship)
-//! runs it alone: by RK4 with an MMG model and built-in forces, in SIMD
-//! lanes too (4 with AVX and FMA, 2 on aarch64), each lane sailing its own
-//! ship's voyage of stretches and events, bit for bit as its solo run.
+//! runs it alone: with an MMG model and built-in forces, by RK4 or by
+//! Dormand-Prince, in SIMD lanes too (4 with AVX and FMA, 2 on aarch64),
+//! each lane sailing its own ship's voyage of stretches and events, bit
+//! for bit as its solo run.
 
 mod lane_run;
 mod lanes;

@@ -12,7 +12,7 @@ use super::ship_lanes::{ship_block, Member};
 use super::{in_pool, panic_message, Control, Keep, PerTrajectory, MAX_BATCH_STATES};
 use crate::command::ShipState;
 use crate::error::{Error, Result};
-use crate::integrate::{Method, Options};
+use crate::integrate::Options;
 use crate::ship::{simulate_ship, Ship, ShipTrajectory};
 
 /// A batch of ships to run.
@@ -82,13 +82,14 @@ impl ShipBatch<'_> {
 /// saying so; the others are untouched. With [`Keep::Final`] each
 /// trajectory holds its last state only (and its events).
 ///
-/// Ships with an MMG model and built-in forces only (no current), run by
-/// RK4, sail in blocks of 32, one ship per SIMD lane, each lane on its
-/// own voyage (see `ship_lanes`), on processors with AVX and FMA (4 lanes;
-/// AVX-512 ones too) and on aarch64 (2 lanes); each lane ends bit for bit
-/// where the ship's solo run ends. Any other ship (Dormand-Prince runs
-/// among them), any the lanes leave, and every ship on other processors,
-/// runs on its own.
+/// Ships with an MMG model and built-in forces only (no current) sail in
+/// blocks of 32 to 128 ships (`ships_per_block`), one ship per SIMD lane, each lane on its own voyage (see
+/// `ship_lanes`): the RK4 runs of a block in lanes of their own, the
+/// Dormand-Prince runs in theirs, each lane with its own step size. That
+/// is on processors with AVX and FMA (4 lanes; AVX-512 ones too) and on
+/// aarch64 (2 lanes); each lane ends bit for bit where the ship's solo run
+/// ends. Any other ship, any the lanes leave, and every ship on other
+/// processors, runs on its own.
 ///
 /// # Errors
 /// The batch's shape (see [`ShipBatch::validate`]) or `threads` outside
@@ -138,13 +139,14 @@ pub fn simulate_ships(
     // A block of runs: those that may sail in lanes together, the others
     // (and any the lanes leave, or all of them if a command panicked in
     // the lanes) one by one.
-    let run_block = |b: usize| -> Vec<Result<ShipTrajectory>> {
-        let ids = b * BLOCK..((b + 1) * BLOCK).min(batch.states0.len());
+    let n = batch.states0.len();
+    let run_block = |b: usize, per: usize| -> Vec<Result<ShipTrajectory>> {
+        let ids = b * per..((b + 1) * per).min(n);
         let opts: Vec<Cow<'_, Options>> = ids.clone().map(options_of).collect();
-        let in_lanes = |i: usize| {
-            batch.ships.get(i).lane_terms().is_some() && opts[i - ids.start].method == Method::Rk4
-        };
-        let lane_ids: Vec<usize> = ids.clone().filter(|&i| in_lanes(i)).collect();
+        let lane_ids: Vec<usize> = ids
+            .clone()
+            .filter(|&i| batch.ships.get(i).lane_terms().is_some())
+            .collect();
         let mut sailed: Vec<Option<ShipTrajectory>> = Vec::new();
         if !lane_ids.is_empty() && !control.cancel.load(Ordering::Relaxed) {
             let members: Vec<Member<'_>> = lane_ids
@@ -168,18 +170,39 @@ pub fn simulate_ships(
         })
         .collect()
     };
-    let blocks = batch.states0.len().div_ceil(BLOCK);
     in_pool(control.threads, || {
-        (0..blocks)
+        let per = ships_per_block(n, rayon::current_num_threads());
+        (0..n.div_ceil(per))
             .into_par_iter()
-            .flat_map_iter(run_block)
+            .flat_map_iter(|b| run_block(b, per))
             .collect()
     })
+}
+
+/// How many of a batch's `n` ships a block holds on `threads` threads:
+/// `ceil(n / (2 threads))` (two blocks a thread, for the threads to share
+/// the work out), within `[BLOCK, 4 BLOCK]`. A block's lanes take its
+/// next ship as each of theirs ends, and run partly empty only once the
+/// block has none left: ships of different step and stretch counts (the
+/// Dormand-Prince runs) leave fewer lanes idle in longer blocks.
+fn ships_per_block(n: usize, threads: usize) -> usize {
+    n.div_ceil(2 * threads.max(1)).clamp(BLOCK, 4 * BLOCK)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Two blocks a thread, each of 32 ships at least and 128 at most.
+    #[test]
+    fn a_block_holds_32_to_128_ships_two_blocks_a_thread() {
+        assert_eq!(ships_per_block(256, 1), 128);
+        assert_eq!(ships_per_block(256, 2), 64);
+        assert_eq!(ships_per_block(200, 2), 50);
+        assert_eq!(ships_per_block(10, 4), 32);
+        assert_eq!(ships_per_block(0, 1), 32);
+        assert_eq!(ships_per_block(100_000, 2), 128);
+    }
     use crate::actuator::Actuator;
     use crate::integrate::MAX_OUTPUT_POINTS;
     use crate::state::State;

@@ -424,14 +424,22 @@ fn stages<A: MulAdd, S: Rhs<N>, const N: usize>(
     t_end: f64,
     k: &mut [SVector<f64, N>; 7],
 ) -> (SVector<f64, N>, SVector<f64, N>, SVector<f64, N>) {
-    let times = [
+    dopri_stages::<A, SVector<f64, N>>(sys, stage_times(t, h, t_end), y, h, k)
+}
+
+/// The times at which a Dormand-Prince step from `t` of size `h`, ending
+/// at `t_end` (`t + h`, or the span's end exactly), evaluates its new
+/// stages: `t + c_i h` for stages 2 to 5, then `t_end` for stages 6 and 7
+/// ([`dopri_stages`]' `times`).
+#[inline(always)]
+pub(crate) fn stage_times(t: f64, h: f64, t_end: f64) -> [f64; 5] {
+    [
         t + tb::C2 * h,
         t + tb::C3 * h,
         t + tb::C4 * h,
         t + tb::C5 * h,
         t_end,
-    ];
-    dopri_stages::<A, SVector<f64, N>>(sys, times, y, h, k)
+    ]
 }
 
 /// The six new stages of a Dormand-Prince step of size `h` from `y`, with
@@ -537,12 +545,19 @@ fn stage<A: MulAdd, V: StateVector>(y: &V, h: V::Step, terms: &[(f64, &V)]) -> V
 
 /// `sum_j w_j x_j` over the pairs given (at least one), accumulated in
 /// their order.
+///
+/// A loop, not `Iterator::fold` with a closure: in the ships' lanes the
+/// compiler left the fold out of line, compiled without the lane copy's
+/// target features (AVX, FMA), so each multiply-add called `fma` in
+/// software.
 #[inline(always)]
 fn weighted<A: MulAdd, V: StateVector>(terms: &[(f64, &V)]) -> V {
     let (w0, x0) = terms[0];
-    terms[1..]
-        .iter()
-        .fold(x0.scaled(w0), |acc, &(w, x)| V::axpy::<A>(w, x, &acc))
+    let mut acc = x0.scaled(w0);
+    for &(w, x) in &terms[1..] {
+        acc = V::axpy::<A>(w, x, &acc);
+    }
+    acc
 }
 
 #[cfg(test)]

@@ -30,8 +30,8 @@ use nalgebra::SVector;
 
 pub use dopri::dopri5_step;
 pub(crate) use dopri::{
-    dopri_stages, error_norm, h_lambda, start as dopri_start, stretch, too_small, Controller,
-    Stiffness,
+    dopri_stages, error_norm, h_lambda, stage_times as dopri_stage_times, start as dopri_start,
+    stretch, too_small, Controller, Stiffness,
 };
 pub use events::{Direction, Event, EventFn};
 pub(crate) use options::{check, Checked};

@@ -710,10 +710,10 @@ impl PyShipTrajectory {
 /// alone, whatever the thread count. ``keep="final"`` keeps each run's last
 /// state, ``"full"`` its states at ``t_eval`` (required then). Ships with
 /// Python command callables run one at a time, holding the interpreter.
-/// With ``method="rk4"``, ships with an MMG model and built-in forces only
-/// sail several at once in SIMD lanes (4 with AVX and FMA, 2 on aarch64),
-/// each lane bit for bit its ship's solo run; ``"rk45"`` ships run one by
-/// one (on every thread).
+/// Ships with an MMG model and built-in forces only sail several at once
+/// in SIMD lanes (4 with AVX and FMA, 2 on aarch64), by ``"rk4"`` and by
+/// ``"rk45"`` (each lane with its own step size), each lane bit for bit
+/// its ship's solo run.
 ///
 /// Returns:
 ///     dict: ``states`` (n, 9), or (n, len(t_eval), 9) with NaN rows past a

@@ -477,7 +477,7 @@ mod ships {
     #[test]
     fn a_batch_of_ships_is_each_ship_alone_whatever_the_threads() {
         let (ships, states) = fleet();
-        // Dormand-Prince ships run one by one, RK4 ships in SIMD lanes.
+        // Both methods sail in SIMD lanes (on processors with them).
         for method in [Options::rk45(1e-8, 1e-8), Options::rk4(0.05)] {
             let opts = method.clone().with_t_eval(vec![0.0, 10.0, 60.0]);
             let batch = ShipBatch {
@@ -519,11 +519,12 @@ mod ships {
     }
 
     /// More ships than a block of lanes holds, of every kind: MMG ships
-    /// by RK4 (which sail in lanes) turning, zig-zagging and under an
-    /// autopilot, by step sizes of their own; an Abkowitz ship (the
-    /// Mariner), a ship in a current and ships by Dormand-Prince (which run
-    /// on their own); and MMG ships the lanes hand back (a step limit, a bad
-    /// initial state). Each run is its solo run, to the bit.
+    /// (which sail in lanes) turning, zig-zagging and under an autopilot,
+    /// by RK4 with step sizes of their own and by Dormand-Prince with
+    /// tolerances of their own; an Abkowitz ship (the Mariner) and a ship
+    /// in a current (which run on their own); and MMG ships the lanes hand
+    /// back (a step limit by either method, a bad initial state). Each run
+    /// is its solo run, to the bit.
     #[test]
     fn a_mixed_batch_of_ships_is_each_ship_alone_to_the_bit() {
         use hydrobody::command::{Autopilot, ZigZagLogic};
@@ -560,11 +561,16 @@ mod ships {
                 .unwrap();
             ships.push(ship);
             let dt = [0.05, 0.1, 0.03][i % 3];
+            let tol = [1e-6, 1e-8, 1e-10][i % 3];
             options.push(match i {
-                7 | 8 => Options::rk45(1e-8, 1e-8),
+                7 | 8 | 20..=33 => Options::rk45(tol, tol),
                 9 => Options {
                     max_steps: Some(300),
                     ..Options::rk4(dt)
+                },
+                11 => Options {
+                    max_steps: Some(40),
+                    ..Options::rk45(tol, tol)
                 },
                 _ => Options::rk4(dt),
             });
@@ -597,7 +603,7 @@ mod ships {
                     solo.y.drain(..solo.y.len() - 1);
                     assert_eq!(run.counts, solo.counts, "ship {i}");
                     assert!(run == &solo, "ship {i}: {run:?} against {solo:?}");
-                    let want = if i == 9 {
+                    let want = if i == 9 || i == 11 {
                         Status::MaxSteps
                     } else {
                         Status::Success

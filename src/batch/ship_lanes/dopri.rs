@@ -4,7 +4,7 @@
 //! stiffness test, the record) lane by lane ([`LaneRun`]; see the
 //! [parent](super)).
 
-use super::{Begun, Fleet, Member, OnStretch, Sailing, Sea, Stages};
+use super::{Begun, Fleet, Loop, Member, OnStretch, Sailing, Sea, Stages};
 use crate::batch::lane_run::{lane, set_lane, LaneRun, Planned, Taken};
 use crate::integrate::{
     dopri_stage_times, dopri_stages, dopri_start, Finished, Options, Recorder, Status, REACHED_END,
@@ -26,6 +26,26 @@ impl<'o> Sailing<'o> for DopriRun<'_, 'o> {
     }
 }
 
+impl<'a, 'o, const L: usize> Loop<'a, 'o, L, 7> for DopriRun<'a, 'o> {
+    type Plan = Planned;
+    #[inline(always)]
+    fn begin<A: MulAdd>(j: usize, voyage: Voyage<'o>, options: &'a Options) -> Option<Begun<Self>> {
+        begin::<A>(j, voyage, options)
+    }
+    #[inline(always)]
+    fn plan(&mut self) -> Option<Planned> {
+        self.run.plan(&self.on.c)
+    }
+    #[inline(always)]
+    fn step<A: MulAdd>(
+        g: &mut Fleet<Self, L, 7>,
+        plans: [Option<Planned>; L],
+        sea: &mut Sea<'a, 'o>,
+    ) {
+        step::<A, L>(g, plans, sea);
+    }
+}
+
 /// The voyages of the block's ships over groups of `L` lanes (see the
 /// [parent's docs](super)): the scalar Dormand-Prince loop of each
 /// stretch, its stages in lanes, each lane with its own step size.
@@ -34,44 +54,7 @@ pub(super) fn ship_lanes<A: MulAdd, const L: usize>(
     members: &[Member<'_>],
 ) -> Vec<Option<ShipTrajectory>> {
     let (voyages, recording) = super::voyages(members);
-    let mut sea = Sea::new(members, voyages, &recording);
-    let mut fleet = sea.fleet::<DopriRun, L, 7>();
-    let mut active = fleet.len();
-    while active > 0 {
-        active = 0;
-        for g in &mut fleet {
-            // Each lane's next step, or its ship handed to a solo run (the
-            // step limit, a step too small) and the lane refilled.
-            let mut plans: [Option<Planned>; L] = [None; L];
-            let mut refilled = false;
-            for (l, plan) in plans.iter_mut().enumerate() {
-                loop {
-                    let Some(sailing) = &mut g.lanes[l] else {
-                        if !g.refill(l, &mut sea, begin::<A>) {
-                            break;
-                        }
-                        refilled = true;
-                        continue;
-                    };
-                    *plan = sailing.run.plan(&sailing.on.c);
-                    if plan.is_none() {
-                        g.lanes[l] = None;
-                        continue;
-                    }
-                    break;
-                }
-            }
-            if refilled {
-                (g.coef, g.mmg) = sea.gather(&g.members);
-            }
-            if g.lanes.iter().all(Option::is_none) {
-                continue;
-            }
-            active += 1;
-            step::<A, L>(g, plans, &mut sea);
-        }
-    }
-    sea.out
+    super::sail::<A, DopriRun<'_, '_>, L, 7>(members, voyages, &recording)
 }
 
 /// One step of every sailing lane of `g` as `plans` plan it: the stages in

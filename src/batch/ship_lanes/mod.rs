@@ -150,6 +150,79 @@ trait Sailing<'o> {
     fn on(&self) -> &OnStretch<'o>;
 }
 
+/// One of the loops, as a lane's run of a stretch: how a stretch starts
+/// in a lane, how a lane plans its next step, and how a group of `L`
+/// lanes with `K` stages takes one step.
+trait Loop<'a, 'o, const L: usize, const K: usize>: Sailing<'o> + Sized {
+    /// A lane's next step (its end on the grid, or its size and end).
+    type Plan: Copy;
+    /// The next stretch of ship `j`'s `voyage` in a lane, its record kept
+    /// with `options` (the voyage's stretch options); `None` for one left
+    /// to the solo run.
+    fn begin<A: MulAdd>(j: usize, voyage: Voyage<'o>, options: &'a Options) -> Option<Begun<Self>>;
+    /// The lane's next step; `None` leaves the ship to its solo run (the
+    /// step limit, a step too small).
+    fn plan(&mut self) -> Option<Self::Plan>;
+    /// One step of every sailing lane of `g` as `plans` plan it: the stages
+    /// in lanes, then each lane's decisions, record and end of stretch.
+    fn step<A: MulAdd>(
+        g: &mut Fleet<Self, L, K>,
+        plans: [Option<Self::Plan>; L],
+        sea: &mut Sea<'a, 'o>,
+    );
+}
+
+/// The voyages of the block's ships (`voyages`, their stretches recorded
+/// with `recording`: [`voyages`]) over groups of `L` lanes, by the loop
+/// `S` (see the [module docs](self)): each group steps while any of its
+/// lanes sails, a lane whose ship is left to its solo run or ends taking
+/// the block's next ship.
+#[inline(always)]
+fn sail<'a, 'm, A: MulAdd, S: Loop<'a, 'm, L, K>, const L: usize, const K: usize>(
+    members: &[Member<'m>],
+    voyages: Vec<Option<Voyage<'m>>>,
+    recording: &'a [Option<Options>],
+) -> Vec<Option<ShipTrajectory>> {
+    let mut sea = Sea::new(members, voyages, recording);
+    let mut fleet = sea.fleet::<S, L, K>();
+    let mut active = fleet.len();
+    while active > 0 {
+        active = 0;
+        for g in &mut fleet {
+            // Each lane's next step, or its ship handed to a solo run and
+            // the lane refilled.
+            let mut plans: [Option<S::Plan>; L] = [None; L];
+            let mut refilled = false;
+            for (l, plan) in plans.iter_mut().enumerate() {
+                loop {
+                    let Some(sailing) = &mut g.lanes[l] else {
+                        if !g.refill(l, &mut sea, S::begin::<A>) {
+                            break;
+                        }
+                        refilled = true;
+                        continue;
+                    };
+                    *plan = sailing.plan();
+                    if plan.is_none() {
+                        g.lanes[l] = None;
+                        continue;
+                    }
+                    break;
+                }
+            }
+            if refilled {
+                (g.coef, g.mmg) = sea.gather(&g.members);
+            }
+            if g.lanes.iter().all(Option::is_none) {
+                continue;
+            }
+            active += 1;
+            S::step::<A>(g, plans, &mut sea);
+        }
+    }
+    sea.out
+}
+
 /// A stretch's start in a lane: its state, its first derivative (the
 /// lane's first stage) and its run.
 type Begun<S> = (ShipState, ShipState, S);

@@ -2,7 +2,7 @@
 //! start, the scalar loop's ([`rk4::run`](crate::integrate)) stages in
 //! lanes and the rest of it lane by lane (see the [parent](super)).
 
-use super::{Begun, Fleet, Member, OnStretch, Sailing, Sea, Stages, StretchEnd};
+use super::{Begun, Fleet, Loop, Member, OnStretch, Sailing, Sea, Stages, StretchEnd};
 use crate::batch::lane_run::{lane, set_lane};
 use crate::command::ShipState;
 use crate::integrate::{
@@ -32,6 +32,23 @@ impl<'o> Sailing<'o> for Rk4Run<'_, 'o> {
     }
 }
 
+impl<'a, 'o, const L: usize> Loop<'a, 'o, L, 1> for Rk4Run<'a, 'o> {
+    /// The end of the lane's next step on its grid.
+    type Plan = f64;
+    #[inline(always)]
+    fn begin<A: MulAdd>(j: usize, voyage: Voyage<'o>, options: &'a Options) -> Option<Begun<Self>> {
+        begin::<A>(j, voyage, options)
+    }
+    #[inline(always)]
+    fn plan(&mut self) -> Option<f64> {
+        (self.counts.steps < self.on.c.max_steps).then(|| self.schedule.next())
+    }
+    #[inline(always)]
+    fn step<A: MulAdd>(g: &mut Fleet<Self, L, 1>, ends: [Option<f64>; L], sea: &mut Sea<'a, 'o>) {
+        step::<A, L>(g, ends, sea);
+    }
+}
+
 /// The voyages of the block's ships over groups of `L` lanes (see the
 /// [parent's docs](super)): the scalar RK4 loop of each stretch, its stages
 /// in lanes.
@@ -40,44 +57,7 @@ pub(super) fn ship_lanes<A: MulAdd, const L: usize>(
     members: &[Member<'_>],
 ) -> Vec<Option<ShipTrajectory>> {
     let (voyages, recording) = super::voyages(members);
-    let mut sea = Sea::new(members, voyages, &recording);
-    let mut fleet = sea.fleet::<Rk4Run, L, 1>();
-    let mut active = fleet.len();
-    while active > 0 {
-        active = 0;
-        for g in &mut fleet {
-            // Each lane's step end on its grid, or its ship handed to a
-            // solo run (the step limit) and the lane refilled.
-            let mut ends: [Option<f64>; L] = [None; L];
-            let mut refilled = false;
-            for (l, end) in ends.iter_mut().enumerate() {
-                loop {
-                    let Some(sailing) = &mut g.lanes[l] else {
-                        if !g.refill(l, &mut sea, begin::<A>) {
-                            break;
-                        }
-                        refilled = true;
-                        continue;
-                    };
-                    if sailing.counts.steps >= sailing.on.c.max_steps {
-                        g.lanes[l] = None;
-                        continue;
-                    }
-                    *end = Some(sailing.schedule.next());
-                    break;
-                }
-            }
-            if refilled {
-                (g.coef, g.mmg) = sea.gather(&g.members);
-            }
-            if g.lanes.iter().all(Option::is_none) {
-                continue;
-            }
-            active += 1;
-            step::<A, L>(g, ends, &mut sea);
-        }
-    }
-    sea.out
+    super::sail::<A, Rk4Run<'_, '_>, L, 1>(members, voyages, &recording)
 }
 
 /// One step of every sailing lane of `g` to its grid's next time in

@@ -123,3 +123,34 @@ fn every_ship_by_dormand_prince_in_a_lane_sails_as_its_solo_run_at_every_width()
     lanes_equal_solo_runs::<2>(Method::Rk45, 7);
     lanes_equal_solo_runs::<8>(Method::Rk45, 37);
 }
+
+/// Through the block's entry point, RK4 and Dormand-Prince ships mixed:
+/// where this processor has the lane copy (AVX and FMA, or aarch64) every
+/// ship sails in a lane, as its solo run to the bit; elsewhere every ship
+/// is left to its solo run.
+#[test]
+fn a_mixed_block_sails_every_ship_in_its_methods_lanes() {
+    let runs: Vec<_> = (0..11)
+        .map(|i| ship([Method::Rk4, Method::Rk45][i % 2], i))
+        .collect();
+    let members: Vec<Member<'_>> = runs
+        .iter()
+        .map(|(ship, state0, span, options)| Member {
+            ship,
+            state0: *state0,
+            span: *span,
+            options,
+        })
+        .collect();
+    let lanes_here = cfg!(target_arch = "aarch64")
+        || (cfg!(target_arch = "x86_64") && crate::mul_add::fused_available());
+    let out = ship_block(&members);
+    assert_eq!(out.len(), runs.len());
+    for (j, (got, (ship, s0, span, options))) in out.iter().zip(&runs).enumerate() {
+        assert_eq!(got.is_some(), lanes_here, "ship {j}");
+        if let Some(got) = got {
+            let solo = simulate_ship(ship, *s0, *span, options, &[]).unwrap();
+            assert!(got == &solo, "ship {j}: another run than its solo run");
+        }
+    }
+}

@@ -17,7 +17,9 @@
 //! plans the next one; the lane goes on with it from its first derivative,
 //! as a refilled lane starts a new ship. A lane whose voyage ends takes the
 //! block's next ship, so that ships of different spans, step counts and
-//! stretch counts never leave a group waiting.
+//! stretch counts leave lanes idle only once the block has no ship left
+//! (the blocks of [`simulate_ships`](crate::batch::simulate_ships) hold up
+//! to 128 ships for that).
 //!
 //! Each lane therefore ends exactly, bit for bit, where its ship's solo run
 //! ends, with the same events and counters. Anything out of the ordinary

@@ -283,14 +283,19 @@ impl<'a, 'm> Sea<'a, 'm> {
         )
     }
 
-    /// The first groups of `L` lanes (lanes past the last ship, in the last
-    /// group, stay empty), each with `K` lanes of stages.
+    /// The block's groups of `L` lanes (`ceil(m / L)` for its `m` ships, at
+    /// most [`REFILLED_GROUPS`]), each with `K` lanes of stages and every
+    /// lane empty: a group's first pass fills its lanes with the block's
+    /// next ships (lanes past the last ship stay empty) and gathers their
+    /// numbers.
     fn fleet<S, const L: usize, const K: usize>(&self) -> Vec<Fleet<S, L, K>> {
         let m = self.terms.len();
         let groups = m.div_ceil(L).min(REFILLED_GROUPS);
         (0..groups)
-            .map(|g| {
-                let members = std::array::from_fn(|l| (g * L + l).min(m - 1));
+            .map(|_| {
+                // (Numbers to hold until the group's first pass gathers its
+                // ships'.)
+                let members = [0; L];
                 let (coef, mmg) = self.gather(&members);
                 Fleet {
                     coef,

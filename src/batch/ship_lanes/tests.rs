@@ -74,20 +74,24 @@ fn ship(method: Method, i: usize) -> (Ship, ShipState, (f64, f64), Options) {
     (ship, s0, (0.0, 20.0 + 10.0 * frac(0.17)), options)
 }
 
-/// Every ship of the spread by `method` in lanes of width `L` with this
-/// machine's arithmetic, against its solo run: the same trajectory,
-/// events, counters, status and message, to the bit.
-fn lanes_equal_solo_runs<const L: usize>(method: Method, m: usize) {
-    let runs: Vec<_> = (0..m).map(|i| ship(method, i)).collect();
-    let members: Vec<Member<'_>> = runs
-        .iter()
+/// The block's members for `runs` of the spread ([`ship`]).
+fn members(runs: &[(Ship, ShipState, (f64, f64), Options)]) -> Vec<Member<'_>> {
+    runs.iter()
         .map(|(ship, state0, span, options)| Member {
             ship,
             state0: *state0,
             span: *span,
             options,
         })
-        .collect();
+        .collect()
+}
+
+/// Every ship of the spread by `method` in lanes of width `L` with this
+/// machine's arithmetic, against its solo run: the same trajectory,
+/// events, counters, status and message, to the bit.
+fn lanes_equal_solo_runs<const L: usize>(method: Method, m: usize) {
+    let runs: Vec<_> = (0..m).map(|i| ship(method, i)).collect();
+    let members = members(&runs);
     let lanes = match (method, crate::mul_add::fused_available()) {
         (Method::Rk4, true) => rk4::ship_lanes::<Fused, L>,
         (Method::Rk4, false) => rk4::ship_lanes::<Separate, L>,
@@ -133,15 +137,7 @@ fn a_mixed_block_sails_every_ship_in_its_methods_lanes() {
     let runs: Vec<_> = (0..11)
         .map(|i| ship([Method::Rk4, Method::Rk45][i % 2], i))
         .collect();
-    let members: Vec<Member<'_>> = runs
-        .iter()
-        .map(|(ship, state0, span, options)| Member {
-            ship,
-            state0: *state0,
-            span: *span,
-            options,
-        })
-        .collect();
+    let members = members(&runs);
     let lanes_here = cfg!(target_arch = "aarch64")
         || (cfg!(target_arch = "x86_64") && crate::mul_add::fused_available());
     let out = ship_block(&members);

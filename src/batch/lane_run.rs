@@ -84,7 +84,7 @@ impl<'a, const N: usize> LaneRun<'a, N> {
         Self {
             t: c.t0,
             h,
-            h_max: c.max_step.min((c.t_end - c.t0).abs()),
+            h_max: c.h_max(),
             control: Controller::new(),
             stiffness: Stiffness::new(stiffness_interval),
             counts: Counts {

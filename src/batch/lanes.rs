@@ -356,7 +356,7 @@ fn dopri_lanes<A: MulAdd, const L: usize>(b: &Block<'_>) -> Vec<Option<Ended>> {
     let (c, m) = (b.c, b.coefs.len());
     let mut out: Vec<Option<Ended>> = vec![None; m];
     let d = c.direction;
-    let h_max = c.max_step.min((c.t_end - c.t0).abs());
+    let h_max = c.h_max();
     // A member's start: its lane state, first derivative and run.
     let start = |j: usize| -> Option<(State, State, Running<'_>)> {
         let y0 = b.y0[j];

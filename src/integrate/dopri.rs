@@ -293,8 +293,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
     let (sys, c, y0, options, events) = (run.sys, run.c, run.y0, run.options, run.events);
     let stop_on_stiffness = options.stop_on_stiffness;
     let d = c.direction;
-    let span = (c.t_end - c.t0).abs();
-    let h_max = c.max_step.min(span);
+    let h_max = c.h_max();
     let mut counts = Counts::default();
     let mut rec = match Recorder::new(c.t0, &y0, d, options, events, true, 256) {
         Ok(r) => r,
@@ -311,7 +310,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
     let mut stiffness_detected_at = None;
     let mut status = Status::Success;
     let mut message = String::from(REACHED_END);
-    if span == 0.0 {
+    if c.t_end == c.t0 {
         return Finished {
             parts: rec.finish(t, y),
             status,

@@ -205,6 +205,14 @@ pub(crate) struct Checked<const N: usize> {
     pub warnings: Vec<String>,
 }
 
+impl<const N: usize> Checked<N> {
+    /// The largest step the adaptive loops take (s): `max_step`, but never
+    /// more than the span, `min(max_step, |t_end - t0|)`.
+    pub(crate) fn h_max(&self) -> f64 {
+        self.max_step.min((self.t_end - self.t0).abs())
+    }
+}
+
 fn invalid(field: &str, value: f64, rule: &'static str) -> Error {
     Error::InvalidParameter {
         field: field.into(),

@@ -123,7 +123,7 @@ fn step<'a, 'o, A: MulAdd, const L: usize>(
             counts: run.counts,
             stiffness_detected_at: None,
         };
-        g.end_stretch(l, on, finished, sea, begin::<A>);
+        g.end_stretch::<A>(l, on, finished, sea);
     }
 }
 
@@ -141,7 +141,7 @@ fn begin<'a, 'o, A: MulAdd>(
     let (on, events) = OnStretch::next(j, voyage)?;
     let (c, y0) = (&on.c, on.leg.y0);
     let record = Recorder::new(c.t0, &y0, c.direction, options, events, true, 256).ok()?;
-    let h_max = c.max_step.min((c.t_end - c.t0).abs());
+    let h_max = c.h_max();
     let (f0, h, evaluations) = dopri_start::<A, _, 9>(&on.stretch(), &y0, c, h_max);
     let interval = options.stiffness_check_interval;
     let run = LaneRun::new(c, h, evaluations, interval, Some(record));

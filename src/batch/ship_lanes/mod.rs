@@ -198,7 +198,7 @@ fn sail<'a, 'm, A: MulAdd, S: Loop<'a, 'm, L, K>, const L: usize, const K: usize
             for (l, plan) in plans.iter_mut().enumerate() {
                 loop {
                     let Some(sailing) = &mut g.lanes[l] else {
-                        if !g.refill(l, &mut sea, S::begin::<A>) {
+                        if !g.refill::<A>(l, &mut sea) {
                             break;
                         }
                         refilled = true;
@@ -322,17 +322,12 @@ struct Fleet<S, const L: usize, const K: usize> {
     lanes: [Option<S>; L],
 }
 
-impl<'a, 'o, S: Sailing<'o>, const L: usize, const K: usize> Fleet<S, L, K> {
+impl<'a, 'o, S: Loop<'a, 'o, L, K>, const L: usize, const K: usize> Fleet<S, L, K> {
     /// Fills empty lane `l` with the block's next ship that has a voyage to
-    /// sail, started by `begin` (a stretch `begin` leaves to the solo run
-    /// leaves the lane empty); false when the block has none left.
+    /// sail, started by [`Loop::begin`] (a stretch it leaves to the solo
+    /// run leaves the lane empty); false when the block has none left.
     #[inline(always)]
-    fn refill(
-        &mut self,
-        l: usize,
-        sea: &mut Sea<'a, 'o>,
-        begin: impl Fn(usize, Voyage<'o>, &'a Options) -> Option<Begun<S>>,
-    ) -> bool {
+    fn refill<A: MulAdd>(&mut self, l: usize, sea: &mut Sea<'a, 'o>) -> bool {
         let m = sea.voyages.len();
         let Some(j) = (sea.next..m).find(|&j| sea.voyages[j].is_some()) else {
             sea.next = m;
@@ -343,7 +338,7 @@ impl<'a, 'o, S: Sailing<'o>, const L: usize, const K: usize> Fleet<S, L, K> {
         let voyage = sea.voyages[j].take().expect("found above");
         let recording: &'a [Option<Options>] = sea.recording;
         if let Some(options) = &recording[j] {
-            self.start(l, begin(j, voyage, options));
+            self.start(l, S::begin::<A>(j, voyage, options));
         }
         true
     }
@@ -360,15 +355,14 @@ impl<'a, 'o, S: Sailing<'o>, const L: usize, const K: usize> Fleet<S, L, K> {
 
     /// Hands lane `l`'s ended stretch, `run`, to its voyage: the ship's
     /// trajectory into `sea.out` when the voyage ends, else its next
-    /// stretch into the lane, started by `begin`.
+    /// stretch into the lane, started by [`Loop::begin`].
     #[inline(always)]
-    fn end_stretch(
+    fn end_stretch<A: MulAdd>(
         &mut self,
         l: usize,
         on: OnStretch<'o>,
         run: Finished<9>,
         sea: &mut Sea<'a, 'o>,
-        begin: impl Fn(usize, Voyage<'o>, &'a Options) -> Option<Begun<S>>,
     ) {
         let OnStretch {
             member,
@@ -382,7 +376,7 @@ impl<'a, 'o, S: Sailing<'o>, const L: usize, const K: usize> Fleet<S, L, K> {
             None => {
                 let recording: &'a [Option<Options>] = sea.recording;
                 if let Some(options) = &recording[member] {
-                    self.start(l, begin(member, voyage, options));
+                    self.start(l, S::begin::<A>(member, voyage, options));
                 }
             }
         }

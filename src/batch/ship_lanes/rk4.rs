@@ -157,7 +157,7 @@ fn step<'a, 'o, A: MulAdd, const L: usize>(
             counts,
             stiffness_detected_at: None,
         };
-        g.end_stretch(l, on, run, sea, begin::<A>);
+        g.end_stretch::<A>(l, on, run, sea);
     }
 }
 

@@ -5,8 +5,10 @@
 //! panics; a scenario it accepts runs to a truthful status with finite
 //! states.
 //!
-//! CI runs it longer than the default 256 cases:
-//! `PROPTEST_CASES=4000 cargo test --release --test behaviour fuzz_scenario::`.
+//! CI runs it longer than the default 64 cases, on the unoptimised build
+//! the suite has just made (about three minutes on two cores, where a
+//! release build would take over a quarter of an hour to save them):
+//! `PROPTEST_CASES=4000 cargo test --test behaviour fuzz_scenario::`.
 
 use hydrobody::{simulate, Error, Options, Scenario};
 use proptest::prelude::*;

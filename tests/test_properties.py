@@ -197,6 +197,39 @@ def test_simulate_batch_answers_any_argument_well(key, value):
             assert np.isfinite(state).all()
 
 
+@SETTINGS
+@given(
+    key=st.sampled_from(
+        ["states0", "t_span", "method", "keep", "threads", "rtol", "max_steps", "event_samples"]
+    ),
+    value=anything,
+)
+def test_simulate_ship_batch_answers_any_argument_well(key, value):
+    gear = hb.Actuator.steering_gear(35.0, 2.32, 0.5)
+    ship = hb.Ship(hb.kvlcc2(), gear, hb.Actuator.shaft(40.0, 1.0), rudder=0.2)
+    state = ship.state([0.0, 0.0, 0.0, hb.kvlcc2_service_speed(), 0.0, 0.0])
+    args = {
+        "states0": np.array([state] * 3),
+        "t_span": (0.0, 2.0),
+        "method": "rk45",
+        "keep": "final",
+        "threads": 1,
+        "rtol": 1e-6,
+        # (Bounded to keep the suite quick, as in the vessels' batch above.)
+        "max_steps": 10_000,
+        "event_samples": 4,
+    }
+    args[key] = value
+    states0, t_span = args.pop("states0"), args.pop("t_span")
+    res = answers_well(lambda: hb.simulate_ship_batch(ship, states0, t_span, **args), key)
+    if res is None:
+        return
+    for status, state in zip(res["status"], res["states"], strict=True):
+        assert status in STATUSES | {"error"}
+        if status == "success":
+            assert np.isfinite(state).all()
+
+
 def test_threads_beyond_the_cap_are_refused_at_once():
     with pytest.raises(hb.InvalidInputError, match="threads") as caught:
         hb.simulate_batch(

@@ -207,6 +207,27 @@ def test_a_batch_of_ships_is_each_ship_alone():
     assert e.value.field == "states0"
 
 
+def test_a_batch_of_ships_takes_event_samples_as_each_ship_alone():
+    # The gear's switch to its lag is an event of the ship's own, read at
+    # event_samples points a step: the batch reads them as the solo runs.
+    lag = hb.Actuator.steering_gear(35.0, 2.32, 0.5)
+    shaft = hb.Actuator.shaft(40.0, 1.0)
+    ships = [hb.Ship(hb.kvlcc2(), lag, shaft, rudder=d) for d in np.radians([-5.0, 5.0])]
+    states = np.array([s.state(body()) for s in ships])
+    tol = {"rtol": 1e-8, "atol": 1e-8}
+    out = hb.simulate_ship_batch(ships, states, (0.0, 60.0), event_samples=1, **tol)
+
+    def finals(**samples):
+        runs = [hb.simulate_ship(s, s.state(body()), (0.0, 60.0), **tol, **samples) for s in ships]
+        return [r.state[-1] for r in runs]
+
+    np.testing.assert_array_equal(out["states"], finals(event_samples=1))
+    # (The test can fail: the default's samples end one ship elsewhere.)
+    assert not np.array_equal(out["states"], finals())
+    with pytest.raises(ValueError, match="event_samples = 0: must be >= 1"):
+        hb.simulate_ship_batch(ships, states, (0.0, 10.0), event_samples=0)
+
+
 def test_a_zig_zag_command_reverses_the_rudder_at_b():
     gear = hb.Actuator.steering_gear(35.0, hb.kvlcc2_rudder_rate_deg())
     s = hb.Ship(hb.kvlcc2(), gear, hb.Actuator.shaft(40.0, 1.0), rudder=hb.ZigZag(20.0, 20.0))

@@ -822,6 +822,7 @@ def simulate_ship_batch(
     max_step: float | None = None,
     first_step: float | None = None,
     max_steps: int | None = None,
+    event_samples: int | None = None,
     keep: str = "final",
     threads: int | None = None,
 ) -> dict[str, Any]: ...

@@ -707,7 +707,11 @@ impl PyShipTrajectory {
 /// Runs many ships in parallel: ``ships`` (one ``Ship``, or one per run),
 /// ``states0`` (shape (n, 9)), a shared ``t_span`` and the integrator
 /// options of ``simulate``; each run exactly as ``simulate_ship`` runs it
-/// alone, whatever the thread count. ``keep="final"`` keeps each run's last
+/// alone, whatever the thread count. ``event_samples`` is ``simulate``'s:
+/// a ship's own events (its gear or shaft reaching a command or a limit, a
+/// zig-zag's reversal) are read at that many points of a step where they
+/// could cross zero twice, so 1 is cheaper where none can.
+/// ``keep="final"`` keeps each run's last
 /// state, ``"full"`` its states at ``t_eval`` (required then). Ships with
 /// Python command callables run one at a time, holding the interpreter.
 /// Ships with an MMG model and built-in forces only sail several at once
@@ -728,7 +732,7 @@ impl PyShipTrajectory {
 #[pyfunction]
 #[pyo3(signature = (ships, states0, t_span, *, method = "rk45", t_eval = None, dt = None,
                     rtol = 1e-6, atol = None, max_step = None, first_step = None,
-                    max_steps = None, keep = "final", threads = None))]
+                    max_steps = None, event_samples = None, keep = "final", threads = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate_ship_batch<'py>(
     py: Python<'py>,
@@ -743,14 +747,16 @@ pub fn simulate_ship_batch<'py>(
     max_step: Option<f64>,
     first_step: Option<f64>,
     max_steps: Option<super::convert::Count>,
+    event_samples: Option<super::convert::Count>,
     keep: &str,
     threads: Option<super::convert::Count>,
 ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
     use crate::batch::{simulate_ships, Control, Keep, PerTrajectory, ShipBatch};
     let states = super::batch::parse_states::<9>(states0)?;
-    let (options, span) = options_from(
+    let (mut options, span) = options_from(
         t_span, method, t_eval, dt, rtol, atol, max_step, first_step, max_steps, false,
     )?;
+    options.event_samples = super::simulate::event_samples_from(event_samples)?;
     let keep = super::batch::keep_from(keep)?;
     let threads = super::convert::count("threads", threads)?;
     let py_ships: Vec<Bound<'py, PyShip>> = super::batch::one_or_many(ships, "ships", "Ship")?;

@@ -243,14 +243,13 @@ fn voyages<'m>(members: &[Member<'m>]) -> (Vec<Option<Voyage<'m>>>, Vec<Option<O
     (voyages, recording)
 }
 
-/// What the loops share: the block's ships' MMG terms, the voyages of
-/// those still to sail, the options their stretches record with
-/// ([`voyages`]), the next ship to take, and the finished trajectories.
+/// What the loops share: the block's ships' MMG terms, the voyages still
+/// to sail (each with its ship's index, in order), the options their
+/// stretches record with ([`voyages`]), and the finished trajectories.
 struct Sea<'a, 'm> {
     terms: Vec<(&'m Coefficients<f64>, &'m Terms<f64>)>,
-    voyages: Vec<Option<Voyage<'m>>>,
+    voyages: std::vec::IntoIter<(usize, Voyage<'m>)>,
     recording: &'a [Option<Options>],
-    next: usize,
     out: Vec<Option<ShipTrajectory>>,
 }
 
@@ -265,9 +264,14 @@ impl<'a, 'm> Sea<'a, 'm> {
                 .iter()
                 .map(|s| s.ship.lane_terms().expect("lane ships have MMG terms"))
                 .collect(),
-            voyages,
+            // (A ship without a voyage is left to its solo run.)
+            voyages: voyages
+                .into_iter()
+                .enumerate()
+                .filter_map(|(j, v)| Some((j, v?)))
+                .collect::<Vec<_>>()
+                .into_iter(),
             recording,
-            next: 0,
             out: (0..members.len()).map(|_| None).collect(),
         }
     }
@@ -328,14 +332,10 @@ impl<'a, 'o, S: Loop<'a, 'o, L, K>, const L: usize, const K: usize> Fleet<S, L, 
     /// run leaves the lane empty); false when the block has none left.
     #[inline(always)]
     fn refill<A: MulAdd>(&mut self, l: usize, sea: &mut Sea<'a, 'o>) -> bool {
-        let m = sea.voyages.len();
-        let Some(j) = (sea.next..m).find(|&j| sea.voyages[j].is_some()) else {
-            sea.next = m;
+        let Some((j, voyage)) = sea.voyages.next() else {
             return false;
         };
-        sea.next = j + 1;
         self.members[l] = j;
-        let voyage = sea.voyages[j].take().expect("found above");
         let recording: &'a [Option<Options>] = sea.recording;
         if let Some(options) = &recording[j] {
             self.start(l, S::begin::<A>(j, voyage, options));

@@ -86,10 +86,9 @@ impl ShipBatch<'_> {
 /// blocks of 32 to 128 ships (`ships_per_block`), one ship per SIMD lane,
 /// each lane on its own voyage (see `ship_lanes`): the RK4 runs of a block
 /// in lanes of their own, the Dormand-Prince runs in theirs, each lane with
-/// its own step size. That
-/// is on processors with AVX and FMA (4 lanes; AVX-512 ones too) and on
-/// aarch64 (2 lanes); each lane ends bit for bit where the ship's solo run
-/// ends. Any other ship, any the lanes leave, and every ship on other
+/// its own step size. That is on processors with AVX and FMA (4 lanes;
+/// AVX-512 ones too) and on aarch64 (2 lanes); each lane ends bit for bit
+/// where the ship's solo run ends. Any other ship, any the lanes leave, and every ship on other
 /// processors, runs on its own.
 ///
 /// # Errors

@@ -711,9 +711,9 @@ impl PyShipTrajectory {
 /// a ship's own events (its gear or shaft reaching a command or a limit, a
 /// zig-zag's reversal) are read at that many points of a step where they
 /// could cross zero twice, so 1 is cheaper where none can.
-/// ``keep="final"`` keeps each run's last
-/// state, ``"full"`` its states at ``t_eval`` (required then). Ships with
-/// Python command callables run one at a time, holding the interpreter.
+/// ``keep="final"`` keeps each run's last state, ``"full"`` its states at
+/// ``t_eval`` (required then). Ships with Python command callables run one
+/// at a time, holding the interpreter.
 /// Ships with an MMG model and built-in forces only sail several at once
 /// in SIMD lanes (4 with AVX and FMA, 2 on aarch64), by ``"rk4"`` and by
 /// ``"rk45"`` (each lane with its own step size), each lane bit for bit

@@ -276,6 +276,14 @@ impl<'a, 'm> Sea<'a, 'm> {
         }
     }
 
+    /// The options ship `j`'s stretches record with: a ship that sails has
+    /// a voyage, so it has them ([`voyages`]).
+    fn options(&self, j: usize) -> &'a Options {
+        self.recording[j]
+            .as_ref()
+            .expect("a ship with a voyage has its stretch options")
+    }
+
     /// The vessels' and MMG models' numbers of ships `members`, in lanes.
     fn gather<const L: usize>(
         &self,
@@ -336,10 +344,7 @@ impl<'a, 'o, S: Loop<'a, 'o, L, K>, const L: usize, const K: usize> Fleet<S, L, 
             return false;
         };
         self.members[l] = j;
-        let recording: &'a [Option<Options>] = sea.recording;
-        if let Some(options) = &recording[j] {
-            self.start(l, S::begin::<A>(j, voyage, options));
-        }
+        self.start(l, S::begin::<A>(j, voyage, sea.options(j)));
         true
     }
 
@@ -373,12 +378,7 @@ impl<'a, 'o, S: Loop<'a, 'o, L, K>, const L: usize, const K: usize> Fleet<S, L, 
         } = on;
         match voyage.end(leg, run.into_solution(c.warnings)) {
             Some(done) => sea.out[member] = Some(done),
-            None => {
-                let recording: &'a [Option<Options>] = sea.recording;
-                if let Some(options) = &recording[member] {
-                    self.start(l, S::begin::<A>(member, voyage, options));
-                }
-            }
+            None => self.start(l, S::begin::<A>(member, voyage, sea.options(member))),
         }
     }
 }

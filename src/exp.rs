@@ -14,7 +14,7 @@
 //! result would leave the normal numbers) and NaN go to `libm::exp`, lane
 //! by lane. The tests hold it to `libm::exp` within 1 ulp.
 
-use crate::lanes::Real;
+use crate::lanes::{Compare, Real};
 use crate::trig::TO_INT;
 
 const INVLN2: f64 = std::f64::consts::LOG2_E;
@@ -34,7 +34,7 @@ const FAST: f64 = 708.0;
 /// `e^x`, lane by lane, within 1 ulp of `libm::exp` (see the module docs).
 #[inline(always)]
 pub(crate) fn exp<T: Real>(x: T) -> T {
-    if x.any(|x| !(x.abs() <= FAST)) {
+    if x.abs().any_fails(Compare::AtMost, T::splat(FAST)) {
         return x.map(exp_careful);
     }
     let k = T::splat;

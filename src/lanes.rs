@@ -5,12 +5,31 @@
 //! Every operation on [`Lanes`] is the same IEEE operation, lane by lane, as
 //! on `f64`; code written once over [`Real`] therefore gives in each lane
 //! exactly, bit for bit, what it gives for that lane's numbers alone.
+//!
+//! On `x86_64`, 2 and 4 lanes are written as vector instructions ([`x86`]:
+//! SSE2 and AVX), so that each operation is one instruction however large
+//! the function it is inlined into; other widths are loops the compiler
+//! vectorizes. An operation meant for vectors therefore belongs here, as a
+//! method of [`Real`], not in a loop over a lane's numbers elsewhere.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use nalgebra::SVector;
 
 use crate::mul_add::MulAdd;
+
+#[cfg(target_arch = "x86_64")]
+mod x86;
+
+/// `return`s the lane-wise operation written in vector instructions where
+/// the target has them at this width ([`x86`]); nothing elsewhere, where
+/// the generic loop after it runs.
+macro_rules! vector {
+    ($($t:tt)*) => {
+        #[cfg(target_arch = "x86_64")]
+        x86::vector!($($t)*);
+    };
+}
 
 /// What the right-hand side needs of its numbers.
 pub(crate) trait Real:
@@ -33,8 +52,13 @@ pub(crate) trait Real:
     /// among constants by comparisons, bits made into a number); written
     /// without branches, the compiler vectorizes it.
     fn map(self, f: impl Fn(f64) -> f64) -> Self;
-    /// Whether `f` holds for any lane.
-    fn any(self, f: impl Fn(f64) -> bool) -> bool;
+    /// Whether `self cmp bound` fails in any lane (a NaN fails every
+    /// comparison): a fast path's test, one branch for all lanes.
+    fn any_fails(self, cmp: Compare, bound: Self) -> bool;
+    /// `floor self`, exact.
+    fn floor(self) -> Self;
+    /// `bound` where `self > bound`, `self` elsewhere (NaN included).
+    fn at_most(self, bound: f64) -> Self;
     /// `|self|` with the sign of `sign`.
     fn copysign(self, sign: Self) -> Self;
     /// `sqrt self`, correctly rounded (IEEE 754).
@@ -52,6 +76,29 @@ pub(crate) trait Real:
         below: [f64; R],
         rows: &[(f64, [f64; R]); B],
     ) -> [Self; R];
+}
+
+/// A comparison of two numbers `a cmp b`, false where either is NaN.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Compare {
+    /// `a < b`.
+    Less,
+    /// `a <= b`.
+    AtMost,
+    /// `a >= b`.
+    AtLeast,
+}
+
+impl Compare {
+    /// `a cmp b`.
+    #[inline(always)]
+    fn holds(self, a: f64, b: f64) -> bool {
+        match self {
+            Compare::Less => a < b,
+            Compare::AtMost => a <= b,
+            Compare::AtLeast => a >= b,
+        }
+    }
 }
 
 /// A state vector the Runge-Kutta stage sums are written over: one state
@@ -149,8 +196,20 @@ impl Real for f64 {
         f(self)
     }
     #[inline(always)]
-    fn any(self, f: impl Fn(f64) -> bool) -> bool {
-        f(self)
+    fn any_fails(self, cmp: Compare, bound: Self) -> bool {
+        !cmp.holds(self, bound)
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        f64::floor(self)
+    }
+    #[inline(always)]
+    fn at_most(self, bound: f64) -> Self {
+        if self > bound {
+            bound
+        } else {
+            self
+        }
     }
     #[inline(always)]
     fn copysign(self, sign: Self) -> Self {
@@ -205,11 +264,13 @@ impl<const L: usize> Lanes<L> {
 }
 
 macro_rules! lanewise {
-    ($trait:ident, $method:ident, $op:tt) => {
+    ($trait:ident, $method:ident, $op:tt, $avx:ident, $sse:ident) => {
         impl<const L: usize> $trait for Lanes<L> {
             type Output = Self;
             #[inline(always)]
             fn $method(self, rhs: Self) -> Self {
+                let (a, b) = (self.0, rhs.0);
+                vector!(L, fused = false, |a, b| avx: $avx(a, b), sse: $sse(a, b));
                 let mut out = self.0;
                 for (o, b) in out.iter_mut().zip(rhs.0) {
                     *o $op b;
@@ -219,15 +280,19 @@ macro_rules! lanewise {
         }
     };
 }
-lanewise!(Add, add, +=);
-lanewise!(Sub, sub, -=);
-lanewise!(Mul, mul, *=);
-lanewise!(Div, div, /=);
+lanewise!(Add, add, +=, _mm256_add_pd, _mm_add_pd);
+lanewise!(Sub, sub, -=, _mm256_sub_pd, _mm_sub_pd);
+lanewise!(Mul, mul, *=, _mm256_mul_pd, _mm_mul_pd);
+lanewise!(Div, div, /=, _mm256_div_pd, _mm_div_pd);
 
 impl<const L: usize> Neg for Lanes<L> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
+        let a = self.0;
+        vector!(L, fused = false, |a|
+            avx: _mm256_xor_pd(a, _mm256_set1_pd(-0.0)),
+            sse: _mm_xor_pd(a, _mm_set1_pd(-0.0)));
         let mut out = self.0;
         for o in &mut out {
             *o = -*o;
@@ -243,6 +308,10 @@ impl<const L: usize> Real for Lanes<L> {
     }
     #[inline(always)]
     fn abs(self) -> Self {
+        let a = self.0;
+        vector!(L, fused = false, |a|
+            avx: _mm256_andnot_pd(_mm256_set1_pd(-0.0), a),
+            sse: _mm_andnot_pd(_mm_set1_pd(-0.0), a));
         let mut out = self.0;
         for o in &mut out {
             *o = o.abs();
@@ -251,6 +320,14 @@ impl<const L: usize> Real for Lanes<L> {
     }
     #[inline(always)]
     fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self {
+        let (x, y, z) = (self.0, b.0, c.0);
+        if A::FUSED {
+            vector!(L, fused = true, |x, y, z| avx: _mm256_fmadd_pd(x, y, z));
+        } else {
+            vector!(L, fused = false, |x, y, z|
+                avx: _mm256_add_pd(_mm256_mul_pd(x, y), z),
+                sse: _mm_add_pd(_mm_mul_pd(x, y), z));
+        }
         let mut out = c.0;
         for ((o, a), b) in out.iter_mut().zip(self.0).zip(b.0) {
             *o = A::mul_add(a, b, *o);
@@ -266,21 +343,86 @@ impl<const L: usize> Real for Lanes<L> {
         Self::from_fn(|i| f(self.0[i]))
     }
     #[inline(always)]
-    fn any(self, f: impl Fn(f64) -> bool) -> bool {
+    fn any_fails(self, cmp: Compare, bound: Self) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if L == 4 || L == 2 {
+            use x86::*;
+            let (a, b) = (self.0, bound.0);
+            // The negated comparisons, unordered: true where either is NaN.
+            // SAFETY: `[f64; L]` is `[f64; 4]` or `[f64; 2]`; the 4-lane
+            // form runs where the processor has AVX (see `x86`'s docs),
+            // the 2-lane one is SSE2.
+            let failed = unsafe {
+                if L == 4 {
+                    check_avx(false);
+                    let (a, b) = (_mm256_loadu_pd(a.as_ptr()), _mm256_loadu_pd(b.as_ptr()));
+                    _mm256_movemask_pd(match cmp {
+                        Compare::Less => _mm256_cmp_pd::<_CMP_NLT_UQ>(a, b),
+                        Compare::AtMost => _mm256_cmp_pd::<_CMP_NLE_UQ>(a, b),
+                        Compare::AtLeast => _mm256_cmp_pd::<_CMP_NGE_UQ>(a, b),
+                    })
+                } else {
+                    let (a, b) = (_mm_loadu_pd(a.as_ptr()), _mm_loadu_pd(b.as_ptr()));
+                    _mm_movemask_pd(match cmp {
+                        Compare::Less => _mm_cmpnlt_pd(a, b),
+                        Compare::AtMost => _mm_cmpnle_pd(a, b),
+                        Compare::AtLeast => _mm_cmpnge_pd(a, b),
+                    })
+                }
+            };
+            return failed != 0;
+        }
         // `|`, not a short-circuit: no branch a lane.
-        self.0.iter().fold(false, |acc, &x| acc | f(x))
+        (0..L).fold(false, |acc, i| acc | !cmp.holds(self.0[i], bound.0[i]))
+    }
+    #[inline(always)]
+    fn floor(self) -> Self {
+        let a = self.0;
+        // (SSE2 has no rounding instruction: 2 lanes take the loop.)
+        vector!(L, fused = false, |a| avx: _mm256_floor_pd(a));
+        Self::from_fn(|i| a[i].floor())
+    }
+    #[inline(always)]
+    fn at_most(self, bound: f64) -> Self {
+        let a = self.0;
+        // `min(bound, a)` is its second operand where either is NaN, and
+        // `bound` only where `bound < a`: the scalar's choice, lane by lane.
+        vector!(L, fused = false, |a|
+            avx: _mm256_min_pd(_mm256_set1_pd(bound), a),
+            sse: _mm_min_pd(_mm_set1_pd(bound), a));
+        Self::from_fn(|i| Real::at_most(a[i], bound))
     }
     #[inline(always)]
     fn copysign(self, sign: Self) -> Self {
+        let (a, s) = (self.0, sign.0);
+        vector!(L, fused = false, |a, s|
+        avx: _mm256_or_pd(
+            _mm256_andnot_pd(_mm256_set1_pd(-0.0), a),
+            _mm256_and_pd(_mm256_set1_pd(-0.0), s)
+        ),
+        sse: _mm_or_pd(
+            _mm_andnot_pd(_mm_set1_pd(-0.0), a),
+            _mm_and_pd(_mm_set1_pd(-0.0), s)
+        ));
         Self::from_fn(|i| self.0[i].copysign(sign.0[i]))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
+        let a = self.0;
+        vector!(L, fused = false, |a| avx: _mm256_sqrt_pd(a), sse: _mm_sqrt_pd(a));
         Self::from_fn(|i| self.0[i].sqrt())
     }
     #[inline(always)]
     fn where_positive(self, a: Self, b: Self) -> Self {
-        Self::from_fn(|i| if self.0[i] > 0.0 { a.0[i] } else { b.0[i] })
+        let (x, a, b) = (self.0, a.0, b.0);
+        // `x > 0`, ordered: false for NaN, as the scalar's comparison.
+        vector!(L, fused = false, |x, a, b|
+        avx: _mm256_blendv_pd(b, a, _mm256_cmp_pd::<_CMP_GT_OQ>(x, _mm256_setzero_pd())),
+        sse: {
+            let positive = _mm_cmpgt_pd(x, _mm_setzero_pd());
+            _mm_or_pd(_mm_and_pd(positive, a), _mm_andnot_pd(positive, b))
+        });
+        Self::from_fn(|i| if x[i] > 0.0 { a[i] } else { b[i] })
     }
     #[inline(always)]
     fn by_interval<const B: usize, const R: usize>(
@@ -290,6 +432,33 @@ impl<const L: usize> Real for Lanes<L> {
     ) -> [Self; R] {
         // Each bound compared once, each constant a selection: no branch
         // a lane (the scalar's chosen row, lane by lane).
+        #[cfg(target_arch = "x86_64")]
+        if L == 4 {
+            use x86::*;
+            check_avx(false);
+            // SAFETY: `[f64; L]` is `[f64; 4]` here, read and written
+            // unaligned; the processor has AVX (see `x86`'s docs).
+            // (Plain loops, not `array::map`, which is not always inlined.)
+            unsafe {
+                let x = _mm256_loadu_pd(self.0.as_ptr());
+                let mut chosen = [_mm256_setzero_pd(); R];
+                for (c, &v) in chosen.iter_mut().zip(&below) {
+                    *c = _mm256_set1_pd(v);
+                }
+                for (bound, row) in rows {
+                    // `x >= bound`, ordered: false for NaN.
+                    let above = _mm256_cmp_pd::<_CMP_GE_OQ>(x, _mm256_set1_pd(*bound));
+                    for (c, &v) in chosen.iter_mut().zip(row) {
+                        *c = _mm256_blendv_pd(*c, _mm256_set1_pd(v), above);
+                    }
+                }
+                let mut out = [Self::splat(0.0); R];
+                for (o, c) in out.iter_mut().zip(chosen) {
+                    _mm256_storeu_pd(o.0.as_mut_ptr(), c);
+                }
+                return out;
+            }
+        }
         let mut out = below.map(Self::splat);
         for (bound, row) in rows {
             let above = self.0.map(|x| x >= *bound);
@@ -371,8 +540,10 @@ mod tests {
         assert_eq!((la / lb).0, [a / b, -b / c]);
         assert_eq!(la.map(|x| x * x + 1.0).0, [a * a + 1.0, b * b + 1.0]);
         assert_eq!(la.copysign(lc).0, [-a, b]);
-        assert!(la.any(|x| x < 0.0) && !la.any(|x| x > 2.0));
-        assert!(Real::any(-1.0, |x| x < 0.0) && !Real::any(1.0, |x| x < 0.0));
+        assert!(la.any_fails(Compare::AtLeast, Lanes::splat(0.0)));
+        assert!(!la.any_fails(Compare::AtMost, Lanes::splat(2.0)));
+        assert!(Real::any_fails(-1.0, Compare::AtLeast, 0.0));
+        assert!(!Real::any_fails(1.0, Compare::AtLeast, 0.0));
         assert_eq!(Real::copysign(2.0, -0.0), -2.0);
         assert_eq!(Real::map(3.0, |x| x - 1.0), 2.0);
         assert_eq!(lb.sqrt().0[0], b.sqrt());
@@ -384,6 +555,100 @@ mod tests {
         assert_eq!(Real::where_positive(1e-300, 1.0, 2.0), 1.0);
         assert_eq!(Real::where_positive(0.0, 1.0, 2.0), 2.0);
         assert_eq!(Real::where_positive(f64::NAN, 1.0, 2.0), 2.0);
+    }
+
+    /// Numbers of every kind: signed zeros, infinities, NaNs, subnormals,
+    /// and any bit pattern at all.
+    fn any_f64() -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        prop_oneof![
+            prop::sample::select(vec![
+                0.0,
+                -0.0,
+                1.0,
+                -1.0,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NAN,
+                -f64::NAN,
+                f64::MIN_POSITIVE / 3.0,
+                f64::MAX,
+            ]),
+            any::<u64>().prop_map(f64::from_bits),
+            -1e3..1e3f64,
+        ]
+    }
+
+    /// Each lane of an operation at widths 2, 4 and 8 (the vector
+    /// instructions of `x86`, and the generic loop) is what the scalar
+    /// operation gives for that lane's numbers, bit for bit (a NaN for a
+    /// NaN), for both ways of `a b + c`.
+    fn check_lanes<const L: usize>(x: [f64; L], y: [f64; L], z: [f64; L]) {
+        /// An operation's name, its lanes, and its scalar of three numbers.
+        type Op<'a, const L: usize> = (&'a str, Lanes<L>, &'a dyn Fn(f64, f64, f64) -> f64);
+        let (a, b, c) = (Lanes(x), Lanes(y), Lanes(z));
+        let ops: [Op<L>; 15] = [
+            ("add", a + b, &|x, y, _| x + y),
+            ("sub", a - b, &|x, y, _| x - y),
+            ("mul", a * b, &|x, y, _| x * y),
+            ("div", a / b, &|x, y, _| x / y),
+            ("neg", -a, &|x, _, _| -x),
+            ("abs", a.abs(), &|x, _, _| x.abs()),
+            ("sqrt", a.sqrt(), &|x, _, _| x.sqrt()),
+            ("copysign", a.copysign(b), &|x, y, _| x.copysign(y)),
+            ("fused", a.mul_add::<Fused>(b, c), &|x, y, z| {
+                x.mul_add(y, z)
+            }),
+            ("separate", a.mul_add::<Separate>(b, c), &|x, y, z| {
+                x * y + z
+            }),
+            ("where_positive", a.where_positive(b, c), &|x, y, z| {
+                Real::where_positive(x, y, z)
+            }),
+            (
+                "by_interval",
+                a.by_interval([z[0]], &[(y[0], [x[0]])])[0],
+                &|x0, _, _| Real::by_interval(x0, [z[0]], &[(y[0], [x[0]])])[0],
+            ),
+            ("splat", Lanes::splat(x[0]), &|_, _, _| x[0]),
+            ("floor", a.floor(), &|x, _, _| x.floor()),
+            ("at_most", a.at_most(y[0]), &|x, _, _| {
+                Real::at_most(x, y[0])
+            }),
+        ];
+        for cmp in [Compare::Less, Compare::AtMost, Compare::AtLeast] {
+            let holds = |p: f64, q: f64| match cmp {
+                Compare::Less => p < q,
+                Compare::AtMost => p <= q,
+                Compare::AtLeast => p >= q,
+            };
+            let want = (0..L).any(|l| !holds(x[l], y[l]));
+            assert_eq!(Real::any_fails(x[0], cmp, y[0]), !holds(x[0], y[0]));
+            assert_eq!(a.any_fails(cmp, b), want, "any_fails {cmp:?} of {L}");
+        }
+        for (name, got, f) in ops {
+            for l in 0..L {
+                let want = f(x[l], y[l], z[l]);
+                let lane = got.0[l];
+                let same = lane.to_bits() == want.to_bits() || (lane.is_nan() && want.is_nan());
+                assert!(same, "{name} lane {l} of {L}: {lane:e}, scalar {want:e}");
+            }
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn every_operation_is_the_scalar_one_in_each_lane(
+            x in proptest::array::uniform8(any_f64()),
+            y in proptest::array::uniform8(any_f64()),
+            z in proptest::array::uniform8(any_f64()),
+        ) {
+            let part = |v: [f64; 8], n: usize| -> [f64; 4] { std::array::from_fn(|i| v[(i + n) % 8]) };
+            check_lanes::<8>(x, y, z);
+            check_lanes::<4>(part(x, 0), part(y, 0), part(z, 0));
+            check_lanes::<4>(part(x, 4), part(y, 4), part(z, 4));
+            check_lanes::<2>([x[0], x[1]], [y[0], y[1]], [z[0], z[1]]);
+        }
     }
 
     /// `by_interval` picks the row of the interval each number lies in

@@ -26,6 +26,9 @@ use nalgebra::SVector;
 pub(crate) trait MulAdd: Copy + Send + Sync + 'static {
     /// `a b + c`.
     fn mul_add(a: f64, b: f64, c: f64) -> f64;
+    /// Whether `a b + c` is rounded once: lane-wise code picks the vector
+    /// instruction of the same rounding by it.
+    const FUSED: bool;
 }
 
 /// `a b + c` rounded twice: the product, then the sum. Portable.
@@ -39,6 +42,7 @@ pub(crate) struct Separate;
 pub(crate) struct Fused;
 
 impl MulAdd for Separate {
+    const FUSED: bool = false;
     #[inline(always)]
     fn mul_add(a: f64, b: f64, c: f64) -> f64 {
         a * b + c
@@ -46,6 +50,7 @@ impl MulAdd for Separate {
 }
 
 impl MulAdd for Fused {
+    const FUSED: bool = true;
     #[inline(always)]
     fn mul_add(a: f64, b: f64, c: f64) -> f64 {
         a.mul_add(b, c)

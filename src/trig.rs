@@ -21,7 +21,7 @@
 //! by lane (`0 |x| + b` and `|x| + 0` are exact), so one path without
 //! branches serves all lanes and gives libm's bits (tested).
 
-use crate::lanes::{Lanes, Real};
+use crate::lanes::{Compare, Lanes, Real};
 use crate::mul_add::{MulAdd, Separate};
 
 /// `1.5 2^52`: adding and subtracting it rounds to an integer, whose low
@@ -146,19 +146,20 @@ pub(crate) fn sin_cos_lanes<A: MulAdd, const L: usize>(x: Lanes<L>) -> (Lanes<L>
         }
         return (sin, cos);
     }
-    let (mut sin, mut cos) = (s, c);
-    for i in 0..L {
-        let q = f_n.0[i] - 4.0 * (f_n.0[i] * 0.25).floor();
-        let odd = (q == 1.0) | (q == 3.0);
-        let (vs, vc) = if odd {
-            (c.0[i], s.0[i])
-        } else {
-            (s.0[i], c.0[i])
-        };
-        sin.0[i] = if q >= 2.0 { -vs } else { vs };
-        cos.0[i] = if (q == 1.0) | (q == 2.0) { -vc } else { vc };
-    }
-    (sin, cos)
+    // The quadrant `q = n mod 4`, its half `h = floor(q / 2)` and `q - 2h`,
+    // whether sin and cos swap: `quadrant`'s cases as arithmetic on small
+    // integers, exact. Signs `1 - 2h` for sin, times `1 - 2 (q - 2h)` for
+    // cos: (+, +), (+, -), (-, -), (-, +) in quadrants 0 to 3.
+    let k = Lanes::<L>::splat;
+    let q = f_n - k(4.0) * (f_n * k(0.25)).floor();
+    let h = (q * k(0.5)).floor();
+    let odd = q - k(2.0) * h;
+    let sin_sign = k(1.0) - k(2.0) * h;
+    let cos_sign = sin_sign * (k(1.0) - k(2.0) * odd);
+    let (vs, vc) = (odd.where_positive(c, s), odd.where_positive(s, c));
+    // Times 1 or -1: exact, the scalar's value or its negation (the fast
+    // path has no NaN).
+    (vs * sin_sign, vc * cos_sign)
 }
 
 /// Whether any lane leaves the fast path ([`fast`], lane by lane, without
@@ -166,11 +167,8 @@ pub(crate) fn sin_cos_lanes<A: MulAdd, const L: usize>(x: Lanes<L>) -> (Lanes<L>
 #[inline(always)]
 fn any_slow<const L: usize>(x: Lanes<L>, f_n: Lanes<L>, y0: Lanes<L>) -> bool {
     let (ax, ay, af) = (x.abs(), y0.abs(), f_n.abs() * Lanes::splat(LOSS));
-    let mut slow = 0u32;
-    for i in 0..L {
-        slow |= u32::from(!((ax.0[i] < MEDIUM) & (ay.0[i] >= af.0[i])));
-    }
-    slow != 0
+    // `!(a & b)` in some lane is `!a` in some lane or `!b` in some lane.
+    ax.any_fails(Compare::Less, Lanes::splat(MEDIUM)) | ay.any_fails(Compare::AtLeast, af)
 }
 
 /// `atan(0.5)`, `atan(1)`, `atan(1.5)` and `atan(inf)` as `hi + lo`.
@@ -225,7 +223,7 @@ const ATAN_REDUCTIONS: [(f64, [f64; 6]); 4] = [
 #[inline(always)]
 pub(crate) fn atan<T: Real>(x: T) -> T {
     // |x|, held below 2^66 (NaN stays NaN: the comparison is false).
-    let ax = x.abs().map(|a| if a > ATAN_HUGE { ATAN_HUGE } else { a });
+    let ax = x.abs().at_most(ATAN_HUGE);
     let [a, b, c, d, hi, lo] = ax.by_interval(ATAN_SMALL, &ATAN_REDUCTIONS);
     let y = (a * ax + b) / (c * ax + d);
     let k = T::splat;

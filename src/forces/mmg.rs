@@ -530,8 +530,15 @@ impl<T: Real> Terms<T> {
         let n_rud = self.n_rudder * f_n * cd;
         // Positive where u > 0 and n > 0.
         let valid = u.where_positive(n, k(0.0));
-        let force = [x_h + x_p + x_rud, y_h + y_rud, n_h + n_rud];
-        (force.map(|f| valid.where_positive(f, k(f64::NAN))), load)
+        let checked = |f: T| valid.where_positive(f, k(f64::NAN));
+        // (Written out, not `array::map`: a map the compiler leaves out of
+        // line runs its lanes' operations as calls; see `lanes`.)
+        let force = [
+            checked(x_h + x_p + x_rud),
+            checked(y_h + y_rud),
+            checked(n_h + n_rud),
+        ];
+        (force, load)
     }
 
     /// [`force`](Self::force) with the model's own rudder angle and

@@ -189,8 +189,14 @@ impl<T: Real> Coefficients<T> {
         let nu = [y[3], y[4], y[5]];
         let mut tau = self.tau::<A>(nu);
         if let Some(m) = &self.mmg {
-            let f = m.own_force(nu).0.map(|f| T::splat(0.0) + f);
-            tau = [tau[0] + f[0], tau[1] + f[1], tau[2] + f[2]];
+            let f = m.own_force(nu).0;
+            // `0 + f`, as the scalar vessel adds its forces to zero.
+            let zero = T::splat(0.0);
+            tau = [
+                tau[0] + (zero + f[0]),
+                tau[1] + (zero + f[1]),
+                tau[2] + (zero + f[2]),
+            ];
         }
         self.derivative::<A>(y, tau)
     }

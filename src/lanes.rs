@@ -55,8 +55,6 @@ pub(crate) trait Real:
     /// Whether `self cmp bound` fails in any lane (a NaN fails every
     /// comparison): a fast path's test, one branch for all lanes.
     fn any_fails(self, cmp: Compare, bound: Self) -> bool;
-    /// `floor self`, exact.
-    fn floor(self) -> Self;
     /// `bound` where `self > bound`, `self` elsewhere (NaN included).
     fn at_most(self, bound: f64) -> Self;
     /// `|self|` with the sign of `sign`.
@@ -200,10 +198,6 @@ impl Real for f64 {
         !cmp.holds(self, bound)
     }
     #[inline(always)]
-    fn floor(self) -> Self {
-        f64::floor(self)
-    }
-    #[inline(always)]
     fn at_most(self, bound: f64) -> Self {
         if self > bound {
             bound
@@ -260,6 +254,16 @@ impl<const L: usize> Lanes<L> {
             *x = f(i);
         }
         Self(out)
+    }
+
+    /// `floor`, lane by lane, exact (for lanes only: the scalar code has
+    /// its own branches).
+    #[inline(always)]
+    pub fn floor(self) -> Self {
+        let a = self.0;
+        // (SSE2 has no rounding instruction: 2 lanes take the loop.)
+        vector!(L, fused = false, |a| avx: _mm256_floor_pd(a));
+        Self::from_fn(|i| a[i].floor())
     }
 }
 
@@ -344,43 +348,41 @@ impl<const L: usize> Real for Lanes<L> {
     }
     #[inline(always)]
     fn any_fails(self, cmp: Compare, bound: Self) -> bool {
+        // The negated comparisons, unordered: true where either is NaN.
         #[cfg(target_arch = "x86_64")]
-        if L == 4 || L == 2 {
+        {
             use x86::*;
             let (a, b) = (self.0, bound.0);
-            // The negated comparisons, unordered: true where either is NaN.
-            // SAFETY: `[f64; L]` is `[f64; 4]` or `[f64; 2]`; the 4-lane
-            // form runs where the processor has AVX (see `x86`'s docs),
-            // the 2-lane one is SSE2.
-            let failed = unsafe {
-                if L == 4 {
-                    check_avx(false);
+            if L == 4 {
+                check_avx(false);
+                // SAFETY: `[f64; L]` is `[f64; 4]` here; the processor has
+                // AVX (see `x86`'s docs).
+                let failed = unsafe {
                     let (a, b) = (_mm256_loadu_pd(a.as_ptr()), _mm256_loadu_pd(b.as_ptr()));
                     _mm256_movemask_pd(match cmp {
                         Compare::Less => _mm256_cmp_pd::<_CMP_NLT_UQ>(a, b),
                         Compare::AtMost => _mm256_cmp_pd::<_CMP_NLE_UQ>(a, b),
                         Compare::AtLeast => _mm256_cmp_pd::<_CMP_NGE_UQ>(a, b),
                     })
-                } else {
+                };
+                return failed != 0;
+            }
+            if L == 2 {
+                // SAFETY: `[f64; L]` is `[f64; 2]` here; SSE2 is part of
+                // x86_64.
+                let failed = unsafe {
                     let (a, b) = (_mm_loadu_pd(a.as_ptr()), _mm_loadu_pd(b.as_ptr()));
                     _mm_movemask_pd(match cmp {
                         Compare::Less => _mm_cmpnlt_pd(a, b),
                         Compare::AtMost => _mm_cmpnle_pd(a, b),
                         Compare::AtLeast => _mm_cmpnge_pd(a, b),
                     })
-                }
-            };
-            return failed != 0;
+                };
+                return failed != 0;
+            }
         }
         // `|`, not a short-circuit: no branch a lane.
         (0..L).fold(false, |acc, i| acc | !cmp.holds(self.0[i], bound.0[i]))
-    }
-    #[inline(always)]
-    fn floor(self) -> Self {
-        let a = self.0;
-        // (SSE2 has no rounding instruction: 2 lanes take the loop.)
-        vector!(L, fused = false, |a| avx: _mm256_floor_pd(a));
-        Self::from_fn(|i| a[i].floor())
     }
     #[inline(always)]
     fn at_most(self, bound: f64) -> Self {

@@ -645,7 +645,10 @@ mod tests {
             y in proptest::array::uniform8(any_f64()),
             z in proptest::array::uniform8(any_f64()),
         ) {
-            let part = |v: [f64; 8], n: usize| -> [f64; 4] { std::array::from_fn(|i| v[(i + n) % 8]) };
+            // Lanes n..n + 4 of the eight.
+            let part = |v: [f64; 8], n: usize| -> [f64; 4] {
+                std::array::from_fn(|i| v[n + i])
+            };
             check_lanes::<8>(x, y, z);
             check_lanes::<4>(part(x, 0), part(y, 0), part(z, 0));
             check_lanes::<4>(part(x, 4), part(y, 4), part(z, 4));

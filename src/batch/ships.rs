@@ -88,8 +88,8 @@ impl ShipBatch<'_> {
 /// in lanes of their own, the Dormand-Prince runs in theirs, each lane with
 /// its own step size. That is on processors with AVX and FMA (4 lanes;
 /// AVX-512 ones too) and on aarch64 (2 lanes); each lane ends bit for bit
-/// where the ship's solo run ends. Any other ship, any the lanes leave, and every ship on other
-/// processors, runs on its own.
+/// where the ship's solo run ends. Any other ship, any the lanes leave,
+/// and every ship on other processors, runs on its own.
 ///
 /// # Errors
 /// The batch's shape (see [`ShipBatch::validate`]) or `threads` outside

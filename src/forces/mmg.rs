@@ -530,13 +530,17 @@ impl<T: Real> Terms<T> {
         let n_rud = self.n_rudder * f_n * cd;
         // Positive where u > 0 and n > 0.
         let valid = u.where_positive(n, k(0.0));
-        let checked = |f: T| valid.where_positive(f, k(f64::NAN));
-        // (Written out, not `array::map`: a map the compiler leaves out of
-        // line runs its lanes' operations as calls; see `lanes`.)
+        // A function, not a closure, and written out, not `array::map`: a
+        // closure or map the compiler leaves out of line runs its lanes'
+        // operations as calls, without the lane copy's features (`lanes`).
+        #[inline(always)]
+        fn checked<T: Real>(valid: T, f: T) -> T {
+            valid.where_positive(f, T::splat(f64::NAN))
+        }
         let force = [
-            checked(x_h + x_p + x_rud),
-            checked(y_h + y_rud),
-            checked(n_h + n_rud),
+            checked(valid, x_h + x_p + x_rud),
+            checked(valid, y_h + y_rud),
+            checked(valid, n_h + n_rud),
         ];
         (force, load)
     }

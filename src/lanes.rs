@@ -7,10 +7,11 @@
 //! exactly, bit for bit, what it gives for that lane's numbers alone.
 //!
 //! On `x86_64`, 2 and 4 lanes are written as vector instructions ([`x86`]:
-//! SSE2 and AVX), so that each operation is one instruction however large
-//! the function it is inlined into; other widths are loops the compiler
-//! vectorizes. An operation meant for vectors therefore belongs here, as a
-//! method of [`Real`], not in a loop over a lane's numbers elsewhere.
+//! SSE2 and AVX), on `aarch64` 2 lanes ([`neon`]), so that each operation
+//! is one instruction however large the function it is inlined into; other
+//! widths are loops the compiler vectorizes. An operation meant for
+//! vectors therefore belongs here, as a method of [`Real`], not in a loop
+//! over a lane's numbers elsewhere.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -18,18 +19,45 @@ use nalgebra::SVector;
 
 use crate::mul_add::MulAdd;
 
+#[cfg(target_arch = "aarch64")]
+mod neon;
 #[cfg(target_arch = "x86_64")]
 mod x86;
 
 /// `return`s the lane-wise operation written in vector instructions where
-/// the target has them at this width ([`x86`]); nothing elsewhere, where
-/// the generic loop after it runs.
+/// the target has them at this width ([`x86`]'s `avx` for 4 lanes and
+/// `sse` for 2, [`neon`]'s for 2); nothing elsewhere, where the generic
+/// loop after it runs.
 macro_rules! vector {
-    ($($t:tt)*) => {
+    (
+        $l:expr, fused = $fused:expr, |$($a:ident),+|
+        avx: $avx:expr $(, sse: $sse:expr)? $(, neon: $neon:expr)?
+    ) => {
         #[cfg(target_arch = "x86_64")]
-        x86::vector!($($t)*);
+        x86::vector!($l, fused = $fused, |$($a),+| avx: $avx $(, sse: $sse)?);
+        #[cfg(target_arch = "aarch64")]
+        neon::vector!($l, |$($a),+| $($neon)?);
     };
 }
+
+/// `Self` of `$op` on the `[f64; $l]` operands `$a, ..` loaded by `$load`
+/// (unaligned) into registers, stored back by `$store`: unsafe, the
+/// caller's width and processor being those of the instructions (which
+/// the caller brings into scope).
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+macro_rules! in_registers {
+    ($l:expr, $load:ident, $store:ident, |$($a:ident),+| $op:expr) => {{
+        #[allow(unused_unsafe)]
+        Self(unsafe {
+            $(let $a = $load($a.as_ptr());)+
+            let mut out = [0.0; $l];
+            $store(out.as_mut_ptr(), $op);
+            out
+        })
+    }};
+}
+#[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+pub(crate) use in_registers;
 
 /// What the right-hand side needs of its numbers.
 pub(crate) trait Real:
@@ -261,22 +289,24 @@ impl<const L: usize> Lanes<L> {
     #[inline(always)]
     pub fn floor(self) -> Self {
         let a = self.0;
-        // (SSE2 has no rounding instruction: 2 lanes take the loop.)
-        vector!(L, fused = false, |a| avx: _mm256_floor_pd(a));
+        // (SSE2 has no rounding instruction: 2 lanes on x86_64 take the
+        // loop.)
+        vector!(L, fused = false, |a| avx: _mm256_floor_pd(a), neon: vrndmq_f64(a));
         Self::from_fn(|i| a[i].floor())
     }
 }
 
 macro_rules! lanewise {
-    ($trait:ident, $method:ident, $op:tt, $avx:ident, $sse:ident) => {
+    ($trait:ident, $method:ident, $op:tt, $avx:ident, $sse:ident, $neon:ident) => {
         impl<const L: usize> $trait for Lanes<L> {
             type Output = Self;
             #[inline(always)]
             fn $method(self, rhs: Self) -> Self {
                 let (a, b) = (self.0, rhs.0);
-                vector!(L, fused = false, |a, b| avx: $avx(a, b), sse: $sse(a, b));
-                let mut out = self.0;
-                for (o, b) in out.iter_mut().zip(rhs.0) {
+                vector!(L, fused = false, |a, b|
+                    avx: $avx(a, b), sse: $sse(a, b), neon: $neon(a, b));
+                let mut out = a;
+                for (o, b) in out.iter_mut().zip(b) {
                     *o $op b;
                 }
                 Self(out)
@@ -284,10 +314,10 @@ macro_rules! lanewise {
         }
     };
 }
-lanewise!(Add, add, +=, _mm256_add_pd, _mm_add_pd);
-lanewise!(Sub, sub, -=, _mm256_sub_pd, _mm_sub_pd);
-lanewise!(Mul, mul, *=, _mm256_mul_pd, _mm_mul_pd);
-lanewise!(Div, div, /=, _mm256_div_pd, _mm_div_pd);
+lanewise!(Add, add, +=, _mm256_add_pd, _mm_add_pd, vaddq_f64);
+lanewise!(Sub, sub, -=, _mm256_sub_pd, _mm_sub_pd, vsubq_f64);
+lanewise!(Mul, mul, *=, _mm256_mul_pd, _mm_mul_pd, vmulq_f64);
+lanewise!(Div, div, /=, _mm256_div_pd, _mm_div_pd, vdivq_f64);
 
 impl<const L: usize> Neg for Lanes<L> {
     type Output = Self;
@@ -296,8 +326,9 @@ impl<const L: usize> Neg for Lanes<L> {
         let a = self.0;
         vector!(L, fused = false, |a|
             avx: _mm256_xor_pd(a, _mm256_set1_pd(-0.0)),
-            sse: _mm_xor_pd(a, _mm_set1_pd(-0.0)));
-        let mut out = self.0;
+            sse: _mm_xor_pd(a, _mm_set1_pd(-0.0)),
+            neon: vnegq_f64(a));
+        let mut out = a;
         for o in &mut out {
             *o = -*o;
         }
@@ -315,8 +346,9 @@ impl<const L: usize> Real for Lanes<L> {
         let a = self.0;
         vector!(L, fused = false, |a|
             avx: _mm256_andnot_pd(_mm256_set1_pd(-0.0), a),
-            sse: _mm_andnot_pd(_mm_set1_pd(-0.0), a));
-        let mut out = self.0;
+            sse: _mm_andnot_pd(_mm_set1_pd(-0.0), a),
+            neon: vabsq_f64(a));
+        let mut out = a;
         for o in &mut out {
             *o = o.abs();
         }
@@ -326,14 +358,16 @@ impl<const L: usize> Real for Lanes<L> {
     fn mul_add<A: MulAdd>(self, b: Self, c: Self) -> Self {
         let (x, y, z) = (self.0, b.0, c.0);
         if A::FUSED {
-            vector!(L, fused = true, |x, y, z| avx: _mm256_fmadd_pd(x, y, z));
+            vector!(L, fused = true, |x, y, z|
+                avx: _mm256_fmadd_pd(x, y, z), neon: vfmaq_f64(z, x, y));
         } else {
             vector!(L, fused = false, |x, y, z|
                 avx: _mm256_add_pd(_mm256_mul_pd(x, y), z),
-                sse: _mm_add_pd(_mm_mul_pd(x, y), z));
+                sse: _mm_add_pd(_mm_mul_pd(x, y), z),
+                neon: vaddq_f64(vmulq_f64(x, y), z));
         }
-        let mut out = c.0;
-        for ((o, a), b) in out.iter_mut().zip(self.0).zip(b.0) {
+        let mut out = z;
+        for ((o, a), b) in out.iter_mut().zip(x).zip(y) {
             *o = A::mul_add(a, b, *o);
         }
         Self(out)
@@ -381,6 +415,10 @@ impl<const L: usize> Real for Lanes<L> {
                 return failed != 0;
             }
         }
+        #[cfg(target_arch = "aarch64")]
+        if let Some(failed) = neon::any_fails(&self.0, cmp, &bound.0) {
+            return failed;
+        }
         // `|`, not a short-circuit: no branch a lane.
         (0..L).fold(false, |acc, i| acc | !cmp.holds(self.0[i], bound.0[i]))
     }
@@ -391,7 +429,10 @@ impl<const L: usize> Real for Lanes<L> {
         // `bound` only where `bound < a`: the scalar's choice, lane by lane.
         vector!(L, fused = false, |a|
             avx: _mm256_min_pd(_mm256_set1_pd(bound), a),
-            sse: _mm_min_pd(_mm_set1_pd(bound), a));
+            sse: _mm_min_pd(_mm_set1_pd(bound), a),
+            // (NEON's `fmin` is NaN where either is: `a > bound`, ordered,
+            // selects instead.)
+            neon: vbslq_f64(vcgtq_f64(a, vdupq_n_f64(bound)), vdupq_n_f64(bound), a));
         Self::from_fn(|i| Real::at_most(a[i], bound))
     }
     #[inline(always)]
@@ -405,14 +446,17 @@ impl<const L: usize> Real for Lanes<L> {
         sse: _mm_or_pd(
             _mm_andnot_pd(_mm_set1_pd(-0.0), a),
             _mm_and_pd(_mm_set1_pd(-0.0), s)
-        ));
-        Self::from_fn(|i| self.0[i].copysign(sign.0[i]))
+        ),
+        // The sign bit from `s`, the others from `a`.
+        neon: vbslq_f64(vdupq_n_u64(1 << 63), s, a));
+        Self::from_fn(|i| a[i].copysign(s[i]))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
         let a = self.0;
-        vector!(L, fused = false, |a| avx: _mm256_sqrt_pd(a), sse: _mm_sqrt_pd(a));
-        Self::from_fn(|i| self.0[i].sqrt())
+        vector!(L, fused = false, |a|
+            avx: _mm256_sqrt_pd(a), sse: _mm_sqrt_pd(a), neon: vsqrtq_f64(a));
+        Self::from_fn(|i| a[i].sqrt())
     }
     #[inline(always)]
     fn where_positive(self, a: Self, b: Self) -> Self {
@@ -423,7 +467,8 @@ impl<const L: usize> Real for Lanes<L> {
         sse: {
             let positive = _mm_cmpgt_pd(x, _mm_setzero_pd());
             _mm_or_pd(_mm_and_pd(positive, a), _mm_andnot_pd(positive, b))
-        });
+        },
+        neon: vbslq_f64(vcgtq_f64(x, vdupq_n_f64(0.0)), a, b));
         Self::from_fn(|i| if x[i] > 0.0 { a[i] } else { b[i] })
     }
     #[inline(always)]
@@ -460,6 +505,10 @@ impl<const L: usize> Real for Lanes<L> {
                 }
                 return out;
             }
+        }
+        #[cfg(target_arch = "aarch64")]
+        if let Some(out) = neon::by_interval(&self.0, &below, rows) {
+            return out;
         }
         let mut out = below.map(Self::splat);
         for (bound, row) in rows {

@@ -102,6 +102,8 @@ fn fused_x86<J: Job>(job: J) -> J::Output {
 
 /// Whether the integrators run [`Fused`] on this processor.
 #[must_use]
+// Elsewhere than on x86_64 only the tests ask (the dispatch knows).
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 pub(crate) fn fused_available() -> bool {
     #[cfg(target_arch = "x86_64")]
     {

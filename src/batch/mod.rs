@@ -19,9 +19,9 @@
 //! and FMA, 2 elsewhere), all groups of a block advanced step by step
 //! together (by Dormand-Prince each lane with its own step size). It is the
 //! scalar code applied to several numbers at once (on x86-64, 4 lanes as
-//! AVX instructions and 2 as SSE2 ones, each the scalar IEEE operation in
-//! every lane), so each trajectory gets bit for bit the states of its solo
-//! run. A trajectory whose state turns
+//! AVX instructions and 2 as SSE2 ones, on aarch64 2 as NEON ones, each the
+//! scalar IEEE operation in every lane), so each trajectory gets bit for
+//! bit the states of its solo run. A trajectory whose state turns
 //! non-finite in the lanes (an MMG model outside its validity among them),
 //! every trajectory of a block that would pass the step limit, and every
 //! block holding a vessel with another force model, or MMG models beside

@@ -44,38 +44,23 @@ macro_rules! vector {
     ($l:expr, fused = $fused:expr, |$($a:ident),+| avx: $avx:expr, sse: $sse:expr) => {{
         $crate::lanes::x86::vector!($l, fused = $fused, |$($a),+| avx: $avx);
         if $l == 2 {
+            use $crate::lanes::x86::*;
             // SAFETY: `[f64; L]` is `[f64; 2]` here; SSE2 is part of x86_64.
-            return $crate::lanes::x86::in_registers!(
+            return $crate::lanes::in_registers!(
                 $l, _mm_loadu_pd, _mm_storeu_pd, |$($a),+| $sse
             );
         }
     }};
     ($l:expr, fused = $fused:expr, |$($a:ident),+| avx: $avx:expr) => {{
         if $l == 4 {
-            $crate::lanes::x86::check_avx($fused);
+            use $crate::lanes::x86::*;
+            check_avx($fused);
             // SAFETY: `[f64; L]` is `[f64; 4]` here; the processor has AVX
             // (and FMA where `$fused`), as the module docs say.
-            return $crate::lanes::x86::in_registers!(
+            return $crate::lanes::in_registers!(
                 $l, _mm256_loadu_pd, _mm256_storeu_pd, |$($a),+| $avx
             );
         }
     }};
 }
 pub(super) use vector;
-
-/// `Self` of `$op` on the `[f64; $l]` operands `$a, ..` loaded by `$load`
-/// (unaligned) into registers, stored back by `$store`: unsafe, the
-/// caller's width and processor being those of the instructions.
-macro_rules! in_registers {
-    ($l:expr, $load:ident, $store:ident, |$($a:ident),+| $op:expr) => {{
-        use $crate::lanes::x86::*;
-        #[allow(unused_unsafe)]
-        Self(unsafe {
-            $(let $a = $load($a.as_ptr());)+
-            let mut out = [0.0; $l];
-            $store(out.as_mut_ptr(), $op);
-            out
-        })
-    }};
-}
-pub(super) use in_registers;

@@ -631,9 +631,9 @@ mod tests {
     }
 
     /// Each lane of an operation at widths 2, 4 and 8 (the vector
-    /// instructions of `x86`, and the generic loop) is what the scalar
-    /// operation gives for that lane's numbers, bit for bit (a NaN for a
-    /// NaN), for both ways of `a b + c`.
+    /// instructions of `x86` or `neon`, and the generic loop) is what the
+    /// scalar operation gives for that lane's numbers, bit for bit (a NaN
+    /// for a NaN), for both ways of `a b + c`.
     fn check_lanes<const L: usize>(x: [f64; L], y: [f64; L], z: [f64; L]) {
         /// An operation's name, its lanes, and its scalar of three numbers.
         type Op<'a, const L: usize> = (&'a str, Lanes<L>, &'a dyn Fn(f64, f64, f64) -> f64);

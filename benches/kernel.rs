@@ -15,8 +15,8 @@ use std::sync::LazyLock;
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 
 use hydrobody::batch::{simulate_batch, Batch, Control, Keep};
-use hydrobody::integrate::{dopri5_step, rk4_step, Options};
-use hydrobody::reference::{v1, w1_initial_state, w2_spread, W1_SPAN};
+use hydrobody::ode::{dopri5_step, rk4_step, Options};
+use hydrobody::vessel::reference::{v1, w1_initial_state, w2_spread, W1_SPAN};
 use hydrobody::{simulate, State, Vessel};
 
 /// W2's 10,000 vessels and initial states, built the first time a selected
@@ -39,7 +39,8 @@ fn single_evaluations(c: &mut Criterion) {
     });
     // The same vessel in a uniform current, and in a current and a wind
     // (Blendermann's offshore supply vessel, 15 m/s on the quarter).
-    let in_current = v1().with_current(hydrobody::current::Current::velocity(0.6, -0.3).unwrap());
+    let in_current =
+        v1().with_current(hydrobody::environment::current::Current::velocity(0.6, -0.3).unwrap());
     c.bench_function("rhs/V1 in a current", |b| {
         b.iter(|| in_current.derivative(black_box(1.0), black_box(&s)))
     });
@@ -175,8 +176,8 @@ fn one_thread(batch: &Batch<'_>) -> hydrobody::batch::BatchResult {
 }
 
 fn kvlcc2_turning(c: &mut Criterion) {
-    use hydrobody::manoeuvre::{turning_circle, with_rudder};
-    use hydrobody::ships::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    use hydrobody::marine::presets::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    use hydrobody::marine::trials::{turning_circle, with_rudder};
     let ship = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let turn = with_rudder(&ship, 35f64.to_radians()).unwrap();
@@ -204,8 +205,8 @@ fn kvlcc2_turning(c: &mut Criterion) {
 /// 2,000 steps) and by Dormand-Prince (rtol = atol = 1e-8).
 fn kvlcc2_batch(c: &mut Criterion) {
     use hydrobody::batch::PerTrajectory;
-    use hydrobody::manoeuvre::with_rudder;
-    use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::marine::presets::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::marine::trials::with_rudder;
     let ship = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let m = 256;
@@ -247,11 +248,11 @@ fn kvlcc2_batch(c: &mut Criterion) {
 /// event. In SIMD lanes (`simulate_ships`) and one ship at a time
 /// (`simulate_ship` in a loop, what the batch did before the lanes).
 fn kvlcc2_ship_batch(c: &mut Criterion) {
-    use hydrobody::actuator::Actuator;
     use hydrobody::batch::{simulate_ships, PerTrajectory, ShipBatch};
-    use hydrobody::command::{Command, ZigZagLogic};
-    use hydrobody::ship::{simulate_ship, Ship};
-    use hydrobody::ships::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    use hydrobody::marine::actuator::Actuator;
+    use hydrobody::marine::command::{Command, ZigZagLogic};
+    use hydrobody::marine::presets::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    use hydrobody::marine::ship::{simulate_ship, Ship};
     let deg = f64::to_radians;
     let vessel = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);

@@ -4,7 +4,7 @@
 //!     cargo run --release --example w1 -- rk45 1000
 //!
 //! Prints the final state and the best time of the runs.
-use hydrobody::reference::{v1, w1_initial_state, W1_SPAN};
+use hydrobody::vessel::reference::{v1, w1_initial_state, W1_SPAN};
 use hydrobody::{simulate, Options};
 
 fn main() -> Result<(), hydrobody::Error> {

@@ -8,7 +8,7 @@
 //! fixed low-discrepancy sequence, not W2's numpy draws). Prints the mean
 //! final surge and the best time of the runs.
 use hydrobody::batch::{simulate_batch, Batch, Control, Keep};
-use hydrobody::reference::w2_spread;
+use hydrobody::vessel::reference::w2_spread;
 use hydrobody::Options;
 
 fn main() -> Result<(), hydrobody::Error> {

@@ -85,42 +85,32 @@
 // `!(x > 0.0)` is how this crate rejects NaN along with the values a rule excludes.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-pub mod actuator;
-pub mod added_mass;
 pub mod batch;
 pub mod body;
-pub mod command;
-pub mod current;
+pub mod environment;
 pub mod error;
-pub mod estimate;
-mod exp;
 pub mod forces;
-pub mod frame;
-pub mod integrate;
-mod lanes;
-pub mod manoeuvre;
-mod mul_add;
+pub mod marine;
+mod numeric;
+pub mod ode;
 mod record;
-pub mod reference;
 pub mod scenario;
-pub mod ship;
-pub mod ships;
-pub mod simulate;
-pub mod state;
-mod trig;
 pub mod vessel;
 
 #[cfg(feature = "python")]
 mod python;
 
-pub use added_mass::{AddedMass, BemAddedMass, BemAxes, HydroDerivatives, SpheroidFactors};
+pub use body::added_mass::{AddedMass, BemAddedMass, BemAxes, HydroDerivatives, SpheroidFactors};
+pub use body::state::{State, STATE_NAMES};
 pub use body::{RigidBody, RigidBodyParameters};
 pub use error::{Error, Result};
 pub use forces::{Force, ForceModel};
-pub use integrate::{integrate, Options, Solution, Status};
+pub use marine::actuator::Actuator;
+pub use marine::command::{Command, ShipState};
+pub use marine::ship::{simulate_ship, Ship, ShipTrajectory};
+pub use ode::{integrate, Options, Solution, Status};
 pub use scenario::Scenario;
-pub use simulate::{simulate, Trajectory};
-pub use state::{State, STATE_NAMES};
+pub use vessel::trajectory::{simulate, Trajectory};
 pub use vessel::{AddedMassTerms, Vessel};
 
 /// The README's Rust example, compiled and run as a doctest.

@@ -4,7 +4,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use hydrobody::reference::{v1, w1_initial_state};
+use hydrobody::vessel::reference::{v1, w1_initial_state};
 use hydrobody::{simulate, Options, State};
 
 struct Counting;
@@ -78,7 +78,7 @@ fn runs_allocate_the_same_whatever_their_length() {
 
 #[test]
 fn the_right_hand_side_in_a_current_and_a_wind_allocates_nothing() {
-    use hydrobody::current::Current;
+    use hydrobody::environment::current::Current;
     use hydrobody::forces::{BlendermannShip, Wind, WindCoefficients, WindParameters};
     let table = |x: f64| vec![x, 0.5 * x, -x, 0.2 * x];
     let wind = |coefficients| {

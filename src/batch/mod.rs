@@ -28,31 +28,31 @@
 //! vessels without one, run one by one (and report their failures as solo
 //! runs do).
 //!
-//! Ships whose rudder and propeller are states ([`Ship`](crate::ship::Ship))
-//! batch through [`simulate_ships`], each run as [`simulate_ship`](crate::ship::simulate_ship)
+//! Ships whose rudder and propeller are states ([`Ship`](crate::marine::ship::Ship))
+//! batch through [`simulate_ships`], each run as [`simulate_ship`](crate::marine::ship::simulate_ship)
 //! runs it alone: with an MMG model and built-in forces, by RK4 or by
 //! Dormand-Prince, in SIMD lanes too (4 with AVX and FMA, 2 on aarch64),
 //! each lane sailing its own ship's voyage of stretches and events, bit
 //! for bit as its solo run.
 
-mod lane_run;
-mod lanes;
-mod ship_lanes;
 mod ships;
+mod simd;
+mod sweeps;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
+use crate::body::state::State;
 use crate::error::{Error, Result};
-use crate::integrate::{check, Checked, Counts, Method, Options, Status, REACHED_END};
-use crate::simulate::simulate;
-use crate::state::State;
+use crate::ode::{check, Checked, Counts, Method, Options, Status, REACHED_END};
+use crate::vessel::trajectory::simulate;
 use crate::vessel::Coefficients;
 use crate::Vessel;
-use lanes::BLOCK;
 pub use ships::{simulate_ships, ShipBatch};
+use simd::vessels::BLOCK;
+pub use sweeps::{turning_circle_sweep, TurningCase};
 
 /// The most threads a batch may ask for: far more than any machine's cores,
 /// and few enough that starting them costs no noticeable time.
@@ -256,7 +256,7 @@ impl<'a> Batch<'a> {
             }
             return Ok(Some(te.clone()));
         }
-        if opts.method != crate::integrate::Method::Rk4 {
+        if opts.method != crate::ode::Method::Rk4 {
             return Err(grid_error());
         }
         // The RK4 grid: a run of a trivial system gives exactly its times.
@@ -265,8 +265,7 @@ impl<'a> Batch<'a> {
         if !(steps + 1.0 <= (MAX_BATCH_STATES / n) as f64) {
             return Err(too_many(steps as usize + 1));
         }
-        let grid =
-            crate::integrate::integrate(&zero, *span, nalgebra::SVector::zeros(), opts, &[])?;
+        let grid = crate::ode::integrate(&zero, *span, nalgebra::SVector::zeros(), opts, &[])?;
         Ok(Some(grid.t))
     }
 }
@@ -360,7 +359,7 @@ fn lane_plan(batch: &Batch<'_>) -> Option<Checked<6>> {
         .flatten()
 }
 
-/// The trajectories `ids` (at most [`BLOCK`](lanes::BLOCK)) run together in
+/// The trajectories `ids` (at most [`BLOCK`](simd::vessels::BLOCK)) run together in
 /// lanes: `None` when one of them has a force model other than the
 /// built-ins and one MMG model, when some have an MMG model and others
 /// not, or when the block would take too many steps; otherwise one part per
@@ -381,7 +380,7 @@ fn run_in_lanes(
         return None;
     }
     let options = batch.options.get(0);
-    let block = lanes::Block {
+    let block = simd::vessels::Block {
         coefs: &coefs,
         y0: &batch.states0[ids],
         c,
@@ -391,7 +390,7 @@ fn run_in_lanes(
     if options.method == Method::Rk45 {
         // As a solo run's result: every state recorded, or the last; the
         // time reached is the last recorded.
-        let part = |run: lanes::Ended| Part {
+        let part = |run: simd::vessels::Ended| Part {
             t_final: run.t.last().copied().unwrap_or(c.t0),
             states: batch.keep.of(run.states),
             status: Status::Success,
@@ -399,13 +398,13 @@ fn run_in_lanes(
             counts: run.counts,
         };
         return Some(
-            lanes::dopri_block(&block)
+            simd::vessels::dopri_block(&block)
                 .into_iter()
                 .map(|r| r.map(part))
                 .collect(),
         );
     }
-    let out = lanes::rk4_block(&block)?;
+    let out = simd::vessels::rk4_block(&block)?;
     // The time a trajectory reached is its last kept time, as for a solo run.
     let t_final = grid.map_or(out.t, |g| g.last().copied().unwrap_or(c.t0));
     Some(
@@ -554,7 +553,7 @@ mod tests {
 
     #[test]
     fn validation_gives_the_shared_grid_of_a_full_batch() {
-        let v1 = crate::reference::v1_with_thrust(1e5, 0.0).unwrap();
+        let v1 = crate::vessel::reference::v1_with_thrust(1e5, 0.0).unwrap();
         let states = vec![State::zeros(); 3];
         let span = (0.0, 0.9);
         let shared = PerTrajectory::Shared(&span);
@@ -589,7 +588,7 @@ mod tests {
     fn validation_bounds_what_a_full_batch_keeps() {
         // 2,000 x 40,001 RK4 states (20,000 s at dt = 0.5) are past the
         // bound of 50 million, 2,000 x 10,001 states within it.
-        let v1 = crate::reference::v1_with_thrust(1e5, 0.0).unwrap();
+        let v1 = crate::vessel::reference::v1_with_thrust(1e5, 0.0).unwrap();
         let states = vec![State::zeros(); 2_000];
         let rk4 = Options::rk4(0.5);
         let long = (0.0, 2.0e4);
@@ -630,7 +629,7 @@ mod tests {
 
     #[test]
     fn validation_names_the_input_that_fails() {
-        let v1 = crate::reference::v1_with_thrust(1e5, 0.0).unwrap();
+        let v1 = crate::vessel::reference::v1_with_thrust(1e5, 0.0).unwrap();
         let mut states = vec![State::zeros(); 3];
         let span = (0.0, 1.0);
         let rk4 = Options::rk4(0.25);

@@ -7,13 +7,13 @@ use std::sync::atomic::Ordering;
 
 use rayon::prelude::*;
 
-use super::lanes::BLOCK;
-use super::ship_lanes::{ship_block, Member};
+use super::simd::ships::{ship_block, Member};
+use super::simd::vessels::BLOCK;
 use super::{in_pool, panic_message, Control, Keep, PerTrajectory, MAX_BATCH_STATES};
-use crate::command::ShipState;
 use crate::error::{Error, Result};
-use crate::integrate::Options;
-use crate::ship::{simulate_ship, Ship, ShipTrajectory};
+use crate::marine::command::ShipState;
+use crate::marine::ship::{simulate_ship, Ship, ShipTrajectory};
+use crate::ode::Options;
 
 /// A batch of ships to run.
 #[derive(Debug, Clone, Copy)]
@@ -203,9 +203,9 @@ mod tests {
         assert_eq!(ships_per_block(0, 1), 32);
         assert_eq!(ships_per_block(100_000, 2), 128);
     }
-    use crate::actuator::Actuator;
-    use crate::integrate::MAX_OUTPUT_POINTS;
-    use crate::state::State;
+    use crate::body::state::State;
+    use crate::marine::actuator::Actuator;
+    use crate::ode::MAX_OUTPUT_POINTS;
 
     /// `MAX_BATCH_STATES` states in all are kept (5 ships of
     /// `MAX_OUTPUT_POINTS` output times), one more run's worth is refused;
@@ -214,7 +214,7 @@ mod tests {
     fn a_full_batch_keeps_at_most_max_batch_states() {
         let gear = Actuator::steering_gear(0.6, 0.04, 0.5).unwrap();
         let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
-        let ship = Ship::new(&crate::ships::kvlcc2(1.0).unwrap(), gear, shaft).unwrap();
+        let ship = Ship::new(&crate::marine::presets::kvlcc2(1.0).unwrap(), gear, shaft).unwrap();
         let span = (0.0, 1.0);
         let t_eval: Vec<f64> = (0..MAX_OUTPUT_POINTS)
             .map(|k| k as f64 / (MAX_OUTPUT_POINTS - 1) as f64)

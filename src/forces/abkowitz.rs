@@ -13,7 +13,7 @@ use crate::error::{finite, positive, radians, Error, Result};
 
 /// The variables' letters: `du'`, `v'`, `r'`, `delta`.
 const LETTERS: [char; 4] = ['u', 'v', 'r', 'd'];
-use crate::state::State;
+use crate::body::state::State;
 
 macro_rules! doc_abkowitz {
     () => {
@@ -130,7 +130,7 @@ described!(Abkowitz, AbkowitzParameters, doc_abkowitz!());
 
 impl Abkowitz {
     /// The rudder angle, `delta` (rad, positive to starboard). A rudder
-    /// that moves is a state: see [`Ship`](crate::ship::Ship).
+    /// that moves is a state: see [`Ship`](crate::marine::ship::Ship).
     #[must_use]
     pub fn delta(&self) -> f64 {
         self.delta

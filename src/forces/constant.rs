@@ -5,9 +5,9 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::{described, point_load, ForceModel};
+use crate::body::frame::inertial_to_body;
+use crate::body::state::State;
 use crate::error::{finite, Result};
-use crate::frame::inertial_to_body;
-use crate::state::State;
 
 macro_rules! doc_bodyforce {
     () => {

@@ -5,8 +5,8 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::{described, ForceModel};
+use crate::body::state::State;
 use crate::error::{finite, positive, Error, Result};
-use crate::state::State;
 
 macro_rules! doc_cross_flow_drag {
     () => {

@@ -5,7 +5,7 @@ use std::fmt;
 use nalgebra::Vector3;
 
 use super::ForceModel;
-use crate::state::State;
+use crate::body::state::State;
 
 /// A non-conservative force from a closure `f(t, state) -> (X, Y, N)` in body
 /// axes (N, N, N m). Use it for controllers, thrust maps, rudder models, waves.

@@ -5,8 +5,8 @@ use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::{described, ForceModel};
+use crate::body::state::State;
 use crate::error::{finite, non_negative, Result};
-use crate::state::State;
 
 macro_rules! doc_lineardamping {
     () => {

@@ -6,9 +6,10 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::{described, outside_validity, ForceModel};
+use crate::body::state::State;
 use crate::error::{finite, positive, radians, Error, Result};
-use crate::lanes::{Lanes, Real};
-use crate::state::State;
+use crate::numeric::lanes::Lanes;
+use crate::numeric::Real;
 
 macro_rules! doc_mmg {
     () => {
@@ -238,7 +239,7 @@ terms! {
 impl Terms<f64> {
     fn of(p: &MmgParameters, delta: f64) -> Self {
         let (h, q, r) = (&p.hull, &p.propeller, &p.rudder);
-        let (sin_delta, cos_delta) = crate::trig::sin_cos(delta);
+        let (sin_delta, cos_delta) = crate::numeric::trig::sin_cos(delta);
         Self {
             l: p.l,
             d_p: q.d_p,
@@ -349,7 +350,7 @@ described!(Mmg, MmgParameters, doc_mmg!());
 
 impl Mmg {
     /// The rudder angle, `delta` (rad, positive to starboard). A rudder
-    /// that moves is a state: see [`Ship`](crate::ship::Ship).
+    /// that moves is a state: see [`Ship`](crate::marine::ship::Ship).
     #[must_use]
     pub fn delta(&self) -> f64 {
         self.delta
@@ -417,12 +418,12 @@ impl ForceModel for Mmg {
 impl Mmg {
     /// The force with the rudder at `delta` (rad) and the propeller at `n`
     /// (1/s) instead of the model's own: what a ship whose actuators are
-    /// states feels ([`Ship`](crate::ship::Ship)). The formula of the
+    /// states feels ([`Ship`](crate::marine::ship::Ship)). The formula of the
     /// model's docs; `n <= 0` is outside its validity.
     #[inline]
     #[must_use]
     pub fn force_with_controls(&self, state: &State, delta: f64, n: f64) -> Vector3<f64> {
-        force_or_note(&self.k, state, crate::trig::sin_cos(delta), n)
+        force_or_note(&self.k, state, crate::numeric::trig::sin_cos(delta), n)
     }
 
     /// What the force reads (for a batch's lanes).
@@ -475,7 +476,7 @@ impl<T: Real> Terms<T> {
         // (u > 0 here, so atan2(-v, u) = atan(-v / u), the cheaper call;
         // the kernel's own `atan` and `exp`, written once for one ship and
         // for lanes of them.)
-        let beta = crate::trig::atan(-v / u);
+        let beta = crate::numeric::trig::atan(-v / u);
         // Hull.
         let q_f = self.hull * speed2;
         let (vp2, rp2) = (vp * vp, rp * rp);
@@ -505,7 +506,7 @@ impl<T: Real> Terms<T> {
         // Propeller.
         let beta_p = beta - self.x_p * rp;
         let c_2_1 = beta_p.where_positive(self.c_2_plus_1, self.c_2_minus_1);
-        let decay = crate::exp::exp(-self.c_1 * beta_p.abs());
+        let decay = crate::numeric::exp::exp(-self.c_1 * beta_p.abs());
         let one_w = self.one_w0 * (k(1.0) + (k(1.0) - decay) * c_2_1);
         let j_p = one_w * u_nd;
         let k_t = self.k_0 + self.k_1 * j_p + self.k_2 * j_p * j_p;
@@ -560,7 +561,7 @@ mod tests {
 
     /// KVLCC2's model-scale MMG model (its parameters).
     fn kvlcc2_mmg() -> Mmg {
-        match crate::ships::kvlcc2(1.0).unwrap().forces() {
+        match crate::marine::presets::kvlcc2(1.0).unwrap().forces() {
             [Force::Mmg(m)] => *m,
             other => panic!("KVLCC2 is one MMG model: {other:?}"),
         }
@@ -801,7 +802,7 @@ mod tests {
     /// load bit for bit (NaN for a lane outside the model's validity,
     /// whatever the other lanes).
     fn lanes_give_each_model_its_force<const L: usize>(seed: u64) {
-        use crate::lanes::testing::{ulps, uniform};
+        use crate::numeric::lanes::testing::{ulps, uniform};
         let base = kvlcc2_mmg();
         let mut next = uniform(seed);
         let (mut astern, mut mixed) = (0, 0);

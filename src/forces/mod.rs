@@ -72,8 +72,8 @@ pub use rudder::{Rudder, RudderParameters};
 pub use spring::{Spring, SpringParameters};
 pub use wind::{BlendermannShip, Gusts, Wind, WindCoefficients, WindFn, WindParameters, RHO_AIR};
 
+use crate::body::state::State;
 use crate::error::Error;
-use crate::state::State;
 
 /// A generalized-force model: `tau(t, state)` in body axes.
 pub trait ForceModel: Send + Sync + fmt::Debug {
@@ -391,7 +391,7 @@ mod tests {
                 .with_stall_angle(0.4)
                 .unwrap()
                 .into(),
-            Mmg::try_from(crate::ships::kvlcc2_mmg_model_scale())
+            Mmg::try_from(crate::marine::presets::kvlcc2_mmg_model_scale())
                 .unwrap()
                 .with_controls(0.3, 9.5)
                 .unwrap()

@@ -9,8 +9,8 @@ use serde::{Deserialize, Serialize};
 
 use super::polynomial::{Polynomial, Powers};
 use super::{described, ForceModel};
+use crate::body::state::State;
 use crate::error::{Error, Result};
-use crate::state::State;
 
 /// The variables' letters.
 const LETTERS: [char; 3] = ['u', 'v', 'r'];

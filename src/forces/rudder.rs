@@ -7,8 +7,8 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::{described, point_load, ForceModel};
+use crate::body::state::State;
 use crate::error::{finite, positive, radians, Error, Result};
-use crate::state::State;
 
 macro_rules! doc_rudder {
     () => {

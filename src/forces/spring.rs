@@ -5,9 +5,9 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::{described, point_load, ForceModel};
+use crate::body::frame::{body_to_inertial, inertial_to_body};
+use crate::body::state::State;
 use crate::error::{finite, non_negative, Result};
-use crate::frame::{body_to_inertial, inertial_to_body};
-use crate::state::State;
 
 macro_rules! doc_spring {
     () => {

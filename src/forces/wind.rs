@@ -10,8 +10,8 @@ use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use super::{described, ForceModel};
+use crate::body::state::State;
 use crate::error::{finite, finite_entries, non_negative, positive, radians, Error, Result};
-use crate::state::State;
 
 macro_rules! doc_wind {
     () => {
@@ -200,7 +200,7 @@ pub type WindFn = std::sync::Arc<dyn Fn(f64) -> (f64, f64) + Send + Sync>;
 /// A wind that changes in time: a series, or a user's function.
 #[derive(Clone)]
 enum InTime {
-    Series(crate::command::Schedule),
+    Series(crate::numeric::schedule::Schedule),
     Function(WindFn),
 }
 
@@ -334,10 +334,10 @@ impl TryFrom<WindParameters> for Wind {
             None => None,
             Some(g) => {
                 let at = |e| Error::at("gusts", e);
-                let series = crate::command::Schedule::new(
+                let series = crate::numeric::schedule::Schedule::new(
                     g.times.clone(),
                     g.speeds.clone(),
-                    crate::command::Interpolation::Linear,
+                    crate::numeric::schedule::Interpolation::Linear,
                 )
                 .map_err(at)?;
                 if let Some(i) = g.speeds.iter().position(|v| *v < 0.0) {

@@ -213,7 +213,7 @@ impl PyBatchResult {
                 .to_pyarray(py)
                 .into_any(),
         };
-        let counts = |f: fn(&crate::integrate::Counts) -> usize| {
+        let counts = |f: fn(&crate::ode::Counts) -> usize| {
             PyArray1::from_vec(py, r.counts.iter().map(|c| f(c) as u64).collect()).unbind()
         };
         // The status names as a numpy string array, built from the few

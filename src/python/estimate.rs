@@ -7,7 +7,7 @@ use pyo3::types::PyDict;
 use super::body::PyAddedMass;
 use super::convert::floats;
 use super::vessel::PyVessel;
-use crate::estimate::{self, Particulars, Station};
+use crate::marine::estimate::{self, Particulars, Station};
 
 /// Söding's (1982) surge added mass ``A_11 = -X_udot = 2.7 rho nabla^(5/3)
 /// / L^2`` (kg) of a ship of ``mass`` (kg) and length ``l`` (m), with
@@ -153,8 +153,8 @@ pub fn _added_mass_from_bem(
     rtol: f64,
 ) -> PyResult<(PyAddedMass, f64)> {
     let axes = match axes {
-        "z_down" => crate::added_mass::BemAxes::ZDown,
-        "z_up" => crate::added_mass::BemAxes::ZUp,
+        "z_down" => crate::body::added_mass::BemAxes::ZDown,
+        "z_up" => crate::body::added_mass::BemAxes::ZUp,
         other => {
             return Err(crate::Error::InvalidArgument {
                 field: "axes".into(),

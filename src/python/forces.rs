@@ -16,8 +16,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 
 use super::convert::{vector, vector3_to_py, NewArgs};
+use crate::body::state::State;
 use crate::forces::{Described, Force, ForceModel};
-use crate::state::State;
 
 /// The model `M` from the arguments of its Python constructor: keywords
 /// named as the fields of its parameter record (a model with a single

@@ -4,7 +4,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use super::vessel::PyVessel;
-use crate::manoeuvre::turning_circle as kernel_turning_circle;
+use crate::marine::trials::turning_circle as kernel_turning_circle;
 
 /// The turning circle of ``ship`` (a Vessel with an Mmg or Abkowitz force) from straight
 /// motion at ``approach_speed`` (m/s), the rudder put to ``rudder_deg``
@@ -47,7 +47,7 @@ pub fn turning_circle<'py>(
 /// A turning circle as the dict ``turning_circle`` returns.
 pub fn turning_to_py<'py>(
     py: Python<'py>,
-    tc: crate::manoeuvre::TurningCircle,
+    tc: crate::marine::trials::TurningCircle,
     vessel: &crate::Vessel,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
@@ -106,7 +106,7 @@ pub fn zigzag<'py>(
     let scale = crate::error::positive("scale", scale)?;
     let vessel = ship.get().vessel.clone();
     let z = py.detach(|| {
-        crate::manoeuvre::zigzag(
+        crate::marine::trials::zigzag(
             &vessel,
             approach_speed,
             a_deg.to_radians(),
@@ -122,7 +122,7 @@ pub fn zigzag<'py>(
 /// A zig-zag, judged at `scale` to full scale, as the dict ``zigzag`` returns.
 pub fn zigzag_to_py<'py>(
     py: Python<'py>,
-    z: crate::manoeuvre::ZigZag,
+    z: crate::marine::trials::ZigZag,
     scale: f64,
     vessel: &crate::Vessel,
 ) -> PyResult<Bound<'py, PyDict>> {
@@ -157,7 +157,7 @@ pub fn zigzag_to_py<'py>(
 fn put_run(
     py: Python<'_>,
     d: &Bound<'_, PyDict>,
-    run: crate::ship::ShipTrajectory,
+    run: crate::marine::ship::ShipTrajectory,
     vessel: &crate::Vessel,
 ) -> PyResult<()> {
     let angles: Vec<f64> = run.y.iter().map(|s| s[6].to_degrees()).collect();
@@ -169,7 +169,7 @@ fn put_run(
 /// The criteria as a list of dicts.
 fn criteria_to_py<'py>(
     py: Python<'py>,
-    criteria: &[crate::manoeuvre::Criterion],
+    criteria: &[crate::marine::trials::Criterion],
 ) -> PyResult<Bound<'py, PyList>> {
     let out = PyList::empty(py);
     for c in criteria {
@@ -205,14 +205,15 @@ pub fn imo_verdict<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let vessel = ship.get().vessel.clone();
     let rate = rudder_rate_deg.map(f64::to_radians);
-    let v = py.detach(|| crate::manoeuvre::imo_verdict(&vessel, approach_speed, rate, scale))?;
+    let v =
+        py.detach(|| crate::marine::trials::imo_verdict(&vessel, approach_speed, rate, scale))?;
     verdict_to_py(py, &v)
 }
 
 /// An IMO verdict as the dict ``imo_verdict`` returns.
 pub fn verdict_to_py<'py>(
     py: Python<'py>,
-    v: &crate::manoeuvre::Verdict,
+    v: &crate::marine::trials::Verdict,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("scale", v.scale)?;
@@ -248,7 +249,7 @@ pub fn turning_circle_sweep<'py>(
     t_max: f64,
     threads: Option<super::convert::Count>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    use crate::manoeuvre::{turning_sweep, Case};
+    use crate::batch::{turning_circle_sweep, TurningCase};
     let vessels: Vec<crate::Vessel> = if let Ok(v) = ships.cast::<PyVessel>() {
         vec![v.get().vessel.clone()]
     } else {
@@ -290,8 +291,8 @@ pub fn turning_circle_sweep<'py>(
         }
     }
     let pick = |v: &[f64], k: usize| if v.len() == 1 { v[0] } else { v[k] };
-    let cases: Vec<Case> = (0..n)
-        .map(|k| Case {
+    let cases: Vec<TurningCase> = (0..n)
+        .map(|k| TurningCase {
             vessel: vessels[if vessels.len() == 1 { 0 } else { k }].clone(),
             approach_speed: pick(&speeds, k),
             rudder: pick(&rudders, k).to_radians(),
@@ -299,9 +300,9 @@ pub fn turning_circle_sweep<'py>(
         .collect();
     let threads = super::convert::count("threads", threads)?;
     let rate = rudder_rate_deg.map(f64::to_radians);
-    let results = py.detach(|| turning_sweep(&cases, rate, t_max, threads))?;
+    let results = py.detach(|| turning_circle_sweep(&cases, rate, t_max, threads))?;
     let d = PyDict::new(py);
-    let column = |f: fn(&crate::manoeuvre::TurningCircle) -> f64| -> Vec<f64> {
+    let column = |f: fn(&crate::marine::trials::TurningCircle) -> f64| -> Vec<f64> {
         results
             .iter()
             .map(|r| r.as_ref().map_or(f64::NAN, f))
@@ -310,7 +311,7 @@ pub fn turning_circle_sweep<'py>(
     for (name, f) in [
         (
             "advance",
-            (|t| t.advance) as fn(&crate::manoeuvre::TurningCircle) -> f64,
+            (|t| t.advance) as fn(&crate::marine::trials::TurningCircle) -> f64,
         ),
         ("transfer", |t| t.transfer),
         ("tactical_diameter", |t| t.tactical_diameter),
@@ -346,7 +347,7 @@ pub fn pull_out<'py>(
     let vessel = ship.get().vessel.clone();
     let rate = rudder_rate_deg.map(f64::to_radians);
     let p = py.detach(|| {
-        crate::manoeuvre::pull_out(&vessel, approach_speed, rudder_deg.to_radians(), rate)
+        crate::marine::trials::pull_out(&vessel, approach_speed, rudder_deg.to_radians(), rate)
     })?;
     let d = PyDict::new(py);
     d.set_item("steady_yaw_rate_deg", p.steady_yaw_rate.to_degrees())?;
@@ -372,7 +373,7 @@ pub fn spiral<'py>(
         .map(f64::to_radians)
         .collect();
     let vessel = ship.get().vessel.clone();
-    let r = py.detach(|| crate::manoeuvre::spiral(&vessel, approach_speed, &rudders))?;
+    let r = py.detach(|| crate::marine::trials::spiral(&vessel, approach_speed, &rudders))?;
     Ok(numpy::PyArray1::from_vec(
         py,
         r.into_iter().map(f64::to_degrees).collect(),
@@ -398,8 +399,9 @@ pub fn reverse_spiral<'py>(
         .map(f64::to_radians)
         .collect();
     let vessel = ship.get().vessel.clone();
-    let turns = py.detach(|| crate::manoeuvre::reverse_spiral(&vessel, approach_speed, &rates))?;
-    let column = |f: fn(&crate::manoeuvre::SteadyTurn) -> f64| -> Vec<f64> {
+    let turns =
+        py.detach(|| crate::marine::trials::reverse_spiral(&vessel, approach_speed, &rates))?;
+    let column = |f: fn(&crate::marine::trials::SteadyTurn) -> f64| -> Vec<f64> {
         turns
             .iter()
             .map(|t| t.as_ref().map_or(f64::NAN, f))

@@ -56,11 +56,17 @@ mod _hydrobody {
         // importing `importlib.metadata`.
         m.add("__version__", env!("CARGO_PKG_VERSION"))?;
         // The scale of the full-scale KVLCC2 against its 7 m model.
-        m.add("KVLCC2_FULL_SCALE", crate::ships::KVLCC2_FULL_SCALE)?;
+        m.add(
+            "KVLCC2_FULL_SCALE",
+            crate::marine::presets::KVLCC2_FULL_SCALE,
+        )?;
         // The preset ships by name, and the Mariner's figures.
-        m.add("PRESETS", crate::ships::PRESETS.to_vec())?;
-        m.add("MARINER_NOMINAL_SPEED", crate::ships::MARINER_NOMINAL_SPEED)?;
-        m.add("MARINER_LENGTH", crate::ships::MARINER_LENGTH)?;
+        m.add("PRESETS", crate::marine::presets::PRESETS.to_vec())?;
+        m.add(
+            "MARINER_NOMINAL_SPEED",
+            crate::marine::presets::MARINER_NOMINAL_SPEED,
+        )?;
+        m.add("MARINER_LENGTH", crate::marine::presets::MARINER_LENGTH)?;
         super::forces::classes::add_all(m)
     }
 
@@ -77,7 +83,7 @@ mod _hydrobody {
     /// The rotation B(phi) = [[c, -s, 0], [s, c, 0], [0, 0, 1]] (phi in rad), shape (3, 3).
     #[pyfunction]
     fn rotation(py: Python<'_>, phi: f64) -> Bound<'_, PyArray2<f64>> {
-        matrix3_to_py(py, &crate::frame::rotation(phi))
+        matrix3_to_py(py, &crate::body::frame::rotation(phi))
     }
 
     /// A (3,) array, or the error that stopped it.
@@ -86,13 +92,13 @@ mod _hydrobody {
     /// Body components to inertial components: B(phi) v, shape (3,).
     #[pyfunction]
     fn body_to_inertial<'py>(py: Python<'py>, phi: f64, v: &Bound<'py, PyAny>) -> Array3<'py> {
-        rotated(py, crate::frame::body_to_inertial, phi, v)
+        rotated(py, crate::body::frame::body_to_inertial, phi, v)
     }
 
     /// Inertial components to body components: B(phi)^T v, shape (3,).
     #[pyfunction]
     fn inertial_to_body<'py>(py: Python<'py>, phi: f64, v: &Bound<'py, PyAny>) -> Array3<'py> {
-        rotated(py, crate::frame::inertial_to_body, phi, v)
+        rotated(py, crate::body::frame::inertial_to_body, phi, v)
     }
 
     /// `v` (a 3-vector) through one of the frame's rotations.
@@ -115,7 +121,7 @@ mod _hydrobody {
         workload: &str,
         repeats: super::convert::Count,
     ) -> PyResult<f64> {
-        use crate::reference::{v1, w1_initial_state, W1_SPAN};
+        use crate::vessel::reference::{v1, w1_initial_state, W1_SPAN};
         let repeats =
             super::convert::count_within("repeats", repeats, 10_000, "must be in [1, 10000]")?;
         let t_eval: Vec<f64> = (0..=600).map(f64::from).collect();
@@ -151,7 +157,7 @@ mod _hydrobody {
     #[pyfunction]
     #[pyo3(signature = (scale = 1.0))]
     fn kvlcc2(py: Python<'_>, scale: f64) -> PyResult<super::vessel::PyVessel> {
-        super::scenario::vessel_to_py(py, &crate::ships::kvlcc2(scale)?)
+        super::scenario::vessel_to_py(py, &crate::marine::presets::kvlcc2(scale)?)
     }
 
     /// KVLCC2's steering-gear rate (degrees a second) at ``scale`` times the
@@ -159,7 +165,7 @@ mod _hydrobody {
     #[pyfunction]
     #[pyo3(signature = (scale = 1.0))]
     fn kvlcc2_rudder_rate_deg(scale: f64) -> f64 {
-        crate::ships::kvlcc2_rudder_rate(scale).to_degrees()
+        crate::marine::presets::kvlcc2_rudder_rate(scale).to_degrees()
     }
 
     /// KVLCC2's service speed (m/s) at ``scale`` times the 7 m model: 15.5 kn
@@ -167,7 +173,7 @@ mod _hydrobody {
     #[pyfunction]
     #[pyo3(signature = (scale = 1.0))]
     fn kvlcc2_service_speed(scale: f64) -> f64 {
-        crate::ships::kvlcc2_service_speed(scale)
+        crate::marine::presets::kvlcc2_service_speed(scale)
     }
 
     /// The Mariner class cargo ship (L = 160.93 m, 15 kn): the Abkowitz
@@ -179,7 +185,7 @@ mod _hydrobody {
     /// 40 deg at 5 deg/s.
     #[pyfunction]
     fn mariner(py: Python<'_>) -> PyResult<super::vessel::PyVessel> {
-        super::scenario::vessel_to_py(py, &crate::ships::mariner()?)
+        super::scenario::vessel_to_py(py, &crate::marine::presets::mariner()?)
     }
 
     /// CyberShip II (Skjetne, Smogeli & Fossen 2004, Modeling,
@@ -189,7 +195,7 @@ mod _hydrobody {
     /// NonlinearDamping force). No actuators: add its thrust as forces.
     #[pyfunction]
     fn cybership2(py: Python<'_>) -> PyResult<super::vessel::PyVessel> {
-        super::scenario::vessel_to_py(py, &crate::ships::cybership2()?)
+        super::scenario::vessel_to_py(py, &crate::marine::presets::cybership2()?)
     }
 
     /// The Otter USV (Maritime Robotics; Fossen 2021 and the Marine Systems
@@ -199,7 +205,7 @@ mod _hydrobody {
     /// cross-flow drag of a pontoon. Its propellers: ``otter_propellers``.
     #[pyfunction]
     fn otter(py: Python<'_>) -> PyResult<super::vessel::PyVessel> {
-        super::scenario::vessel_to_py(py, &crate::ships::otter()?)
+        super::scenario::vessel_to_py(py, &crate::marine::presets::otter()?)
     }
 
     /// The Otter's two propellers at ``n_left`` and ``n_right`` (rad/s) as
@@ -208,7 +214,7 @@ mod _hydrobody {
     #[pyfunction]
     fn otter_propellers(n_left: f64, n_right: f64) -> PyResult<super::forces::classes::BodyForce> {
         Ok(super::forces::classes::BodyForce(
-            crate::ships::otter_propellers(n_left, n_right)?,
+            crate::marine::presets::otter_propellers(n_left, n_right)?,
         ))
     }
 
@@ -218,7 +224,7 @@ mod _hydrobody {
     /// Simulator, interpolated linearly; outside it, an error.
     #[pyfunction]
     fn hoerner_cd(b: f64, t: f64) -> PyResult<f64> {
-        Ok(crate::estimate::hoerner_cd(b, t)?)
+        Ok(crate::marine::estimate::hoerner_cd(b, t)?)
     }
 
     /// The preset ship ``name`` (one of ``PRESETS``) at ``scale`` (KVLCC2:
@@ -235,7 +241,7 @@ mod _hydrobody {
         name: &str,
         scale: Option<f64>,
     ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
-        let p = crate::ships::preset(name, scale)?;
+        let p = crate::marine::presets::preset(name, scale)?;
         let d = pyo3::types::PyDict::new(py);
         d.set_item("vessel", super::scenario::vessel_to_py(py, &p.vessel)?)?;
         d.set_item("speed", p.speed)?;
@@ -250,6 +256,6 @@ mod _hydrobody {
     #[pyfunction]
     #[pyo3(signature = (*, x = 3.0e5, n = 3.0e6))]
     fn reference_v1(py: Python<'_>, x: f64, n: f64) -> PyResult<super::vessel::PyVessel> {
-        super::scenario::vessel_to_py(py, &crate::reference::v1_with_thrust(x, n)?)
+        super::scenario::vessel_to_py(py, &crate::vessel::reference::v1_with_thrust(x, n)?)
     }
 }

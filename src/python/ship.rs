@@ -13,12 +13,12 @@ use super::simulate::{
     counters, events_from, kernel_events, options_from, raise_or_warn, run_accessors, state_columns,
 };
 use super::vessel::PyVessel;
-use crate::actuator::Actuator;
-use crate::command::{Autopilot, Command, Interpolation, Schedule, ShipState};
+use crate::body::state::State;
 use crate::error::radians;
-use crate::integrate::Solution;
-use crate::ship::{simulate_ship as kernel_simulate_ship, Ship};
-use crate::state::State;
+use crate::marine::actuator::Actuator;
+use crate::marine::command::{Autopilot, Command, Interpolation, Schedule, ShipState};
+use crate::marine::ship::{simulate_ship as kernel_simulate_ship, Ship};
+use crate::ode::Solution;
 
 /// An actuator: a range ``[min, max]``, a speed limit ``rate`` (per second;
 /// ``inf`` for a plain lag) and a time constant ``time_constant`` (s; 0 for
@@ -322,7 +322,7 @@ impl PyAutopilot {
 #[pyclass(frozen, eq, module = "hydrobody._hydrobody", name = "ZigZag")]
 #[derive(Clone, PartialEq)]
 pub struct PyZigZag {
-    inner: crate::command::ZigZagLogic,
+    inner: crate::marine::command::ZigZagLogic,
 }
 
 #[pymethods]
@@ -331,7 +331,7 @@ impl PyZigZag {
     #[pyo3(signature = (a_deg = 10.0, b_deg = 10.0, *, starboard_first = true))]
     fn new(a_deg: f64, b_deg: f64, starboard_first: bool) -> PyResult<Self> {
         Ok(Self {
-            inner: crate::command::ZigZagLogic::new(
+            inner: crate::marine::command::ZigZagLogic::new(
                 a_deg.to_radians(),
                 b_deg.to_radians(),
                 starboard_first,

@@ -10,9 +10,9 @@ use pyo3::types::{PyList, PyTuple};
 use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
 use super::errors::invalid;
 use super::vessel::PyVessel;
-use crate::integrate::{Atol, Direction, Event, EventRecord, Method, Options, Solution, Status};
-use crate::simulate::{energy_along, work_of_forces};
-use crate::state::State;
+use crate::body::state::State;
+use crate::ode::{Atol, Direction, Event, EventRecord, Method, Options, Solution, Status};
+use crate::vessel::trajectory::{energy_along, work_of_forces};
 use crate::Vessel;
 use nalgebra::SVector;
 
@@ -661,7 +661,7 @@ impl PyTrajectory {
             s.message.clone(),
             (c.rhs_evaluations, c.steps, c.accepted, c.rejected),
             events,
-            s.dense.as_ref().map(crate::integrate::DenseOutput::to_flat),
+            s.dense.as_ref().map(crate::ode::DenseOutput::to_flat),
             s.stiffness_detected_at,
             s.warnings.clone(),
         );
@@ -719,7 +719,7 @@ pub fn _trajectory_from_parts(
         y,
         status: Status::from_name(status).ok_or_else(|| bad("status"))?,
         message,
-        counts: crate::integrate::Counts {
+        counts: crate::ode::Counts {
             rhs_evaluations: counts.0,
             steps: counts.1,
             accepted: counts.2,
@@ -728,9 +728,7 @@ pub fn _trajectory_from_parts(
         events,
         dense: match dense {
             None => None,
-            Some(d) => {
-                Some(crate::integrate::DenseOutput::from_flat(&d).ok_or_else(|| bad("sol"))?)
-            }
+            Some(d) => Some(crate::ode::DenseOutput::from_flat(&d).ok_or_else(|| bad("sol"))?),
         },
         stiffness_detected_at,
         warnings,

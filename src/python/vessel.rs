@@ -9,7 +9,7 @@ use pyo3::types::{PyDict, PyList, PyTuple};
 use super::body::{PyAddedMass, PyRigidBody};
 use super::convert::{matrix3_to_py, vec_to_py, vector, NewArgs};
 use super::forces::{force_from_py, PyForce, PyForceFn};
-use crate::state::State;
+use crate::body::state::State;
 use crate::vessel::AddedMassTerms;
 use crate::{AddedMass, Vessel};
 
@@ -115,7 +115,7 @@ impl PyVessel {
         added_mass: Option<Bound<'_, PyAddedMass>>,
         forces: &Bound<'_, PyAny>,
         added_mass_terms: AddedMassTerms,
-        current: Option<crate::current::Current>,
+        current: Option<crate::environment::current::Current>,
     ) -> PyResult<Self> {
         let added_mass = match added_mass {
             Some(a) => a,
@@ -205,13 +205,13 @@ impl PyVessel {
             Some(c) if c.is_callable() => {
                 let f = Arc::new(PyCurrentFn(super::callback::PyCallback::new(c)));
                 current_fn = Some(Arc::clone(&f));
-                Some(crate::current::Current::Function(Arc::new(move |t| {
-                    f.call(t)
-                })))
+                Some(crate::environment::current::Current::Function(Arc::new(
+                    move |t| f.call(t),
+                )))
             }
             Some(c) => {
                 let v: nalgebra::SVector<f64, 2> = vector(c, "current")?;
-                Some(crate::current::Current::velocity(v[0], v[1])?)
+                Some(crate::environment::current::Current::velocity(v[0], v[1])?)
             }
         };
         let mut v = Self::build(py, body, added_mass, &forces, terms, current)?;
@@ -227,7 +227,7 @@ impl PyVessel {
             return Some(f.0.func().clone_ref(py));
         }
         match self.vessel.current() {
-            Some(crate::current::Current::Constant([x, y])) => (*x, *y)
+            Some(crate::environment::current::Current::Constant([x, y])) => (*x, *y)
                 .into_pyobject(py)
                 .ok()
                 .map(|t| t.into_any().unbind()),

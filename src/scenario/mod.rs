@@ -45,13 +45,13 @@
 
 use serde::Deserialize;
 
-use crate::added_mass::{AddedMass, HydroDerivatives};
+use crate::body::added_mass::{AddedMass, HydroDerivatives};
+use crate::body::state::State;
 use crate::body::{RigidBody, RigidBodyParameters};
 use crate::error::{finite, positive, radians, Error, Result};
 use crate::forces::{Force, ForceParameters};
-use crate::integrate::{Atol, Method, Options, MAX_OUTPUT_POINTS};
-use crate::simulate::{simulate, Trajectory};
-use crate::state::State;
+use crate::ode::{Atol, Method, Options, MAX_OUTPUT_POINTS};
+use crate::vessel::trajectory::{simulate, Trajectory};
 use crate::vessel::{AddedMassTerms, Vessel};
 
 mod summary;
@@ -102,8 +102,8 @@ struct CurrentSpec {
 }
 
 impl CurrentSpec {
-    fn build(&self) -> Result<crate::current::Current> {
-        use crate::current::Current;
+    fn build(&self) -> Result<crate::environment::current::Current> {
+        use crate::environment::current::Current;
         let at = |e| Error::at("current", e);
         let toward = radians("toward", self.toward, self.toward_deg).map_err(at)?;
         match (self.velocity, self.speed, toward) {
@@ -328,7 +328,7 @@ impl Scenario {
         let manoeuvre = match &f.manoeuvre {
             None => None,
             Some(m) => {
-                crate::manoeuvre::length(&vessel).map_err(|e| at("manoeuvre", e))?;
+                crate::marine::trials::length(&vessel).map_err(|e| at("manoeuvre", e))?;
                 Some(m.build(preset.as_ref())?)
             }
         };
@@ -378,7 +378,7 @@ impl Scenario {
             // A manoeuvre's own plain run: a hundred ship lengths.
             (None, Some(m)) => TimeSpec {
                 start: 0.0,
-                end: 100.0 * crate::manoeuvre::length(&vessel)? / m.approach_speed,
+                end: 100.0 * crate::marine::trials::length(&vessel)? / m.approach_speed,
             },
             (None, None) => return Err(Error::scenario("", "missing field `time`")),
         };
@@ -426,7 +426,7 @@ impl Scenario {
     /// Runs the scenario's manoeuvre, if it has one.
     ///
     /// # Errors
-    /// As the trial's function in [`crate::manoeuvre`].
+    /// As the trial's function in [`crate::marine::trials`].
     pub fn run_manoeuvre(&self) -> Result<Option<TrialResult>> {
         self.manoeuvre.map(|m| m.run(&self.vessel)).transpose()
     }
@@ -642,9 +642,9 @@ mod tests {
     #[test]
     fn default_scenario_is_v1_in_w1() {
         let s = Scenario::default_scenario();
-        assert_eq!(s.vessel, crate::reference::v1());
-        assert_eq!(s.state0, crate::reference::w1_initial_state());
-        assert_eq!(s.t_span, crate::reference::W1_SPAN);
+        assert_eq!(s.vessel, crate::vessel::reference::v1());
+        assert_eq!(s.state0, crate::vessel::reference::w1_initial_state());
+        assert_eq!(s.t_span, crate::vessel::reference::W1_SPAN);
         assert_eq!(s.options.t_eval.as_ref().map(Vec::len), Some(601));
     }
 
@@ -690,7 +690,7 @@ mod tests {
         ))
         .unwrap();
         match s.vessel.current() {
-            Some(crate::current::Current::Constant([x, y])) => {
+            Some(crate::environment::current::Current::Constant([x, y])) => {
                 assert!(x.abs() < 1e-15 && (y - 2.0).abs() < 1e-15);
             }
             other => panic!("{other:?}"),
@@ -699,7 +699,7 @@ mod tests {
             .unwrap();
         assert_eq!(
             s.vessel.current(),
-            Some(&crate::current::Current::Constant([0.5, -0.2]))
+            Some(&crate::environment::current::Current::Constant([0.5, -0.2]))
         );
         for bad in [
             "speed = 50.0\ntoward = 0.0",

@@ -1,9 +1,9 @@
 //! What a run of a scenario comes to: the figures of a report.
 
+use crate::body::state::State;
 use crate::error::{Error, Result};
-use crate::integrate::{Counts, Status};
-use crate::simulate::{work_of_forces, Trajectory};
-use crate::state::State;
+use crate::ode::{Counts, Status};
+use crate::vessel::trajectory::{work_of_forces, Trajectory};
 use crate::vessel::Vessel;
 
 /// What a run of a scenario comes to, for a report.
@@ -87,8 +87,8 @@ pub fn summarise(vessel: &Vessel, run: &Trajectory) -> Result<Summary> {
 mod tests {
     use super::*;
     use crate::forces::LinearDamping;
-    use crate::integrate::Options;
-    use crate::simulate::simulate;
+    use crate::ode::Options;
+    use crate::vessel::trajectory::simulate;
     use crate::{AddedMass, RigidBody};
 
     /// A body with `M = diag(1100, 1800, 700)` (no offset centre of gravity,

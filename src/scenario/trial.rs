@@ -30,8 +30,8 @@
 use serde::Deserialize;
 
 use crate::error::{positive, radians, Error, Result};
-use crate::manoeuvre::{imo_verdict, turning_circle, zigzag, TurningCircle, Verdict, ZigZag};
-use crate::ships::Preset;
+use crate::marine::presets::Preset;
+use crate::marine::trials::{imo_verdict, turning_circle, zigzag, TurningCircle, Verdict, ZigZag};
 use crate::vessel::Vessel;
 
 /// The `[vessel]` table: a preset ship.
@@ -49,17 +49,17 @@ impl VesselSpec {
     /// The preset this table names.
     pub(super) fn build(&self) -> Result<Preset> {
         let at = |e| Error::at("vessel", e);
-        if !crate::ships::PRESETS.contains(&self.preset.as_str()) {
+        if !crate::marine::presets::PRESETS.contains(&self.preset.as_str()) {
             return Err(Error::scenario(
                 "vessel.preset",
                 format!(
                     "{:?} is not a preset; expected one of {:?}",
                     self.preset,
-                    crate::ships::PRESETS
+                    crate::marine::presets::PRESETS
                 ),
             ));
         }
-        crate::ships::preset(&self.preset, Some(self.scale)).map_err(at)
+        crate::marine::presets::preset(&self.preset, Some(self.scale)).map_err(at)
     }
 }
 
@@ -140,14 +140,14 @@ impl Manoeuvre {
     /// Runs the manoeuvre on `vessel` (with an MMG model).
     ///
     /// # Errors
-    /// As the trial's function in [`crate::manoeuvre`].
+    /// As the trial's function in [`crate::marine::trials`].
     pub fn run(&self, vessel: &Vessel) -> Result<TrialResult> {
         let (u, rate) = (self.approach_speed, self.rudder_rate);
         Ok(match self.trial {
             Trial::Turning { rudder } => {
                 let t_max = match self.t_max {
                     Some(t) => t,
-                    None => 1.0e3 * crate::manoeuvre::length(vessel)? / u,
+                    None => 1.0e3 * crate::marine::trials::length(vessel)? / u,
                 };
                 TrialResult::Turning(turning_circle(vessel, u, rudder, rate, t_max)?)
             }
@@ -284,9 +284,15 @@ mod tests {
         )
         .unwrap();
         let m = s.manoeuvre.unwrap();
-        assert_eq!(m.approach_speed, crate::ships::kvlcc2_service_speed(1.0));
-        assert_eq!(m.rudder_rate, Some(crate::ships::kvlcc2_rudder_rate(1.0)));
-        assert_eq!(m.full_scale, crate::ships::KVLCC2_FULL_SCALE);
+        assert_eq!(
+            m.approach_speed,
+            crate::marine::presets::kvlcc2_service_speed(1.0)
+        );
+        assert_eq!(
+            m.rudder_rate,
+            Some(crate::marine::presets::kvlcc2_rudder_rate(1.0))
+        );
+        assert_eq!(m.full_scale, crate::marine::presets::KVLCC2_FULL_SCALE);
         assert_eq!(
             m.trial,
             Trial::ZigZag {
@@ -307,8 +313,14 @@ mod tests {
         )
         .unwrap();
         let m = s.manoeuvre.unwrap();
-        assert_eq!(m.approach_speed, crate::ships::MARINER_NOMINAL_SPEED);
-        assert_eq!(m.rudder_rate, Some(crate::ships::MARINER_RUDDER_RATE));
+        assert_eq!(
+            m.approach_speed,
+            crate::marine::presets::MARINER_NOMINAL_SPEED
+        );
+        assert_eq!(
+            m.rudder_rate,
+            Some(crate::marine::presets::MARINER_RUDDER_RATE)
+        );
         // The craft of control research have no manoeuvring model: a plain
         // run of them, and a trial refused by name.
         let otter = Scenario::from_toml(
@@ -339,7 +351,7 @@ mod tests {
 
     #[test]
     fn an_own_vessel_names_what_a_preset_would_bring() {
-        let mmg = crate::ships::kvlcc2_mmg_model_scale();
+        let mmg = crate::marine::presets::kvlcc2_mmg_model_scale();
         let forces = toml::to_string(&mmg).unwrap();
         let own = format!(
             "[body]\nmass = 3.27e3\nj_g = 1.0e4\n[added_mass]\nm11 = 700\nm22 = 7000\nm33 = 2.0e4\n\
@@ -396,12 +408,12 @@ mod tests {
             "[vessel]\npreset = \"kvlcc2\"\n[manoeuvre]\ntrial = \"turning\"\nrudder_deg = -20\n",
         )
         .unwrap();
-        let by_hand = crate::manoeuvre::turning_circle(
-            &crate::ships::kvlcc2(1.0).unwrap(),
-            crate::ships::kvlcc2_service_speed(1.0),
+        let by_hand = crate::marine::trials::turning_circle(
+            &crate::marine::presets::kvlcc2(1.0).unwrap(),
+            crate::marine::presets::kvlcc2_service_speed(1.0),
             -20f64.to_radians(),
-            Some(crate::ships::kvlcc2_rudder_rate(1.0)),
-            1.0e3 * 7.0 / crate::ships::kvlcc2_service_speed(1.0),
+            Some(crate::marine::presets::kvlcc2_rudder_rate(1.0)),
+            1.0e3 * 7.0 / crate::marine::presets::kvlcc2_service_speed(1.0),
         )
         .unwrap();
         match s.run_manoeuvre().unwrap() {

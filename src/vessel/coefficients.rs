@@ -19,8 +19,9 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::forces::mmg::Terms;
-use crate::lanes::{Lanes, Real};
-use crate::mul_add::MulAdd;
+use crate::numeric::lanes::Lanes;
+use crate::numeric::mul_add::MulAdd;
+use crate::numeric::Real;
 
 /// The numbers of the built-in right-hand side.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -253,7 +254,7 @@ pub(crate) fn top_rows(k: &Matrix3<f64>) -> [[f64; 3]; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mul_add::Fused;
+    use crate::numeric::mul_add::Fused;
 
     #[test]
     fn gathered_lanes_compute_each_vessels_numbers() {

@@ -18,18 +18,20 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::added_mass::{min_eigenvalue, AddedMass};
+use crate::body::added_mass::{min_eigenvalue, AddedMass};
+use crate::body::frame::{body_to_inertial, kinematics, rotation};
+use crate::body::state::State;
 use crate::body::RigidBody;
-use crate::current::Current;
+use crate::environment::current::Current;
 use crate::error::{finite_entries, Error, Result};
 use crate::forces::{Force, ForceModel};
-use crate::frame::{body_to_inertial, kinematics, rotation};
-use crate::mul_add::{MulAdd, Separate};
-use crate::state::State;
+use crate::numeric::mul_add::{MulAdd, Separate};
 pub(crate) use coefficients::Coefficients;
 use coefficients::{momentum_cross, top_rows};
 
 mod coefficients;
+pub mod reference;
+pub mod trajectory;
 
 /// Which added-mass inertial terms `C_A(nu) nu` a vessel's equations carry
 /// (`M_A` itself is always in the inertia). For `M_A = diag(m_x, m_y, J_z)`,
@@ -374,7 +376,7 @@ impl Vessel {
     /// The mass matrix in inertial coordinates, `M_q(phi) = B M B^T`.
     #[must_use]
     pub fn inertial_mass_matrix(&self, phi: f64) -> Matrix3<f64> {
-        crate::frame::matrix_to_inertial(phi, &self.m)
+        crate::body::frame::matrix_to_inertial(phi, &self.m)
     }
 
     /// The Coriolis and centripetal term `C(nu) nu = (-r p_y, r p_x, u p_y - v p_x)`
@@ -425,7 +427,7 @@ impl Vessel {
     }
 
     /// The derivative with the force `extra` (body axes) added to the
-    /// models' own: how a [`Ship`](crate::ship::Ship) adds the MMG force
+    /// models' own: how a [`Ship`](crate::marine::ship::Ship) adds the MMG force
     /// at its actuators' states.
     #[inline(always)]
     pub(crate) fn derivative_with<A: MulAdd>(
@@ -562,7 +564,7 @@ impl Vessel {
         let mut g = (dmq_rb * qdot + dmq_a * w) * qdot.z;
         g.z -= 0.5 * (qdot.dot(&(dmq_rb * qdot)) + w.dot(&(dmq_a * w)));
         g -= mq_a * vdot_c;
-        let nu_r = crate::frame::inertial_to_body(phi, &w);
+        let nu_r = crate::body::frame::inertial_to_body(phi, &w);
         let ma = top_rows(&self.added_mass.matrix());
         let ca = Vector3::from(momentum_cross::<Separate, f64>(
             &ma,
@@ -603,7 +605,7 @@ impl Vessel {
             .current
             .as_ref()
             .map_or(([0.0; 2], [0.0; 2]), |c| c.at(t));
-        let (s, c) = crate::frame::sin_cos(phi);
+        let (s, c) = crate::body::frame::sin_cos(phi);
         InertialMotion {
             phi,
             nu,
@@ -809,7 +811,7 @@ fn froude_krylov(current: &Current, t: f64, phi: f64, m_rb: &Matrix3<f64>) -> Ve
     if ax == 0.0 && ay == 0.0 {
         return Vector3::zeros();
     }
-    m_rb * crate::frame::inertial_to_body(phi, &Vector3::new(ax, ay, 0.0))
+    m_rb * crate::body::frame::inertial_to_body(phi, &Vector3::new(ax, ay, 0.0))
 }
 
 /// `(-r p_y, r p_x, u p_y - v p_x)`: the cross term of the momentum `p` at
@@ -818,27 +820,31 @@ fn momentum_cross_of(p: &Vector3<f64>, nu: &Vector3<f64>) -> Vector3<f64> {
     Vector3::new(-nu.z * p.y, nu.z * p.x, nu.x * p.y - nu.y * p.x)
 }
 
-impl crate::integrate::OdeSystem<6> for Vessel {
+impl crate::ode::OdeSystem<6> for Vessel {
     #[inline(always)]
     fn rhs(&self, t: f64, y: &State) -> State {
         self.derivative(t, y)
     }
 
     fn component_name(&self, i: usize) -> Option<&'static str> {
-        crate::state::STATE_NAMES.get(i).copied()
+        crate::body::state::STATE_NAMES.get(i).copied()
     }
 }
 
 /// What [`simulate`](crate::simulate()) and the batches integrate: the same
 /// right-hand side, fused where the processor has FMA.
-impl crate::integrate::Rhs<6> for Vessel {
+impl crate::ode::Rhs<6> for Vessel {
     #[inline(always)]
     fn eval<A: MulAdd>(&self, t: f64, y: &State) -> State {
         self.rhs::<A>(t, y)
     }
 
     fn name(&self, i: usize) -> Option<&'static str> {
-        crate::state::STATE_NAMES.get(i).copied()
+        crate::body::state::STATE_NAMES.get(i).copied()
+    }
+
+    fn validity_note(&self) -> String {
+        crate::forces::validity_note()
     }
 }
 
@@ -927,7 +933,8 @@ mod tests {
         assert!(plain.clone().with_force(spring).coefficients().is_none());
         let current = Current::velocity(0.3, 0.0).unwrap();
         assert!(plain.clone().with_current(current).coefficients().is_none());
-        let mmg = crate::forces::Mmg::try_from(crate::ships::kvlcc2_mmg_model_scale()).unwrap();
+        let mmg =
+            crate::forces::Mmg::try_from(crate::marine::presets::kvlcc2_mmg_model_scale()).unwrap();
         assert!(plain.clone().with_force(mmg).coefficients().is_some());
         let both = plain.with_force(mmg).with_force(spring);
         assert!(

@@ -4,7 +4,7 @@
 use std::sync::atomic::Ordering;
 
 use hydrobody::batch::{simulate_batch, Batch, Control, Keep, PerTrajectory};
-use hydrobody::integrate::{Options, Status};
+use hydrobody::ode::{Options, Status};
 use hydrobody::{reference, simulate, Force, State, Vessel};
 use nalgebra::Vector3;
 
@@ -183,11 +183,11 @@ fn every_trajectory_ends_as_its_solo_run_whether_in_lanes_or_not() {
 /// KVLCC2 models at rudder angles across +-35 deg, from about the service
 /// speed (the rudder angle and propeller speed of each model its own).
 fn kvlcc2_turning(n: usize) -> (Vec<Vessel>, Vec<State>) {
-    let ship = hydrobody::ships::kvlcc2(1.0).unwrap();
+    let ship = hydrobody::marine::presets::kvlcc2(1.0).unwrap();
     let [Force::Mmg(model)] = ship.forces() else {
         panic!("KVLCC2 is one MMG model")
     };
-    let u = hydrobody::ships::kvlcc2_service_speed(1.0);
+    let u = hydrobody::marine::presets::kvlcc2_service_speed(1.0);
     let vessels = (0..n)
         .map(|i| {
             let delta = 35f64.to_radians() * ((i as f64 * 0.618).fract() * 2.0 - 1.0);
@@ -376,7 +376,7 @@ fn counts_beyond_their_limits_are_refused_before_any_work() {
     assert!(e.to_string().contains("MAX_BATCH_STATES"), "{e}");
     // max_steps beyond MAX_STEPS.
     let greedy = Options {
-        max_steps: Some(hydrobody::integrate::MAX_STEPS + 1),
+        max_steps: Some(hydrobody::ode::MAX_STEPS + 1),
         ..Options::rk4(0.05)
     };
     let e = simulate(&vessels[0], states[0], (0.0, 1.0), &greedy, &[]).unwrap_err();
@@ -445,12 +445,12 @@ fn validation_reads_every_trajectorys_options_and_the_limits_at_their_edge() {
 }
 
 mod ships {
-    use hydrobody::actuator::Actuator;
     use hydrobody::batch::{simulate_ships, Control, Keep, PerTrajectory, ShipBatch};
-    use hydrobody::command::{Command, ShipState};
-    use hydrobody::integrate::Options;
-    use hydrobody::ship::{simulate_ship, Ship};
-    use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::marine::actuator::Actuator;
+    use hydrobody::marine::command::{Command, ShipState};
+    use hydrobody::marine::presets::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::marine::ship::{simulate_ship, Ship};
+    use hydrobody::ode::Options;
     use hydrobody::State;
     use std::sync::Arc;
 
@@ -527,9 +527,9 @@ mod ships {
     /// is its solo run, to the bit.
     #[test]
     fn a_mixed_batch_of_ships_is_each_ship_alone_to_the_bit() {
-        use hydrobody::command::{Autopilot, ZigZagLogic};
-        use hydrobody::current::Current;
-        use hydrobody::integrate::Status;
+        use hydrobody::environment::current::Current;
+        use hydrobody::marine::command::{Autopilot, ZigZagLogic};
+        use hydrobody::ode::Status;
         let deg = f64::to_radians;
         let gear = |lag| Actuator::steering_gear(deg(35.0), deg(2.32), lag).unwrap();
         let shaft = Actuator::shaft(40.0, 1.0, 0.0).unwrap();
@@ -541,7 +541,7 @@ mod ships {
         for i in 0..n {
             let lag = if i % 2 == 0 { 0.0 } else { 0.5 };
             let vessel = match i {
-                5 => hydrobody::ships::mariner().unwrap(),
+                5 => hydrobody::marine::presets::mariner().unwrap(),
                 6 => mmg
                     .clone()
                     .with_current(Current::velocity(0.2, -0.1).unwrap()),

@@ -3,9 +3,9 @@
 //! by hand (in still water and in a current, where the wind acts on the
 //! velocity over ground and the damping on the velocity through the water).
 
-use hydrobody::current::Current;
+use hydrobody::environment::current::Current;
 use hydrobody::forces::{LinearDamping, Wind, WindCoefficients, WindParameters};
-use hydrobody::integrate::Options;
+use hydrobody::ode::Options;
 use hydrobody::{simulate, AddedMass, RigidBody, State, Vessel};
 
 #[test]
@@ -78,13 +78,13 @@ fn a_ship_in_a_beam_wind_drifts_to_where_the_wind_balances_the_damping() {
 }
 
 mod current {
-    use hydrobody::actuator::Actuator;
-    use hydrobody::command::Command;
-    use hydrobody::current::Current;
+    use hydrobody::environment::current::Current;
     use hydrobody::forces::{BodyForce, LinearDamping, QuadraticDamping, Rudder};
-    use hydrobody::integrate::Options;
-    use hydrobody::ship::{simulate_ship, Ship};
-    use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::marine::actuator::Actuator;
+    use hydrobody::marine::command::Command;
+    use hydrobody::marine::presets::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::marine::ship::{simulate_ship, Ship};
+    use hydrobody::ode::Options;
     use hydrobody::{simulate, AddedMass, RigidBody, State, Vessel};
     use nalgebra::Vector3;
 
@@ -277,9 +277,9 @@ mod current {
 fn a_turning_circle_in_a_current_drifts_with_the_water() {
     // Along the original course at 0.05 m/s: the same turn through the
     // water (times, steady figures), its positions moved by V_c t.
-    use hydrobody::current::Current;
-    use hydrobody::manoeuvre::turning_circle;
-    use hydrobody::ships::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    use hydrobody::environment::current::Current;
+    use hydrobody::marine::presets::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    use hydrobody::marine::trials::turning_circle;
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let rate = Some(kvlcc2_rudder_rate(1.0));

@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{SVector, Vector1, Vector2, Vector4};
 
-use hydrobody::integrate::{integrate, Atol, Direction, Event, Method, Options, Solution, Status};
+use hydrobody::ode::{integrate, Atol, Direction, Event, Method, Options, Solution, Status};
 use hydrobody::Error;
 
 type V2 = SVector<f64, 2>;
@@ -567,12 +567,12 @@ fn bad_options_are_clear_errors() {
 fn a_users_system_names_its_components_by_index_unless_it_says() {
     // The default names nothing: a failure message gives the index alone.
     struct Blows;
-    impl hydrobody::integrate::OdeSystem<2> for Blows {
+    impl hydrobody::ode::OdeSystem<2> for Blows {
         fn rhs(&self, t: f64, _y: &nalgebra::SVector<f64, 2>) -> nalgebra::SVector<f64, 2> {
             nalgebra::SVector::<f64, 2>::new(0.0, if t > 0.5 { f64::NAN } else { 1.0 })
         }
     }
-    use hydrobody::integrate::OdeSystem;
+    use hydrobody::ode::OdeSystem;
     assert_eq!(Blows.component_name(0), None);
     let run = hydrobody::integrate(
         &Blows,
@@ -586,7 +586,7 @@ fn a_users_system_names_its_components_by_index_unless_it_says() {
     assert!(run.message.contains("component 1 "), "{}", run.message);
     // A system that names its components is named in the message.
     struct Named;
-    impl hydrobody::integrate::OdeSystem<2> for Named {
+    impl hydrobody::ode::OdeSystem<2> for Named {
         fn rhs(&self, t: f64, y: &nalgebra::SVector<f64, 2>) -> nalgebra::SVector<f64, 2> {
             Blows.rhs(t, y)
         }
@@ -618,7 +618,7 @@ fn one_dormand_prince_step_is_fifth_order_on_a_time_dependent_problem() {
     // estimate y5 - y4 is of order h^5: halving h divides it by 32 once h
     // is small.
     struct Growth;
-    impl hydrobody::integrate::OdeSystem<1> for Growth {
+    impl hydrobody::ode::OdeSystem<1> for Growth {
         fn rhs(&self, t: f64, y: &Vector1<f64>) -> Vector1<f64> {
             Vector1::new(t * y[0])
         }
@@ -626,7 +626,7 @@ fn one_dormand_prince_step_is_fifth_order_on_a_time_dependent_problem() {
     let (t0, y0) = (1.0, Vector1::new(1.0));
     let f0 = Vector1::new(t0 * y0[0]);
     let step = |h: f64| {
-        let (y1, k7, est) = hydrobody::integrate::dopri5_step(&Growth, t0, &y0, &f0, h);
+        let (y1, k7, est) = hydrobody::ode::dopri5_step(&Growth, t0, &y0, &f0, h);
         let exact = ((((t0 + h) * (t0 + h)) - t0 * t0) / 2.0f64).exp();
         // The FSAL stage is f at the new point.
         assert_eq!(k7[0], (t0 + h) * y1[0]);

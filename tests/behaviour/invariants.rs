@@ -7,7 +7,7 @@
 
 use approx::assert_relative_eq;
 use hydrobody::forces::{BodyForce, Spring};
-use hydrobody::integrate::{integrate, OdeSystem, Options};
+use hydrobody::ode::{integrate, OdeSystem, Options};
 use hydrobody::{simulate, AddedMassTerms, State, Vessel};
 use nalgebra::Vector3;
 
@@ -83,7 +83,7 @@ fn a_spring_stores_half_k_stretch_squared_and_the_energy_is_their_sum() {
     let run = simulate(&v, s, (0.0, 30.0), &Options::rk45(1e-11, 1e-12), &[]).unwrap();
     // T = 1/2 M11 u^2 at the start (pure surge).
     let e0 = 0.5 * v.mass_matrix()[(0, 0)] * 0.3 * 0.3 + expected_v;
-    let along = hydrobody::simulate::energy_along(&v, &run);
+    let along = hydrobody::vessel::trajectory::energy_along(&v, &run);
     assert_eq!(along.len(), run.y.len());
     for e in along {
         assert!((e - e0).abs() < 1e-7 * e0, "{e} against {e0}");
@@ -96,8 +96,8 @@ fn a_spring_stores_half_k_stretch_squared_and_the_energy_is_their_sum() {
 fn a_vessel_integrated_through_its_plain_rhs_follows_simulate() {
     // `integrate` calls OdeSystem::rhs as written (no fused arithmetic):
     // the same motion as `simulate`, to rounding.
-    let v = hydrobody::reference::v1();
-    let s0 = hydrobody::reference::w1_initial_state();
+    let v = hydrobody::vessel::reference::v1();
+    let s0 = hydrobody::vessel::reference::w1_initial_state();
     let opts = Options::rk4(0.05);
     let plain = integrate(&v, (0.0, 100.0), s0, &opts, &[]).unwrap();
     let fused = simulate(&v, s0, (0.0, 100.0), &opts, &[]).unwrap();

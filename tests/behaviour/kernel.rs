@@ -98,7 +98,7 @@ fn close(a: &Vector3<f64>, b: &Vector3<f64>, scale: f64, rel: f64) -> bool {
 fn qddot_from_body_form(v: &Vessel, s: &State) -> Vector3<f64> {
     let nudot = v.body_acceleration(0.0, s);
     let nu = Vector3::new(s[3], s[4], s[5]);
-    hydrobody::frame::rotation(s[2]) * nudot + d_rotation(s[2]) * nu * s[5]
+    hydrobody::body::frame::rotation(s[2]) * nudot + d_rotation(s[2]) * nu * s[5]
 }
 
 /// Every added-mass convention.
@@ -191,7 +191,7 @@ proptest! {
         (vx, vy, w, t) in (-3.0..3.0f64, -3.0..3.0f64, 0.01..0.5f64, 0.0..100.0f64),
         varying in any::<bool>(),
     ) {
-        use hydrobody::current::Current;
+        use hydrobody::environment::current::Current;
         let current = if varying {
             Current::Function(std::sync::Arc::new(move |t: f64| {
                 let (s, c) = (w * t).sin_cos();
@@ -204,7 +204,7 @@ proptest! {
             .with_added_mass_terms(terms).unwrap().with_current(current);
         let d = v.derivative(t, &s);
         let nu = Vector3::new(s[3], s[4], s[5]);
-        let a = hydrobody::frame::rotation(s[2]) * Vector3::new(d[3], d[4], d[5])
+        let a = hydrobody::body::frame::rotation(s[2]) * Vector3::new(d[3], d[4], d[5])
             + d_rotation(s[2]) * nu * s[5];
         let b = v.inertial_acceleration(t, &s);
         let minv = v.mass_matrix().try_inverse().unwrap();
@@ -281,7 +281,7 @@ proptest! {
         let p = v.mass_matrix() * nu;
         let pdot = v.mass_matrix() * Vector3::new(d[3], d[4], d[5]);
         // d/dt (B p) = B' phidot p + B pdot
-        let b = hydrobody::frame::rotation(s[2]);
+        let b = hydrobody::body::frame::rotation(s[2]);
         let rot_part = d_rotation(s[2]) * p * d[2];
         let dp = rot_part + b * pdot;
         let scale = rot_part.amax() + (b * pdot).amax();
@@ -314,10 +314,10 @@ proptest! {
             .unwrap()
             .with_force(BodyForce::new(tau[0], tau[1], tau[2] + dx * tau[1] - dy * tau[0]).unwrap());
         // State of A2 from the state of C: position C + R(-dx, -dy), velocity of that point.
-        let r = hydrobody::frame::rotation(s1[2]);
+        let r = hydrobody::body::frame::rotation(s1[2]);
         let off = r * Vector3::new(-dx, -dy, 0.0);
         let nu1 = Vector3::new(s1[3], s1[4], s1[5]);
-        let nu2 = hydrobody::frame::shift(-dx, -dy) * nu1;
+        let nu2 = hydrobody::body::frame::shift(-dx, -dy) * nu1;
         let s2 = State::from([s1[0] + off.x, s1[1] + off.y, s1[2], nu2.x, nu2.y, nu2.z]);
         // Inertial acceleration of the material point A2 seen from vessel 1:
         // a_C + phiddot R' p - r^2 R p with p = (-dx, -dy).
@@ -375,7 +375,7 @@ fn conservative_forces_are_minus_the_gradient_of_their_potential() {
                 m[i] -= h;
                 grad[i] = (sp.potential(&p).unwrap() - sp.potential(&m).unwrap()) / (2.0 * h);
             }
-            let expected = hydrobody::frame::inertial_to_body(s[2], &(-grad));
+            let expected = hydrobody::body::frame::inertial_to_body(s[2], &(-grad));
             let tau = sp.force(0.0, &s);
             assert!(
                 (tau - expected).amax() <= 1e-6 * tau.amax().max(1.0),
@@ -386,8 +386,8 @@ fn conservative_forces_are_minus_the_gradient_of_their_potential() {
 }
 
 /// A time-varying current for the property tests, with its rate.
-fn swirling_current(vx: f64, vy: f64, w: f64) -> hydrobody::current::Current {
-    hydrobody::current::Current::Function(std::sync::Arc::new(move |t: f64| {
+fn swirling_current(vx: f64, vy: f64, w: f64) -> hydrobody::environment::current::Current {
+    hydrobody::environment::current::Current::Function(std::sync::Arc::new(move |t: f64| {
         let (s, c) = (w * t).sin_cos();
         ([vx * c, vy + 0.5 * s], [-vx * w * s, 0.5 * w * c])
     }))
@@ -430,7 +430,7 @@ proptest! {
         let v = if in_current { v.with_current(swirling_current(vx, vy, w)) } else { v };
         let t = if in_current { t } else { 0.0 };
         let d = v.derivative(t, &s);
-        let a = hydrobody::frame::rotation(s[2]) * Vector3::new(d[3], d[4], d[5])
+        let a = hydrobody::body::frame::rotation(s[2]) * Vector3::new(d[3], d[4], d[5])
             + d_rotation(s[2]) * nu * s[5];
         let b = v.inertial_acceleration(t, &s);
         let nu_r = v.water_velocity(t, &s);

@@ -7,10 +7,12 @@
 
 use crate::common::sampler;
 
-use hydrobody::actuator::Actuator;
-use hydrobody::command::{Command, ShipState};
-use hydrobody::ship::{Ship, Steered};
-use hydrobody::ships::{mariner, MARINER_MAX_RUDDER, MARINER_NOMINAL_SPEED, MARINER_RUDDER_RATE};
+use hydrobody::marine::actuator::Actuator;
+use hydrobody::marine::command::{Command, ShipState};
+use hydrobody::marine::presets::{
+    mariner, MARINER_MAX_RUDDER, MARINER_NOMINAL_SPEED, MARINER_RUDDER_RATE,
+};
+use hydrobody::marine::ship::{Ship, Steered};
 use hydrobody::{AddedMassTerms, State};
 
 /// `mariner.m`'s state derivative `(udot, vdot, rdot, xdot, ydot, psidot)`
@@ -170,7 +172,7 @@ fn the_mariner_is_the_marine_systems_simulators_equations() {
         }
         assert_eq!((d[6], d[7]), (0.0, 0.0), "the controls held");
         // And the plain vessel with its rudder there.
-        let v_d = hydrobody::manoeuvre::with_rudder(&vessel, delta)
+        let v_d = hydrobody::marine::trials::with_rudder(&vessel, delta)
             .unwrap()
             .derivative(0.0, &State::from([x, y, psi, u, v, r]));
         for i in 0..3 {
@@ -213,7 +215,7 @@ fn at_its_nominal_speed_the_mariner_holds_its_speed_and_feels_its_propellers_asy
 
 #[test]
 fn the_mariner_turns_to_starboard_for_a_starboard_rudder_and_runs_the_trials() {
-    use hydrobody::manoeuvre::{turning_circle, zigzag};
+    use hydrobody::marine::trials::{turning_circle, zigzag};
     let vessel = mariner().unwrap();
     let u = MARINER_NOMINAL_SPEED;
     let turn = turning_circle(
@@ -244,7 +246,7 @@ fn the_mariner_ship_in_a_current_feels_only_the_motion_through_the_water() {
     // at nu_r through the water accelerates through it as in still water;
     // over ground the body axes turn under the current: nudot = nudot_r +
     // (r v_c, -r u_c, 0), (u_c, v_c) the current in body axes.
-    use hydrobody::current::Current;
+    use hydrobody::environment::current::Current;
     let gear = Actuator::steering_gear(MARINER_MAX_RUDDER, MARINER_RUDDER_RATE, 0.0).unwrap();
     let shaft = Actuator::shaft(2.0, 1.0, 0.0).unwrap();
     let (vx, vy) = (0.8, -0.5);

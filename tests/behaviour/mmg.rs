@@ -4,11 +4,13 @@
 //! and the full-scale ship give the same non-dimensional motion (Froude
 //! scaling), and outside its range of validity a run says so.
 
-use hydrobody::command::ShipState;
 use hydrobody::forces::{Described, Force, ForceModel, Mmg, MmgParameters};
-use hydrobody::integrate::{Options, Status};
-use hydrobody::ship::ShipTrajectory;
-use hydrobody::ships::{kvlcc2, kvlcc2_mmg_model_scale, kvlcc2_service_speed, KVLCC2_FULL_SCALE};
+use hydrobody::marine::command::ShipState;
+use hydrobody::marine::presets::{
+    kvlcc2, kvlcc2_mmg_model_scale, kvlcc2_service_speed, KVLCC2_FULL_SCALE,
+};
+use hydrobody::marine::ship::ShipTrajectory;
+use hydrobody::ode::{Options, Status};
 use hydrobody::{simulate, State, Trajectory, Vessel};
 
 /// The vessel's MMG model.
@@ -24,7 +26,7 @@ fn mmg_of(v: &Vessel) -> Mmg {
 
 /// `v` with its rudder at `delta` (rad), the propeller as it was.
 fn with_rudder(v: &Vessel, delta: f64) -> Vessel {
-    hydrobody::manoeuvre::with_rudder(v, delta).unwrap()
+    hydrobody::marine::trials::with_rudder(v, delta).unwrap()
 }
 
 fn ahead(u: f64) -> State {
@@ -166,13 +168,13 @@ fn bad_parameters_are_named_by_their_path() {
 
 #[test]
 fn turning_circle_figures_agree_with_a_brute_force_search_and_the_fitted_circle() {
-    use hydrobody::manoeuvre::turning_circle;
+    use hydrobody::marine::trials::turning_circle;
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let tc = turning_circle(&v, u, 35f64.to_radians(), None, 2000.0).unwrap();
     // Brute force: RK4 on a much finer grid, crossings by linear
     // interpolation between its samples.
-    let ship = hydrobody::manoeuvre::with_rudder(&v, 35f64.to_radians()).unwrap();
+    let ship = hydrobody::marine::trials::with_rudder(&v, 35f64.to_radians()).unwrap();
     let fine = simulate(
         &ship,
         ahead(u),
@@ -249,9 +251,9 @@ fn kasa_circle(points: &[(f64, f64)]) -> f64 {
 
 #[test]
 fn a_manoeuvre_needs_an_mmg_ship_and_a_rudder() {
-    use hydrobody::manoeuvre::turning_circle;
+    use hydrobody::marine::trials::turning_circle;
     let v = kvlcc2(1.0).unwrap();
-    assert!(turning_circle(&hydrobody::reference::v1(), 1.0, 0.6, None, 100.0).is_err());
+    assert!(turning_circle(&hydrobody::vessel::reference::v1(), 1.0, 0.6, None, 100.0).is_err());
     let e = turning_circle(&v, 1.0, 0.0, None, 100.0).unwrap_err();
     assert!(e.to_string().starts_with("rudder = 0"), "{e}");
     let e = turning_circle(&v, 1.18, 0.6, None, 5.0).unwrap_err();
@@ -260,7 +262,7 @@ fn a_manoeuvre_needs_an_mmg_ship_and_a_rudder() {
 
 #[test]
 fn zigzag_reverses_exactly_at_b_and_finds_each_overshoot() {
-    use hydrobody::manoeuvre::zigzag;
+    use hydrobody::marine::trials::zigzag;
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let (a, b) = (10f64.to_radians(), 10f64.to_radians());
@@ -354,10 +356,10 @@ fn zigzag_reverses_exactly_at_b_and_finds_each_overshoot() {
 
 #[test]
 fn the_steering_gear_reaches_its_command_in_the_change_over_the_rate() {
-    use hydrobody::manoeuvre::{turning_circle, zigzag};
+    use hydrobody::marine::trials::{turning_circle, zigzag};
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
-    let rate = hydrobody::ships::kvlcc2_rudder_rate(1.0);
+    let rate = hydrobody::marine::presets::kvlcc2_rudder_rate(1.0);
     let cmd = 35f64.to_radians();
     let tc = turning_circle(&v, u, cmd, Some(rate), 2000.0).unwrap();
     let reach = cmd / rate;
@@ -407,10 +409,10 @@ fn the_steering_gear_reaches_its_command_in_the_change_over_the_rate() {
 
 #[test]
 fn the_imo_verdict_judges_at_the_full_scale_named() {
-    use hydrobody::manoeuvre::{imo_verdict, initial_turning};
+    use hydrobody::marine::trials::{imo_verdict, initial_turning};
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
-    let rate = Some(hydrobody::ships::kvlcc2_rudder_rate(1.0));
+    let rate = Some(hydrobody::marine::presets::kvlcc2_rudder_rate(1.0));
     let verdict = imo_verdict(&v, u, rate, KVLCC2_FULL_SCALE).unwrap();
     let names: Vec<&str> = verdict.criteria.iter().map(|c| c.name).collect();
     assert_eq!(
@@ -440,7 +442,7 @@ fn the_imo_verdict_judges_at_the_full_scale_named() {
     }
     // Initial turning against a brute-force crossing of 10 deg on a fine RK4 run.
     let d = initial_turning(&v, u, 10f64.to_radians(), None).unwrap();
-    let ship = hydrobody::manoeuvre::with_rudder(&v, 10f64.to_radians()).unwrap();
+    let ship = hydrobody::marine::trials::with_rudder(&v, 10f64.to_radians()).unwrap();
     let fine = simulate(&ship, ahead(u), (0.0, 60.0), &Options::rk4(0.002), &[]).unwrap();
     let k = fine
         .y
@@ -454,25 +456,26 @@ fn the_imo_verdict_judges_at_the_full_scale_named() {
 
 #[test]
 fn a_sweep_gives_each_case_as_alone_whatever_the_threads() {
-    use hydrobody::manoeuvre::{turning_circle, turning_sweep, Case};
+    use hydrobody::batch::{turning_circle_sweep, TurningCase};
+    use hydrobody::marine::trials::turning_circle;
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
-    let mut cases: Vec<Case> = [15.0, 25.0, 35.0, -35.0]
+    let mut cases: Vec<TurningCase> = [15.0, 25.0, 35.0, -35.0]
         .iter()
-        .map(|d: &f64| Case {
+        .map(|d: &f64| TurningCase {
             vessel: v.clone(),
             approach_speed: u,
             rudder: d.to_radians(),
         })
         .collect();
     // A case that cannot turn: no rudder.
-    cases.push(Case {
+    cases.push(TurningCase {
         vessel: v.clone(),
         approach_speed: u,
         rudder: 0.0,
     });
-    let one = turning_sweep(&cases, None, 2000.0, Some(1)).unwrap();
-    let two = turning_sweep(&cases, None, 2000.0, Some(2)).unwrap();
+    let one = turning_circle_sweep(&cases, None, 2000.0, Some(1)).unwrap();
+    let two = turning_circle_sweep(&cases, None, 2000.0, Some(2)).unwrap();
     for (k, c) in cases.iter().enumerate().take(4) {
         let alone = turning_circle(&c.vessel, u, c.rudder, None, 2000.0).unwrap();
         for r in [&one[k], &two[k]] {
@@ -485,12 +488,12 @@ fn a_sweep_gives_each_case_as_alone_whatever_the_threads() {
     // More rudder, tighter turn.
     let td = |k: usize| one[k].as_ref().unwrap().tactical_diameter;
     assert!(td(0) > td(1) && td(1) > td(2));
-    assert!(turning_sweep(&cases, None, 2000.0, Some(0)).is_err());
+    assert!(turning_circle_sweep(&cases, None, 2000.0, Some(0)).is_err());
 }
 
 #[test]
 fn pull_out_decays_the_turn_and_the_spiral_is_the_steady_yaw_rate() {
-    use hydrobody::manoeuvre::{pull_out, spiral};
+    use hydrobody::marine::trials::{pull_out, spiral};
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let p = pull_out(&v, u, 20f64.to_radians(), None).unwrap();
@@ -507,7 +510,7 @@ fn pull_out_decays_the_turn_and_the_spiral_is_the_steady_yaw_rate() {
     // More rudder, faster steady turn.
     assert!(r[0] > r[1] && r[1] > r[2], "{r:?}");
     // The steady yaw rate of a turning circle's end agrees with the spiral's.
-    let tc = hydrobody::manoeuvre::turning_circle(&v, u, angles[0], None, 2000.0).unwrap();
+    let tc = hydrobody::marine::trials::turning_circle(&v, u, angles[0], None, 2000.0).unwrap();
     let last = tc.trajectory.last().unwrap()[5];
     // (Within the 0.1 % that makes a turning circle's end steady.)
     assert!((last - r[0]).abs() < 1e-3 * r[0], "{last} vs {}", r[0]);
@@ -515,7 +518,7 @@ fn pull_out_decays_the_turn_and_the_spiral_is_the_steady_yaw_rate() {
 
 #[test]
 fn the_reverse_spiral_finds_steady_turns_of_the_equations_and_the_unstable_branch() {
-    use hydrobody::manoeuvre::{reverse_spiral, spiral, with_rudder};
+    use hydrobody::marine::trials::{reverse_spiral, spiral, with_rudder};
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let r35 = spiral(&v, u, &[35f64.to_radians()]).unwrap()[0];
@@ -561,7 +564,7 @@ fn the_reverse_spiral_finds_steady_turns_of_the_equations_and_the_unstable_branc
 
 #[test]
 fn a_turn_is_steady_only_when_its_yaw_rate_has_settled_over_the_last_90_deg() {
-    use hydrobody::manoeuvre::turning_circle;
+    use hydrobody::marine::trials::turning_circle;
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let tc = turning_circle(&v, u, 35f64.to_radians(), None, 2000.0).unwrap();
@@ -618,7 +621,7 @@ fn ship_trajectory(t: Vec<f64>, y: Vec<ShipState>, status: Status) -> ShipTrajec
 /// of a starboard-first run's.
 #[test]
 fn a_port_first_zigzag_swings_to_port_first() {
-    use hydrobody::manoeuvre::zigzag;
+    use hydrobody::marine::trials::zigzag;
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let (a, b) = (10f64.to_radians(), 10f64.to_radians());
@@ -640,7 +643,7 @@ fn a_port_first_zigzag_swings_to_port_first() {
 /// `100 L / U`, and says so.
 #[test]
 fn a_zigzag_that_never_reaches_its_heading_stops_at_100_lengths() {
-    use hydrobody::manoeuvre::zigzag;
+    use hydrobody::marine::trials::zigzag;
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     // A twentieth of a degree of rudder does not turn KVLCC2 by 170 degrees
@@ -660,7 +663,7 @@ fn a_zigzag_that_never_reaches_its_heading_stops_at_100_lengths() {
 /// (`sqrt(scale)` times the run's).
 #[test]
 fn the_zigzag_limits_grow_with_l_over_v_between_10_and_30_seconds() {
-    use hydrobody::manoeuvre::ZigZag;
+    use hydrobody::marine::trials::ZigZag;
     let deg = f64::to_radians;
     let z = ZigZag {
         rudder: deg(10.0),
@@ -692,7 +695,7 @@ fn the_zigzag_limits_grow_with_l_over_v_between_10_and_30_seconds() {
 /// end at its heading event (540 deg) is not steady.
 #[test]
 fn a_turn_is_steady_over_its_last_90_degrees_only() {
-    use hydrobody::manoeuvre::TurningCircle;
+    use hydrobody::marine::trials::TurningCircle;
     use std::f64::consts::PI;
     let deg = f64::to_radians;
     // Headings up to 540 deg; the yaw rate `r_at(heading)`.

@@ -8,7 +8,7 @@ use crate::common::sampler;
 use nalgebra::{Matrix3, Vector3};
 
 use hydrobody::forces::BodyForce;
-use hydrobody::ships::cybership2;
+use hydrobody::marine::presets::cybership2;
 use hydrobody::{simulate, AddedMassTerms, Options, State};
 
 /// Skjetne, Smogeli & Fossen (2004): CyberShip II's `nudot` for `nu` and a
@@ -102,7 +102,7 @@ fn cybership2_reaches_the_speed_where_its_surge_damping_equals_the_thrust() {
 
 #[test]
 fn a_vessel_from_particulars_runs_straight_and_is_the_textbook_linear_model() {
-    use hydrobody::estimate::{
+    use hydrobody::marine::estimate::{
         clarke_1983, soding_surge_added_mass, vessel_from_particulars, Particulars,
     };
     let p = Particulars {
@@ -226,7 +226,7 @@ fn mss_otter(nu: Vector3<f64>, tau: Vector3<f64>) -> Vector3<f64> {
 
 #[test]
 fn the_otter_is_the_marine_systems_simulators_planar_model() {
-    use hydrobody::ships::otter;
+    use hydrobody::marine::presets::otter;
     let bare = otter().unwrap();
     assert_eq!(bare.added_mass_terms(), AddedMassTerms::Full);
     let mut next = sampler(0x0773_e5a5_1de5_0002);
@@ -248,7 +248,7 @@ fn the_otter_is_the_marine_systems_simulators_planar_model() {
 
 #[test]
 fn the_otter_at_its_bollard_thrust_reaches_its_six_knots() {
-    use hydrobody::ships::{otter, otter_propellers, OTTER_MAX_SPEED};
+    use hydrobody::marine::presets::{otter, otter_propellers, OTTER_MAX_SPEED};
     // Both propellers at their highest speed: 24.4 kgf, and the surge
     // damping was set so that this is 6 kn.
     let n_max = (0.5 * 24.4 * 9.81 / (0.02216 / 2.0f64)).sqrt();
@@ -284,7 +284,7 @@ fn the_otter_at_its_bollard_thrust_reaches_its_six_knots() {
 
 #[test]
 fn the_presets_by_name_are_the_presets_and_their_steering_is_published() {
-    use hydrobody::ships::{
+    use hydrobody::marine::presets::{
         cybership2, mariner, otter, preset, MARINER_MAX_RUDDER, MARINER_RUDDER_RATE,
     };
     assert_eq!(
@@ -302,7 +302,7 @@ fn the_presets_by_name_are_the_presets_and_their_steering_is_published() {
 
 #[test]
 fn a_vessel_from_particulars_has_the_ittc_resistance_of_its_wetted_surface() {
-    use hydrobody::estimate::{vessel_from_particulars, Particulars};
+    use hydrobody::marine::estimate::{vessel_from_particulars, Particulars};
     use hydrobody::Force;
     let (l, b, t, c_b, u) = (120.0f64, 18.0, 7.0, 0.65, 7.5);
     let p = Particulars {

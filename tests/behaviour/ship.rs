@@ -6,12 +6,14 @@
 //! action holds its heading against a steady yaw moment where one without
 //! it cannot.
 
-use hydrobody::actuator::Actuator;
-use hydrobody::command::{Autopilot, Command, Interpolation, Schedule, ShipState, ZigZagLogic};
 use hydrobody::forces::{BodyForce, Described, Force, Mmg};
-use hydrobody::integrate::{Direction, Event, Options, Status};
-use hydrobody::ship::{simulate_ship, Ship, ShipTrajectory};
-use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+use hydrobody::marine::actuator::Actuator;
+use hydrobody::marine::command::{
+    Autopilot, Command, Interpolation, Schedule, ShipState, ZigZagLogic,
+};
+use hydrobody::marine::presets::{kvlcc2, kvlcc2_service_speed};
+use hydrobody::marine::ship::{simulate_ship, Ship, ShipTrajectory};
+use hydrobody::ode::{Direction, Event, Options, Status};
 use hydrobody::{simulate, State, Vessel};
 use std::sync::Arc;
 
@@ -62,7 +64,7 @@ fn n0() -> f64 {
 
 #[test]
 fn a_ship_holding_its_controls_moves_as_the_vessel_with_its_mmg_model() {
-    let v = hydrobody::manoeuvre::with_rudder(&kvlcc2(1.0).unwrap(), 10.0 * DEG).unwrap();
+    let v = hydrobody::marine::trials::with_rudder(&kvlcc2(1.0).unwrap(), 10.0 * DEG).unwrap();
     let s = Ship::new(
         &v,
         Actuator::steering_gear(35.0 * DEG, 2.32 * DEG, 0.0).unwrap(),
@@ -570,7 +572,7 @@ fn bad_ships_and_runs_are_refused_by_name() {
         field(simulate_ship(&s, nan, (0.0, 1.0), &opts, &[]).unwrap_err()),
         "state0[3]"
     );
-    let plain = hydrobody::reference::v1();
+    let plain = hydrobody::vessel::reference::v1();
     assert_eq!(
         field(Ship::new(&plain, gear0, shaft).unwrap_err()),
         "vessel"
@@ -597,7 +599,7 @@ fn a_propeller_stopped_by_its_command_ends_the_run_with_a_clear_status() {
     assert!(r.message.contains("MMG model is valid"), "{}", r.message);
     // The component at fault is named, as the ship names its components.
     assert!(r.message.contains(") of the state"), "{}", r.message);
-    use hydrobody::integrate::OdeSystem;
+    use hydrobody::ode::OdeSystem;
     let names: Vec<_> = (0..10).map(|i| s.component_name(i)).collect();
     assert_eq!(names[6..], [Some("delta"), Some("n"), Some("z"), None]);
     assert!(r.y.iter().all(|y| y.iter().all(|x| x.is_finite())));
@@ -607,9 +609,9 @@ fn a_propeller_stopped_by_its_command_ends_the_run_with_a_clear_status() {
 fn the_zig_zag_logic_as_a_command_is_the_zig_zag_manoeuvre() {
     // The manoeuvre runs legs, reversing the rudder at each +-b; the command
     // flips itself at a located event inside one run. The same motion.
-    use hydrobody::manoeuvre::zigzag;
+    use hydrobody::marine::trials::zigzag;
     let (a, b) = (10.0 * DEG, 10.0 * DEG);
-    let rate = hydrobody::ships::kvlcc2_rudder_rate(1.0);
+    let rate = hydrobody::marine::presets::kvlcc2_rudder_rate(1.0);
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let z = zigzag(&v, u, a, b, true, 3, Some(rate)).unwrap();

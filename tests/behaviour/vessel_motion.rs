@@ -2,7 +2,7 @@
 //! (physics.md, "Reference results"), energy conservation in force-free motion,
 //! and failure statuses.
 
-use hydrobody::integrate::{Atol, Event, Options, Status};
+use hydrobody::ode::{Atol, Event, Options, Status};
 use hydrobody::{simulate, AddedMass, Force, RigidBody, State, Vessel};
 use nalgebra::Vector3;
 
@@ -158,17 +158,17 @@ fn surging(v: &Vessel, u0: f64, t_end: f64, opts: &Options) -> hydrobody::Trajec
 
 /// Workload W1's start and span, with `opts`.
 fn w1_run(v: &Vessel, opts: &Options) -> hydrobody::Trajectory {
-    let s0 = hydrobody::reference::w1_initial_state();
-    simulate(v, s0, hydrobody::reference::W1_SPAN, opts, &[]).unwrap()
+    let s0 = hydrobody::vessel::reference::w1_initial_state();
+    simulate(v, s0, hydrobody::vessel::reference::W1_SPAN, opts, &[]).unwrap()
 }
 
 #[test]
 fn damped_run_balances_energy_with_the_work_of_the_forces() {
-    let v = hydrobody::reference::v1();
+    let v = hydrobody::vessel::reference::v1();
     let opts = Options::rk45(1e-10, 1e-10).with_dense_output();
     let run = w1_run(&v, &opts);
     let dense = run.dense.as_ref().unwrap();
-    let work = hydrobody::simulate::work_of_forces(&v, dense);
+    let work = hydrobody::vessel::trajectory::work_of_forces(&v, dense);
     let de = v.energy(run.last().unwrap()) - v.energy(&run.y[0]);
     // Relative to the energy that flowed in and out.
     let scale = work.abs().max(de.abs());
@@ -202,7 +202,7 @@ fn nan_force_at_t5_stops_the_vessel_as_unstable() {
 
 #[test]
 fn max_steps_stops_the_vessel_with_its_partial_trajectory() {
-    let v = hydrobody::reference::v1();
+    let v = hydrobody::vessel::reference::v1();
     let opts = Options {
         max_steps: Some(20),
         ..Options::rk45(1e-10, 1e-10)
@@ -219,7 +219,7 @@ fn a_nan_surge_force_is_named_as_the_surge_component() {
     // The force goes NaN at t > 1 in X alone: the first thing to go
     // non-finite is the surge acceleration, component 3 (u), for both
     // methods (RK4 used to name x, diagnosing from its second stage).
-    let v = hydrobody::reference::v1().with_force(Force::from_fn(|t, _| {
+    let v = hydrobody::vessel::reference::v1().with_force(Force::from_fn(|t, _| {
         Vector3::new(if t > 1.0 { f64::NAN } else { 0.0 }, 0.0, 0.0)
     }));
     for opts in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {

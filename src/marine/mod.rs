@@ -1,0 +1,12 @@
+//! The marine layer: a [`ship`] is a vessel whose rudder and propeller are
+//! states moved by [`actuator`]s following [`command`]s; [`presets`] are
+//! ships with published coefficients; [`trials`] are the standard
+//! manoeuvres and the IMO verdict; [`estimate`] gives coefficients from
+//! main particulars.
+
+pub mod actuator;
+pub mod command;
+pub mod estimate;
+pub mod presets;
+pub mod ship;
+pub mod trials;

@@ -1,0 +1,107 @@
+//! The IMO MSC.137(76) criteria in one place, and the verdict on a ship.
+
+use super::{initial_turning, length, turning_circle, zigzag};
+use crate::error::{positive, Result};
+use crate::vessel::Vessel;
+
+/// One IMO criterion checked: the figure, its limit and the verdict.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Criterion {
+    /// What is judged (`"advance"`, `"tactical diameter"`).
+    pub name: &'static str,
+    /// The figure, in the unit of `limit`.
+    pub value: f64,
+    /// The most the criterion allows.
+    pub limit: f64,
+    /// The unit of both (`"L"`, `"deg"`).
+    pub unit: &'static str,
+    /// Whether `value <= limit`.
+    pub pass: bool,
+}
+
+/// The IMO MSC.137(76) verdict on a ship's manoeuvrability, judged at full
+/// scale.
+#[derive(Debug, Clone)]
+pub struct Verdict {
+    /// The factor from the ship run to the full-scale ship it judges (1 for
+    /// a full-scale run).
+    pub scale: f64,
+    /// The full-scale length `L` (m).
+    pub full_scale_length: f64,
+    /// The full-scale test speed `V` (m/s).
+    pub full_scale_speed: f64,
+    /// Each criterion (both sides where the standard asks for both, the
+    /// worse one judged).
+    pub criteria: Vec<Criterion>,
+}
+
+impl Verdict {
+    /// Whether every criterion passes.
+    #[must_use]
+    pub fn passes(&self) -> bool {
+        self.criteria.iter().all(|c| c.pass)
+    }
+}
+
+/// Judges `vessel` (with a manoeuvring model) at `approach_speed` by the IMO
+/// standards for ship manoeuvrability (MSC.137(76)): the turning ability
+/// (35 deg rudder, both sides: advance <= 4.5 L, tactical diameter <= 5 L),
+/// the initial turning ability (10 deg rudder, both sides: <= 2.5 L along
+/// the original course by a 10 deg heading change) and the yaw-checking
+/// ability (10/10 and 20/20 zig-zags to starboard). The criteria are written
+/// for full-scale ships: `scale` is the factor from this ship to the one
+/// judged (45.714 for the KVLCC2 model; 1 at full scale). Lengths over `L`
+/// and angles are the same at every scale; the 10/10 limits depend on
+/// `L / V` at full scale. Stopping (crash astern) is not judged: the MMG
+/// model is not valid astern.
+///
+/// # Errors
+/// As the manoeuvres; `scale` not finite and > 0.
+pub fn imo_verdict(
+    vessel: &Vessel,
+    approach_speed: f64,
+    rudder_rate: Option<f64>,
+    scale: f64,
+) -> Result<Verdict> {
+    let scale = positive("scale", scale)?;
+    let l = length(vessel)?;
+    let deg = f64::to_radians;
+    let worst = |a: Criterion, b: Criterion| if b.value > a.value { b } else { a };
+    let turn = |rudder| {
+        turning_circle(
+            vessel,
+            approach_speed,
+            rudder,
+            rudder_rate,
+            1.0e3 * l / approach_speed,
+        )
+    };
+    let (stbd, port) = (turn(deg(35.0))?, turn(-deg(35.0))?);
+    let [adv_s, td_s] = stbd.imo_criteria();
+    let [adv_p, td_p] = port.imo_criteria();
+    let initial = |rudder| -> Result<Criterion> {
+        let value = initial_turning(vessel, approach_speed, rudder, rudder_rate)? / l;
+        Ok(Criterion {
+            name: "initial turning distance",
+            value,
+            limit: 2.5,
+            unit: "L",
+            pass: value <= 2.5,
+        })
+    };
+    let mut criteria = vec![
+        worst(adv_s, adv_p),
+        worst(td_s, td_p),
+        worst(initial(deg(10.0))?, initial(-deg(10.0))?),
+    ];
+    for a in [10.0, 20.0] {
+        let z = zigzag(vessel, approach_speed, deg(a), deg(a), true, 2, rudder_rate)?;
+        criteria.extend(z.imo_criteria(scale));
+    }
+    Ok(Verdict {
+        scale,
+        full_scale_length: l * scale,
+        full_scale_speed: approach_speed * scale.sqrt(),
+        criteria,
+    })
+}

@@ -14,7 +14,7 @@
 use std::hint::black_box;
 
 use hydrobody::batch::{simulate_batch, Batch, Control, Keep};
-use hydrobody::reference::{v1, w1_initial_state, w2_spread, W1_SPAN};
+use hydrobody::vessel::reference::{v1, w1_initial_state, w2_spread, W1_SPAN};
 use hydrobody::{simulate, Options, State};
 
 /// The workloads, by name: what each runs is in its function's doc.
@@ -49,7 +49,9 @@ fn w1_rk45() {
 }
 
 /// One block of W2: 64 members of its spread in SIMD lanes, RK4 dt = 0.05 s
-/// over 100 s (2,000 steps each), final states, one thread.
+/// over 100 s (2,000 steps each), final states, one thread. Run inside a
+/// pool of one thread, so that the batch runs on the thread that entered
+/// `counted` (callgrind's toggle is a thread's own).
 fn w2_block() {
     let (vessels, states) = w2_spread(64);
     let options = Options::rk4(0.05);
@@ -59,15 +61,19 @@ fn w2_block() {
         threads: Some(1),
         ..Control::default()
     };
-    counted(|| simulate_batch(&batch, &control).unwrap());
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    pool.install(|| counted(|| simulate_batch(&batch, &control).unwrap()));
 }
 
 /// KVLCC2 (model scale, MMG) with its rudder at 35 degrees from the start,
 /// 200 s by Dormand-Prince at rtol = atol = 1e-6, read at 2001 times
 /// (shipmmg's output grid in `benches/compare.py`).
 fn kvlcc2_turn() {
-    use hydrobody::manoeuvre::with_rudder;
-    use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::marine::presets::{kvlcc2, kvlcc2_service_speed};
+    use hydrobody::marine::trials::with_rudder;
     let ship = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let turn = with_rudder(&ship, 35f64.to_radians()).unwrap();
@@ -81,8 +87,8 @@ fn kvlcc2_turn() {
 /// steering gear at the model's rudder rate: the events (reversals, heading
 /// extremes) and the gear's ramps.
 fn kvlcc2_zigzag() {
-    use hydrobody::manoeuvre::zigzag;
-    use hydrobody::ships::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    use hydrobody::marine::presets::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
+    use hydrobody::marine::trials::zigzag;
     let ship = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let a = 10f64.to_radians();

@@ -245,12 +245,12 @@ fn kvlcc2_batch(c: &mut Criterion) {
 /// states, one thread: half of them turning
 /// (rudder commands across +-35 deg), half zig-zagging (10/10 to 20/20
 /// deg), each stretch between the gear's switches ended at a located
-/// event. In SIMD lanes (`simulate_ships`) and one ship at a time
+/// event. In SIMD lanes (`simulate_ship_batch`) and one ship at a time
 /// (`simulate_ship` in a loop, what the batch did before the lanes).
 fn kvlcc2_ship_batch(c: &mut Criterion) {
-    use hydrobody::batch::{simulate_ships, PerTrajectory, ShipBatch};
+    use hydrobody::batch::{simulate_ship_batch, PerTrajectory, ShipBatch};
     use hydrobody::marine::actuator::Actuator;
-    use hydrobody::marine::command::{Command, ZigZagLogic};
+    use hydrobody::marine::command::{Command, ZigZag};
     use hydrobody::marine::presets::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
     use hydrobody::marine::ship::{simulate_ship, Ship};
     let deg = f64::to_radians;
@@ -266,7 +266,7 @@ fn kvlcc2_ship_batch(c: &mut Criterion) {
                 Command::Constant(deg(35.0) * (2.0 * x - 1.0))
             } else {
                 let a = deg(10.0 + 10.0 * x);
-                Command::ZigZag(ZigZagLogic::new(a, a, i % 4 == 1).unwrap())
+                Command::ZigZag(ZigZag::new(a, a, i % 4 == 1).unwrap())
             };
             Ship::new(&vessel, gear, shaft)
                 .unwrap()
@@ -301,7 +301,7 @@ fn kvlcc2_ship_batch(c: &mut Criterion) {
             keep: Keep::Final,
         };
         g.bench_function(format!("{name}, 256 x 100 s, 1 thread, lanes"), |b| {
-            b.iter(|| simulate_ships(&batch, &control).unwrap())
+            b.iter(|| simulate_ship_batch(&batch, &control).unwrap())
         });
         g.bench_function(format!("{name}, 256 x 100 s, 1 thread, one by one"), |b| {
             b.iter(|| {

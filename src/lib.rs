@@ -33,33 +33,38 @@
 //! `C(nu) nu` at all, for Abkowitz models, whose fitted mass matrix may be
 //! non-symmetric: [`AddedMass::fitted`]).
 //!
-//! ## Modules
-//! * [`body`], [`added_mass`], [`frame`]: the rigid body, the added mass (with
-//!   its potential-flow shapes and hydrodynamic derivatives), the rotation
-//!   and the reference-point shift.
-//! * [`forces`]: the force-model trait and the built-ins (damping, constant
-//!   and inertial forces, springs, rudders, the MMG hull-propeller-rudder
-//!   model, Abkowitz Taylor-series models, wind, closures), each described once (see the module's recipe for
-//!   adding one).
-//! * [`ships`]: ships with published coefficients, each with its source
-//!   (KVLCC2 at any scale, the Mariner), by name through [`ships::preset`];
-//!   [`manoeuvre`]: standard trials (turning circle, zig-zag, initial
-//!   turning, pull-out, spiral) and the IMO verdict.
-//! * [`ship`]: a ship (MMG or Abkowitz) whose rudder angle and propeller speed are
-//!   states, moved by [`actuator`]s (steering gear, shaft: range, rate
-//!   limit, time constant) following [`command`]s (constants, schedules, a
-//!   PID heading autopilot, user functions).
-//! * [`vessel`]: the equations of motion, both forms, and the invariants.
-//! * [`integrate`](mod@integrate): RK4 and Dormand-Prince for any system, with dense output
-//!   and events; [`simulate`](fn@simulate) runs a vessel through them.
-//! * [`state`]: the state `(x, y, phi, u, v, r)` and its component names.
-//! * [`batch`]: many trajectories in parallel; [`scenario`]: TOML scenario
-//!   files; [`reference`](mod@reference): the reference vessel V1 and workload W1.
+//! ## A map of the crate
 //!
-//! The integrators use fused multiply-add where the processor has it
-//! (checked at run time; no `target-cpu=native` needed): on one machine
-//! every run is reproducible bit for bit, and a processor without FMA
-//! rounds `a b + c` twice, so its results differ in the last bits.
+//! The modules are layers, bottom first. Data flow one way: a vessel (body,
+//! added mass, force models, environment), with actuators and commands for a
+//! ship, goes to a stepper, which gives a trajectory, from which the trials
+//! take their figures and the IMO verdict.
+//!
+//! | layer | module | what it holds | where a new one goes |
+//! | --- | --- | --- | --- |
+//! | 0 | [`error`] | [`Error`], every input's check | a variant with its field, value and rule |
+//! | 1 | `numeric` (private) | `Real` over one `f64` or SIMD lanes (SSE2, AVX, NEON), fused multiply-add chosen at run time, `sin`/`cos`, `atan`, `exp`, [`Schedule`](marine::command::Schedule)'s interpolation | a lane operation: one method of `Arith`, in each backend |
+//! | 2 | [`ode`] | RK4 and Dormand-Prince for any system, [`Options`], events, dense output, [`Solution`] | a stepper: beside `rk4.rs` and `dopri.rs`, its tableau in `tableau.rs` |
+//! | 3 | [`body`] | the [`State`], frames and the reference-point shift, the [`RigidBody`], the [`AddedMass`] (shapes, derivatives, BEM) | a potential-flow shape: a constructor of `AddedMass` |
+//! | 4 | [`forces`], [`environment`] | the force-model trait and its registry, one file per model; the current | a force model: the recipe in [`forces`] |
+//! | 5 | [`vessel`] | the [`Vessel`], its body-axes and inertial forms, invariants, [`simulate`], the reference vessel V1 | |
+//! | 6 | [`marine`] | [`Ship`] (a vessel with actuators), actuators, commands, [`presets`](marine::presets) (one file per ship), [`trials`](marine::trials) (one file per trial, the IMO criteria in `imo.rs`), estimators | a preset or a trial: the recipes in their modules |
+//! | 7 | [`batch`] | many trajectories in parallel, SIMD lanes of vessels and ships, sweeps of trials | |
+//! | 8 | [`scenario`] | TOML scenario files, trials in them, summaries | a key: its serde record |
+//!
+//! The rules, which `tests/behaviour/layers.rs` checks on the source: a
+//! module's code names only modules of its own layer or below, by their
+//! paths (not through this root's re-exports); two modules of one layer name
+//! each other only where that test allows it. So the integrator knows no
+//! force model (it asks its right-hand side, [`ode`]'s `Rhs`, why a value
+//! turned non-finite), a force model knows no ship or command, the vessel
+//! knows no ship, and the marine layer knows no batch engine and no file
+//! format. The Python bindings (`src/python/`, behind the `python` feature)
+//! sit on top and convert only: no formula lives there.
+//!
+//! The root re-exports the types a user starts from: [`Vessel`],
+//! [`State`], [`simulate`], [`Options`], [`Ship`], [`simulate_ship`],
+//! [`Actuator`], [`Command`], and the body's parts.
 //!
 //! ## Example
 //! ```
@@ -117,3 +122,8 @@ pub use vessel::{AddedMassTerms, Vessel};
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
+
+/// The user guide's Rust examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/src/rust.md")]
+pub struct GuideRustDoctests;

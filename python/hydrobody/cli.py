@@ -274,11 +274,10 @@ def format_summary(scenario: Scenario, run: Trajectory) -> str:
             "(see Trajectory.water_velocity for the motion through the water)"
         )
         return "\n".join(lines)
-    de = s["energy_end"] - s["energy_start"]
-    scale = max(abs(de), abs(s["work"]), 1e-300)
     lines.append(
-        f"  energy balance    dE = {de:.6e} J, work of forces = {s['work']:.6e} J, "
-        f"residual = {s['energy_residual']:.3e} J ({s['energy_residual'] / scale:.1e} relative)"
+        f"  energy balance    dE = {s['energy_change']:.6e} J, "
+        f"work of forces = {s['work']:.6e} J, residual = {s['energy_residual']:.3e} J "
+        f"({s['relative_energy_residual']:.1e} relative)"
     )
     return "\n".join(lines)
 

@@ -29,7 +29,7 @@
 //! runs do).
 //!
 //! Ships whose rudder and propeller are states ([`Ship`](crate::marine::ship::Ship))
-//! batch through [`simulate_ships`], each run as [`simulate_ship`](crate::marine::ship::simulate_ship)
+//! batch through [`simulate_ship_batch`], each run as [`simulate_ship`](crate::marine::ship::simulate_ship)
 //! runs it alone: with an MMG model and built-in forces, by RK4 or by
 //! Dormand-Prince, in SIMD lanes too (4 with AVX and FMA, 2 on aarch64),
 //! each lane sailing its own ship's voyage of stretches and events, bit
@@ -49,8 +49,8 @@ use crate::error::{Error, Result};
 use crate::ode::{check, Checked, Counts, Method, Options, Status, REACHED_END};
 use crate::vessel::trajectory::simulate;
 use crate::vessel::Coefficients;
-use crate::Vessel;
-pub use ships::{simulate_ships, ShipBatch};
+use crate::vessel::Vessel;
+pub use ships::{simulate_ship_batch, ShipBatch};
 use simd::vessels::BLOCK;
 pub use sweeps::{turning_circle_sweep, TurningCase};
 

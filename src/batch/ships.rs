@@ -94,7 +94,7 @@ impl ShipBatch<'_> {
 /// # Errors
 /// The batch's shape (see [`ShipBatch::validate`]) or `threads` outside
 /// `[1, MAX_THREADS]`; nothing runs then.
-pub fn simulate_ships(
+pub fn simulate_ship_batch(
     batch: &ShipBatch<'_>,
     control: &Control,
 ) -> Result<Vec<Result<ShipTrajectory>>> {

@@ -3,8 +3,8 @@
 //! (or, opted into with [`AddedMass::fitted`], the acceleration derivatives
 //! of a fitted model as they were fitted, symmetric or not).
 //!
-//! The fluid's kinetic energy is `T_f = 1/2 nu^T M_A nu` (physics.md,
-//! "Parameters"; seed eq. 66). Constructors cover the six entries, the four of
+//! The fluid's kinetic energy is `T_f = 1/2 nu^T M_A nu` (docs/src/physics.md,
+//! "Parameters"). Constructors cover the six entries, the four of
 //! a port-starboard symmetric body, hydrodynamic derivatives, and the
 //! potential-flow shapes with known answers (ellipse, circle, flat plate,
 //! prolate spheroid).
@@ -117,8 +117,8 @@ impl AddedMass {
         Self::checked(Matrix3::new(m11, m12, m13, m12, m22, m23, m13, m23, m33))
     }
 
-    /// A body symmetric about its x axis (port-starboard symmetry; physics.md,
-    /// seed eq. 73): `m12 = m13 = 0`.
+    /// A body symmetric about its x axis (port-starboard symmetry;
+    /// docs/src/physics.md, "Parameters"): `m12 = m13 = 0`.
     ///
     /// # Errors
     /// As [`AddedMass::new`].
@@ -278,7 +278,7 @@ impl AddedMass {
 
     /// 2D potential flow about an ellipse with semi-axes `a` along x and `b`
     /// along y (m), about its centre, in fluid of density `rho` (kg/m^3), times
-    /// a `span` (m) (physics.md, "Reference results"):
+    /// a `span` (m) (docs/src/physics.md, "Reference results"):
     /// `m11 = rho pi b^2`, `m22 = rho pi a^2`, `m33 = rho pi (a^2 - b^2)^2 / 8`,
     /// each per unit length, times `span`.
     ///
@@ -339,7 +339,7 @@ impl AddedMass {
     }
 
     /// This matrix, known about a point C at body coordinates `(x_c, y_c)` (m),
-    /// moved to the reference point A: `H^T M_A H` (physics.md, "Moving the
+    /// moved to the reference point A: `H^T M_A H` (docs/src/physics.md, "Moving the
     /// reference point").
     ///
     /// # Errors

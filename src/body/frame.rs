@@ -2,7 +2,7 @@
 //! for vectors and matrices, the kinematics `qdot = B(phi) nu`, and the
 //! reference-point shift `H`.
 //!
-//! Conventions (physics.md, "Frames, coordinates, state"): the inertial frame
+//! Conventions (docs/src/physics.md, "Frames, coordinates, state"): the inertial frame
 //! O-XY is right-handed with Z out of the plane; the heading `phi` (rad) is
 //! positive counter-clockwise about Z. Generalized coordinates
 //! `q = (x, y, phi)`, body velocities `nu = (u, v, r)`. For NED users
@@ -22,13 +22,13 @@ pub fn sin_cos(phi: f64) -> (f64, f64) {
 }
 
 /// The rotation `B(phi) = [[c, -s, 0], [s, c, 0], [0, 0, 1]]` with `c = cos phi`,
-/// `s = sin phi` (physics.md; seed eq. 68). It maps body components to inertial
+/// `s = sin phi` (docs/src/physics.md, "Frames, coordinates, state"). It maps body components to inertial
 /// components: `v_inertial = B(phi) v_body`. `phi` in rad.
 ///
 /// # Example
 /// ```
 /// use approx::assert_relative_eq;
-/// let b = hydrobody::frame::rotation(std::f64::consts::FRAC_PI_2);
+/// let b = hydrobody::body::frame::rotation(std::f64::consts::FRAC_PI_2);
 /// // Body x points along inertial Y after a quarter turn.
 /// let x_body = nalgebra::Vector3::new(1.0, 0.0, 0.0);
 /// assert_relative_eq!(b * x_body, nalgebra::Vector3::new(0.0, 1.0, 0.0), epsilon = 1e-15);
@@ -57,7 +57,7 @@ pub fn inertial_to_body(phi: f64, v: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// A 3x3 matrix of the body frame seen in inertial coordinates:
-/// `B(phi) M B(phi)^T` (physics.md: `M_q = B M B^T`; seed eq. 67, 74).
+/// `B(phi) M B(phi)^T` (docs/src/physics.md, "Equations of motion": `M_q = B M B^T`).
 #[must_use]
 pub fn matrix_to_inertial(phi: f64, m: &Matrix3<f64>) -> Matrix3<f64> {
     let b = rotation(phi);
@@ -99,7 +99,7 @@ pub fn state_to_body(inertial: &State) -> State {
 }
 
 /// The reference-point shift matrix `H = [[1, 0, -y_c], [0, 1, x_c], [0, 0, 1]]`
-/// for a point C at body coordinates `(x_c, y_c)` (m) (physics.md, "Moving the
+/// for a point C at body coordinates `(x_c, y_c)` (m) (docs/src/physics.md, "Moving the
 /// reference point"). It maps the velocity of A to the velocity of C:
 /// `nu_C = H nu_A`.
 #[must_use]
@@ -157,7 +157,7 @@ mod tests {
 
     #[test]
     fn inertial_matrix_of_symmetric_added_mass_matches_physics_md() {
-        // physics.md, "Rotated to the inertial frame": the closed form.
+        // docs/src/physics.md, "Rotated to the inertial frame": the closed form.
         let (m11, m22, m23, m33) = (2.0, 5.0, 0.7, 3.0);
         let m = Matrix3::new(m11, 0.0, 0.0, 0.0, m22, m23, 0.0, m23, m33);
         let phi: f64 = 0.6;

@@ -99,7 +99,7 @@ impl RigidBody {
         self.j_g + self.mass * (self.x_g * self.x_g + self.y_g * self.y_g)
     }
 
-    /// The rigid-body mass matrix about A (physics.md, "Parameters"):
+    /// The rigid-body mass matrix about A (docs/src/physics.md, "Parameters"):
     ///
     /// ```text
     /// M_RB = [[ m,      0,     -m y_G ],
@@ -142,7 +142,7 @@ mod tests {
 
     #[test]
     fn mass_matrix_is_the_cg_matrix_shifted_to_a() {
-        // physics.md: M_RB = H^T diag(m, m, J_G) H with C = CG.
+        // docs/src/physics.md: M_RB = H^T diag(m, m, J_G) H with C = CG.
         let b = RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).unwrap();
         let about_cg = Matrix3::from_diagonal(&nalgebra::Vector3::new(6.0e6, 6.0e6, 2.166e9));
         let shifted = shift_mass_matrix(&about_cg, 1.5, 0.2);

@@ -72,7 +72,7 @@ impl Current {
             return Err(Error::InvalidParameter {
                 field: "speed".into(),
                 value: speed,
-                rule: "must be in [0, 20] m/s (hydrobody::current::MAX_CURRENT_SPEED)",
+                rule: "must be in [0, 20] m/s (hydrobody::environment::current::MAX_CURRENT_SPEED)",
             });
         }
         let (s, c) = toward.sin_cos();
@@ -90,7 +90,7 @@ impl Current {
             return Err(Error::InvalidParameter {
                 field: "speed".into(),
                 value: speed,
-                rule: "must be at most 20 m/s (hydrobody::current::MAX_CURRENT_SPEED)",
+                rule: "must be at most 20 m/s (hydrobody::environment::current::MAX_CURRENT_SPEED)",
             });
         }
         Ok(Self::Constant([v_x, v_y]))

@@ -22,7 +22,7 @@ N = -1/2 rho t c_d int x (v + x r) |v + x r| dx     (N m)
 
 integrated exactly (the integrand is a polynomial on each side of the point
 where v + x r changes sign). c_d for a section of beam b: Hoerner's curve,
-`hydrobody::estimate::hoerner_cd(b, t)` (Python: `hoerner_cd`). No surge
+`hydrobody::marine::estimate::hoerner_cd(b, t)` (Python: `hoerner_cd`). No surge
 force. It sees the motion through the water.
 
 Keys: l, t, c_d, rho, x_aft, x_fore."

@@ -3,7 +3,7 @@
 //!
 //! Every model implements [`ForceModel`]: given the time and the state it
 //! returns `tau`; a conservative model also gives its potential `V(q)`, with
-//! `tau^c = B^T Q^c`, `Q^c = -dV/dq` (physics.md, "Generalized forces").
+//! `tau^c = B^T Q^c`, `Q^c = -dV/dq` (docs/src/physics.md, "Generalized forces").
 //! [`Force`] holds one model, built-in or user-defined; a
 //! [`Vessel`](crate::Vessel) sums any number of them.
 //!
@@ -335,7 +335,7 @@ pub(crate) fn validity_note() -> String {
 
 /// A force `f_body = (F_x, F_y)` (N, body axes) acting at the body point
 /// `(x_p, y_p)` (m) as a generalized force about A:
-/// `(F_x, F_y, x_p F_y - y_p F_x)` (physics.md, "Generalized forces").
+/// `(F_x, F_y, x_p F_y - y_p F_x)` (docs/src/physics.md, "Generalized forces").
 #[inline]
 #[must_use]
 pub fn point_load(x_p: f64, y_p: f64, fx: f64, fy: f64) -> Vector3<f64> {

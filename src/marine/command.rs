@@ -98,7 +98,7 @@ impl Autopilot {
 /// located as an event by [`simulate_ship`](crate::marine::ship::simulate_ship),
 /// which flips the side there.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ZigZagLogic {
+pub struct ZigZag {
     /// The rudder angle `a` (rad), > 0.
     pub a: f64,
     /// The heading change `b` (rad) at which the rudder is reversed, > 0.
@@ -107,7 +107,7 @@ pub struct ZigZagLogic {
     pub sign: f64,
 }
 
-impl ZigZagLogic {
+impl ZigZag {
     /// The `a/b` zig-zag (rad), its first rudder to starboard or to port.
     ///
     /// # Errors
@@ -155,7 +155,7 @@ pub enum Command {
     Autopilot(Autopilot),
     /// The zig-zag logic (rudder only): piecewise constant, switched on the
     /// heading.
-    ZigZag(ZigZagLogic),
+    ZigZag(ZigZag),
     /// A user function of time and state, evaluated where a run reads the
     /// command: at every right-hand side while its actuator lags behind
     /// it (not while the actuator moves at its speed limit, whose rate does
@@ -275,8 +275,8 @@ mod tests {
     #[test]
     fn a_zigzag_holds_its_rudder_on_one_side_until_reversed() {
         let deg = f64::to_radians;
-        let starboard = ZigZagLogic::new(deg(10.0), deg(5.0), true).unwrap();
-        let port = ZigZagLogic::new(deg(10.0), deg(5.0), false).unwrap();
+        let starboard = ZigZag::new(deg(10.0), deg(5.0), true).unwrap();
+        let port = ZigZag::new(deg(10.0), deg(5.0), false).unwrap();
         assert_eq!([starboard.rudder(), port.rudder()], [deg(10.0), -deg(10.0)]);
         assert_eq!(starboard.reversed().rudder(), -deg(10.0));
         let (c, s) = (Command::ZigZag(port), ShipState::zeros());

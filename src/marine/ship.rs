@@ -473,10 +473,10 @@ impl Rhs<9> for Stretch<'_> {
 ///
 /// # Example
 /// ```
-/// use hydrobody::actuator::Actuator;
-/// use hydrobody::command::Command;
-/// use hydrobody::ship::{simulate_ship, Ship};
-/// use hydrobody::ships::{kvlcc2, kvlcc2_service_speed};
+/// use hydrobody::marine::actuator::Actuator;
+/// use hydrobody::marine::command::Command;
+/// use hydrobody::marine::ship::{simulate_ship, Ship};
+/// use hydrobody::marine::presets::{kvlcc2, kvlcc2_service_speed};
 /// use hydrobody::{Options, State};
 /// let deg = f64::to_radians;
 /// let gear = Actuator::steering_gear(deg(35.0), deg(2.32), 0.0)?;
@@ -808,7 +808,7 @@ fn sampled(mut run: ShipTrajectory, options: &Options) -> ShipTrajectory {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::marine::command::{Autopilot, Interpolation, Schedule, ZigZagLogic};
+    use crate::marine::command::{Autopilot, Interpolation, Schedule, ZigZag};
     use crate::marine::presets::kvlcc2;
     use crate::ode::{Counts, EventRecord};
 
@@ -1034,7 +1034,7 @@ mod tests {
                 .collect::<Vec<_>>()
         };
         // The gear at its rate toward the zig-zag's 10 deg, then the reversal.
-        let zigzag = Command::ZigZag(ZigZagLogic::new(deg(10.0), deg(10.0), true).unwrap());
+        let zigzag = Command::ZigZag(ZigZag::new(deg(10.0), deg(10.0), true).unwrap());
         let zigzagging = kvlcc2_ship(0.0).with_rudder_command(zigzag).unwrap();
         assert_eq!(declared(&zigzagging, 0.0, None), [Some(6), Some(2)]);
         // A lag (3 deg from its command, within rate T = 4.64 deg) is not
@@ -1127,7 +1127,7 @@ mod tests {
         ) {
             let rudder = match kind {
                 0 => Command::Constant(0.2),
-                1 => Command::ZigZag(ZigZagLogic::new(0.2, 0.1, true).unwrap()),
+                1 => Command::ZigZag(ZigZag::new(0.2, 0.1, true).unwrap()),
                 2 => Command::Schedule(
                     Schedule::new(vec![0.0, 5.0, 12.0], vec![0.1, -0.3, 0.4], Interpolation::Step)
                         .unwrap(),

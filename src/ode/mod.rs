@@ -9,7 +9,7 @@
 //! # Example
 //! ```
 //! use approx::assert_relative_eq;
-//! use hydrobody::integrate::{integrate, Options};
+//! use hydrobody::ode::{integrate, Options};
 //! use nalgebra::SVector;
 //! // y' = -y, y(0) = 1.
 //! let f = |_t: f64, y: &SVector<f64, 1>| -y;
@@ -40,7 +40,7 @@ pub use options::{
 };
 pub use rk4::rk4_step;
 pub(crate) use rk4::{
-    stages as rk4_stages, stages_at as rk4_stages_at, steps_hint, Schedule, StageRhs,
+    stages as rk4_stages, stages_at as rk4_stages_at, steps_hint, StageRhs, StepGrid,
 };
 pub(crate) use solution::Segment;
 pub use solution::{Counts, DenseOutput, EventRecord, Solution, Status};
@@ -300,7 +300,14 @@ mod tests {
     #[test]
     fn simulate_runs_fused_exactly_where_the_processor_has_fma() {
         for options in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {
-            let sol = crate::simulate(&v1(), w1_initial_state(), W1_SPAN, &options, &[]).unwrap();
+            let sol = crate::vessel::trajectory::simulate(
+                &v1(),
+                w1_initial_state(),
+                W1_SPAN,
+                &options,
+                &[],
+            )
+            .unwrap();
             let fused = w1_with::<Fused>(&options);
             let separate = w1_with::<Separate>(&options);
             let expected = if processor_has_fma() {

@@ -303,7 +303,7 @@ pub(crate) fn check<const N: usize>(
                 field: "t_eval".into(),
                 reason: format!(
                     "{} output times; a run keeps at most {MAX_OUTPUT_POINTS} \
-                     (hydrobody::integrate::MAX_OUTPUT_POINTS)",
+                     (hydrobody::ode::MAX_OUTPUT_POINTS)",
                     te.len()
                 ),
             });
@@ -335,7 +335,7 @@ pub(crate) fn check<const N: usize>(
         return Err(invalid(
             "event_samples",
             options.event_samples as f64,
-            "must be <= 1000 (hydrobody::integrate::MAX_EVENT_SAMPLES)",
+            "must be <= 1000 (hydrobody::ode::MAX_EVENT_SAMPLES)",
         ));
     }
     if options.stiffness_check_interval == 0 {
@@ -348,7 +348,7 @@ pub(crate) fn check<const N: usize>(
         return Err(invalid(
             "max_steps",
             n as f64,
-            "must be <= 1e9 (hydrobody::integrate::MAX_STEPS)",
+            "must be <= 1e9 (hydrobody::ode::MAX_STEPS)",
         ));
     }
     let max_steps = options.max_steps.unwrap_or(match options.method {
@@ -463,7 +463,7 @@ mod tests {
         assert!(checked(&with(MAX_EVENT_SAMPLES), (0.0, 1.0)).is_ok());
         assert_eq!(
             refusal(&with(MAX_EVENT_SAMPLES + 1), (0.0, 1.0)),
-            "event_samples = 1001: must be <= 1000 (hydrobody::integrate::MAX_EVENT_SAMPLES)"
+            "event_samples = 1001: must be <= 1000 (hydrobody::ode::MAX_EVENT_SAMPLES)"
         );
         assert!(refusal(&with(0), (0.0, 1.0)).starts_with("event_samples = 0: must be >= 1"));
         assert!(refusal(&with(usize::MAX), (0.0, 1.0))

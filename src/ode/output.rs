@@ -160,7 +160,7 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
     fn full(&self, t: f64) -> Outcome {
         Outcome::Full(format!(
             "kept {} output points, the most a run keeps \
-             (hydrobody::integrate::MAX_OUTPUT_POINTS); stopped at t = {t}; \
+             (hydrobody::ode::MAX_OUTPUT_POINTS); stopped at t = {t}; \
              ask for fewer (t_eval, or keep_steps = false)",
             self.t.len()
         ))
@@ -217,7 +217,7 @@ impl<'a, 'e, const N: usize> Recorder<'a, 'e, N> {
             if s.len() >= MAX_DENSE_SEGMENTS {
                 return Outcome::Full(format!(
                     "kept {} dense-output segments, the most a run keeps \
-                     (hydrobody::integrate::MAX_DENSE_SEGMENTS); stopped at t = {}",
+                     (hydrobody::ode::MAX_DENSE_SEGMENTS); stopped at t = {}",
                     s.len(),
                     seg.t_old()
                 ));

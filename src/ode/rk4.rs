@@ -34,7 +34,7 @@ pub(crate) fn run<A: MulAdd, S: Rhs<N>, const N: usize>(run: Run<'_, '_, S, N>) 
     let (mut t, mut y) = (c.t0, y0);
     let mut f = sys.eval::<A>(t, &y);
     counts.rhs_evaluations += 1;
-    let mut schedule = Schedule::new(c, t_eval);
+    let mut schedule = StepGrid::new(c, t_eval);
     let mut status = Status::Success;
     let mut message = String::from(REACHED_END);
     while (c.t_end - t) * d > 0.0 {
@@ -161,7 +161,7 @@ impl Grid {
 /// The ends of an RK4 run's steps: the [`Grid`], landing on each output time
 /// in turn and on `t_end`. Shared by the scalar loop and the batch lanes, so
 /// that both take the same steps.
-pub(crate) struct Schedule<'a> {
+pub(crate) struct StepGrid<'a> {
     grid: Grid,
     t_eval: Option<&'a [f64]>,
     /// Index of the next output time.
@@ -170,7 +170,7 @@ pub(crate) struct Schedule<'a> {
     d: f64,
 }
 
-impl<'a> Schedule<'a> {
+impl<'a> StepGrid<'a> {
     /// From `c.t0` (output times at or before it are behind already).
     pub(crate) fn new<const N: usize>(c: &Checked<N>, t_eval: Option<&'a [f64]>) -> Self {
         let d = c.direction;

@@ -13,7 +13,7 @@ use super::errors::invalid;
 use super::simulate::options_from;
 use super::vessel::PyVessel;
 use crate::batch::{simulate_batch as run_batch, Batch, BatchResult, Control, Keep, PerTrajectory};
-use crate::Vessel;
+use crate::vessel::Vessel;
 
 /// The result of ``simulate_batch``.
 ///

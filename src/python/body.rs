@@ -3,7 +3,9 @@
 use pyo3::prelude::*;
 
 use super::convert::{matrix3, matrix3_to_py, new_args, NewArgs};
-use crate::{AddedMass, HydroDerivatives, RigidBody};
+use crate::body::added_mass::AddedMass;
+use crate::body::added_mass::HydroDerivatives;
+use crate::body::RigidBody;
 
 /// A rigid body moving in the plane.
 ///

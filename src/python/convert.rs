@@ -14,7 +14,7 @@ use super::errors::invalid;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyFloat, PyInt, PyList, PyTuple};
 
-use crate::Error;
+use crate::error::Error;
 
 /// `obj` as a float64 array: its values (C order) and shape.
 /// A `TypeError` naming `name` when it is not numeric.

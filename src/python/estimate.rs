@@ -76,7 +76,7 @@ pub fn strip_added_mass(
     };
     for (name, n) in [("t", t.len()), ("c", c.len())] {
         if n != x.len() {
-            return Err(crate::Error::WrongLength {
+            return Err(crate::error::Error::WrongLength {
                 field: name.into(),
                 expected: format!("{} entries, one per station of x", x.len()),
                 got: n,
@@ -156,7 +156,7 @@ pub fn _added_mass_from_bem(
         "z_down" => crate::body::added_mass::BemAxes::ZDown,
         "z_up" => crate::body::added_mass::BemAxes::ZUp,
         other => {
-            return Err(crate::Error::InvalidArgument {
+            return Err(crate::error::Error::InvalidArgument {
                 field: "axes".into(),
                 reason: format!("{other:?}: expected \"z_down\" or \"z_up\""),
             }
@@ -164,6 +164,12 @@ pub fn _added_mass_from_bem(
         }
     };
     let m = super::convert::matrix3(matrix, "added_mass")?;
-    let r = crate::AddedMass::from_bem(&m, rotation_centre, reference_point, axes, rtol)?;
+    let r = crate::body::added_mass::AddedMass::from_bem(
+        &m,
+        rotation_centre,
+        reference_point,
+        axes,
+        rtol,
+    )?;
     Ok((PyAddedMass(r.added_mass), r.asymmetry))
 }

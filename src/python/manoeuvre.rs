@@ -48,10 +48,9 @@ pub fn turning_circle<'py>(
 pub fn turning_to_py<'py>(
     py: Python<'py>,
     tc: crate::marine::trials::TurningCircle,
-    vessel: &crate::Vessel,
+    vessel: &crate::vessel::Vessel,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    let l = tc.length;
     for (name, value) in [
         ("advance", tc.advance),
         ("transfer", tc.transfer),
@@ -59,9 +58,11 @@ pub fn turning_to_py<'py>(
         ("steady_diameter", tc.steady_diameter),
     ] {
         d.set_item(name, value)?;
-        d.set_item(format!("{name}_over_l"), value / l)?;
     }
-    d.set_item("length", l)?;
+    for (name, over_l) in tc.over_length() {
+        d.set_item(format!("{name}_over_l"), over_l)?;
+    }
+    d.set_item("length", tc.length)?;
     d.set_item("rudder_deg", tc.rudder.to_degrees())?;
     d.set_item("approach_speed", tc.approach_speed)?;
     d.set_item("time_to_90", tc.time_to_90)?;
@@ -122,9 +123,9 @@ pub fn zigzag<'py>(
 /// A zig-zag, judged at `scale` to full scale, as the dict ``zigzag`` returns.
 pub fn zigzag_to_py<'py>(
     py: Python<'py>,
-    z: crate::marine::trials::ZigZag,
+    z: crate::marine::trials::ZigZagResult,
     scale: f64,
-    vessel: &crate::Vessel,
+    vessel: &crate::vessel::Vessel,
 ) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     let deg: Vec<f64> = z.overshoots.iter().map(|o| o.to_degrees()).collect();
@@ -141,10 +142,7 @@ pub fn zigzag_to_py<'py>(
     d.set_item("period", z.period())?;
     d.set_item("length", z.length)?;
     d.set_item("approach_speed", z.approach_speed)?;
-    d.set_item(
-        "full_scale_l_over_v",
-        z.length / z.approach_speed * scale.sqrt(),
-    )?;
+    d.set_item("full_scale_l_over_v", z.full_scale_l_over_v(scale))?;
     let imo = criteria_to_py(py, &z.imo_criteria(scale))?;
     d.set_item("imo", imo)?;
     put_run(py, &d, z.trajectory, vessel)?;
@@ -158,7 +156,7 @@ fn put_run(
     py: Python<'_>,
     d: &Bound<'_, PyDict>,
     run: crate::marine::ship::ShipTrajectory,
-    vessel: &crate::Vessel,
+    vessel: &crate::vessel::Vessel,
 ) -> PyResult<()> {
     let angles: Vec<f64> = run.y.iter().map(|s| s[6].to_degrees()).collect();
     d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
@@ -219,10 +217,7 @@ pub fn verdict_to_py<'py>(
     d.set_item("scale", v.scale)?;
     d.set_item("full_scale_length", v.full_scale_length)?;
     d.set_item("full_scale_speed", v.full_scale_speed)?;
-    d.set_item(
-        "full_scale_l_over_v",
-        v.full_scale_length / v.full_scale_speed,
-    )?;
+    d.set_item("full_scale_l_over_v", v.full_scale_l_over_v())?;
     d.set_item("passes", v.passes())?;
     d.set_item("criteria", criteria_to_py(py, &v.criteria)?)?;
     Ok(d)
@@ -250,7 +245,7 @@ pub fn turning_circle_sweep<'py>(
     threads: Option<super::convert::Count>,
 ) -> PyResult<Bound<'py, PyDict>> {
     use crate::batch::{turning_circle_sweep, TurningCase};
-    let vessels: Vec<crate::Vessel> = if let Ok(v) = ships.cast::<PyVessel>() {
+    let vessels: Vec<crate::vessel::Vessel> = if let Ok(v) = ships.cast::<PyVessel>() {
         vec![v.get().vessel.clone()]
     } else {
         ships

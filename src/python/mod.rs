@@ -126,8 +126,8 @@ mod _hydrobody {
             super::convert::count_within("repeats", repeats, 10_000, "must be in [1, 10000]")?;
         let t_eval: Vec<f64> = (0..=600).map(f64::from).collect();
         let options = match workload {
-            "w1_rk4" => crate::Options::rk4(0.05).with_t_eval(t_eval),
-            "w1_rk45" => crate::Options::rk45(1e-8, 1e-8).with_t_eval(t_eval),
+            "w1_rk4" => crate::ode::Options::rk4(0.05).with_t_eval(t_eval),
+            "w1_rk45" => crate::ode::Options::rk45(1e-8, 1e-8).with_t_eval(t_eval),
             other => {
                 return Err(super::errors::invalid(
                     "workload",
@@ -140,10 +140,16 @@ mod _hydrobody {
             let mut times: Vec<f64> = (0..repeats)
                 .map(|_| {
                     let start = std::time::Instant::now();
-                    let run = crate::simulate(&vessel, w1_initial_state(), W1_SPAN, &options, &[]);
+                    let run = crate::vessel::trajectory::simulate(
+                        &vessel,
+                        w1_initial_state(),
+                        W1_SPAN,
+                        &options,
+                        &[],
+                    );
                     std::hint::black_box(run).map(|_| start.elapsed().as_secs_f64())
                 })
-                .collect::<crate::Result<_>>()?;
+                .collect::<crate::error::Result<_>>()?;
             times.sort_by(f64::total_cmp);
             Ok(times[times.len() / 2])
         })

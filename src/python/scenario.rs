@@ -11,7 +11,7 @@ use super::vessel::PyVessel;
 use crate::scenario::{summarise, Scenario, DEFAULT_SCENARIO};
 
 /// A kernel vessel with built-in forces only, as Python objects.
-pub fn vessel_to_py(py: Python<'_>, v: &crate::Vessel) -> PyResult<PyVessel> {
+pub fn vessel_to_py(py: Python<'_>, v: &crate::vessel::Vessel) -> PyResult<PyVessel> {
     let forces = PyList::empty(py);
     for f in v.forces() {
         match classes::to_py(py, f)? {
@@ -168,7 +168,9 @@ impl PyScenario {
     /// (rad/s), ``turning_diameter`` (m, or None when the turn is not steady
     /// over the last tenth of the run), ``nsteps``, ``naccepted``,
     /// ``nrejected``, ``nfev``, ``energy_start``, ``energy_end``, ``work``
-    /// (J) and ``energy_residual`` = E(end) - E(start) - work (J).
+    /// (J), ``energy_change`` = E(end) - E(start) (J), ``energy_residual`` =
+    /// E(end) - E(start) - work (J) and ``relative_energy_residual`` (the
+    /// residual over the larger of ``|energy_change|`` and ``|work|``).
     fn summary<'py>(
         &self,
         py: Python<'py>,
@@ -177,7 +179,7 @@ impl PyScenario {
         let s = summarise(&self.inner.vessel, trajectory.solution())?;
         let d = PyDict::new(py);
         d.set_item("status", s.status.name())?;
-        d.set_item("message", s.message)?;
+        d.set_item("message", &s.message)?;
         d.set_item("t_final", s.t_final)?;
         d.set_item("final_state", vec_to_py(py, s.final_state.as_slice()))?;
         d.set_item("speed", s.speed)?;
@@ -191,6 +193,8 @@ impl PyScenario {
         d.set_item("energy_end", s.energy.1)?;
         d.set_item("work", s.work)?;
         d.set_item("energy_residual", s.energy_residual)?;
+        d.set_item("energy_change", s.energy_change())?;
+        d.set_item("relative_energy_residual", s.relative_energy_residual())?;
         Ok(d)
     }
 

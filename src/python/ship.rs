@@ -111,14 +111,14 @@ impl PyActuator {
 
 /// A kernel error on a field the user gave in degrees, renamed to the
 /// keyword the user spelled (the value stays the kernel's, in rad).
-fn degrees(e: crate::Error, names: &[(&str, &str)]) -> PyErr {
+fn degrees(e: crate::error::Error, names: &[(&str, &str)]) -> PyErr {
     match e {
-        crate::Error::InvalidParameter { field, value, rule } => {
+        crate::error::Error::InvalidParameter { field, value, rule } => {
             let field = names
                 .iter()
                 .find(|(k, _)| *k == field)
                 .map_or(field.clone(), |(_, user)| (*user).to_string());
-            crate::Error::InvalidParameter {
+            crate::error::Error::InvalidParameter {
                 field,
                 value: value.to_degrees(),
                 rule,
@@ -322,7 +322,7 @@ impl PyAutopilot {
 #[pyclass(frozen, eq, module = "hydrobody._hydrobody", name = "ZigZag")]
 #[derive(Clone, PartialEq)]
 pub struct PyZigZag {
-    inner: crate::marine::command::ZigZagLogic,
+    inner: crate::marine::command::ZigZag,
 }
 
 #[pymethods]
@@ -331,7 +331,7 @@ impl PyZigZag {
     #[pyo3(signature = (a_deg = 10.0, b_deg = 10.0, *, starboard_first = true))]
     fn new(a_deg: f64, b_deg: f64, starboard_first: bool) -> PyResult<Self> {
         Ok(Self {
-            inner: crate::marine::command::ZigZagLogic::new(
+            inner: crate::marine::command::ZigZag::new(
                 a_deg.to_radians(),
                 b_deg.to_radians(),
                 starboard_first,
@@ -638,7 +638,7 @@ pub fn simulate_ship(
 pub struct PyShipTrajectory {
     sol: Solution<9>,
     /// The vessel run (its current reads the velocity through the water).
-    vessel: crate::Vessel,
+    vessel: crate::vessel::Vessel,
     t: Py<PyArray1<f64>>,
     state: Py<PyArray2<f64>>,
 }
@@ -648,12 +648,12 @@ impl PyShipTrajectory {
     pub fn from_solution(
         py: Python<'_>,
         sol: Solution<9>,
-        vessel: &crate::Vessel,
+        vessel: &crate::vessel::Vessel,
     ) -> PyResult<Self> {
         Self::new(py, sol, vessel)
     }
 
-    fn new(py: Python<'_>, sol: Solution<9>, vessel: &crate::Vessel) -> PyResult<Self> {
+    fn new(py: Python<'_>, sol: Solution<9>, vessel: &crate::vessel::Vessel) -> PyResult<Self> {
         Ok(Self {
             t: read_only(vec_to_py(py, &sol.t)).unbind(),
             state: read_only(rows_to_py(py, &sol.y)).unbind(),
@@ -751,7 +751,7 @@ pub fn simulate_ship_batch<'py>(
     keep: &str,
     threads: Option<super::convert::Count>,
 ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
-    use crate::batch::{simulate_ships, Control, Keep, PerTrajectory, ShipBatch};
+    use crate::batch::{simulate_ship_batch, Control, Keep, PerTrajectory, ShipBatch};
     let states = super::batch::parse_states::<9>(states0)?;
     let (mut options, span) = options_from(
         t_span, method, t_eval, dt, rtol, atol, max_step, first_step, max_steps, false,
@@ -782,13 +782,13 @@ pub fn simulate_ship_batch<'py>(
             threads: Some(1),
             ..Control::default()
         };
-        simulate_ships(&batch, &control)?
+        simulate_ship_batch(&batch, &control)?
     } else {
         let control = Control {
             threads,
             ..Control::default()
         };
-        py.detach(|| simulate_ships(&batch, &control))?
+        py.detach(|| simulate_ship_batch(&batch, &control))?
     };
     for s in &py_ships {
         s.get().raise()?;

@@ -13,7 +13,7 @@ use super::vessel::PyVessel;
 use crate::body::state::State;
 use crate::ode::{Atol, Direction, Event, EventRecord, Method, Options, Solution, Status};
 use crate::vessel::trajectory::{energy_along, work_of_forces};
-use crate::Vessel;
+use crate::vessel::Vessel;
 use nalgebra::SVector;
 
 /// A Python event callable `g(t, state) -> float`, with the solve_ivp
@@ -345,10 +345,10 @@ pub fn simulate(
     let v = vessel.get();
     v.clear_errors();
     let sol = if v.has_callables() || !events.is_empty() {
-        crate::simulate(&v.vessel, state0, t_span, &options, &events)?
+        crate::vessel::trajectory::simulate(&v.vessel, state0, t_span, &options, &events)?
     } else {
         let model: &Vessel = &v.vessel;
-        py.detach(|| crate::simulate(model, state0, t_span, &options, &[]))?
+        py.detach(|| crate::vessel::trajectory::simulate(model, state0, t_span, &options, &[]))?
     };
     if let Some(e) = v.take_error() {
         return Err(e);

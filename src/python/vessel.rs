@@ -9,9 +9,10 @@ use pyo3::types::{PyDict, PyList, PyTuple};
 use super::body::{PyAddedMass, PyRigidBody};
 use super::convert::{matrix3_to_py, vec_to_py, vector, NewArgs};
 use super::forces::{force_from_py, PyForce, PyForceFn};
+use crate::body::added_mass::AddedMass;
 use crate::body::state::State;
 use crate::vessel::AddedMassTerms;
-use crate::{AddedMass, Vessel};
+use crate::vessel::Vessel;
 
 /// A rigid body with added mass and force models: the system hydrobody
 /// integrates.
@@ -138,7 +139,7 @@ impl PyVessel {
                 PyForce::BuiltIn(f) => vessel = vessel.with_force(f),
                 PyForce::Callable(c) => {
                     callables.push(Arc::clone(&c));
-                    vessel = vessel.with_force(crate::Force::Custom(c));
+                    vessel = vessel.with_force(crate::forces::Force::Custom(c));
                 }
             }
         }

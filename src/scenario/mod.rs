@@ -558,7 +558,7 @@ fn output_times((t0, t_end): (f64, f64), dt: f64) -> Result<Vec<f64>> {
             field: "interval".into(),
             value: dt,
             rule: "gives more output samples over the span than a run keeps \
-                   (10 million, hydrobody::integrate::MAX_OUTPUT_POINTS)",
+                   (10 million, hydrobody::ode::MAX_OUTPUT_POINTS)",
         });
     }
     let n = count as usize;

@@ -34,6 +34,26 @@ pub struct Summary {
     pub energy_residual: f64,
 }
 
+impl Summary {
+    /// The change of energy over the run, `E(end) - E(start)` (J).
+    #[must_use]
+    pub fn energy_change(&self) -> f64 {
+        self.energy.1 - self.energy.0
+    }
+
+    /// The energy residual relative to the larger of `|E(end) - E(start)|`
+    /// and `|W|` (the smallest positive normal number when both are 0).
+    #[must_use]
+    pub fn relative_energy_residual(&self) -> f64 {
+        let scale = self
+            .energy_change()
+            .abs()
+            .max(self.work.abs())
+            .max(f64::MIN_POSITIVE);
+        self.energy_residual / scale
+    }
+}
+
 /// Summarises a run of `vessel` (made with dense output).
 ///
 /// # Errors
@@ -86,10 +106,11 @@ pub fn summarise(vessel: &Vessel, run: &Trajectory) -> Result<Summary> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::body::added_mass::AddedMass;
+    use crate::body::RigidBody;
     use crate::forces::LinearDamping;
     use crate::ode::Options;
     use crate::vessel::trajectory::simulate;
-    use crate::{AddedMass, RigidBody};
 
     /// A body with `M = diag(1100, 1800, 700)` (no offset centre of gravity,
     /// no coupling): `T = (1100 u^2 + 1800 v^2 + 700 r^2) / 2`.
@@ -257,5 +278,30 @@ mod tests {
         assert!(s.energy_residual.abs() < 1e-8 * lost.abs(), "{s:?}");
         assert_eq!(s.counts, run.counts);
         assert!(s.counts.accepted > 0);
+    }
+
+    #[test]
+    fn the_relative_residual_is_over_the_larger_of_the_change_and_the_work() {
+        let at = |energy: (f64, f64), work: f64| Summary {
+            status: Status::Success,
+            message: String::new(),
+            t_final: 1.0,
+            final_state: State::zeros(),
+            speed: 0.0,
+            turning_rate: 0.0,
+            turning_diameter: None,
+            counts: Counts::default(),
+            energy,
+            work,
+            energy_residual: energy.1 - energy.0 - work,
+        };
+        // E from 1 J to 3 J with 1.5 J of work: residual 0.5 J over dE = 2 J.
+        let s = at((1.0, 3.0), 1.5);
+        assert_eq!(s.energy_change(), 2.0);
+        assert_eq!(s.relative_energy_residual(), 0.25);
+        // Work larger than the change: over |W| = 4 J, sign kept.
+        assert_eq!(at((3.0, 2.0), -4.0).relative_energy_residual(), 0.75);
+        // Nothing changed and nothing worked: 0, not NaN.
+        assert_eq!(at((5.0, 5.0), 0.0).relative_energy_residual(), 0.0);
     }
 }

@@ -31,7 +31,9 @@ use serde::Deserialize;
 
 use crate::error::{positive, radians, Error, Result};
 use crate::marine::presets::Preset;
-use crate::marine::trials::{imo_verdict, turning_circle, zigzag, TurningCircle, Verdict, ZigZag};
+use crate::marine::trials::{
+    imo_verdict, turning_circle, zigzag, TurningCircle, Verdict, ZigZagResult,
+};
 use crate::vessel::Vessel;
 
 /// The `[vessel]` table: a preset ship.
@@ -131,7 +133,7 @@ pub enum TrialResult {
     /// A turning circle.
     Turning(TurningCircle),
     /// A zig-zag, and the full-scale factor it is judged at.
-    ZigZag(ZigZag, f64),
+    ZigZag(ZigZagResult, f64),
     /// The IMO verdict.
     Verdict(Verdict),
 }
@@ -267,8 +269,8 @@ impl ManoeuvreSpec {
 
 #[cfg(test)]
 mod tests {
+    use crate::error::Error;
     use crate::scenario::{Scenario, Trial};
-    use crate::Error;
 
     fn path_of(text: &str) -> String {
         match Scenario::from_toml(text).unwrap_err() {

@@ -2,7 +2,7 @@
 //! equations of motion in body axes and in inertial coordinates, and the
 //! invariants that hold them to account.
 //!
-//! Body axes (Kirchhoff; Fossen's form), physics.md "Equations of motion":
+//! Body axes (Kirchhoff; Fossen's form), docs/src/physics.md, "Equations of motion":
 //!
 //! ```text
 //! M nudot + C(nu) nu = tau,   M = M_RB + M_A,   p = M nu = (p_x, p_y, h)
@@ -682,7 +682,7 @@ impl Vessel {
     }
 
     /// Power of the non-conservative forces, `nu^T tau^nc` (W): with the state
-    /// derivative, `dE/dt` equals it (physics.md, "Invariants").
+    /// derivative, `dE/dt` equals it (docs/src/physics.md, "Invariants").
     #[must_use]
     pub fn power(&self, t: f64, state: &State) -> f64 {
         let nu = Vector3::new(state[3], state[4], state[5]);
@@ -945,7 +945,7 @@ mod tests {
 
     #[test]
     fn added_mass_coriolis_matches_the_closed_form_of_physics_md() {
-        // physics.md: the added-mass part of C(nu) nu for the symmetric M_A is
+        // docs/src/physics.md: the added-mass part of C(nu) nu for the symmetric M_A is
         // (-(m22 v + m23 r) r, m11 u r, (m22 - m11) u v + m23 u r).
         let v = v1_like();
         let nu = Vector3::new(2.0, -0.3, 0.02);
@@ -1033,7 +1033,7 @@ mod tests {
 
     #[test]
     fn rigid_part_matches_seed_eq_76_corrected() {
-        // physics.md: with a_x = udot - v r, a_y = vdot + u r,
+        // docs/src/physics.md: with a_x = udot - v r, a_y = vdot + u r,
         //   m a_x - m y_G rdot - m x_G r^2 = X
         //   m a_y + m x_G rdot - m y_G r^2 = Y
         //   J_A rdot + m x_G a_y - m y_G a_x = N
@@ -1054,7 +1054,7 @@ mod tests {
 
     #[test]
     fn rigid_inertial_g_matches_seed_eq_63() {
-        // physics.md: for the rigid body alone G = -m r^2 (x_G c - y_G s, x_G s + y_G c, 0);
+        // docs/src/physics.md: for the rigid body alone G = -m r^2 (x_G c - y_G s, x_G s + y_G c, 0);
         // with no forces M_q qddot = -G.
         let (m, xg, yg) = (5.0, 0.7, -0.3);
         let v = Vessel::new(RigidBody::new(m, xg, yg, 2.0).unwrap(), AddedMass::zero()).unwrap();

@@ -3,9 +3,11 @@
 
 use nalgebra::Matrix3;
 
+use crate::body::added_mass::AddedMass;
 use crate::body::state::State;
+use crate::body::RigidBody;
 use crate::forces::{BodyForce, LinearDamping, QuadraticDamping};
-use crate::{AddedMass, RigidBody, Vessel};
+use crate::vessel::Vessel;
 
 /// The reference vessel "V1": a supply vessel about 76 m long.
 ///
@@ -30,7 +32,7 @@ pub fn v1() -> Vessel {
 ///
 /// # Errors
 /// `x` or `n` not finite.
-pub fn v1_with_thrust(x: f64, n: f64) -> crate::Result<Vessel> {
+pub fn v1_with_thrust(x: f64, n: f64) -> crate::error::Result<Vessel> {
     let body = RigidBody::new(6.0e6, 1.5, 0.2, 2.166e9).expect("V1 body is valid");
     let added = AddedMass::symmetric_body(3.0e5, 4.8e6, 9.12e6, 1.386e9).expect("V1 added mass");
     let d = Matrix3::new(6.3e4, 0.0, 0.0, 0.0, 5.4e5, 1.0e6, 0.0, 1.0e6, 1.78e8);

@@ -4,7 +4,7 @@
 use crate::body::state::State;
 use crate::error::Result;
 use crate::ode::{borrow_all, integrate_rhs, DenseOutput, Event, Options, Solution};
-use crate::Vessel;
+use crate::vessel::Vessel;
 
 /// A trajectory of a vessel: times (s), states `(x, y, phi, u, v, r)`, status,
 /// counts, events, dense output.
@@ -72,7 +72,7 @@ fn gauss5() -> [(f64, f64); 5] {
 /// The work (J) of the non-conservative forces over the run,
 /// `W = integral of nu^T tau^nc dt`, by 5-point Gauss-Legendre quadrature of
 /// the power on each step's continuous extension. With the energy at both
-/// ends, `E(t_end) - E(t0) - W` is the energy-balance residual (physics.md,
+/// ends, `E(t_end) - E(t0) - W` is the energy-balance residual (docs/src/physics.md,
 /// "Invariants": `dE/dt = nu^T tau^nc`).
 #[must_use]
 pub fn work_of_forces(vessel: &Vessel, dense: &DenseOutput<6>) -> f64 {

@@ -5,7 +5,8 @@ use std::sync::atomic::Ordering;
 
 use hydrobody::batch::{simulate_batch, Batch, Control, Keep, PerTrajectory};
 use hydrobody::ode::{Options, Status};
-use hydrobody::{reference, simulate, Force, State, Vessel};
+use hydrobody::vessel::reference;
+use hydrobody::{simulate, Force, State, Vessel};
 use nalgebra::Vector3;
 
 fn w2_like(n: usize) -> (Vec<Vessel>, Vec<State>) {
@@ -445,7 +446,7 @@ fn validation_reads_every_trajectorys_options_and_the_limits_at_their_edge() {
 }
 
 mod ships {
-    use hydrobody::batch::{simulate_ships, Control, Keep, PerTrajectory, ShipBatch};
+    use hydrobody::batch::{simulate_ship_batch, Control, Keep, PerTrajectory, ShipBatch};
     use hydrobody::marine::actuator::Actuator;
     use hydrobody::marine::command::{Command, ShipState};
     use hydrobody::marine::presets::{kvlcc2, kvlcc2_service_speed};
@@ -492,7 +493,7 @@ mod ships {
                     threads: Some(k),
                     ..Control::default()
                 };
-                simulate_ships(&batch, &c).unwrap()
+                simulate_ship_batch(&batch, &c).unwrap()
             };
             let (one, two) = (with(1), with(2));
             for (i, (a, b)) in one.iter().zip(&two).enumerate() {
@@ -501,7 +502,7 @@ mod ships {
                 assert_eq!(b.as_ref().unwrap(), &solo);
             }
             // Final states only: the last state of the same runs.
-            let finals = simulate_ships(
+            let finals = simulate_ship_batch(
                 &ShipBatch {
                     keep: Keep::Final,
                     options: PerTrajectory::Shared(&method),
@@ -528,7 +529,7 @@ mod ships {
     #[test]
     fn a_mixed_batch_of_ships_is_each_ship_alone_to_the_bit() {
         use hydrobody::environment::current::Current;
-        use hydrobody::marine::command::{Autopilot, ZigZagLogic};
+        use hydrobody::marine::command::{Autopilot, ZigZag};
         use hydrobody::ode::Status;
         let deg = f64::to_radians;
         let gear = |lag| Actuator::steering_gear(deg(35.0), deg(2.32), lag).unwrap();
@@ -549,7 +550,7 @@ mod ships {
             };
             let rudder = match i % 3 {
                 0 => Command::Constant(deg(-35.0 + 1.7 * i as f64)),
-                1 => Command::ZigZag(ZigZagLogic::new(deg(10.0), deg(5.0), i % 4 == 1).unwrap()),
+                1 => Command::ZigZag(ZigZag::new(deg(10.0), deg(5.0), i % 4 == 1).unwrap()),
                 _ if lag > 0.0 => Command::Autopilot(
                     Autopilot::new(deg(i as f64 - 20.0), 2.0, 10.0, 0.0).unwrap(),
                 ),
@@ -589,7 +590,7 @@ mod ships {
             options: PerTrajectory::Each(&options),
             keep: Keep::Final,
         };
-        let runs = simulate_ships(&batch, &Control::default()).unwrap();
+        let runs = simulate_ship_batch(&batch, &Control::default()).unwrap();
         for (i, run) in runs.iter().enumerate() {
             let last_only = Options {
                 keep_steps: false,
@@ -663,7 +664,7 @@ mod ships {
                 options: PerTrajectory::Shared(&opts),
                 keep: Keep::Final,
             };
-            let runs = simulate_ships(&batch, &Control::default()).unwrap();
+            let runs = simulate_ship_batch(&batch, &Control::default()).unwrap();
             assert_eq!(runs[2].as_ref().unwrap_err().field(), Some("state0[6]"));
             let e = runs[4].as_ref().unwrap_err().to_string();
             assert!(e.contains("panicked") && e.contains("gave up"), "{e}");
@@ -683,7 +684,7 @@ mod ships {
             keep: Keep::Final,
         };
         let field = |b: ShipBatch<'_>| {
-            simulate_ships(&b, &Control::default())
+            simulate_ship_batch(&b, &Control::default())
                 .unwrap_err()
                 .field()
                 .map(str::to_owned)
@@ -709,7 +710,7 @@ mod ships {
             ..Control::default()
         };
         assert_eq!(
-            simulate_ships(&batch, &c).unwrap_err().field(),
+            simulate_ship_batch(&batch, &c).unwrap_err().field(),
             Some("threads")
         );
     }

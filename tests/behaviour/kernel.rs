@@ -1,7 +1,7 @@
 //! Behaviour tests of the kernel: the two forms of the equations agree, the
 //! energy balance and the impulses hold, conservative forces derive from
 //! their potential, and the motion does not depend on the reference point.
-//! Each asserts a truth of mechanics (physics.md, "Invariants"), not a value
+//! Each asserts a truth of mechanics (docs/src/physics.md, "Invariants"), not a value
 //! the code produced before.
 
 use nalgebra::{Matrix3, Vector2, Vector3};
@@ -110,7 +110,7 @@ const ALL_TERMS: [AddedMassTerms; 4] = [
 ];
 
 /// `(-r p_y, r p_x, u p_y - v p_x)` of `p = m nu`: all of `C(nu) nu`, written
-/// out here from physics.md, whatever terms a convention keeps.
+/// out here from docs/src/physics.md, whatever terms a convention keeps.
 fn full_coriolis(m: &Matrix3<f64>, nu: &Vector3<f64>) -> Vector3<f64> {
     let p = m * nu;
     Vector3::new(-nu.z * p.y, nu.z * p.x, nu.x * p.y - nu.y * p.x)

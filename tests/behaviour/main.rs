@@ -14,6 +14,7 @@ mod fuzz_scenario;
 mod integrate;
 mod invariants;
 mod kernel;
+mod layers;
 mod mariner;
 mod mmg;
 mod presets;

@@ -172,6 +172,18 @@ fn turning_circle_figures_agree_with_a_brute_force_search_and_the_fitted_circle(
     let v = kvlcc2(1.0).unwrap();
     let u = kvlcc2_service_speed(1.0);
     let tc = turning_circle(&v, u, 35f64.to_radians(), None, 2000.0).unwrap();
+    // The figures over L are over the model's 7 m, by name.
+    let over_l = tc.over_length();
+    let by_name = [
+        ("advance", tc.advance),
+        ("transfer", tc.transfer),
+        ("tactical_diameter", tc.tactical_diameter),
+        ("steady_diameter", tc.steady_diameter),
+    ];
+    for ((name, over), (expected, metres)) in over_l.iter().zip(by_name) {
+        assert_eq!(*name, expected);
+        assert!((over - metres / 7.0).abs() < 1e-12, "{name}");
+    }
     // Brute force: RK4 on a much finer grid, crossings by linear
     // interpolation between its samples.
     let ship = hydrobody::marine::trials::with_rudder(&v, 35f64.to_radians()).unwrap();
@@ -333,6 +345,10 @@ fn zigzag_reverses_exactly_at_b_and_finds_each_overshoot() {
     // The IMO verdict, judged at full scale: KVLCC2 passes 10/10 (L/V of the
     // full-scale ship is about 40 s: limits 20 and 40 deg).
     let verdict = z.imo_criteria(KVLCC2_FULL_SCALE);
+    // The 7 m model's L/U, scaled by Froude, is the 320 m ship's at 15.5 kn.
+    let full_l_over_v = 320.0 / (15.5 * 1852.0 / 3600.0);
+    assert!((z.full_scale_l_over_v(KVLCC2_FULL_SCALE) - full_l_over_v).abs() < 0.01);
+    assert!((z.full_scale_l_over_v(1.0) - 7.0 / kvlcc2_service_speed(1.0)).abs() < 1e-12);
     assert_eq!(verdict.len(), 2);
     assert_eq!((verdict[0].limit, verdict[1].limit), (20.0, 40.0));
     // Judged, wrongly, at model scale (L/V about 6 s) the limits would be 10 and 25.
@@ -429,6 +445,8 @@ fn the_imo_verdict_judges_at_the_full_scale_named() {
     assert!(verdict.passes(), "{:?}", verdict.criteria);
     assert!((verdict.full_scale_length - 320.0).abs() < 0.01);
     assert!((verdict.full_scale_speed - 15.5 * 1852.0 / 3600.0).abs() < 1e-9);
+    // 320 m at 15.5 kn: L/V = 40.13 s.
+    assert!((verdict.full_scale_l_over_v() - 320.0 / (15.5 * 1852.0 / 3600.0)).abs() < 0.01);
     // Judged (wrongly) as if the 7 m model were the ship, only the 10/10
     // limits change (its L/V is under 10 s).
     let naive = imo_verdict(&v, u, rate, 1.0).unwrap();
@@ -663,9 +681,9 @@ fn a_zigzag_that_never_reaches_its_heading_stops_at_100_lengths() {
 /// (`sqrt(scale)` times the run's).
 #[test]
 fn the_zigzag_limits_grow_with_l_over_v_between_10_and_30_seconds() {
-    use hydrobody::marine::trials::ZigZag;
+    use hydrobody::marine::trials::ZigZagResult;
     let deg = f64::to_radians;
-    let z = ZigZag {
+    let z = ZigZagResult {
         rudder: deg(10.0),
         switch_heading: deg(10.0),
         starboard_first: true,

@@ -8,9 +8,7 @@
 
 use hydrobody::forces::{BodyForce, Described, Force, Mmg};
 use hydrobody::marine::actuator::Actuator;
-use hydrobody::marine::command::{
-    Autopilot, Command, Interpolation, Schedule, ShipState, ZigZagLogic,
-};
+use hydrobody::marine::command::{Autopilot, Command, Interpolation, Schedule, ShipState, ZigZag};
 use hydrobody::marine::presets::{kvlcc2, kvlcc2_service_speed};
 use hydrobody::marine::ship::{simulate_ship, Ship, ShipTrajectory};
 use hydrobody::ode::{Direction, Event, Options, Status};
@@ -388,9 +386,7 @@ fn a_lagged_gear_in_long_steps_stops_at_its_command() {
         Actuator::shaft(40.0, 0.2, 0.0).unwrap(),
     )
     .unwrap()
-    .with_rudder_command(Command::ZigZag(
-        ZigZagLogic::new(a, 2.0 * DEG, false).unwrap(),
-    ))
+    .with_rudder_command(Command::ZigZag(ZigZag::new(a, 2.0 * DEG, false).unwrap()))
     .unwrap();
     let r = simulate_ship(&s, start(&s), (0.0, 40.0), &Options::rk45(1e-6, 1e-6), &[]).unwrap();
     assert_eq!(r.status, Status::Success, "{}", r.message);
@@ -535,7 +531,7 @@ fn bad_ships_and_runs_are_refused_by_name() {
     // its port side, +-10 deg accepted.
     let lopsided = Actuator::new(-10.0 * DEG, 30.0 * DEG, 2.32 * DEG, 0.0).unwrap();
     let s_lop = Ship::new(&v, lopsided, shaft).unwrap();
-    let zigzag = |a: f64| Command::ZigZag(ZigZagLogic::new(a * DEG, 20.0 * DEG, true).unwrap());
+    let zigzag = |a: f64| Command::ZigZag(ZigZag::new(a * DEG, 20.0 * DEG, true).unwrap());
     match s_lop.clone().with_rudder_command(zigzag(20.0)).unwrap_err() {
         hydrobody::Error::InvalidParameter { field, value, .. } => {
             assert_eq!((field.as_str(), value), ("rudder", -20.0 * DEG));
@@ -621,7 +617,7 @@ fn the_zig_zag_logic_as_a_command_is_the_zig_zag_manoeuvre() {
         Actuator::shaft(40.0, 1.0, 0.0).unwrap(),
     )
     .unwrap()
-    .with_rudder_command(Command::ZigZag(ZigZagLogic::new(a, b, true).unwrap()))
+    .with_rudder_command(Command::ZigZag(ZigZag::new(a, b, true).unwrap()))
     .unwrap();
     let t_end = *z.trajectory.t.last().unwrap();
     let crossings = [Event::new(move |_t, y: &ShipState| (y[2] - b) * (y[2] + b))];
@@ -646,15 +642,12 @@ fn the_zig_zag_logic_as_a_command_is_the_zig_zag_manoeuvre() {
     assert!((ys - yz).abs().max() < 1e-6, "{ys} vs {yz}");
     assert!(r.y.iter().all(|y| y[6].abs() <= a + 1e-12));
     // The propeller takes no zig-zag.
-    let zz = Command::ZigZag(ZigZagLogic::new(a, b, true).unwrap());
+    let zz = Command::ZigZag(ZigZag::new(a, b, true).unwrap());
     assert_eq!(
         s.clone().with_propeller_command(zz).unwrap_err().field(),
         Some("propeller")
     );
-    assert_eq!(
-        ZigZagLogic::new(0.0, b, true).unwrap_err().field(),
-        Some("a")
-    );
+    assert_eq!(ZigZag::new(0.0, b, true).unwrap_err().field(), Some("a"));
 }
 
 #[test]
@@ -737,7 +730,7 @@ fn a_zig_zag_command_with_a_lagging_gear_is_the_zig_zag_run_leg_by_leg() {
     let t_end = 150.0;
     let zz = base
         .clone()
-        .with_rudder_command(Command::ZigZag(ZigZagLogic::new(a, b, true).unwrap()))
+        .with_rudder_command(Command::ZigZag(ZigZag::new(a, b, true).unwrap()))
         .unwrap();
     let one = simulate_ship(&zz, start(&zz), (0.0, t_end), &opts, &[]).unwrap();
     let (mut t, mut y, mut sign) = (0.0, start(&base), 1.0);
@@ -817,7 +810,7 @@ mod random_commands {
             )
                 .prop_map(|(points, stepped)| schedule(&points, DEG, stepped)),
             (5.0..35.0f64, 2.0..20.0f64, any::<bool>()).prop_map(|(a, b, side)| {
-                Command::ZigZag(ZigZagLogic::new(a * DEG, b * DEG, side).unwrap())
+                Command::ZigZag(ZigZag::new(a * DEG, b * DEG, side).unwrap())
             }),
             (-40.0..40.0f64, 0.5..4.0f64, 0.0..30.0f64, 0.0..0.1f64).prop_map(
                 |(heading, kp, kd, ki)| {

@@ -1,5 +1,5 @@
 //! The vessel through the integrators: the stability of steady translation
-//! (physics.md, "Reference results"), energy conservation in force-free motion,
+//! (docs/src/physics.md, "Reference results"), energy conservation in force-free motion,
 //! and failure statuses.
 
 use hydrobody::ode::{Atol, Event, Options, Status};

@@ -39,8 +39,8 @@ use crate::body::state::State;
 use crate::numeric::lanes::{Arith, Lanes};
 use crate::numeric::mul_add::{Fused, MulAdd, Separate};
 use crate::ode::{
-    dopri_stages, dopri_start, rk4_stages, Checked, Counts, Options, Recorder, Rhs, Schedule,
-    StageRhs,
+    dopri_stages, dopri_start, rk4_stages, Checked, Counts, Options, Recorder, Rhs, StageRhs,
+    StepGrid,
 };
 use crate::vessel::Coefficients;
 
@@ -201,7 +201,7 @@ impl<const L: usize> StageRhs<Y<L>> for Coefficients<Lanes<L>> {
 /// interpolated output, over the block's groups: its steps are the scalar
 /// steps ([`rk4::stages`](crate::ode::rk4_stages)) of the vessel's
 /// right-hand side ([`Coefficients::derivative`]), on the scalar grid
-/// ([`Schedule`], landing on each output time).
+/// ([`StepGrid`], landing on each output time).
 #[inline(always)]
 fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
     let (c, m) = (b.c, b.coefs.len());
@@ -232,7 +232,7 @@ fn run_block<A: MulAdd, const L: usize>(b: &Block<'_>) -> Option<BlockOutcome> {
         }
     };
     let d = c.direction;
-    let mut schedule = Schedule::new(c, b.options.t_eval.as_deref());
+    let mut schedule = StepGrid::new(c, b.options.t_eval.as_deref());
     let mut t = c.t0;
     keep_if_due(t, &y);
     // A loop, not `map`: a closure left out of line would lose the FMA.
@@ -495,7 +495,7 @@ mod tests {
     use crate::ode::{check, Options, Run};
 
     /// Vessels and their initial states for a block of `m` members.
-    type Spread = fn(usize) -> (Vec<crate::Vessel>, Vec<State>);
+    type Spread = fn(usize) -> (Vec<crate::vessel::Vessel>, Vec<State>);
 
     /// W2's spread of V1 vessels ([`w2_spread`](crate::vessel::reference::w2_spread)).
     const W2: Spread = crate::vessel::reference::w2_spread;
@@ -504,7 +504,7 @@ mod tests {
     /// propeller speeds across +-20 %, from about the service speed, some
     /// drifting and turning: members that turn both ways, with both signs
     /// of the propeller's and rudder's drift angles.
-    fn kvlcc2_spread(m: usize) -> (Vec<crate::Vessel>, Vec<State>) {
+    fn kvlcc2_spread(m: usize) -> (Vec<crate::vessel::Vessel>, Vec<State>) {
         use crate::forces::{Described, Force};
         let ship = crate::marine::presets::kvlcc2(1.0).unwrap();
         let [Force::Mmg(model)] = ship.forces() else {
@@ -531,7 +531,7 @@ mod tests {
 
     /// The coefficients of vessels with built-in forces only (and one MMG
     /// model).
-    fn coefficients_of(vessels: &[crate::Vessel]) -> Vec<&Coefficients<f64>> {
+    fn coefficients_of(vessels: &[crate::vessel::Vessel]) -> Vec<&Coefficients<f64>> {
         vessels.iter().map(|v| v.coefficients().unwrap()).collect()
     }
 
@@ -817,7 +817,13 @@ mod tests {
             .iter()
             .zip(&states)
             .map(|(v, s)| {
-                let run = crate::simulate(v, *s, (0.0, 30.0), &Options::rk4(0.05), &[]);
+                let run = crate::vessel::trajectory::simulate(
+                    v,
+                    *s,
+                    (0.0, 30.0),
+                    &Options::rk4(0.05),
+                    &[],
+                );
                 run.unwrap().y.last().unwrap()[5]
             })
             .collect();
@@ -846,7 +852,9 @@ mod tests {
         let none: Vec<usize> = (0..8).filter(|&j| out[j].is_none()).collect();
         assert_eq!(none, [5]);
         // Its solo run says why it stopped.
-        let solo = crate::simulate(&vessels[5], states[5], (0.0, 5.0), &options, &[]).unwrap();
+        let solo =
+            crate::vessel::trajectory::simulate(&vessels[5], states[5], (0.0, 5.0), &options, &[])
+                .unwrap();
         assert!(
             solo.message.contains("valid ahead only"),
             "{}",

@@ -29,7 +29,7 @@ pub const CYBERSHIP2_LENGTH: f64 = 1.255;
 /// ```
 ///
 /// No actuators: add the thrust of its propellers, rudders and bow
-/// thruster as forces of your own (a constant [`BodyForce`], a function).
+/// thruster as forces of your own (a constant [`BodyForce`](crate::forces::BodyForce), a function).
 /// Valid at model scale, in calm water, at the low speeds of its
 /// identification tests (of order 0.1 to 1 m/s).
 ///

@@ -2,11 +2,11 @@
 //! planar-motion-mechanism tests (Chislett & Strom-Tejsen 1965).
 
 use crate::body::added_mass::AddedMass;
+use crate::body::added_mass::HydroDerivatives;
 use crate::body::RigidBody;
 use crate::error::Result;
 use crate::forces::{Abkowitz, AbkowitzParameters};
 use crate::vessel::{AddedMassTerms, Vessel};
-use crate::HydroDerivatives;
 
 use super::Preset;
 

@@ -41,6 +41,12 @@ impl Verdict {
     pub fn passes(&self) -> bool {
         self.criteria.iter().all(|c| c.pass)
     }
+
+    /// `L / V` (s) of the ship judged, at full scale.
+    #[must_use]
+    pub fn full_scale_l_over_v(&self) -> f64 {
+        self.full_scale_length / self.full_scale_speed
+    }
 }
 
 /// Judges `vessel` (with a manoeuvring model) at `approach_speed` by the IMO

@@ -12,7 +12,7 @@ use crate::vessel::Vessel;
 /// steering gear of `rudder_rate` (rad/s; `None`: at once).
 ///
 /// # Errors
-/// As [`turning_circle`], and a heading that does not change by 10 deg
+/// As [`turning_circle`](super::turning_circle()), and a heading that does not change by 10 deg
 /// within 100 ship lengths' time.
 pub fn initial_turning(
     vessel: &Vessel,

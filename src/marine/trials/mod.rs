@@ -40,7 +40,7 @@ pub use initial_turning::initial_turning;
 pub use pull_out::{pull_out, PullOut};
 pub use spiral::{reverse_spiral, spiral, SteadyTurn};
 pub use turning_circle::{turning_circle, TurningCircle};
-pub use zigzag::{zigzag, ZigZag};
+pub use zigzag::{zigzag, ZigZagResult};
 
 /// `vessel` with its manoeuvring model's rudder at `delta` (rad), the
 /// propeller as it was.

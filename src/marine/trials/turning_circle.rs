@@ -151,6 +151,19 @@ pub fn turning_circle(
 }
 
 impl TurningCircle {
+    /// The advance, transfer, tactical and steady diameters over the
+    /// ship's length `L` (named `advance`, ...): the figures the IMO
+    /// criteria judge, the same at any Froude scale.
+    #[must_use]
+    pub fn over_length(&self) -> [(&'static str, f64); 4] {
+        [
+            ("advance", self.advance / self.length),
+            ("transfer", self.transfer / self.length),
+            ("tactical_diameter", self.tactical_diameter / self.length),
+            ("steady_diameter", self.steady_diameter / self.length),
+        ]
+    }
+
     /// The IMO MSC.137(76) turning-ability criteria: advance <= 4.5 L and
     /// tactical diameter <= 5 L. Both are lengths over `L`, the same at any
     /// Froude scale, so a model-scale run is judged as its full-scale ship.

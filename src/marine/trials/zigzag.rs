@@ -9,7 +9,7 @@ use crate::vessel::Vessel;
 
 /// What a zig-zag gives (angles in rad, times in s).
 #[derive(Debug, Clone)]
-pub struct ZigZag {
+pub struct ZigZagResult {
     /// The rudder angle `a` (rad).
     pub rudder: f64,
     /// The heading change `b` at which the rudder is reversed (rad).
@@ -33,7 +33,7 @@ pub struct ZigZag {
     pub trajectory: ShipTrajectory,
 }
 
-impl ZigZag {
+impl ZigZagResult {
     /// Time from execute to the first rudder reversal (s): the initial
     /// turning time.
     #[must_use]
@@ -54,6 +54,14 @@ impl ZigZag {
         Some(self.reversals.get(2)? - self.reversals[0])
     }
 
+    /// `L / V` (s) of the full-scale ship, what the IMO 10/10 limits are
+    /// written in: `(L / U) sqrt(scale)` by Froude's law, `scale` the factor
+    /// from this run's ship to the full-scale one (1 at full scale).
+    #[must_use]
+    pub fn full_scale_l_over_v(&self, scale: f64) -> f64 {
+        self.length / self.approach_speed * scale.sqrt()
+    }
+
     /// The IMO MSC.137(76) zig-zag criteria for a 10/10 or a 20/20
     /// manoeuvre (empty for other angles), judged at full scale: `scale` is
     /// the factor from this run's ship to the full-scale one (1 for a
@@ -66,7 +74,7 @@ impl ZigZag {
     pub fn imo_criteria(&self, scale: f64) -> Vec<Criterion> {
         let a = self.rudder.to_degrees().round();
         let b = self.switch_heading.to_degrees().round();
-        let l_over_v = self.length / self.approach_speed * scale.sqrt();
+        let l_over_v = self.full_scale_l_over_v(scale);
         let judge = |name, k: usize, limit: f64| {
             self.overshoots.get(k).map(|o| {
                 let value = o.to_degrees();
@@ -119,7 +127,7 @@ impl ZigZag {
 /// (3 gives the first three overshoots). The rudder moves at
 /// `rudder_rate` (rad/s; `None`: at once). Each reversal and each heading
 /// extreme (`r = 0`) is located on the dense output, and each end of a
-/// rudder ramp is a step end (see [`simulate_ship`]).
+/// rudder ramp is a step end (see [`simulate_ship`](crate::marine::ship::simulate_ship)).
 ///
 /// # Errors
 /// No manoeuvring model; `a`, `b` or `approach_speed` not finite and > 0;
@@ -133,7 +141,7 @@ pub fn zigzag(
     starboard_first: bool,
     reversals: usize,
     rudder_rate: Option<f64>,
-) -> Result<ZigZag> {
+) -> Result<ZigZagResult> {
     let u = positive("approach_speed", approach_speed)?;
     let a = positive("a", a)?;
     let b = positive("b", b)?;
@@ -153,7 +161,7 @@ pub fn zigzag(
     let mut sign = if starboard_first { 1.0 } else { -1.0 };
     let ship = ship_of(vessel, rate)?;
     let (mut t0, mut s) = (0.0, approach(&ship, u));
-    let mut out = ZigZag {
+    let mut out = ZigZagResult {
         rudder: a,
         switch_heading: b,
         starboard_first,

@@ -18,7 +18,7 @@
 //! as a refilled lane starts a new ship. A lane whose voyage ends takes the
 //! block's next ship, so that ships of different spans, step counts and
 //! stretch counts leave lanes idle only once the block has no ship left
-//! (the blocks of [`simulate_ships`](crate::batch::simulate_ships) hold up
+//! (the blocks of [`simulate_ship_batch`](crate::batch::simulate_ship_batch) hold up
 //! to 128 ships for that).
 //!
 //! Each lane therefore ends exactly, bit for bit, where its ship's solo run

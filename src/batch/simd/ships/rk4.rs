@@ -9,8 +9,8 @@ use crate::marine::ship::{ShipTrajectory, Voyage};
 use crate::numeric::lanes::Lanes;
 use crate::numeric::mul_add::MulAdd;
 use crate::ode::{
-    all_finite, rk4_stages_at, steps_hint, Counts, Finished, Options, Recorder, Rhs, Schedule,
-    Segment, StageRhs, Status, REACHED_END,
+    all_finite, rk4_stages_at, steps_hint, Counts, Finished, Options, Recorder, Rhs, Segment,
+    StageRhs, Status, StepGrid, REACHED_END,
 };
 
 /// A stretch's RK4 run in a lane, as the scalar loop keeps it (time,
@@ -18,7 +18,7 @@ use crate::ode::{
 struct Rk4Run<'a, 'o> {
     on: OnStretch<'o>,
     t: f64,
-    schedule: Schedule<'static>,
+    schedule: StepGrid<'static>,
     record: Recorder<'a, 'static, 9>,
     /// Whether the steps need their interpolant (events, dense output).
     interpolate: bool,
@@ -187,7 +187,7 @@ fn begin<'a, 'o, A: MulAdd>(
     let f0: ShipState = on.stretch().eval::<A>(c.t0, &y0);
     let sailing = Rk4Run {
         interpolate: record.needs_interpolant(),
-        schedule: Schedule::new(c, None),
+        schedule: StepGrid::new(c, None),
         t: c.t0,
         record,
         counts: Counts {

@@ -1,11 +1,11 @@
 use super::*;
+use crate::body::state::State;
 use crate::marine::actuator::Actuator;
-use crate::marine::command::{Autopilot, Command, Interpolation, Schedule, ZigZagLogic};
+use crate::marine::command::{Autopilot, Command, Interpolation, Schedule, ZigZag};
 use crate::marine::presets::{kvlcc2, kvlcc2_service_speed};
 use crate::marine::ship::simulate_ship;
 use crate::numeric::mul_add::Fused;
 use crate::ode::Method;
-use crate::State;
 
 /// `i`-th of a spread of KVLCC2 models under every kind of command:
 /// turns held at a constant angle, zig-zags, linear and stepped rudder
@@ -31,7 +31,7 @@ fn ship(method: Method, i: usize) -> (Ship, ShipState, (f64, f64), Options) {
     let angle = deg(35.0 * (2.0 * frac(0.754_877_666) - 1.0));
     let rudder = match i % 5 {
         0 => Command::Constant(angle),
-        1 => Command::ZigZag(ZigZagLogic::new(deg(10.0), deg(10.0), i.is_multiple_of(2)).unwrap()),
+        1 => Command::ZigZag(ZigZag::new(deg(10.0), deg(10.0), i.is_multiple_of(2)).unwrap()),
         2 => {
             let interpolation = if i.is_multiple_of(2) {
                 Interpolation::Linear

@@ -52,10 +52,10 @@ def test_run_with_no_file_runs_kvlcc2s_turning_circle_and_verdict():
     # The printed figures are the kernel's.
     ship, u = hb.kvlcc2(45.714), hb.kvlcc2_service_speed(45.714)
     tc = hb.turning_circle(ship, u, rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(45.714))
-    assert f"{tc['advance']:10.2f} m" in out.stdout
-    assert f"{tc['tactical_diameter_over_l']:6.3f} L" in out.stdout
-    for c in hb.imo_verdict(ship, u, rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(45.714))["criteria"]:
-        assert f"{c['criterion']:<28} {c['value']:>7.2f}" in out.stdout
+    assert f"{tc.advance:10.2f} m" in out.stdout
+    assert f"{tc.tactical_diameter_over_l:6.3f} L" in out.stdout
+    for c in hb.imo_verdict(ship, u, rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(45.714)).criteria:
+        assert f"{c.name:<28} {c.value:>7.2f}" in out.stdout
     assert "overall            pass" in out.stdout
 
 
@@ -68,15 +68,15 @@ def test_manoeuvre_writes_its_criteria_as_json_and_csv(tmp_path: Path):
     )
     assert out.returncode == 0, out.stderr
     data = json.loads((tmp_path / "zz.json").read_text())
-    assert [c["criterion"] for c in data["criteria"]] == ["20/20 first overshoot"]
+    assert [c["name"] for c in data["criteria"]] == ["20/20 first overshoot"]
     assert data["criteria"][0]["limit"] == 25.0
     out = hydrobody("manoeuvre", "verdict", "--scale", "1", "--report", str(tmp_path / "v.csv"))
     assert out.returncode == 0, out.stderr
     with (tmp_path / "v.csv").open() as f:
         rows = list(csv.DictReader(f))
-    assert len(rows) == 6 and all(r["pass"] == "True" for r in rows)
+    assert len(rows) == 6 and all(r["passes"] == "True" for r in rows)
     # The model judged at full scale: the 10/10 limits of the 320 m ship.
-    assert [r["limit"] for r in rows if r["criterion"].startswith("10/10")] == ["20.0", "40.0"]
+    assert [r["limit"] for r in rows if r["name"].startswith("10/10")] == ["20.0", "40.0"]
     bad = hydrobody("manoeuvre", "turning", "--vessel", "titanic")
     assert bad.returncode == 2 and "titanic" in bad.stderr
 
@@ -86,7 +86,7 @@ def test_manoeuvre_runs_the_mariner_at_full_scale_and_refuses_another_scale():
     assert out.returncode == 0, out.stderr
     tc = hb.turning_circle(hb.mariner(), hb.MARINER_NOMINAL_SPEED, rudder_rate_deg=5.0)
     assert "MARINER turning circle, rudder +35 deg (L = 160.9 m, full scale" in out.stdout
-    assert f"{tc['tactical_diameter']:10.2f} m" in out.stdout
+    assert f"{tc.tactical_diameter:10.2f} m" in out.stdout
     bad = hydrobody("manoeuvre", "turning", "--vessel", "mariner", "--scale", "2")
     assert bad.returncode == 2 and "scale = 2" in bad.stderr
 
@@ -238,7 +238,7 @@ def test_a_scenario_with_a_manoeuvre_runs_that_trial(tmp_path):
     # The figures are those of the trial run by hand on the same ship.
     ship, u = hb.kvlcc2(45.714), hb.kvlcc2_service_speed(45.714)
     z = hb.zigzag(ship, u, a_deg=20, b_deg=20, rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(45.714))
-    assert ", ".join(f"{o:.2f}" for o in z["overshoots_deg"]) in out.stdout
+    assert ", ".join(f"{o:.2f}" for o in z.overshoots_deg) in out.stdout
     assert "20/20 first overshoot" in out.stdout
     scenario = hb.Scenario.from_toml(ZIGZAG)
     m = scenario.manoeuvre

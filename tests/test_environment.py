@@ -187,10 +187,10 @@ def test_a_manoeuvre_in_a_current_reports_the_velocity_through_the_water():
     )
     u = hb.kvlcc2_service_speed()
     tc = hb.turning_circle(drift, u, rudder_deg=35.0)
-    run = tc["trajectory"]
+    run = tc.trajectory
     w = run.water_velocity()
     # Straight ahead at first: u through the water, u + 0.05 over ground.
     assert w[0, 0] == pytest.approx(u, rel=1e-12)
     assert run.u[0] == pytest.approx(u + 0.05, rel=1e-12)
     still = hb.turning_circle(k, u, rudder_deg=35.0)
-    assert tc["steady_speed"] == pytest.approx(still["steady_speed"], rel=1e-9)
+    assert tc.steady_speed == pytest.approx(still.steady_speed, rel=1e-9)

@@ -310,15 +310,15 @@ def test_turning_circle_is_the_same_over_l_at_model_and_full_scale():
     model = hb.turning_circle(hb.kvlcc2(1.0), hb.kvlcc2_service_speed(1.0))
     ship = hb.turning_circle(hb.kvlcc2(45.714), hb.kvlcc2_service_speed(45.714))
     for key in ["advance_over_l", "transfer_over_l", "tactical_diameter_over_l", "drift_angle_deg"]:
-        assert model[key] == pytest.approx(ship[key], rel=1e-6), key
-    assert ship["time_to_90"] == pytest.approx(model["time_to_90"] * 45.714**0.5, rel=1e-6)
-    assert model["steady"] and all(c["pass"] for c in model["imo"])
+        assert getattr(model, key) == pytest.approx(getattr(ship, key), rel=1e-6), key
+    assert ship.time_to_90 == pytest.approx(model.time_to_90 * 45.714**0.5, rel=1e-6)
+    assert model.steady and all(c.passes for c in model.imo)
     # The figures are read off the trajectory returned with them.
-    run = model["trajectory"]
+    run = model.trajectory
     at_90 = np.interp(np.pi / 2, run.heading, run.x)
-    assert at_90 == pytest.approx(model["advance"], rel=1e-3)
+    assert at_90 == pytest.approx(model.advance, rel=1e-3)
     port = hb.turning_circle(hb.kvlcc2(), hb.kvlcc2_service_speed(), rudder_deg=-35.0)
-    assert port["trajectory"].heading[-1] < 0 < run.heading[-1]
+    assert port.trajectory.heading[-1] < 0 < run.heading[-1]
     with pytest.raises(hb.InvalidInputError, match="no manoeuvring model"):
         hb.turning_circle(hb.reference_v1(), 2.0)
 
@@ -326,15 +326,15 @@ def test_turning_circle_is_the_same_over_l_at_model_and_full_scale():
 def test_zigzag_reports_overshoots_and_judges_them_at_full_scale():
     model = hb.zigzag(hb.kvlcc2(), hb.kvlcc2_service_speed(), scale=45.714)
     ship = hb.zigzag(hb.kvlcc2(45.714), hb.kvlcc2_service_speed(45.714))
-    np.testing.assert_allclose(model["overshoots_deg"], ship["overshoots_deg"], rtol=1e-5)
-    assert model["full_scale_l_over_v"] == pytest.approx(ship["full_scale_l_over_v"], rel=1e-9)
-    assert [c["limit"] for c in model["imo"]] == [c["limit"] for c in ship["imo"]] == [20.0, 40.0]
-    run = model["trajectory"]
+    np.testing.assert_allclose(model.overshoots_deg, ship.overshoots_deg, rtol=1e-5)
+    assert model.full_scale_l_over_v == pytest.approx(ship.full_scale_l_over_v, rel=1e-9)
+    assert [c.limit for c in model.imo] == [c.limit for c in ship.imo] == [20.0, 40.0]
+    run = model.trajectory
     # The rudder went back at +-10 degrees of heading: the first reversal's
     # heading on the joined trajectory.
-    t0 = model["reversal_times"][0]
+    t0 = model.reversal_times[0]
     assert np.degrees(run.heading[np.searchsorted(run.t, t0)]) == pytest.approx(10.0, abs=1e-7)
-    assert all(o > 0 for o in model["overshoots_deg"])
+    assert all(o > 0 for o in model.overshoots_deg)
     with pytest.raises(hb.InvalidInputError, match="reversals"):
         hb.zigzag(hb.kvlcc2(), 1.0, reversals=0)
 
@@ -343,7 +343,7 @@ def test_the_steering_gear_moves_the_rudder_at_its_rate():
     rate = hb.kvlcc2_rudder_rate_deg()
     assert rate == pytest.approx(2.32 * 45.714**0.5, rel=1e-12)  # 15.68 deg/s
     tc = hb.turning_circle(hb.kvlcc2(), hb.kvlcc2_service_speed(), rudder_rate_deg=rate)
-    t, rudder = tc["trajectory"].t, tc["rudder_angle_deg"]
+    t, rudder = tc.trajectory.t, tc.rudder_angle_deg
     reach = 35.0 / rate
     k = np.argmin(np.abs(t - reach))  # a step ends where the gear reaches its command
     assert abs(t[k] - reach) < 1e-12 * reach
@@ -351,7 +351,7 @@ def test_the_steering_gear_moves_the_rudder_at_its_rate():
     np.testing.assert_allclose(rudder[ramp], rate * t[ramp], rtol=1e-12, atol=1e-12)
     assert np.all(rudder[~ramp] == 35.0)
     at_once = hb.turning_circle(hb.kvlcc2(), hb.kvlcc2_service_speed())
-    assert tc["advance"] > at_once["advance"]
+    assert tc.advance > at_once.advance
 
 
 def test_a_turning_circle_sweep_gives_each_case_as_alone():
@@ -360,14 +360,14 @@ def test_a_turning_circle_sweep_gives_each_case_as_alone():
     sweep = hb.turning_circle_sweep(ship, u, rudders, threads=2)
     for k, d in enumerate(rudders[:3]):
         alone = hb.turning_circle(ship, u, rudder_deg=d)
-        assert sweep["advance"][k] == alone["advance"]
-        assert sweep["tactical_diameter"][k] == alone["tactical_diameter"]
-        assert sweep["error"][k] is None
-    assert np.isnan(sweep["advance"][3]) and "rudder = 0" in sweep["error"][3]
+        assert sweep.advance[k] == alone.advance
+        assert sweep.tactical_diameter[k] == alone.tactical_diameter
+        assert sweep.error[k] is None
+    assert np.isnan(sweep.advance[3]) and "rudder = 0" in sweep.error[3]
     # Perturbed coefficients, one ship per case (an uncertainty study).
     ships = [hb.kvlcc2(1.0 + 0.01 * k) for k in range(3)]
     out = hb.turning_circle_sweep(ships, [u, u, u], 35.0)
-    assert np.all(np.isfinite(out["advance"]))
+    assert np.all(np.isfinite(out.advance))
     with pytest.raises(hb.InvalidInputError, match="rudder_deg"):
         hb.turning_circle_sweep(ships, u, [35.0, 20.0])
 
@@ -375,12 +375,12 @@ def test_a_turning_circle_sweep_gives_each_case_as_alone():
 def test_pull_out_and_spiral():
     ship, u = hb.kvlcc2(), hb.kvlcc2_service_speed()
     p = hb.pull_out(ship, u, rudder_deg=20.0)
-    assert p["steady_yaw_rate_deg"] > 0
-    assert abs(p["residual_yaw_rate_deg"]) < 0.5 * p["steady_yaw_rate_deg"]
+    assert p.steady_yaw_rate_deg > 0
+    assert abs(p.residual_yaw_rate_deg) < 0.5 * p.steady_yaw_rate_deg
     r = hb.spiral(ship, u, [20.0, 10.0, 5.0])
     assert r.shape == (3,) and np.all(np.diff(r) < 0)
     tc = hb.turning_circle(ship, u, rudder_deg=20.0)
-    assert np.degrees(tc["trajectory"].r[-1]) == pytest.approx(r[0], rel=1e-3)
+    assert np.degrees(tc.trajectory.r[-1]) == pytest.approx(r[0], rel=1e-3)
 
 
 def test_the_presets_come_by_name_with_what_a_trial_takes():
@@ -408,10 +408,10 @@ def test_the_mariner_turns_to_starboard_for_a_starboard_rudder():
     assert v.derivative(0.0, [0, 0, 0, u, 0, 0])[3] == 0.0
     stbd = hb.turning_circle(v, u, rudder_deg=20.0, rudder_rate_deg=5.0)
     port = hb.turning_circle(v, u, rudder_deg=-20.0, rudder_rate_deg=5.0)
-    assert stbd["trajectory"].r[-1] > 0 > port["trajectory"].r[-1]
+    assert stbd.trajectory.r[-1] > 0 > port.trajectory.r[-1]
     # The single screw's asymmetry (Y'_0, N'_0) makes them differ, a little.
-    assert stbd["tactical_diameter"] != pytest.approx(port["tactical_diameter"], rel=1e-6)
-    assert stbd["tactical_diameter"] == pytest.approx(port["tactical_diameter"], rel=0.1)
+    assert stbd.tactical_diameter != pytest.approx(port.tactical_diameter, rel=1e-6)
+    assert stbd.tactical_diameter == pytest.approx(port.tactical_diameter, rel=0.1)
 
 
 def test_cybership2_is_a_model_ship_with_its_nonlinear_damping():

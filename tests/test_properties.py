@@ -245,27 +245,12 @@ def test_threads_beyond_the_cap_are_refused_at_once():
 )
 def test_pickled_trajectories_are_checked_when_read_back(key, value):
     run = hb.simulate(small_vessel(), [0, 0, 0, 1.0, 0, 0], (0.0, 2.0), dense_output=True)
-    parts = dict(
-        zip(
-            [
-                "vessel",
-                "t",
-                "y",
-                "status",
-                "message",
-                "counts",
-                "events",
-                "dense",
-                "stiff",
-                "warnings",
-            ],
-            run.__reduce__()[1],
-            strict=True,
-        )
-    )
+    names = ["t", "y", "status", "message", "counts", "events", "dense", "stiff", "warnings"]
+    vessel, parts = run.__reduce__()[1]
+    parts = dict(zip(names, parts, strict=True))
     parts[key] = value
     try:
-        back = hb._hydrobody._trajectory_from_parts(*parts.values())
+        back = hb._hydrobody._trajectory_from_parts(vessel, tuple(parts.values()))
     except (ValueError, TypeError):
         return
     # What was accepted holds together.

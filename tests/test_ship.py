@@ -158,14 +158,14 @@ def test_the_reverse_spiral_reaches_the_branch_the_direct_one_cannot():
     r35 = hb.spiral(ship, u, [35.0])[0]
     rates = np.array([-0.6, -0.1, 0.1, 0.6]) * r35
     rs = hb.reverse_spiral(ship, u, rates)
-    np.testing.assert_allclose(rs["yaw_rate_deg"], rates, atol=1e-4)
-    assert np.all(np.abs(rs["rudder_deg"]) < 35.0)
+    np.testing.assert_allclose(rs.yaw_rate_deg, rates, atol=1e-4)
+    assert np.all(np.abs(rs.rudder_deg) < 35.0)
     # The fast turns are stable: the direct spiral with the same rudder
     # settles on the same yaw rate.
-    direct = hb.spiral(ship, u, rs["rudder_deg"][[0, 3]])
-    np.testing.assert_allclose(direct, rs["yaw_rate_deg"][[0, 3]], rtol=1e-3)
+    direct = hb.spiral(ship, u, rs.rudder_deg[[0, 3]])
+    np.testing.assert_allclose(direct, rs.yaw_rate_deg[[0, 3]], rtol=1e-3)
     # A slow turn held with the rudder to the other side: course instability.
-    assert np.any(rs["rudder_deg"] * rs["yaw_rate_deg"] < 0)
+    assert np.any(rs.rudder_deg * rs.yaw_rate_deg < 0)
 
 
 def test_an_autopilot_with_a_turning_reference_holds_the_turn():
@@ -235,9 +235,9 @@ def test_a_zig_zag_command_reverses_the_rudder_at_b():
         hb.kvlcc2(), hb.kvlcc2_service_speed(), a_deg=20.0, b_deg=20.0,
         rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(),
     )  # fmt: skip
-    t_end = z["trajectory"].t[-1]
+    t_end = z.trajectory.t[-1]
     run = hb.simulate_ship(s, s.state(body()), (0.0, t_end), rtol=1e-9, atol=1e-9)
-    np.testing.assert_allclose(run.state[-1], z["trajectory"].state[-1], atol=1e-6)
+    np.testing.assert_allclose(run.state[-1], z.trajectory.state[-1], atol=1e-6)
     assert np.max(np.abs(run.delta)) == pytest.approx(math.radians(20.0), abs=1e-12)
     with pytest.raises(hb.InvalidInputError) as e:
         hb.ZigZag(-1.0, 10.0)

@@ -22,6 +22,15 @@ from hydrobody._hydrobody import *  # noqa: F403 (the compiled core's __all__)
 from hydrobody._hydrobody import __version__
 from hydrobody.bem import AsymmetricAddedMassWarning, added_mass_from_capytaine
 from hydrobody.errors import HydrobodyError, InvalidInputError, ScenarioError
+from hydrobody.results import (
+    Criterion,
+    PullOut,
+    ReverseSpiral,
+    TurningCircle,
+    TurningCircleSweep,
+    Verdict,
+    ZigZagResult,
+)
 
 # The curated API: the compiled core's public names (its stub lists them),
 # the errors and the version.
@@ -32,5 +41,12 @@ __all__ = [
     "HydrobodyError",
     "InvalidInputError",
     "ScenarioError",
+    "Criterion",
+    "PullOut",
+    "ReverseSpiral",
+    "TurningCircle",
+    "TurningCircleSweep",
+    "Verdict",
+    "ZigZagResult",
     "__version__",
 ]

@@ -6,6 +6,15 @@ from typing import Any, Literal, final
 import numpy as np
 import numpy.typing as npt
 
+from hydrobody.results import (
+    PullOut,
+    ReverseSpiral,
+    TurningCircle,
+    TurningCircleSweep,
+    Verdict,
+    ZigZagResult,
+)
+
 __all__ = [
     "KVLCC2_FULL_SCALE",
     "MARINER_LENGTH",
@@ -40,6 +49,7 @@ __all__ = [
     "_batch_result_from_parts",
     "_force_models",
     "_kernel_median_seconds",
+    "_ship_trajectory_from_parts",
     "_trajectory_from_parts",
     "body_to_inertial",
     "clarke_1983",
@@ -480,7 +490,7 @@ class Scenario:
     def hull(self) -> tuple[float, float] | None: ...
     @property
     def manoeuvre(self) -> dict[str, Any] | None: ...
-    def run_manoeuvre(self) -> dict[str, Any]: ...
+    def run_manoeuvre(self) -> TurningCircle | ZigZagResult | Verdict: ...
     def run(self) -> Trajectory: ...
     def summary(self, trajectory: Trajectory) -> dict[str, Any]: ...
     def __reduce__(self) -> tuple[Any, tuple[str]]: ...
@@ -502,18 +512,21 @@ def simulate(
     dense_output: bool = False,
     event_samples: int | None = None,
 ) -> Trajectory: ...
-def _trajectory_from_parts(
-    vessel: Vessel,
-    t: Sequence[float],
-    y: Sequence[float],
-    status: str,
-    message: str,
-    counts: tuple[int, int, int, int],
-    events: Sequence[tuple[Sequence[float], Sequence[float]]],
-    dense: Sequence[float] | None,
-    stiffness_detected_at: float | None,
-    warnings: Sequence[str],
-) -> Trajectory: ...
+
+_SolutionParts = tuple[
+    Sequence[float],
+    Sequence[float],
+    str,
+    str,
+    tuple[int, int, int, int],
+    Sequence[tuple[Sequence[float], Sequence[float]]],
+    Sequence[float] | None,
+    float | None,
+    Sequence[str],
+]
+
+def _trajectory_from_parts(vessel: Vessel, parts: _SolutionParts) -> Trajectory: ...
+def _ship_trajectory_from_parts(vessel: Vessel, parts: _SolutionParts) -> ShipTrajectory: ...
 def _kernel_median_seconds(workload: str, repeats: int) -> float: ...
 def _force_models() -> list[tuple[str, list[str]]]: ...
 def rotation(phi: float) -> _Array: ...
@@ -526,18 +539,18 @@ def imo_verdict(
     *,
     scale: float = 1.0,
     rudder_rate_deg: float | None = None,
-) -> dict[str, Any]: ...
+) -> Verdict: ...
 def pull_out(
     ship: Vessel,
     approach_speed: float,
     *,
     rudder_deg: float = 20.0,
     rudder_rate_deg: float | None = None,
-) -> dict[str, Any]: ...
+) -> PullOut: ...
 def spiral(ship: Vessel, approach_speed: float, rudders_deg: _ArrayLike) -> _Array: ...
 def reverse_spiral(
     ship: Vessel, approach_speed: float, yaw_rates_deg: _ArrayLike
-) -> dict[str, _Array]: ...
+) -> ReverseSpiral: ...
 def turning_circle_sweep(
     ships: Vessel | Sequence[Vessel],
     approach_speed: float | _ArrayLike,
@@ -546,7 +559,7 @@ def turning_circle_sweep(
     rudder_rate_deg: float | None = None,
     t_max: float = 100000.0,
     threads: int | None = None,
-) -> dict[str, Any]: ...
+) -> TurningCircleSweep: ...
 def zigzag(
     ship: Vessel,
     approach_speed: float,
@@ -557,7 +570,7 @@ def zigzag(
     reversals: int = 3,
     scale: float = 1.0,
     rudder_rate_deg: float | None = None,
-) -> dict[str, Any]: ...
+) -> ZigZagResult: ...
 def turning_circle(
     ship: Vessel,
     approach_speed: float,
@@ -565,7 +578,7 @@ def turning_circle(
     rudder_deg: float = 35.0,
     rudder_rate_deg: float | None = None,
     t_max: float = 100000.0,
-) -> dict[str, Any]: ...
+) -> TurningCircle: ...
 def kvlcc2_service_speed(scale: float = 1.0) -> float: ...
 def kvlcc2_rudder_rate_deg(scale: float = 1.0) -> float: ...
 def reference_v1(*, x: float = 300000.0, n: float = 3000000.0) -> Vessel: ...
@@ -791,6 +804,7 @@ class ShipTrajectory:
     def to_dataframe(self) -> Any: ...
     def to_xarray(self) -> Any: ...
     def __len__(self) -> int: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
 
 def simulate_ship(
     ship: Ship,

@@ -13,7 +13,7 @@ import math
 import sys
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -24,6 +24,9 @@ from hydrobody._hydrobody import (
     Trajectory,
     _force_models,
 )
+
+if TYPE_CHECKING:
+    from hydrobody.trials import Result
 
 EXIT_RUN_FAILED = 1
 EXIT_BAD_INPUT = 2
@@ -187,7 +190,7 @@ def _manoeuvre(args: argparse.Namespace) -> int:
 
 
 def _trial_outputs(
-    trial: str, raw: dict[str, Any], plot: Path | None, write: Callable[[], None] | None
+    trial: str, raw: Result, plot: Path | None, write: Callable[[], None] | None
 ) -> int:
     """A trial's files: `write()` (a report or a trajectory) and the drawing."""
     try:
@@ -215,9 +218,11 @@ def _scenario_trial(scenario: Scenario, args: argparse.Namespace) -> int:
     if args.out is not None:
 
         def write() -> None:
-            if "trajectory" not in raw:
+            from hydrobody.results import Verdict
+
+            if isinstance(raw, Verdict):
                 raise ValueError(f"--out {args.out}: the {trial} trial keeps no one trajectory")
-            write_output(args.out, raw["trajectory"])
+            write_output(args.out, raw.trajectory)
             print(f"  wrote              {args.out}")
 
     return _trial_outputs(trial, raw, args.plot, write)

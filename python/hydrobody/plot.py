@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from hydrobody._hydrobody import Scenario, Trajectory, body_to_inertial
+from hydrobody.results import TurningCircle, Verdict, ZigZagResult
 
 
 def hull_outline(length: float, beam: float) -> np.ndarray:
@@ -111,7 +112,7 @@ def plot_run(scenario: Scenario, run: Trajectory, path: Path, n_outlines: int = 
     plt.close(fig)
 
 
-def plot_trial(trial: str, result: dict, path: Path) -> None:
+def plot_trial(trial: str, result: TurningCircle | ZigZagResult | Verdict, path: Path) -> None:
     """Draws a trial as a naval architect reports it: the turning track with
     advance, transfer and tactical diameter marked; the zig-zag's heading and
     rudder against time with the overshoots marked. ``result`` is what
@@ -122,14 +123,14 @@ def plot_trial(trial: str, result: dict, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    if trial in ("turning", "verdict") and "advance" in result:
-        run, length = result["trajectory"], result["length"]
+    if isinstance(result, TurningCircle):
+        run, length = result.trajectory, result.length
         fig, ax = plt.subplots(figsize=(7.0, 7.0), layout="constrained")
         # The track from the dense output, finely (the steps are long).
         track = run.sol(np.linspace(run.t[0], run.t[-1], 2000))
         # MMG axes: y to starboard, drawn to the right; x (the original course) up.
         ax.plot(track[:, 1] / length, track[:, 0] / length, lw=1.5, label="track of midship")
-        adv, tr, td = (result[k] / length for k in ("advance", "transfer", "tactical_diameter"))
+        adv, tr, td = result.advance_over_l, result.transfer_over_l, result.tactical_diameter_over_l
         ax.plot([tr], [adv], "o", color="C3")
         ax.annotate(
             f"advance {adv:.2f} L\ntransfer {tr:.2f} L",
@@ -150,15 +151,15 @@ def plot_trial(trial: str, result: dict, path: Path) -> None:
         ax.set_ylabel("advance  x / L  (original course)")
         ax.set_aspect("equal")
         ax.grid(True, alpha=0.3)
-        ax.set_title(f"Turning circle, rudder {result['rudder_deg']:+.0f} deg")
+        ax.set_title(f"Turning circle, rudder {result.rudder_deg:+.0f} deg")
         ax.legend(loc="lower right")
-    elif trial == "zigzag":
-        run = result["trajectory"]
+    elif isinstance(result, ZigZagResult):
+        run = result.trajectory
         fig, ax = plt.subplots(figsize=(9.0, 4.5), layout="constrained")
         fine = np.linspace(run.t[0], run.t[-1], 2000)
         ax.plot(fine, np.degrees(run.sol(fine)[:, 2]), color="C0", label="heading")
-        ax.plot(run.t, result["rudder_angle_deg"], color="C1", ls="--", label="rudder")
-        for (t, h), o in zip(result["extremes"], result["overshoots_deg"], strict=True):
+        ax.plot(run.t, result.rudder_angle_deg, color="C1", ls="--", label="rudder")
+        for (t, h), o in zip(result.extremes, result.overshoots_deg, strict=True):
             ax.plot([t], [h], "v" if h > 0 else "^", color="C3")
             ax.annotate(
                 f"{o:.1f} deg",

@@ -8,6 +8,7 @@ No formula lives here: every figure comes from ``hydrobody.turning_circle``,
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 from pathlib import Path
 from typing import Any
@@ -21,6 +22,7 @@ from hydrobody._hydrobody import (
     turning_circle,
     zigzag,
 )
+from hydrobody.results import Criterion, TurningCircle, Verdict, ZigZagResult
 
 
 def ship_and_speed(
@@ -39,64 +41,64 @@ def ship_and_speed(
     return p["vessel"], speed or p["speed"], p["rudder_rate_deg"], p["full_scale"]
 
 
-def _criteria_lines(criteria: list[dict[str, Any]]) -> list[str]:
+def _criteria_lines(criteria: list[Criterion]) -> list[str]:
     lines = [f"  {'criterion':<28} {'value':>9} {'limit':>9}  verdict"]
     for c in criteria:
-        unit = c["unit"]
+        unit = c.unit
         lines.append(
-            f"  {c['criterion']:<28} {c['value']:>7.2f} {unit:<2}{c['limit']:>6.1f} {unit:<2}"
-            f"  {'pass' if c['pass'] else 'FAIL'}"
+            f"  {c.name:<28} {c.value:>7.2f} {unit:<2}{c.limit:>6.1f} {unit:<2}"
+            f"  {'pass' if c.passes else 'FAIL'}"
         )
     return lines
 
 
-def turning_report(vessel: str, scale: str, tc: dict[str, Any]) -> str:
+def turning_report(vessel: str, scale: str, tc: TurningCircle) -> str:
     """The turning circle's figures and its IMO criteria, readable."""
-    length = tc["length"]
+    length = tc.length
     lines = [
-        f"hydrobody: {vessel} turning circle, rudder {tc['rudder_deg']:+.0f} deg "
-        f"(L = {length:.1f} m, {scale}, approach {tc['approach_speed']:.3f} m/s)",
-        f"  advance            {tc['advance']:10.2f} m  {tc['advance_over_l']:6.3f} L"
-        f"   (at 90 deg heading change, t = {tc['time_to_90']:.1f} s)",
-        f"  transfer           {tc['transfer']:10.2f} m  {tc['transfer_over_l']:6.3f} L",
-        f"  tactical diameter  {tc['tactical_diameter']:10.2f} m  "
-        f"{tc['tactical_diameter_over_l']:6.3f} L   (at 180 deg, t = {tc['time_to_180']:.1f} s)",
-        f"  steady diameter    {tc['steady_diameter']:10.2f} m  "
-        f"{tc['steady_diameter_over_l']:6.3f} L   "
-        f"({'steady' if tc['steady'] else 'not yet steady'}: speed {tc['steady_speed']:.3f} m/s, "
-        f"drift {tc['drift_angle_deg']:.1f} deg)",
+        f"hydrobody: {vessel} turning circle, rudder {tc.rudder_deg:+.0f} deg "
+        f"(L = {length:.1f} m, {scale}, approach {tc.approach_speed:.3f} m/s)",
+        f"  advance            {tc.advance:10.2f} m  {tc.advance_over_l:6.3f} L"
+        f"   (at 90 deg heading change, t = {tc.time_to_90:.1f} s)",
+        f"  transfer           {tc.transfer:10.2f} m  {tc.transfer_over_l:6.3f} L",
+        f"  tactical diameter  {tc.tactical_diameter:10.2f} m  "
+        f"{tc.tactical_diameter_over_l:6.3f} L   (at 180 deg, t = {tc.time_to_180:.1f} s)",
+        f"  steady diameter    {tc.steady_diameter:10.2f} m  "
+        f"{tc.steady_diameter_over_l:6.3f} L   "
+        f"({'steady' if tc.steady else 'not yet steady'}: speed {tc.steady_speed:.3f} m/s, "
+        f"drift {tc.drift_angle_deg:.1f} deg)",
         "  IMO MSC.137(76), lengths over L (the same at every scale):",
     ]
-    return "\n".join(lines + _criteria_lines(tc["imo"]))
+    return "\n".join(lines + _criteria_lines(tc.imo))
 
 
-def zigzag_report(vessel: str, scale: str, a: float, b: float, z: dict[str, Any]) -> str:
+def zigzag_report(vessel: str, scale: str, a: float, b: float, z: ZigZagResult) -> str:
     """The zig-zag's figures and its IMO criteria, readable."""
-    over = ", ".join(f"{o:.2f}" for o in z["overshoots_deg"])
-    period = "n/a" if z["period"] is None else f"{z['period']:.1f} s"
+    over = ", ".join(f"{o:.2f}" for o in z.overshoots_deg)
+    period = "n/a" if z.period is None else f"{z.period:.1f} s"
     lines = [
         f"hydrobody: {vessel} {a:g}/{b:g} zig-zag "
-        f"(L = {z['length']:.1f} m, {scale}, approach {z['approach_speed']:.3f} m/s)",
+        f"(L = {z.length:.1f} m, {scale}, approach {z.approach_speed:.3f} m/s)",
         f"  overshoots         {over} deg",
-        f"  initial turning    {z['initial_turning_time']:.1f} s;  time to check yaw "
-        f"{z['time_to_check_yaw']:.1f} s;  period {period}",
-        f"  IMO MSC.137(76), judged at full scale (L/V = {z['full_scale_l_over_v']:.1f} s):",
+        f"  initial turning    {z.initial_turning_time:.1f} s;  time to check yaw "
+        f"{z.time_to_check_yaw:.1f} s;  period {period}",
+        f"  IMO MSC.137(76), judged at full scale (L/V = {z.full_scale_l_over_v:.1f} s):",
     ]
-    if not z["imo"]:
+    if not z.imo:
         lines.append("  (the IMO criteria are for 10/10 and 20/20 zig-zags)")
-    return "\n".join(lines + _criteria_lines(z["imo"]))
+    return "\n".join(lines + _criteria_lines(z.imo))
 
 
-def verdict_report(vessel: str, scale: str, v: dict[str, Any]) -> str:
+def verdict_report(vessel: str, scale: str, v: Verdict) -> str:
     """The IMO verdict, readable."""
     lines = [
         f"hydrobody: IMO MSC.137(76) verdict on {vessel}, judged at full scale: "
-        f"L = {v['full_scale_length']:.1f} m, V = {v['full_scale_speed']:.3f} m/s "
+        f"L = {v.full_scale_length:.1f} m, V = {v.full_scale_speed:.3f} m/s "
         f"(this run at {scale}; lengths over L and angles are "
         "scale-free, L/V is the full-scale one)",
     ]
-    lines += _criteria_lines(v["criteria"])
-    lines.append(f"  overall            {'pass' if v['passes'] else 'FAIL'}")
+    lines += _criteria_lines(v.criteria)
+    lines.append(f"  overall            {'pass' if v.passes else 'FAIL'}")
     return "\n".join(lines)
 
 
@@ -107,37 +109,35 @@ def write_criteria(path: Path, criteria: list[dict[str, Any]], extra: dict[str, 
         path.write_text(json.dumps({**extra, "criteria": criteria}, indent=2) + "\n")
     elif suffix == ".csv":
         with path.open("w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=["criterion", "value", "limit", "unit", "pass"])
+            w = csv.DictWriter(f, fieldnames=[f.name for f in dataclasses.fields(Criterion)])
             w.writeheader()
             w.writerows(criteria)
     else:
         raise ValueError(f"--report {path}: expected a .json or .csv file name")
 
 
-def _figures(trial: str, raw: dict[str, Any]) -> tuple[list[dict[str, Any]], dict[str, Any]]:
+Result = TurningCircle | ZigZagResult | Verdict
+
+
+def _figures(raw: Result) -> tuple[list[dict[str, Any]], dict[str, Any]]:
     """A trial's criteria and its scalar figures (for JSON and CSV reports)."""
-    if trial == "turning":
-        return raw["imo"], {k: v for k, v in raw.items() if isinstance(v, float | bool)}
-    if trial == "zigzag":
-        figures = {
-            k: v
-            for k, v in raw.items()
-            if isinstance(v, float | list) and k not in ("extremes", "imo")
-        }
-        return raw["imo"], figures
-    keys = ("scale", "full_scale_length", "full_scale_speed", "passes")
-    return raw["criteria"], {k: raw[k] for k in keys}
+    d = raw.to_dict()
+    if isinstance(raw, Verdict):
+        keys = ("scale", "full_scale_length", "full_scale_speed", "full_scale_l_over_v", "passes")
+        return d["criteria"], {k: d[k] for k in keys}
+    leave = ("imo", "extremes", "trajectory", "rudder_angle_deg")
+    return d["imo"], {k: v for k, v in d.items() if k not in leave}
 
 
-def _report(trial: str, name: str, scale: str, raw: dict[str, Any], a: float, b: float) -> str:
-    if trial == "turning":
+def _report(name: str, scale: str, raw: Result, a: float, b: float) -> str:
+    if isinstance(raw, TurningCircle):
         return turning_report(name, scale, raw)
-    if trial == "zigzag":
+    if isinstance(raw, ZigZagResult):
         return zigzag_report(name, scale, a, b, raw)
     return verdict_report(name, scale, raw)
 
 
-def run_trial(args: Any) -> tuple[str, list[dict[str, Any]], dict[str, Any], dict[str, Any]]:
+def run_trial(args: Any) -> tuple[str, list[dict[str, Any]], dict[str, Any], Result]:
     """Runs the trial the arguments name: its report, criteria, scalar figures and raw result."""
     ship, speed, rate, judge = ship_and_speed(args.vessel, args.scale, args.speed)
     rate_deg = None if args.instant_rudder else rate
@@ -158,23 +158,23 @@ def run_trial(args: Any) -> tuple[str, list[dict[str, Any]], dict[str, Any], dic
     else:
         a = b = 0.0
         raw = imo_verdict(ship, speed, scale=judge, rudder_rate_deg=rate_deg)
-    criteria, figures = _figures(args.trial, raw)
+    criteria, figures = _figures(raw)
     scale = "full scale" if args.scale is None else f"scale {args.scale:g}"
-    report = _report(args.trial, args.vessel.upper(), scale, raw, a, b)
+    report = _report(args.vessel.upper(), scale, raw, a, b)
     return report, criteria, figures, raw
 
 
 def run_scenario_trial(
     scenario: Scenario,
-) -> tuple[str, str, list[dict[str, Any]], dict[str, Any], dict[str, Any]]:
+) -> tuple[str, str, list[dict[str, Any]], dict[str, Any], Result]:
     """Runs a scenario's ``[manoeuvre]`` (in the kernel): the trial's name,
     its report, criteria, scalar figures and raw result."""
     m = scenario.manoeuvre
     if m is None:
         raise ValueError("the scenario has no [manoeuvre] section")
     raw = scenario.run_manoeuvre()
-    criteria, figures = _figures(m["trial"], raw)
+    criteria, figures = _figures(raw)
     scale = f"judged x{m['full_scale']:g} to full scale"
     name = repr(scenario.name) if scenario.name else "the scenario's ship"
-    report = _report(m["trial"], name, scale, raw, m.get("a_deg", 0.0), m.get("b_deg", 0.0))
+    report = _report(name, scale, raw, m.get("a_deg", 0.0), m.get("b_deg", 0.0))
     return m["trial"], report, criteria, figures, raw

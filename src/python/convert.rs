@@ -271,3 +271,16 @@ pub fn floats_or_scalar(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>
     }
     floats(obj, name)
 }
+
+/// An instance of the typed record `class` of `hydrobody.results` (a frozen
+/// dataclass), built from its fields: the trials' results reach Python as
+/// these, with attributes, rather than as bare dicts.
+pub fn record<'py>(
+    py: Python<'py>,
+    class: &str,
+    fields: &Bound<'py, PyDict>,
+) -> PyResult<Bound<'py, PyAny>> {
+    py.import("hydrobody.results")?
+        .getattr(class)?
+        .call((), Some(fields))
+}

@@ -1,8 +1,10 @@
-//! Standard manoeuvres from Python: the kernel's figures as a dict.
+//! Standard manoeuvres from Python: the kernel's figures as the typed
+//! records of `hydrobody.results`.
 
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
+use super::convert::record;
 use super::vessel::PyVessel;
 use crate::marine::trials::turning_circle as kernel_turning_circle;
 
@@ -29,7 +31,7 @@ pub fn turning_circle<'py>(
     rudder_deg: f64,
     rudder_rate_deg: Option<f64>,
     t_max: f64,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let vessel = ship.get().vessel.clone();
     let rate = rudder_rate_deg.map(f64::to_radians);
     let tc = py.detach(|| {
@@ -41,15 +43,15 @@ pub fn turning_circle<'py>(
             t_max,
         )
     })?;
-    turning_to_py(py, tc, &vessel)
+    turning_to_py(py, tc, ship.unbind())
 }
 
-/// A turning circle as the dict ``turning_circle`` returns.
+/// A turning circle as the ``TurningCircle`` that ``turning_circle`` returns.
 pub fn turning_to_py<'py>(
     py: Python<'py>,
     tc: crate::marine::trials::TurningCircle,
-    vessel: &crate::vessel::Vessel,
-) -> PyResult<Bound<'py, PyDict>> {
+    vessel: Py<PyVessel>,
+) -> PyResult<Bound<'py, PyAny>> {
     let d = PyDict::new(py);
     for (name, value) in [
         ("advance", tc.advance),
@@ -73,7 +75,7 @@ pub fn turning_to_py<'py>(
     let imo = criteria_to_py(py, &tc.imo_criteria())?;
     d.set_item("imo", imo)?;
     put_run(py, &d, tc.trajectory, vessel)?;
-    Ok(d)
+    record(py, "TurningCircle", &d)
 }
 
 /// The zig-zag ``a/b`` of ``ship`` (a Vessel with an Mmg or Abkowitz force) from
@@ -103,7 +105,7 @@ pub fn zigzag<'py>(
     reversals: usize,
     scale: f64,
     rudder_rate_deg: Option<f64>,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let scale = crate::error::positive("scale", scale)?;
     let vessel = ship.get().vessel.clone();
     let z = py.detach(|| {
@@ -117,16 +119,17 @@ pub fn zigzag<'py>(
             rudder_rate_deg.map(f64::to_radians),
         )
     })?;
-    zigzag_to_py(py, z, scale, &vessel)
+    zigzag_to_py(py, z, scale, ship.unbind())
 }
 
-/// A zig-zag, judged at `scale` to full scale, as the dict ``zigzag`` returns.
+/// A zig-zag, judged at `scale` to full scale, as the ``ZigZagResult`` that
+/// ``zigzag`` returns.
 pub fn zigzag_to_py<'py>(
     py: Python<'py>,
     z: crate::marine::trials::ZigZagResult,
     scale: f64,
-    vessel: &crate::vessel::Vessel,
-) -> PyResult<Bound<'py, PyDict>> {
+    vessel: Py<PyVessel>,
+) -> PyResult<Bound<'py, PyAny>> {
     let d = PyDict::new(py);
     let deg: Vec<f64> = z.overshoots.iter().map(|o| o.to_degrees()).collect();
     d.set_item("overshoots_deg", deg)?;
@@ -146,7 +149,7 @@ pub fn zigzag_to_py<'py>(
     let imo = criteria_to_py(py, &z.imo_criteria(scale))?;
     d.set_item("imo", imo)?;
     put_run(py, &d, z.trajectory, vessel)?;
-    Ok(d)
+    record(py, "ZigZagResult", &d)
 }
 
 /// A manoeuvre's run into `d`: ``trajectory`` (a ShipTrajectory, with the
@@ -156,7 +159,7 @@ fn put_run(
     py: Python<'_>,
     d: &Bound<'_, PyDict>,
     run: crate::marine::ship::ShipTrajectory,
-    vessel: &crate::vessel::Vessel,
+    vessel: Py<PyVessel>,
 ) -> PyResult<()> {
     let angles: Vec<f64> = run.y.iter().map(|s| s[6].to_degrees()).collect();
     d.set_item("rudder_angle_deg", numpy::PyArray1::from_vec(py, angles))?;
@@ -164,7 +167,7 @@ fn put_run(
     d.set_item("trajectory", Bound::new(py, traj)?)
 }
 
-/// The criteria as a list of dicts.
+/// The criteria as a list of ``Criterion`` records.
 fn criteria_to_py<'py>(
     py: Python<'py>,
     criteria: &[crate::marine::trials::Criterion],
@@ -172,12 +175,12 @@ fn criteria_to_py<'py>(
     let out = PyList::empty(py);
     for c in criteria {
         let row = PyDict::new(py);
-        row.set_item("criterion", c.name)?;
+        row.set_item("name", c.name)?;
         row.set_item("value", c.value)?;
         row.set_item("limit", c.limit)?;
         row.set_item("unit", c.unit)?;
-        row.set_item("pass", c.pass)?;
-        out.append(row)?;
+        row.set_item("passes", c.passes)?;
+        out.append(record(py, "Criterion", &row)?)?;
     }
     Ok(out)
 }
@@ -200,7 +203,7 @@ pub fn imo_verdict<'py>(
     approach_speed: f64,
     scale: f64,
     rudder_rate_deg: Option<f64>,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let vessel = ship.get().vessel.clone();
     let rate = rudder_rate_deg.map(f64::to_radians);
     let v =
@@ -208,11 +211,11 @@ pub fn imo_verdict<'py>(
     verdict_to_py(py, &v)
 }
 
-/// An IMO verdict as the dict ``imo_verdict`` returns.
+/// An IMO verdict as the ``Verdict`` that ``imo_verdict`` returns.
 pub fn verdict_to_py<'py>(
     py: Python<'py>,
     v: &crate::marine::trials::Verdict,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let d = PyDict::new(py);
     d.set_item("scale", v.scale)?;
     d.set_item("full_scale_length", v.full_scale_length)?;
@@ -220,7 +223,7 @@ pub fn verdict_to_py<'py>(
     d.set_item("full_scale_l_over_v", v.full_scale_l_over_v())?;
     d.set_item("passes", v.passes())?;
     d.set_item("criteria", criteria_to_py(py, &v.criteria)?)?;
-    Ok(d)
+    record(py, "Verdict", &d)
 }
 
 /// Turning circles over a sweep, in parallel: ``ships`` (one Vessel with an
@@ -243,7 +246,7 @@ pub fn turning_circle_sweep<'py>(
     rudder_rate_deg: Option<f64>,
     t_max: f64,
     threads: Option<super::convert::Count>,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     use crate::batch::{turning_circle_sweep, TurningCase};
     let vessels: Vec<crate::vessel::Vessel> = if let Ok(v) = ships.cast::<PyVessel>() {
         vec![v.get().vessel.clone()]
@@ -321,7 +324,7 @@ pub fn turning_circle_sweep<'py>(
         .map(|r| r.as_ref().err().map(ToString::to_string))
         .collect();
     d.set_item("error", errors)?;
-    Ok(d)
+    record(py, "TurningCircleSweep", &d)
 }
 
 /// The pull-out of ``ship``: a steady turn with the rudder at
@@ -338,7 +341,7 @@ pub fn pull_out<'py>(
     approach_speed: f64,
     rudder_deg: f64,
     rudder_rate_deg: Option<f64>,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let vessel = ship.get().vessel.clone();
     let rate = rudder_rate_deg.map(f64::to_radians);
     let p = py.detach(|| {
@@ -347,8 +350,8 @@ pub fn pull_out<'py>(
     let d = PyDict::new(py);
     d.set_item("steady_yaw_rate_deg", p.steady_yaw_rate.to_degrees())?;
     d.set_item("residual_yaw_rate_deg", p.residual_yaw_rate.to_degrees())?;
-    put_run(py, &d, p.trajectory, &vessel)?;
-    Ok(d)
+    put_run(py, &d, p.trajectory, ship.unbind())?;
+    record(py, "PullOut", &d)
 }
 
 /// The direct spiral of ``ship``: for each rudder angle of ``rudders_deg``
@@ -388,7 +391,7 @@ pub fn reverse_spiral<'py>(
     ship: Bound<'py, PyVessel>,
     approach_speed: f64,
     yaw_rates_deg: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyDict>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let rates: Vec<f64> = super::convert::floats(yaw_rates_deg, "yaw_rates_deg")?
         .into_iter()
         .map(f64::to_radians)
@@ -411,5 +414,5 @@ pub fn reverse_spiral<'py>(
     ] {
         d.set_item(name, numpy::PyArray1::from_vec(py, values))?;
     }
-    Ok(d)
+    record(py, "ReverseSpiral", &d)
 }

@@ -41,8 +41,8 @@ mod _hydrobody {
     use super::scenario::PyScenario;
     #[pymodule_export]
     use super::ship::{
-        simulate_ship, simulate_ship_batch, PyActuator, PyAutopilot, PySchedule, PyShip,
-        PyShipTrajectory, PyZigZag,
+        _ship_trajectory_from_parts, simulate_ship, simulate_ship_batch, PyActuator, PyAutopilot,
+        PySchedule, PyShip, PyShipTrajectory, PyZigZag,
     };
     #[pymodule_export]
     use super::simulate::{_trajectory_from_parts, simulate, PyTrajectory};

@@ -140,9 +140,9 @@ impl PyScenario {
         Ok(Some(d))
     }
 
-    /// Runs the file's ``[manoeuvre]`` on its vessel: the dict that
+    /// Runs the file's ``[manoeuvre]`` on its vessel: the record that
     /// ``turning_circle``, ``zigzag`` or ``imo_verdict`` returns for it.
-    fn run_manoeuvre<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    fn run_manoeuvre<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         use super::manoeuvre::{turning_to_py, verdict_to_py, zigzag_to_py};
         use crate::scenario::TrialResult;
         let sc = &self.inner;
@@ -151,8 +151,10 @@ impl PyScenario {
                 "manoeuvre",
                 "the scenario has no [manoeuvre] section",
             )),
-            Some(TrialResult::Turning(tc)) => turning_to_py(py, tc, &sc.vessel),
-            Some(TrialResult::ZigZag(z, scale)) => zigzag_to_py(py, z, scale, &sc.vessel),
+            Some(TrialResult::Turning(tc)) => turning_to_py(py, tc, self.vessel.clone_ref(py)),
+            Some(TrialResult::ZigZag(z, scale)) => {
+                zigzag_to_py(py, z, scale, self.vessel.clone_ref(py))
+            }
             Some(TrialResult::Verdict(v)) => verdict_to_py(py, &v),
         }
     }

@@ -621,7 +621,7 @@ pub fn simulate_ship(
     }
     ship.raise()?;
     raise_or_warn(py, &py_events, &sol.warnings)?;
-    PyShipTrajectory::new(py, sol, ship.inner.vessel())
+    PyShipTrajectory::from_solution(py, sol, ship.vessel.clone_ref(py))
 }
 
 /// The result of ``simulate_ship``.
@@ -638,29 +638,31 @@ pub fn simulate_ship(
 pub struct PyShipTrajectory {
     sol: Solution<9>,
     /// The vessel run (its current reads the velocity through the water).
-    vessel: crate::vessel::Vessel,
+    vessel: Py<PyVessel>,
     t: Py<PyArray1<f64>>,
     state: Py<PyArray2<f64>>,
 }
 
 impl PyShipTrajectory {
     /// Wraps a kernel solution of a ship on `vessel`.
-    pub fn from_solution(
-        py: Python<'_>,
-        sol: Solution<9>,
-        vessel: &crate::vessel::Vessel,
-    ) -> PyResult<Self> {
-        Self::new(py, sol, vessel)
-    }
-
-    fn new(py: Python<'_>, sol: Solution<9>, vessel: &crate::vessel::Vessel) -> PyResult<Self> {
+    pub fn from_solution(py: Python<'_>, sol: Solution<9>, vessel: Py<PyVessel>) -> PyResult<Self> {
         Ok(Self {
             t: read_only(vec_to_py(py, &sol.t)).unbind(),
             state: read_only(rows_to_py(py, &sol.y)).unbind(),
-            vessel: vessel.clone(),
+            vessel,
             sol,
         })
     }
+}
+
+/// Rebuilds a ShipTrajectory from the parts `__reduce__` gave (pickling only).
+#[pyfunction]
+pub fn _ship_trajectory_from_parts(
+    py: Python<'_>,
+    vessel: Py<PyVessel>,
+    parts: super::simulate::SolutionParts,
+) -> PyResult<PyShipTrajectory> {
+    PyShipTrajectory::from_solution(py, super::simulate::solution_from_parts(parts)?, vessel)
 }
 
 counters!(PyShipTrajectory);
@@ -682,18 +684,32 @@ impl PyShipTrajectory {
     /// The velocity through the water nu_r = nu - nu_c (u_r, v_r, r) at each
     /// output time, shape (n, 3): the state's nu (over ground) with no current.
     fn water_velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let vessel = &self.vessel.get().vessel;
         let rows: Vec<nalgebra::Vector3<f64>> = self
             .sol
             .t
             .iter()
             .zip(&self.sol.y)
-            .map(|(&t, y)| {
-                self.vessel
-                    .water_velocity(t, &State::from(y.fixed_rows::<6>(0)))
-            })
+            .map(|(&t, y)| vessel.water_velocity(t, &State::from(y.fixed_rows::<6>(0))))
             .collect();
         rows_to_py(py, &rows)
     }
+    fn __eq__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<bool> {
+        Ok(self.sol == other.sol && self.vessel.bind(py).eq(other.vessel.bind(py))?)
+    }
+
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<super::simulate::TrajectoryReduced<'py>> {
+        let py = slf.py();
+        let this = slf.get();
+        let ctor = py
+            .import("hydrobody._hydrobody")?
+            .getattr("_ship_trajectory_from_parts")?;
+        let parts = super::simulate::solution_parts(&this.sol);
+        Ok((ctor, (this.vessel.clone_ref(py), parts)))
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "<ShipTrajectory status={:?} n={} nfev={}>",

@@ -5,7 +5,7 @@ use std::cell::RefCell;
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::{PyTypeError, PyUserWarning};
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PyTuple};
+use pyo3::types::PyList;
 
 use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
 use super::errors::invalid;
@@ -639,69 +639,77 @@ impl PyTrajectory {
         )
     }
 
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<TrajectoryReduced<'py>> {
         let py = slf.py();
         let this = slf.get();
-        let s = &this.sol;
-        let flat = |rows: &[State]| {
-            rows.iter()
-                .flat_map(|r| r.iter().copied())
-                .collect::<Vec<f64>>()
-        };
-        let events: Vec<(Vec<f64>, Vec<f64>)> =
-            s.events.iter().map(|e| (e.t.clone(), flat(&e.y))).collect();
-        let c = s.counts;
-        let args = (
-            this.vessel.clone_ref(py),
-            s.t.clone(),
-            flat(&s.y),
-            s.status.name(),
-            s.message.clone(),
-            (c.rhs_evaluations, c.steps, c.accepted, c.rejected),
-            events,
-            s.dense.as_ref().map(crate::ode::DenseOutput::to_flat),
-            s.stiffness_detected_at,
-            s.warnings.clone(),
-        );
         let ctor = py
             .import("hydrobody._hydrobody")?
             .getattr("_trajectory_from_parts")?;
-        Ok((ctor, args.into_pyobject(py)?))
+        Ok((ctor, (this.vessel.clone_ref(py), solution_parts(&this.sol))))
     }
 }
 
-/// Rebuilds a Trajectory from the parts `__reduce__` gave (pickling only).
-#[pyfunction]
-#[allow(clippy::too_many_arguments, clippy::type_complexity)]
-pub fn _trajectory_from_parts(
-    py: Python<'_>,
-    vessel: Py<PyVessel>,
-    t: Vec<f64>,
-    y: Vec<f64>,
-    status: &str,
-    message: String,
-    counts: (usize, usize, usize, usize),
-    events: Vec<(Vec<f64>, Vec<f64>)>,
-    dense: Option<Vec<f64>>,
-    stiffness_detected_at: Option<f64>,
-    warnings: Vec<String>,
-) -> PyResult<PyTrajectory> {
-    let bad = |what: &str| invalid(what, "not a pickled hydrobody Trajectory");
-    // Everything the trajectory will rely on: one state of 6 per time.
-    let rows = |v: &[f64], times: &[f64], what: &str| -> PyResult<Vec<State>> {
-        if v.len() != 6 * times.len() {
+/// What a trajectory's `__reduce__` returns: the unpickling function, the
+/// vessel and the solution's parts.
+pub type TrajectoryReduced<'py> = (Bound<'py, PyAny>, (Py<PyVessel>, SolutionParts));
+
+/// A solution as plain values, for pickling: output times, states flattened
+/// row by row, status name, message, counters (evaluations, steps,
+/// accepted, rejected), per event its times and flattened states, the
+/// dense output flattened, the stiffness time and the warnings.
+pub type SolutionParts = (
+    Vec<f64>,
+    Vec<f64>,
+    String,
+    String,
+    (usize, usize, usize, usize),
+    Vec<(Vec<f64>, Vec<f64>)>,
+    Option<Vec<f64>>,
+    Option<f64>,
+    Vec<String>,
+);
+
+/// The parts of `s` that `solution_from_parts` rebuilds it from.
+pub fn solution_parts<const N: usize>(s: &Solution<N>) -> SolutionParts {
+    let flat = |rows: &[SVector<f64, N>]| {
+        rows.iter()
+            .flat_map(|r| r.iter().copied())
+            .collect::<Vec<f64>>()
+    };
+    let c = s.counts;
+    (
+        s.t.clone(),
+        flat(&s.y),
+        s.status.name().to_owned(),
+        s.message.clone(),
+        (c.rhs_evaluations, c.steps, c.accepted, c.rejected),
+        s.events.iter().map(|e| (e.t.clone(), flat(&e.y))).collect(),
+        s.dense.as_ref().map(crate::ode::DenseOutput::to_flat),
+        s.stiffness_detected_at,
+        s.warnings.clone(),
+    )
+}
+
+/// A solution of states of `N` rebuilt from `solution_parts`, each part
+/// checked for what the solution relies on (`N` numbers a state per time, a
+/// known status, a well-formed dense output): a pickle is input too.
+pub fn solution_from_parts<const N: usize>(parts: SolutionParts) -> PyResult<Solution<N>> {
+    let (t, y, status, message, counts, events, dense, stiffness_detected_at, warnings) = parts;
+    let bad = |what: &str| invalid(what, "not a pickled hydrobody trajectory");
+    let rows = |v: &[f64], times: &[f64], what: &str| -> PyResult<Vec<SVector<f64, N>>> {
+        if v.len() != N * times.len() {
             return Err(invalid(
                 what,
                 format!(
-                    "{} numbers for {} times: a pickled Trajectory holds 6 per time",
+                    "{} numbers for {} times: a pickled trajectory holds {N} per time",
                     v.len(),
                     times.len()
                 ),
             ));
         }
-        Ok(v.chunks_exact(6).map(State::from_column_slice).collect())
+        Ok(v.chunks_exact(N)
+            .map(SVector::<f64, N>::from_column_slice)
+            .collect())
     };
     let y = rows(&y, &t, "state")?;
     let events = events
@@ -714,10 +722,10 @@ pub fn _trajectory_from_parts(
             })
         })
         .collect::<PyResult<_>>()?;
-    let sol = Solution {
+    Ok(Solution {
         t,
         y,
-        status: Status::from_name(status).ok_or_else(|| bad("status"))?,
+        status: Status::from_name(&status).ok_or_else(|| bad("status"))?,
         message,
         counts: crate::ode::Counts {
             rhs_evaluations: counts.0,
@@ -732,6 +740,15 @@ pub fn _trajectory_from_parts(
         },
         stiffness_detected_at,
         warnings,
-    };
-    PyTrajectory::new(py, sol, vessel)
+    })
+}
+
+/// Rebuilds a Trajectory from the parts `__reduce__` gave (pickling only).
+#[pyfunction]
+pub fn _trajectory_from_parts(
+    py: Python<'_>,
+    vessel: Py<PyVessel>,
+    parts: SolutionParts,
+) -> PyResult<PyTrajectory> {
+    PyTrajectory::new(py, solution_from_parts(parts)?, vessel)
 }

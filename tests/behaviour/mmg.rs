@@ -240,7 +240,7 @@ fn turning_circle_figures_agree_with_a_brute_force_search_and_the_fitted_circle(
     );
     // The IMO turning criteria for KVLCC2: well within both.
     let [adv, td] = tc.imo_criteria();
-    assert!(adv.pass && td.pass, "{adv:?} {td:?}");
+    assert!(adv.passes && td.passes, "{adv:?} {td:?}");
     assert!(
         (2.5..3.5).contains(&adv.value) && (2.5..3.8).contains(&td.value),
         "{adv:?} {td:?}"
@@ -702,7 +702,7 @@ fn the_zigzag_limits_grow_with_l_over_v_between_10_and_30_seconds() {
         assert_eq!(limits, [5.0 + l_over_v / 2.0, 17.5 + 0.75 * l_over_v]);
         // 11 deg passes 11.25 and fails nothing at 25 s; 30 deg fails 26.875
         // and passes 36.25.
-        let pass: Vec<bool> = c.iter().map(|c| c.pass).collect();
+        let pass: Vec<bool> = c.iter().map(|c| c.passes).collect();
         assert_eq!(pass, [true, scale > 1.0]);
     }
 }

@@ -16,7 +16,7 @@ pub struct Criterion {
     /// The unit of both (`"L"`, `"deg"`).
     pub unit: &'static str,
     /// Whether `value <= limit`.
-    pub pass: bool,
+    pub passes: bool,
 }
 
 /// The IMO MSC.137(76) verdict on a ship's manoeuvrability, judged at full
@@ -39,7 +39,7 @@ impl Verdict {
     /// Whether every criterion passes.
     #[must_use]
     pub fn passes(&self) -> bool {
-        self.criteria.iter().all(|c| c.pass)
+        self.criteria.iter().all(|c| c.passes)
     }
 
     /// `L / V` (s) of the ship judged, at full scale.
@@ -92,7 +92,7 @@ pub fn imo_verdict(
             value,
             limit: 2.5,
             unit: "L",
-            pass: value <= 2.5,
+            passes: value <= 2.5,
         })
     };
     let mut criteria = vec![

@@ -174,7 +174,7 @@ impl TurningCircle {
             value,
             limit,
             unit: "L",
-            pass: value <= limit,
+            passes: value <= limit,
         };
         [
             judge("advance", self.advance / self.length, 4.5),

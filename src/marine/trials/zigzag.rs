@@ -83,7 +83,7 @@ impl ZigZagResult {
                     value,
                     limit,
                     unit: "deg",
-                    pass: value <= limit,
+                    passes: value <= limit,
                 }
             })
         };

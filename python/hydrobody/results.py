@@ -1,0 +1,253 @@
+"""The trials' results as frozen, typed records.
+
+The kernel computes every figure; the binding hands them over as the keyword
+arguments of one of these classes, which only hold them. Each is frozen
+(its attributes cannot be reassigned), compares equal to a record with the
+same values (arrays element by element, NaN equal to NaN), prints its
+figures in its ``repr``, pickles, and turns into a plain ``dict`` by
+``to_dict()`` (nested records into dicts too) for JSON or a data frame.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
+
+    from hydrobody._hydrobody import ShipTrajectory
+
+
+class _Record:
+    """What the records share: equality, ``to_dict`` and a readable repr."""
+
+    def to_dict(self) -> dict[str, Any]:
+        """The attributes as a dict, nested records as dicts."""
+        return {f.name: _plain(getattr(self, f.name)) for f in dataclasses.fields(self)}  # type: ignore[arg-type]
+
+    def __eq__(self, other: object) -> bool:
+        if type(other) is not type(self):
+            return NotImplemented
+        return all(
+            _same(getattr(self, f.name), getattr(other, f.name))
+            for f in dataclasses.fields(self)  # type: ignore[arg-type]
+        )
+
+    # Records hold lists and arrays: not hashable, as a dict is not.
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        shown = []
+        for f in dataclasses.fields(self):  # type: ignore[arg-type]
+            value = getattr(self, f.name)
+            if isinstance(value, np.ndarray):
+                text = f"<array shape={value.shape}>"
+            elif isinstance(value, float):
+                text = f"{value:.6g}"
+            else:
+                text = repr(value)
+            shown.append(f"{f.name}={text}")
+        return f"{type(self).__name__}({', '.join(shown)})"
+
+
+def _plain(value: Any) -> Any:
+    if isinstance(value, _Record):
+        return value.to_dict()
+    if isinstance(value, list):
+        return [_plain(v) for v in value]
+    return value
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return bool(np.array_equal(a, b, equal_nan=True))
+    if isinstance(a, float) and isinstance(b, float):
+        return a == b or (a != a and b != b)
+    if isinstance(a, list | tuple) and isinstance(b, list | tuple):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b, strict=True))
+    return bool(a == b)
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class Criterion(_Record):
+    """One IMO MSC.137(76) criterion, judged.
+
+    Attributes:
+        name: what is judged (``"advance"``, ``"tactical diameter"``, ...).
+        value: the figure, in ``unit``.
+        limit: the most the criterion allows, in ``unit``.
+        unit: ``"L"`` (ship lengths), ``"deg"`` or ``"s"``.
+        passes: whether ``value <= limit``.
+    """
+
+    name: str
+    value: float
+    limit: float
+    unit: str
+    passes: bool
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class TurningCircle(_Record):
+    """A turning circle's figures, as ``turning_circle`` returns them.
+
+    Attributes:
+        advance: advance at 90 degrees of heading change (m).
+        transfer: transfer at 90 degrees (m).
+        tactical_diameter: transfer at 180 degrees (m).
+        steady_diameter: diameter of the steady turn (m).
+        advance_over_l, transfer_over_l, tactical_diameter_over_l,
+            steady_diameter_over_l: the same over the ship's length L.
+        length: the ship's length L (m).
+        rudder_deg: the rudder ordered (degrees, positive to starboard).
+        approach_speed: the approach speed (m/s).
+        time_to_90, time_to_180: times to 90 and 180 degrees of heading
+            change (s).
+        steady_speed: the speed in the steady turn (m/s).
+        drift_angle_deg: the drift angle in the steady turn (degrees).
+        steady: whether the turn reached its steady state.
+        imo: the turning-ability criteria (advance, tactical diameter),
+            judged over L, the same at every Froude scale.
+        trajectory: the run (its ``delta`` column is the rudder angle, rad).
+        rudder_angle_deg: that column in degrees, shape (n,).
+    """
+
+    advance: float
+    transfer: float
+    tactical_diameter: float
+    steady_diameter: float
+    advance_over_l: float
+    transfer_over_l: float
+    tactical_diameter_over_l: float
+    steady_diameter_over_l: float
+    length: float
+    rudder_deg: float
+    approach_speed: float
+    time_to_90: float
+    time_to_180: float
+    steady_speed: float
+    drift_angle_deg: float
+    steady: bool
+    imo: list[Criterion]
+    trajectory: ShipTrajectory
+    rudder_angle_deg: NDArray[np.float64]
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class ZigZagResult(_Record):
+    """A zig-zag's figures, as ``zigzag`` returns them.
+
+    Attributes:
+        overshoots_deg: the overshoot angles, in order (degrees).
+        reversal_times: the times of the rudder's reversals (s).
+        extremes: the heading's extremes as (time (s), heading (degrees)).
+        initial_turning_time: time to the first reversal (s).
+        time_to_check_yaw: time from the first reversal to the first
+            extreme (s).
+        period: the time between the first and third reversals (s), or None
+            when the run has fewer.
+        length: the ship's length L (m).
+        approach_speed: the approach speed (m/s).
+        full_scale_l_over_v: L/V of the ship judged (s): this ship's L/V
+            times the square root of the scale to full scale.
+        imo: the 10/10 or 20/20 overshoot criteria, judged at full scale
+            (empty for other zig-zags).
+        trajectory: the run.
+        rudder_angle_deg: the rudder angle at its output times (degrees).
+    """
+
+    overshoots_deg: list[float]
+    reversal_times: list[float]
+    extremes: list[tuple[float, float]]
+    initial_turning_time: float | None
+    time_to_check_yaw: float | None
+    period: float | None
+    length: float
+    approach_speed: float
+    full_scale_l_over_v: float
+    imo: list[Criterion]
+    trajectory: ShipTrajectory
+    rudder_angle_deg: NDArray[np.float64]
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class Verdict(_Record):
+    """The IMO MSC.137(76) verdict, as ``imo_verdict`` returns it.
+
+    Attributes:
+        scale: the factor from the ship run to the ship judged (1 at full
+            scale); lengths scale by it, speeds and times by its square root.
+        full_scale_length: L of the ship judged (m).
+        full_scale_speed: its approach speed (m/s).
+        full_scale_l_over_v: its L/V (s), against which the time criteria
+            are judged.
+        passes: whether every criterion passes.
+        criteria: turning (35 degrees), initial turning (10 degrees), and
+            the 10/10 and 20/20 zig-zags, the worse side where both are run.
+    """
+
+    scale: float
+    full_scale_length: float
+    full_scale_speed: float
+    full_scale_l_over_v: float
+    passes: bool
+    criteria: list[Criterion]
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class PullOut(_Record):
+    """A pull-out's figures, as ``pull_out`` returns them.
+
+    Attributes:
+        steady_yaw_rate_deg: the yaw rate of the steady turn before the
+            rudder returns to zero (deg/s).
+        residual_yaw_rate_deg: the yaw rate at the end of the run (deg/s):
+            zero for a course-stable ship.
+        trajectory: the run from the rudder's return.
+        rudder_angle_deg: the rudder angle at its output times (degrees).
+    """
+
+    steady_yaw_rate_deg: float
+    residual_yaw_rate_deg: float
+    trajectory: ShipTrajectory
+    rudder_angle_deg: NDArray[np.float64]
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class TurningCircleSweep(_Record):
+    """Turning circles over a sweep, one entry per case, as
+    ``turning_circle_sweep`` returns them. NaN where a case failed.
+
+    Attributes:
+        advance, transfer, tactical_diameter, steady_diameter: (m), shape (n,).
+        time_to_90, time_to_180: (s), shape (n,).
+        error: per case, None or the failed case's message.
+    """
+
+    advance: NDArray[np.float64]
+    transfer: NDArray[np.float64]
+    tactical_diameter: NDArray[np.float64]
+    steady_diameter: NDArray[np.float64]
+    time_to_90: NDArray[np.float64]
+    time_to_180: NDArray[np.float64]
+    error: list[str | None]
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class ReverseSpiral(_Record):
+    """Steady turns of a reverse spiral, one per yaw rate asked, as
+    ``reverse_spiral`` returns them. NaN where no steady turn was reached.
+
+    Attributes:
+        rudder_deg: the rudder that holds each turn (degrees), shape (n,).
+        u, v: surge and sway in the turn (m/s), shape (n,).
+        yaw_rate_deg: the turn's yaw rate (deg/s), shape (n,).
+    """
+
+    rudder_deg: NDArray[np.float64]
+    u: NDArray[np.float64]
+    v: NDArray[np.float64]
+    yaw_rate_deg: NDArray[np.float64]

@@ -643,7 +643,8 @@ def w2_runs() -> None:
 
 def kvlcc2_turn() -> None:
     """KVLCC2's 35-degree turn at model scale over 200 s (the rudder put over
-    at once, the approach propeller speed), hydrobody against shipmmg (the
+    at once, the approach propeller speed), both sides giving the states at
+    shipmmg's 2001 output times, hydrobody against shipmmg (the
     same MMG model over scipy's solve_ivp), each checked against a tight run
     of its own model (shipmmg's wake formula and drift angle differ a little
     from the paper's, so the two trajectories are not the same)."""
@@ -686,12 +687,16 @@ def kvlcc2_turn() -> None:
         )
 
     def ours(tol):
-        return hb.simulate(turn, [0, 0, 0, u0, 0, 0], (0.0, 200.0), rtol=tol, atol=tol)
+        return hb.simulate(
+            turn, [0, 0, 0, u0, 0, 0], (0.0, 200.0), rtol=tol, atol=tol, t_eval=times
+        )
 
     # shipmmg's state is (u, v, r, x, y, psi).
     peer_ref = peer(1e-12).y[3:5, -1]
     our_ref = ours(1e-12).state[-1, :2]
-    table = Table("KVLCC2 35 deg turn, model scale (L = 7 m), 200 s, rudder at once", rounds=5)
+    table = Table(
+        "KVLCC2 35 deg turn, model scale (L = 7 m), 200 s, rudder at once, 2001 outputs", rounds=5
+    )
     tols = (1e-6, 1e-8)
     errors: dict[tuple[str, float], float] = {}
     for tol in tols:

@@ -23,6 +23,7 @@ from hydrobody._hydrobody import (
     ShipTrajectory,
     Trajectory,
     _force_models,
+    _integrator_options,
 )
 
 if TYPE_CHECKING:
@@ -65,8 +66,7 @@ Scenario keys (SI units; angles in rad, or degrees through *_deg keys):
   [[forces]] type = ...       @FORCES@
   [initial]                   x y heading|heading_deg u v r|r_deg
   [time]                      start end
-  [integrator]                method = "rk45"|"rk4", dt, rtol, atol, max_step,
-                              first_step, max_steps
+  [integrator]                @OPTIONS@
   [output]                    interval (s), hull_length, hull_beam (for --plot)
   [current]                   velocity = [v_x, v_y] | speed, toward|toward_deg (m/s;
                               the way the water flows, inertial axes)
@@ -90,7 +90,15 @@ def _forces_help() -> str:
     return ",\n                              ".join(lines)
 
 
-SCENARIO_HELP = _SCENARIO_HELP.replace("@FORCES@", _forces_help())
+def _options_help() -> str:
+    """The integrator's keys, as the kernel's options record lists them
+    (method: "rk45" | "rk4"; t_eval only where [output] has no interval)."""
+    return ", ".join(_integrator_options())
+
+
+SCENARIO_HELP = _SCENARIO_HELP.replace("@FORCES@", _forces_help()).replace(
+    "@OPTIONS@", _options_help()
+)
 
 
 def _parser() -> argparse.ArgumentParser:

@@ -36,7 +36,8 @@ pub(crate) use dopri::{
 pub use events::{Direction, Event, EventFn};
 pub(crate) use options::{check, Checked};
 pub use options::{
-    Atol, Method, Options, MAX_DENSE_SEGMENTS, MAX_EVENT_SAMPLES, MAX_OUTPUT_POINTS, MAX_STEPS,
+    Atol, AtolRecord, Method, Options, OptionsRecord, MAX_DENSE_SEGMENTS, MAX_EVENT_SAMPLES,
+    MAX_OUTPUT_POINTS, MAX_STEPS,
 };
 pub use rk4::rk4_step;
 pub(crate) use rk4::{

@@ -189,6 +189,122 @@ impl Options {
     }
 }
 
+/// The integrator's options as a user writes them: the `[integrator]` table
+/// of a scenario file and the keywords of Python's `simulate`,
+/// `simulate_batch`, `simulate_ship` and `simulate_ship_batch` are read by
+/// serde into this one record (a key it does not hold is refused by name),
+/// and [`Options::try_from`] makes it the kernel's options. A field left out
+/// (or `None`) keeps the default of [`Options::default`]; every value is
+/// checked where the kernel checks it (the run's first step, or
+/// [`Options::validate`]), so the two front ends cannot disagree on a rule.
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OptionsRecord {
+    /// `"rk45"` (or `"dopri5"`) or `"rk4"`, in any case ([`Method::from_name`]).
+    pub method: Option<String>,
+    /// Output times (s), [`Options::t_eval`].
+    pub t_eval: Option<Vec<f64>>,
+    /// RK4 step (s), [`Options::dt`].
+    pub dt: Option<f64>,
+    /// Relative tolerance, [`Options::rtol`].
+    pub rtol: Option<f64>,
+    /// Absolute tolerance, one number or one per component, [`Options::atol`].
+    pub atol: Option<AtolRecord>,
+    /// Largest step (s), [`Options::max_step`]; unbounded when left out.
+    pub max_step: Option<f64>,
+    /// First step (s), [`Options::first_step`].
+    pub first_step: Option<f64>,
+    /// Largest number of steps, [`Options::max_steps`] (at most [`MAX_STEPS`]).
+    pub max_steps: Option<u64>,
+    /// Keep the dense output, [`Options::dense_output`].
+    pub dense_output: Option<bool>,
+    /// Subintervals of a step the events are read at, [`Options::event_samples`]
+    /// (1 to [`MAX_EVENT_SAMPLES`]).
+    pub event_samples: Option<u64>,
+}
+
+/// [`Atol`] as written: one number, or a list of one per component.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(untagged)]
+pub enum AtolRecord {
+    /// The same for every component.
+    Scalar(f64),
+    /// One per component.
+    PerComponent(Vec<f64>),
+}
+
+impl From<Atol> for AtolRecord {
+    fn from(a: Atol) -> Self {
+        match a {
+            Atol::Scalar(a) => Self::Scalar(a),
+            Atol::PerComponent(v) => Self::PerComponent(v),
+        }
+    }
+}
+
+impl OptionsRecord {
+    /// The names of the record's fields, in order (for help texts and for
+    /// refusing a field a front end does not take).
+    #[must_use]
+    pub fn fields() -> &'static [&'static str] {
+        crate::record::fields::<Self>()
+    }
+
+    /// The fields given (not `None`), by name.
+    #[must_use]
+    pub fn given(&self) -> Vec<&'static str> {
+        let set = [
+            self.method.is_some(),
+            self.t_eval.is_some(),
+            self.dt.is_some(),
+            self.rtol.is_some(),
+            self.atol.is_some(),
+            self.max_step.is_some(),
+            self.first_step.is_some(),
+            self.max_steps.is_some(),
+            self.dense_output.is_some(),
+            self.event_samples.is_some(),
+        ];
+        Self::fields()
+            .iter()
+            .zip(set)
+            .filter_map(|(&name, on)| on.then_some(name))
+            .collect()
+    }
+}
+
+impl TryFrom<OptionsRecord> for Options {
+    type Error = Error;
+
+    /// The kernel's options from the record: the method by name, the rest
+    /// as given, defaults where left out (the values are checked by the run).
+    fn try_from(r: OptionsRecord) -> Result<Self> {
+        let d = Self::default();
+        // Saturated where usize is narrower: the bounds below refuse it.
+        let count = |n: u64| usize::try_from(n).unwrap_or(usize::MAX);
+        Ok(Self {
+            method: match &r.method {
+                Some(name) => Method::from_name(name)?,
+                None => d.method,
+            },
+            t_eval: r.t_eval,
+            dt: r.dt,
+            rtol: r.rtol.unwrap_or(d.rtol),
+            atol: match r.atol {
+                None => d.atol.clone(),
+                Some(AtolRecord::Scalar(a)) => Atol::Scalar(a),
+                Some(AtolRecord::PerComponent(v)) => Atol::PerComponent(v),
+            },
+            max_step: r.max_step.unwrap_or(d.max_step),
+            first_step: r.first_step,
+            max_steps: r.max_steps.map(count),
+            dense_output: r.dense_output.unwrap_or(d.dense_output),
+            event_samples: r.event_samples.map_or(d.event_samples, count),
+            ..d
+        })
+    }
+}
+
 /// Options checked against the span and the state size, ready for a stepper.
 #[derive(Debug, Clone)]
 pub(crate) struct Checked<const N: usize> {
@@ -372,6 +488,75 @@ pub(crate) fn check<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// An empty record is the default options; each field given lands in
+    /// its option (the method by name, in any case), and the record lists
+    /// the fields it was given.
+    #[test]
+    fn the_options_record_fills_each_option_and_defaults_the_rest() {
+        let empty = Options::try_from(OptionsRecord::default()).unwrap();
+        assert_eq!(format!("{empty:?}"), format!("{:?}", Options::default()));
+        let r = OptionsRecord {
+            method: Some("RK4".into()),
+            t_eval: Some(vec![0.0, 0.5]),
+            dt: Some(0.25),
+            rtol: Some(1e-7),
+            atol: Some(AtolRecord::PerComponent(vec![1e-3, 2e-3])),
+            max_step: Some(2.0),
+            first_step: Some(0.01),
+            max_steps: Some(77),
+            dense_output: Some(true),
+            event_samples: Some(9),
+        };
+        assert_eq!(r.given(), OptionsRecord::fields());
+        let o = Options::try_from(r).unwrap();
+        assert_eq!(
+            (o.method, o.dt, o.rtol, o.max_step),
+            (Method::Rk4, Some(0.25), 1e-7, 2.0)
+        );
+        assert_eq!(o.atol, Atol::PerComponent(vec![1e-3, 2e-3]));
+        assert_eq!(
+            (o.first_step, o.max_steps, o.event_samples),
+            (Some(0.01), Some(77), 9)
+        );
+        assert!(o.dense_output && o.keep_steps);
+        assert_eq!(o.t_eval, Some(vec![0.0, 0.5]));
+        let scalar = OptionsRecord {
+            atol: Some(AtolRecord::Scalar(3e-9)),
+            ..OptionsRecord::default()
+        };
+        assert_eq!(scalar.given(), ["atol"]);
+        // The binding hands an Atol it read back as the record's.
+        assert_eq!(AtolRecord::from(Atol::Scalar(2.0)), AtolRecord::Scalar(2.0));
+        assert_eq!(
+            AtolRecord::from(Atol::PerComponent(vec![1.0, 3.0])),
+            AtolRecord::PerComponent(vec![1.0, 3.0])
+        );
+        assert_eq!(Options::try_from(scalar).unwrap().atol, Atol::Scalar(3e-9));
+        let bad = OptionsRecord {
+            method: Some("euler".into()),
+            ..OptionsRecord::default()
+        };
+        assert!(Options::try_from(bad)
+            .unwrap_err()
+            .to_string()
+            .contains("method"));
+    }
+
+    /// The record is read from TOML by name, an unknown key refused by name,
+    /// `atol` as a number or a list.
+    #[test]
+    fn the_options_record_reads_toml_and_refuses_unknown_keys() {
+        let r: OptionsRecord =
+            toml::from_str("rtol = 1e-8\natol = [1.0, 2.0]\nmax_steps = 5").unwrap();
+        assert_eq!(r.rtol, Some(1e-8));
+        assert_eq!(r.atol, Some(AtolRecord::PerComponent(vec![1.0, 2.0])));
+        assert_eq!(r.max_steps, Some(5));
+        let e = toml::from_str::<OptionsRecord>("rtl = 1e-8")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("rtl") && e.contains("rtol"), "{e}");
+    }
 
     /// `check` of a 2-component run over `span` from (1, 0).
     fn checked(options: &Options, span: (f64, f64)) -> Result<Checked<2>> {

@@ -10,7 +10,7 @@ use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
 use super::convert::array;
 use super::errors::invalid;
-use super::simulate::options_from;
+use super::simulate::options_from_keywords;
 use super::vessel::PyVessel;
 use crate::batch::{simulate_batch as run_batch, Batch, BatchResult, Control, Keep, PerTrajectory};
 use crate::vessel::Vessel;
@@ -361,8 +361,7 @@ pub fn keep_from(keep: &str) -> PyResult<Keep> {
 /// for bit. The vessels are read where they are, not copied.
 #[pyfunction]
 #[pyo3(signature = (vessels, states0, t_span, *, keep = "final", threads = None, progress = false,
-                    method = "rk45", t_eval = None, dt = None, rtol = 1e-6, atol = None,
-                    max_step = None, first_step = None, max_steps = None))]
+                    **options))]
 #[allow(clippy::too_many_arguments)]
 pub fn simulate_batch(
     py: Python<'_>,
@@ -372,18 +371,15 @@ pub fn simulate_batch(
     keep: &str,
     threads: Option<super::convert::Count>,
     progress: bool,
-    method: &str,
-    t_eval: Option<&Bound<'_, PyAny>>,
-    dt: Option<f64>,
-    rtol: f64,
-    atol: Option<&Bound<'_, PyAny>>,
-    max_step: Option<f64>,
-    first_step: Option<f64>,
-    max_steps: Option<super::convert::Count>,
+    options: Option<&Bound<'_, pyo3::types::PyDict>>,
 ) -> PyResult<PyBatchResult> {
     let states = parse_states::<6>(states0)?;
-    let (options, span) = options_from(
-        t_span, method, t_eval, dt, rtol, atol, max_step, first_step, max_steps, false,
+    // A batch of vessels has no events and keeps no dense output.
+    let (options, span) = options_from_keywords(
+        "simulate_batch",
+        t_span,
+        options,
+        &["dense_output", "event_samples"],
     )?;
     let keep = keep_from(keep)?;
     let threads = super::convert::count("threads", threads)?;

@@ -70,6 +70,13 @@ mod _hydrobody {
         super::forces::classes::add_all(m)
     }
 
+    /// The integrator's options, the keys of its one record (the Python
+    /// keywords and a scenario's `[integrator]` table), for help texts.
+    #[pyfunction]
+    fn _integrator_options() -> Vec<&'static str> {
+        crate::ode::OptionsRecord::fields().to_vec()
+    }
+
     /// The built-in force models as (name in scenario files, parameter keys),
     /// for help texts.
     #[pyfunction]

@@ -10,7 +10,8 @@ use pyo3::prelude::*;
 use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
 use super::errors::invalid;
 use super::simulate::{
-    counters, events_from, kernel_events, options_from, raise_or_warn, run_accessors, state_columns,
+    counters, events_from, kernel_events, options_from_keywords, raise_or_warn, run_accessors,
+    state_columns,
 };
 use super::vessel::PyVessel;
 use crate::body::state::State;
@@ -570,42 +571,17 @@ impl PyShip {
 ///     TypeError: an argument has the wrong type.
 ///     Exception: whatever a command or an event callable raised.
 #[pyfunction]
-#[pyo3(signature = (ship, state0, t_span, *, method = "rk45", t_eval = None, dt = None,
-                    rtol = 1e-6, atol = None, max_step = None, first_step = None,
-                    max_steps = None, events = None, dense_output = false,
-                    event_samples = None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (ship, state0, t_span, *, events = None, **options))]
 pub fn simulate_ship(
     py: Python<'_>,
     ship: PyRef<'_, PyShip>,
     state0: &Bound<'_, PyAny>,
     t_span: &Bound<'_, PyAny>,
-    method: &str,
-    t_eval: Option<&Bound<'_, PyAny>>,
-    dt: Option<f64>,
-    rtol: f64,
-    atol: Option<&Bound<'_, PyAny>>,
-    max_step: Option<f64>,
-    first_step: Option<f64>,
-    max_steps: Option<super::convert::Count>,
     events: Option<&Bound<'_, PyAny>>,
-    dense_output: bool,
-    event_samples: Option<super::convert::Count>,
+    options: Option<&Bound<'_, pyo3::types::PyDict>>,
 ) -> PyResult<PyShipTrajectory> {
     let state0: ShipState = vector(state0, "state0")?;
-    let (mut options, t_span) = options_from(
-        t_span,
-        method,
-        t_eval,
-        dt,
-        rtol,
-        atol,
-        max_step,
-        first_step,
-        max_steps,
-        dense_output,
-    )?;
-    options.event_samples = super::simulate::event_samples_from(event_samples)?;
+    let (options, t_span) = options_from_keywords("simulate_ship", t_span, options, &[])?;
     let py_events = events_from(events)?;
     let events = kernel_events::<9>(&py_events);
     let vessel = ship.vessel.bind(py).get();
@@ -746,33 +722,21 @@ impl PyShipTrajectory {
 ///     InvalidInputError: the batch's shape (``states0``, ``ships``,
 ///         ``keep``, ``threads``) or options; nothing runs then.
 #[pyfunction]
-#[pyo3(signature = (ships, states0, t_span, *, method = "rk45", t_eval = None, dt = None,
-                    rtol = 1e-6, atol = None, max_step = None, first_step = None,
-                    max_steps = None, event_samples = None, keep = "final", threads = None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (ships, states0, t_span, *, keep = "final", threads = None, **options))]
 pub fn simulate_ship_batch<'py>(
     py: Python<'py>,
     ships: &Bound<'py, PyAny>,
     states0: &Bound<'py, PyAny>,
     t_span: &Bound<'py, PyAny>,
-    method: &str,
-    t_eval: Option<&Bound<'py, PyAny>>,
-    dt: Option<f64>,
-    rtol: f64,
-    atol: Option<&Bound<'py, PyAny>>,
-    max_step: Option<f64>,
-    first_step: Option<f64>,
-    max_steps: Option<super::convert::Count>,
-    event_samples: Option<super::convert::Count>,
     keep: &str,
     threads: Option<super::convert::Count>,
+    options: Option<&Bound<'py, pyo3::types::PyDict>>,
 ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
     use crate::batch::{simulate_ship_batch, Control, Keep, PerTrajectory, ShipBatch};
     let states = super::batch::parse_states::<9>(states0)?;
-    let (mut options, span) = options_from(
-        t_span, method, t_eval, dt, rtol, atol, max_step, first_step, max_steps, false,
-    )?;
-    options.event_samples = super::simulate::event_samples_from(event_samples)?;
+    // A batch keeps no dense output.
+    let (options, span) =
+        options_from_keywords("simulate_ship_batch", t_span, options, &["dense_output"])?;
     let keep = super::batch::keep_from(keep)?;
     let threads = super::convert::count("threads", threads)?;
     let py_ships: Vec<Bound<'py, PyShip>> = super::batch::one_or_many(ships, "ships", "Ship")?;

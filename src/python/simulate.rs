@@ -5,13 +5,13 @@ use std::cell::RefCell;
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::{PyTypeError, PyUserWarning};
 use pyo3::prelude::*;
-use pyo3::types::PyList;
+use pyo3::types::{PyDict, PyList};
 
 use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
 use super::errors::invalid;
 use super::vessel::PyVessel;
 use crate::body::state::State;
-use crate::ode::{Atol, Direction, Event, EventRecord, Method, Options, Solution, Status};
+use crate::ode::{Atol, Direction, Event, EventRecord, Options, OptionsRecord, Solution, Status};
 use crate::vessel::trajectory::{energy_along, work_of_forces};
 use crate::vessel::Vessel;
 use nalgebra::SVector;
@@ -188,10 +188,6 @@ pub fn event_lists<'py, const N: usize>(
     ))
 }
 
-fn method_from(name: &str) -> PyResult<Method> {
-    Ok(Method::from_name(name)?)
-}
-
 fn atol_from(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Atol> {
     let Some(obj) = obj else {
         return Ok(Atol::default());
@@ -221,43 +217,69 @@ fn pair(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<(f64, f64)> {
     }
 }
 
-/// The integrator options shared by `simulate` and `simulate_batch`, and the span.
-#[allow(clippy::too_many_arguments)]
-pub fn options_from(
+/// The span and the integrator options of a Python call, from its
+/// keywords, read into the kernel's one options record ([`OptionsRecord`],
+/// which a scenario file's `[integrator]` table is read into by serde) and
+/// made [`Options`] by the kernel's conversion, so that both front ends
+/// share the fields, the defaults and the rules. A key the record does not
+/// hold, one of `not_taken` (fields this `function` has no use for), or a
+/// value of the wrong type is a `TypeError` naming it; `None` keeps a
+/// field's default. Each value is read by the binding's own converters
+/// (not through a generic deserializer: this runs on every call, and a
+/// `t_eval` of thousands of times is read straight from its buffer); a
+/// value that breaks a rule is refused by the kernel's check, naming it.
+pub fn options_from_keywords(
+    function: &str,
     t_span: &Bound<'_, PyAny>,
-    method: &str,
-    t_eval: Option<&Bound<'_, PyAny>>,
-    dt: Option<f64>,
-    rtol: f64,
-    atol: Option<&Bound<'_, PyAny>>,
-    max_step: Option<f64>,
-    first_step: Option<f64>,
-    max_steps: Option<super::convert::Count>,
-    dense_output: bool,
+    keywords: Option<&Bound<'_, PyDict>>,
+    not_taken: &[&str],
 ) -> PyResult<(Options, (f64, f64))> {
     let t_span = pair(t_span, "t_span")?;
-    let max_steps = super::convert::count("max_steps", max_steps)?;
-    let options = Options {
-        method: method_from(method)?,
-        dt,
-        rtol,
-        atol: atol_from(atol)?,
-        // None: unbounded (the span), scipy's default.
-        max_step: max_step.unwrap_or(f64::INFINITY),
-        first_step,
-        max_steps,
-        t_eval: t_eval.map(|t| floats(t, "t_eval")).transpose()?,
-        dense_output,
-        ..Options::default()
-    };
-    Ok((options, t_span))
+    let mut r = OptionsRecord::default();
+    for (key, value) in keywords.into_iter().flat_map(|k| k.iter()) {
+        let name: String = key.extract()?;
+        let name = name.as_str();
+        let fields = OptionsRecord::fields();
+        if not_taken.contains(&name) || !fields.contains(&name) {
+            let taken: Vec<&str> = fields
+                .iter()
+                .copied()
+                .filter(|f| !not_taken.contains(f))
+                .collect();
+            return Err(PyTypeError::new_err(format!(
+                "{function}: {name}: not an option of this function (its options: {})",
+                taken.join(", ")
+            )));
+        }
+        if value.is_none() {
+            continue;
+        }
+        let typed = |e: PyErr| PyTypeError::new_err(format!("{function}: {name}: {e}"));
+        match name {
+            "method" => r.method = Some(value.extract().map_err(typed)?),
+            "t_eval" => r.t_eval = Some(floats(&value, "t_eval")?),
+            "dt" => r.dt = Some(value.extract().map_err(typed)?),
+            "rtol" => r.rtol = Some(value.extract().map_err(typed)?),
+            "atol" => r.atol = Some(atol_from(Some(&value))?.into()),
+            "max_step" => r.max_step = Some(value.extract().map_err(typed)?),
+            "first_step" => r.first_step = Some(value.extract().map_err(typed)?),
+            "max_steps" => r.max_steps = count(function, name, &value)?,
+            "dense_output" => r.dense_output = Some(value.extract().map_err(typed)?),
+            "event_samples" => r.event_samples = count(function, name, &value)?,
+            // A field added to the record and not read here: a test
+            // (tests/test_options.py) gives every field a value.
+            _ => return Err(typed(PyTypeError::new_err("not read by the binding"))),
+        }
+    }
+    Ok((Options::try_from(r)?, t_span))
 }
 
-/// ``event_samples`` from Python: the subintervals of each step at which
-/// the events are read (the kernel's options bound it to
-/// `[1, MAX_EVENT_SAMPLES]`); `None` keeps the default, 4.
-pub fn event_samples_from(n: Option<super::convert::Count>) -> PyResult<usize> {
-    Ok(super::convert::count("event_samples", n)?.unwrap_or(Options::default().event_samples))
+/// A count keyword (an integer of any size, `>= 1`), named in its errors.
+fn count(function: &str, name: &str, value: &Bound<'_, PyAny>) -> PyResult<Option<u64>> {
+    let n = value
+        .extract()
+        .map_err(|e| PyTypeError::new_err(format!("{function}: {name}: {e}")))?;
+    Ok(super::convert::count(name, Some(n))?.map(|n| n as u64))
 }
 
 /// Integrates a vessel from ``state0`` over ``t_span = (t0, t_end)`` (s).
@@ -304,42 +326,17 @@ pub fn event_samples_from(n: Option<super::convert::Count>) -> PyResult<usize> {
 ///     TypeError: an argument has the wrong type.
 ///     Exception: whatever a force callable or event raised, unchanged.
 #[pyfunction]
-#[pyo3(signature = (vessel, state0, t_span, *, method = "rk45", t_eval = None, dt = None,
-                    rtol = 1e-6, atol = None, max_step = None, first_step = None,
-                    max_steps = None, events = None, dense_output = false,
-                    event_samples = None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (vessel, state0, t_span, *, events = None, **options))]
 pub fn simulate(
     py: Python<'_>,
     vessel: Bound<'_, PyVessel>,
     state0: &Bound<'_, PyAny>,
     t_span: &Bound<'_, PyAny>,
-    method: &str,
-    t_eval: Option<&Bound<'_, PyAny>>,
-    dt: Option<f64>,
-    rtol: f64,
-    atol: Option<&Bound<'_, PyAny>>,
-    max_step: Option<f64>,
-    first_step: Option<f64>,
-    max_steps: Option<super::convert::Count>,
     events: Option<&Bound<'_, PyAny>>,
-    dense_output: bool,
-    event_samples: Option<super::convert::Count>,
+    options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PyTrajectory> {
     let state0: State = vector(state0, "state0")?;
-    let (mut options, t_span) = options_from(
-        t_span,
-        method,
-        t_eval,
-        dt,
-        rtol,
-        atol,
-        max_step,
-        first_step,
-        max_steps,
-        dense_output,
-    )?;
-    options.event_samples = event_samples_from(event_samples)?;
+    let (options, t_span) = options_from_keywords("simulate", t_span, options, &[])?;
     let py_events = events_from(events)?;
     let events = kernel_events::<6>(&py_events);
     let v = vessel.get();

@@ -50,7 +50,7 @@ use crate::body::state::State;
 use crate::body::{RigidBody, RigidBodyParameters};
 use crate::error::{finite, positive, radians, Error, Result};
 use crate::forces::{Force, ForceParameters};
-use crate::ode::{Atol, Method, Options, MAX_OUTPUT_POINTS};
+use crate::ode::{Options, OptionsRecord, MAX_OUTPUT_POINTS};
 use crate::vessel::trajectory::{simulate, Trajectory};
 use crate::vessel::{AddedMassTerms, Vessel};
 
@@ -81,7 +81,7 @@ struct File {
     #[serde(default)]
     time: Option<TimeSpec>,
     #[serde(default)]
-    integrator: IntegratorSpec,
+    integrator: OptionsRecord,
     #[serde(default)]
     output: OutputSpec,
     #[serde(default)]
@@ -198,37 +198,6 @@ struct TimeSpec {
     #[serde(default)]
     start: f64,
     end: f64,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct IntegratorSpec {
-    #[serde(default = "rk45")]
-    method: String,
-    dt: Option<f64>,
-    rtol: Option<f64>,
-    atol: Option<f64>,
-    max_step: Option<f64>,
-    first_step: Option<f64>,
-    max_steps: Option<usize>,
-}
-
-fn rk45() -> String {
-    "rk45".into()
-}
-
-impl Default for IntegratorSpec {
-    fn default() -> Self {
-        Self {
-            method: rk45(),
-            dt: None,
-            rtol: None,
-            atol: None,
-            max_step: None,
-            first_step: None,
-            max_steps: None,
-        }
-    }
 }
 
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -520,27 +489,22 @@ fn force_parameters(i: usize, mut table: toml::Table) -> Result<ForceParameters>
     }
 }
 
-fn options(i: &IntegratorSpec, o: &OutputSpec, t_span: (f64, f64)) -> Result<Options> {
-    let method = Method::from_name(&i.method).map_err(|e| at("integrator", e))?;
-    let d = Options::default();
-    let t_eval = match o.interval {
-        None => None,
-        Some(dt) => {
-            positive("interval", dt).map_err(|e| at("output", e))?;
-            Some(output_times(t_span, dt).map_err(|e| at("output", e))?)
+/// The run's options: the `[integrator]` table is the one options record
+/// (the Python keywords' too); its output times come from `[output]
+/// interval` or from the table's own `t_eval`, not both.
+fn options(i: &OptionsRecord, o: &OutputSpec, t_span: (f64, f64)) -> Result<Options> {
+    let mut options = Options::try_from(i.clone()).map_err(|e| at("integrator", e))?;
+    if let Some(dt) = o.interval {
+        if i.t_eval.is_some() {
+            return Err(Error::scenario(
+                "integrator.t_eval",
+                "the output times are given twice: by [output] interval and here; keep one",
+            ));
         }
-    };
-    Ok(Options {
-        method,
-        dt: i.dt,
-        rtol: i.rtol.unwrap_or(d.rtol),
-        atol: i.atol.map_or(d.atol, Atol::Scalar),
-        max_step: i.max_step.unwrap_or(d.max_step),
-        first_step: i.first_step,
-        max_steps: i.max_steps,
-        t_eval,
-        ..d
-    })
+        positive("interval", dt).map_err(|e| at("output", e))?;
+        options.t_eval = Some(output_times(t_span, dt).map_err(|e| at("output", e))?);
+    }
+    Ok(options)
 }
 
 /// `t0, t0 + dt, ...` up to and including `t_end` (which is always included;
@@ -578,6 +542,7 @@ fn output_times((t0, t_end): (f64, f64), dt: f64) -> Result<Vec<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ode::{Atol, Method};
     use std::f64::consts::{PI, TAU};
 
     /// The error of a scenario that must be refused, as a message.
@@ -793,6 +758,23 @@ mod tests {
             let e = refused(&format!("{MINIMAL}\n[added_mass]\n{a}{b}"));
             assert!(e.contains("added_mass") && e.contains("only one"), "{e}");
         }
+    }
+
+    /// The `[integrator]` table is the options record: its output times
+    /// may be its own `t_eval`, but not beside `[output] interval`.
+    #[test]
+    fn the_integrator_table_takes_t_eval_but_not_twice() {
+        let own =
+            format!("{MINIMAL}\n[integrator]\nt_eval = [0.0, 0.5, 1.0]\ndense_output = true\n");
+        let s = Scenario::from_toml(&own).unwrap();
+        assert_eq!(s.options.t_eval, Some(vec![0.0, 0.5, 1.0]));
+        assert!(s.options.dense_output);
+        let twice = format!("{own}\n[output]\ninterval = 0.5\n");
+        let e = Scenario::from_toml(&twice).unwrap_err().to_string();
+        assert!(
+            e.contains("integrator.t_eval") && e.contains("twice"),
+            "{e}"
+        );
     }
 
     /// Every `[integrator]` key reaches the options.

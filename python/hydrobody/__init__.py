@@ -17,23 +17,15 @@ Example::
     run.x[-1], run.y[-1]
 """
 
-from hydrobody import _hydrobody
+from hydrobody import _hydrobody, results
 from hydrobody._hydrobody import *  # noqa: F403 (the compiled core's __all__)
 from hydrobody._hydrobody import __version__
 from hydrobody.bem import AsymmetricAddedMassWarning, added_mass_from_capytaine
 from hydrobody.errors import HydrobodyError, InvalidInputError, ScenarioError
-from hydrobody.results import (
-    Criterion,
-    PullOut,
-    ReverseSpiral,
-    TurningCircle,
-    TurningCircleSweep,
-    Verdict,
-    ZigZagResult,
-)
+from hydrobody.results import *  # noqa: F403 (the trials' records, results.__all__)
 
 # The curated API: the compiled core's public names (its stub lists them),
-# the errors and the version.
+# the trials' records, the errors and the version.
 __all__ = [
     *(name for name in _hydrobody.__all__ if not name.startswith("_")),
     "AsymmetricAddedMassWarning",
@@ -41,12 +33,6 @@ __all__ = [
     "HydrobodyError",
     "InvalidInputError",
     "ScenarioError",
-    "Criterion",
-    "PullOut",
-    "ReverseSpiral",
-    "TurningCircle",
-    "TurningCircleSweep",
-    "Verdict",
-    "ZigZagResult",
+    *results.__all__,
     "__version__",
 ]

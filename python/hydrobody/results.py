@@ -20,6 +20,16 @@ if TYPE_CHECKING:
 
     from hydrobody._hydrobody import ShipTrajectory
 
+__all__ = [
+    "Criterion",
+    "PullOut",
+    "ReverseSpiral",
+    "TurningCircle",
+    "TurningCircleSweep",
+    "Verdict",
+    "ZigZagResult",
+]
+
 
 class _Record:
     """What the records share: equality, ``to_dict`` and a readable repr."""

@@ -10,7 +10,7 @@ use pyo3::types::{IntoPyDict, PyList, PyTuple};
 
 use super::convert::array;
 use super::errors::invalid;
-use super::simulate::options_from_keywords;
+use super::trajectory::options_from_keywords;
 use super::vessel::PyVessel;
 use crate::batch::{simulate_batch as run_batch, Batch, BatchResult, Control, Keep, PerTrajectory};
 use crate::vessel::Vessel;

@@ -8,10 +8,10 @@ mod convert;
 mod errors;
 mod estimate;
 mod forces;
-mod manoeuvre;
 mod scenario;
 mod ship;
-mod simulate;
+mod trajectory;
+mod trials;
 mod vessel;
 
 use pyo3::prelude::*;
@@ -34,10 +34,6 @@ mod _hydrobody {
         vessel_from_particulars,
     };
     #[pymodule_export]
-    use super::manoeuvre::{
-        imo_verdict, pull_out, reverse_spiral, spiral, turning_circle, turning_circle_sweep, zigzag,
-    };
-    #[pymodule_export]
     use super::scenario::PyScenario;
     #[pymodule_export]
     use super::ship::{
@@ -45,7 +41,11 @@ mod _hydrobody {
         PySchedule, PyShip, PyShipTrajectory, PyZigZag,
     };
     #[pymodule_export]
-    use super::simulate::{_trajectory_from_parts, simulate, PyTrajectory};
+    use super::trajectory::{_trajectory_from_parts, simulate, PyTrajectory};
+    #[pymodule_export]
+    use super::trials::{
+        imo_verdict, pull_out, reverse_spiral, spiral, turning_circle, turning_circle_sweep, zigzag,
+    };
     #[pymodule_export]
     use super::vessel::PyVessel;
 

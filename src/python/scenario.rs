@@ -6,7 +6,7 @@ use pyo3::types::{PyDict, PyList};
 use super::body::{PyAddedMass, PyRigidBody};
 use super::convert::vec_to_py;
 use super::forces::classes;
-use super::simulate::PyTrajectory;
+use super::trajectory::PyTrajectory;
 use super::vessel::PyVessel;
 use crate::scenario::{summarise, Scenario, DEFAULT_SCENARIO};
 
@@ -143,7 +143,7 @@ impl PyScenario {
     /// Runs the file's ``[manoeuvre]`` on its vessel: the record that
     /// ``turning_circle``, ``zigzag`` or ``imo_verdict`` returns for it.
     fn run_manoeuvre<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        use super::manoeuvre::{turning_to_py, verdict_to_py, zigzag_to_py};
+        use super::trials::{turning_to_py, verdict_to_py, zigzag_to_py};
         use crate::scenario::TrialResult;
         let sc = &self.inner;
         match py.detach(|| sc.run_manoeuvre())? {

@@ -9,7 +9,7 @@ use pyo3::prelude::*;
 
 use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
 use super::errors::invalid;
-use super::simulate::{
+use super::trajectory::{
     counters, events_from, kernel_events, options_from_keywords, raise_or_warn, run_accessors,
     state_columns,
 };
@@ -636,9 +636,9 @@ impl PyShipTrajectory {
 pub fn _ship_trajectory_from_parts(
     py: Python<'_>,
     vessel: Py<PyVessel>,
-    parts: super::simulate::SolutionParts,
+    parts: super::trajectory::SolutionParts,
 ) -> PyResult<PyShipTrajectory> {
-    PyShipTrajectory::from_solution(py, super::simulate::solution_from_parts(parts)?, vessel)
+    PyShipTrajectory::from_solution(py, super::trajectory::solution_from_parts(parts)?, vessel)
 }
 
 counters!(PyShipTrajectory);
@@ -676,13 +676,13 @@ impl PyShipTrajectory {
 
     fn __reduce__<'py>(
         slf: &Bound<'py, Self>,
-    ) -> PyResult<super::simulate::TrajectoryReduced<'py>> {
+    ) -> PyResult<super::trajectory::TrajectoryReduced<'py>> {
         let py = slf.py();
         let this = slf.get();
         let ctor = py
             .import("hydrobody._hydrobody")?
             .getattr("_ship_trajectory_from_parts")?;
-        let parts = super::simulate::solution_parts(&this.sol);
+        let parts = super::trajectory::solution_parts(&this.sol);
         Ok((ctor, (this.vessel.clone_ref(py), parts)))
     }
 

@@ -415,7 +415,7 @@ macro_rules! state_columns {
             /// (named as the attributes), indexed by ``time`` (s). Needs
             /// pandas (``pip install "hydrobody[export]"``).
             fn to_dataframe<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-                let pd = $crate::python::simulate::optional(py, "pandas", "to_dataframe")?;
+                let pd = $crate::python::trajectory::optional(py, "pandas", "to_dataframe")?;
                 let columns = pyo3::types::PyDict::new(py);
                 $(columns.set_item(stringify!($name), self.column(py, $i)?)?;)*
                 let kw = pyo3::types::PyDict::new(py);
@@ -431,7 +431,7 @@ macro_rules! state_columns {
             /// attrs, and the run's ``status`` and ``message`` in the
             /// Dataset's. Needs xarray (``pip install "hydrobody[export]"``).
             fn to_xarray<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-                let xr = $crate::python::simulate::optional(py, "xarray", "to_xarray")?;
+                let xr = $crate::python::trajectory::optional(py, "xarray", "to_xarray")?;
                 let units = |u: &str| -> PyResult<Bound<'py, pyo3::types::PyDict>> {
                     let d = pyo3::types::PyDict::new(py);
                     d.set_item("units", u)?;
@@ -524,7 +524,7 @@ macro_rules! run_accessors {
             /// Per event: the times of its roots, shape (k,).
             #[getter]
             fn t_events<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyList>> {
-                Ok($crate::python::simulate::event_lists(py, &self.sol)?.0)
+                Ok($crate::python::trajectory::event_lists(py, &self.sol)?.0)
             }
             /// Per event: the states at its roots, shape (k, number of components).
             #[getter]
@@ -532,7 +532,7 @@ macro_rules! run_accessors {
                 &self,
                 py: Python<'py>,
             ) -> PyResult<Bound<'py, pyo3::types::PyList>> {
-                Ok($crate::python::simulate::event_lists(py, &self.sol)?.1)
+                Ok($crate::python::trajectory::event_lists(py, &self.sol)?.1)
             }
             /// The dense output: the state at time ``t`` or at each of an
             /// array of times. Needs ``dense_output=True``.
@@ -541,7 +541,7 @@ macro_rules! run_accessors {
                 py: Python<'py>,
                 t: &Bound<'py, PyAny>,
             ) -> PyResult<Bound<'py, PyAny>> {
-                $crate::python::simulate::dense_at(py, &self.sol, t)
+                $crate::python::trajectory::dense_at(py, &self.sol, t)
             }
             fn __len__(&self) -> usize {
                 self.sol.t.len()

@@ -1,7 +1,7 @@
 """Type stubs of hydrobody's compiled core (checked with mypy.stubtest)."""
 
 from collections.abc import Callable, Iterable, Sequence
-from typing import Any, Literal, final
+from typing import Any, Literal, TypedDict, Unpack, final
 
 import numpy as np
 import numpy.typing as npt
@@ -419,8 +419,9 @@ class Vessel:
     def angular_impulse(self, state: _ArrayLike) -> float: ...
     def __getnewargs_ex__(self) -> tuple[tuple[()], dict[str, Any]]: ...
 
-@final
-class Trajectory:
+class _Run:
+    """What both trajectories hold (typing only: no such class at run time)."""
+
     @property
     def t(self) -> _Array: ...
     @property
@@ -452,22 +453,25 @@ class Trajectory:
     @property
     def nrejected(self) -> int: ...
     @property
-    def stiffness_detected_at(self) -> float | None: ...
-    @property
     def t_events(self) -> list[_Array]: ...
     @property
     def state_events(self) -> list[_Array]: ...
-    @property
-    def vessel(self) -> Vessel: ...
     def sol(self, t: float | _ArrayLike) -> _Array: ...
-    def energy(self) -> _Array: ...
-    def inertial_velocity(self) -> _Array: ...
     def water_velocity(self) -> _Array: ...
     def to_dataframe(self) -> Any: ...
     def to_xarray(self) -> Any: ...
-    def work(self) -> float: ...
     def __len__(self) -> int: ...
     def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
+
+@final
+class Trajectory(_Run):
+    @property
+    def stiffness_detected_at(self) -> float | None: ...
+    @property
+    def vessel(self) -> Vessel: ...
+    def energy(self) -> _Array: ...
+    def inertial_velocity(self) -> _Array: ...
+    def work(self) -> float: ...
 
 @final
 class Scenario:
@@ -496,22 +500,33 @@ class Scenario:
     def summary(self, trajectory: Trajectory) -> dict[str, Any]: ...
     def __reduce__(self) -> tuple[Any, tuple[str]]: ...
 
+# The integrator's options (the kernel's one options record, which a
+# scenario's [integrator] table is read into too), as each function takes
+# them: a batch of vessels no dense output and no event samples, a batch of
+# ships no dense output. None keeps a field's default.
+class _BatchOptions(TypedDict, total=False):
+    method: str | None
+    t_eval: _ArrayLike | None
+    dt: float | None
+    rtol: float | None
+    atol: float | _ArrayLike | None
+    max_step: float | None
+    first_step: float | None
+    max_steps: int | None
+
+class _ShipBatchOptions(_BatchOptions, total=False):
+    event_samples: int | None
+
+class _Options(_ShipBatchOptions, total=False):
+    dense_output: bool | None
+
 def simulate(
     vessel: Vessel,
     state0: _ArrayLike,
     t_span: _ArrayLike,
     *,
-    method: str = "rk45",
-    t_eval: _ArrayLike | None = None,
-    dt: float | None = None,
-    rtol: float = 1e-6,
-    atol: float | _ArrayLike | None = None,
-    max_step: float | None = None,
-    first_step: float | None = None,
-    max_steps: int | None = None,
     events: _EventFn | Sequence[_EventFn] | None = None,
-    dense_output: bool = False,
-    event_samples: int | None = None,
+    **options: Unpack[_Options],
 ) -> Trajectory: ...
 
 _SolutionParts = tuple[
@@ -656,14 +671,7 @@ def simulate_batch(
     keep: str = "final",
     threads: int | None = None,
     progress: bool = False,
-    method: str = "rk45",
-    t_eval: _ArrayLike | None = None,
-    dt: float | None = None,
-    rtol: float = 1e-6,
-    atol: float | _ArrayLike | None = None,
-    max_step: float | None = None,
-    first_step: float | None = None,
-    max_steps: int | None = None,
+    **options: Unpack[_BatchOptions],
 ) -> BatchResult: ...
 
 @final
@@ -760,85 +768,28 @@ class Ship:
     def __getnewargs_ex__(self) -> tuple[tuple[Any, ...], dict[str, Any]]: ...
 
 @final
-class ShipTrajectory:
-    @property
-    def t(self) -> _Array: ...
-    @property
-    def state(self) -> _Array: ...
-    @property
-    def x(self) -> _Array: ...
-    @property
-    def y(self) -> _Array: ...
-    @property
-    def heading(self) -> _Array: ...
-    @property
-    def u(self) -> _Array: ...
-    @property
-    def v(self) -> _Array: ...
-    @property
-    def r(self) -> _Array: ...
+class ShipTrajectory(_Run):
     @property
     def delta(self) -> _Array: ...
     @property
     def n(self) -> _Array: ...
     @property
     def z(self) -> _Array: ...
-    @property
-    def status(self) -> str: ...
-    @property
-    def success(self) -> bool: ...
-    @property
-    def message(self) -> str: ...
-    @property
-    def nfev(self) -> int: ...
-    @property
-    def nsteps(self) -> int: ...
-    @property
-    def naccepted(self) -> int: ...
-    @property
-    def nrejected(self) -> int: ...
-    @property
-    def t_events(self) -> list[_Array]: ...
-    @property
-    def state_events(self) -> list[_Array]: ...
-    def sol(self, t: float | _ArrayLike) -> _Array: ...
-    def water_velocity(self) -> _Array: ...
-    def to_dataframe(self) -> Any: ...
-    def to_xarray(self) -> Any: ...
-    def __len__(self) -> int: ...
-    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
 
 def simulate_ship(
     ship: Ship,
     state0: _ArrayLike,
     t_span: _ArrayLike,
     *,
-    method: str = "rk45",
-    t_eval: _ArrayLike | None = None,
-    dt: float | None = None,
-    rtol: float = 1e-6,
-    atol: float | _ArrayLike | None = None,
-    max_step: float | None = None,
-    first_step: float | None = None,
-    max_steps: int | None = None,
     events: _EventFn | Sequence[_EventFn] | None = None,
-    dense_output: bool = False,
-    event_samples: int | None = None,
+    **options: Unpack[_Options],
 ) -> ShipTrajectory: ...
 def simulate_ship_batch(
     ships: Ship | Sequence[Ship],
     states0: _ArrayLike,
     t_span: _ArrayLike,
     *,
-    method: str = "rk45",
-    t_eval: _ArrayLike | None = None,
-    dt: float | None = None,
-    rtol: float = 1e-6,
-    atol: float | _ArrayLike | None = None,
-    max_step: float | None = None,
-    first_step: float | None = None,
-    max_steps: int | None = None,
-    event_samples: int | None = None,
     keep: str = "final",
     threads: int | None = None,
+    **options: Unpack[_ShipBatchOptions],
 ) -> dict[str, Any]: ...

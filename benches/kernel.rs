@@ -248,7 +248,7 @@ fn kvlcc2_batch(c: &mut Criterion) {
 /// event. In SIMD lanes (`simulate_ship_batch`) and one ship at a time
 /// (`simulate_ship` in a loop, what the batch did before the lanes).
 fn kvlcc2_ship_batch(c: &mut Criterion) {
-    use hydrobody::batch::{simulate_ship_batch, PerTrajectory, ShipBatch};
+    use hydrobody::batch::{simulate_ship_batch, ShipBatch};
     use hydrobody::marine::actuator::Actuator;
     use hydrobody::marine::command::{Command, ZigZag};
     use hydrobody::marine::presets::{kvlcc2, kvlcc2_rudder_rate, kvlcc2_service_speed};
@@ -293,13 +293,7 @@ fn kvlcc2_ship_batch(c: &mut Criterion) {
             keep_steps: false,
             ..method
         };
-        let batch = ShipBatch {
-            ships: PerTrajectory::Each(&ships),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&span),
-            options: PerTrajectory::Shared(&options),
-            keep: Keep::Final,
-        };
+        let batch = ShipBatch::each(&ships, &states, &span, &options, Keep::Final);
         g.bench_function(format!("{name}, 256 x 100 s, 1 thread, lanes"), |b| {
             b.iter(|| simulate_ship_batch(&batch, &control).unwrap())
         });

@@ -299,6 +299,13 @@ BAD_INPUTS = [
     (lambda: hb.AddedMass(m11=math.inf), ValueError, "m11 = inf"),
     (lambda: hb.AddedMass.from_derivatives(y_rdot=-1.0, n_vdot=-2.0), ValueError, "Y_rdot"),
     (
+        lambda: hb.AddedMass.from_derivatives(y_rdotx=-1.0),
+        TypeError,
+        "AddedMass.from_derivatives: unknown field `y_rdotx`",
+    ),
+    (lambda: hb.AddedMass.fitted(x_udot="big"), TypeError, "AddedMass.fitted: x_udot"),
+    (lambda: hb.AddedMass.fitted(x_udot=math.nan), ValueError, "NaN"),
+    (
         lambda: hb.AddedMass.from_matrix([[1, 2], [3, 4]]),
         ValueError,
         r"matrix: expected shape \(3, 3\)",

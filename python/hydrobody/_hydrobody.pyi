@@ -113,6 +113,19 @@ class RigidBody:
     def mass_matrix(self) -> _Array: ...
     def __getnewargs_ex__(self) -> tuple[tuple[()], dict[str, Any]]: ...
 
+class _Derivatives(TypedDict, total=False):
+    """The hydrodynamic derivatives of AddedMass.from_derivatives and .fitted."""
+
+    x_udot: float
+    x_vdot: float
+    x_rdot: float
+    y_udot: float
+    y_vdot: float
+    y_rdot: float
+    n_udot: float
+    n_vdot: float
+    n_rdot: float
+
 @final
 class AddedMass:
     def __new__(
@@ -128,31 +141,9 @@ class AddedMass:
     @staticmethod
     def symmetric_body(*, m11: float, m22: float, m23: float = 0.0, m33: float) -> AddedMass: ...
     @staticmethod
-    def from_derivatives(
-        *,
-        x_udot: float = 0.0,
-        x_vdot: float = 0.0,
-        x_rdot: float = 0.0,
-        y_udot: float = 0.0,
-        y_vdot: float = 0.0,
-        y_rdot: float = 0.0,
-        n_udot: float = 0.0,
-        n_vdot: float = 0.0,
-        n_rdot: float = 0.0,
-    ) -> AddedMass: ...
+    def from_derivatives(**derivatives: Unpack[_Derivatives]) -> AddedMass: ...
     @staticmethod
-    def fitted(
-        *,
-        x_udot: float = 0.0,
-        x_vdot: float = 0.0,
-        x_rdot: float = 0.0,
-        y_udot: float = 0.0,
-        y_vdot: float = 0.0,
-        y_rdot: float = 0.0,
-        n_udot: float = 0.0,
-        n_vdot: float = 0.0,
-        n_rdot: float = 0.0,
-    ) -> AddedMass: ...
+    def fitted(**derivatives: Unpack[_Derivatives]) -> AddedMass: ...
     @property
     def symmetric(self) -> bool: ...
     @staticmethod

@@ -15,7 +15,8 @@
 //! forces), or those and one MMG model ([`Mmg`](crate::forces::Mmg): a hull
 //! at a fixed rudder angle and propeller speed), in SIMD lanes: blocks of 32
 //! trajectories, cut into groups of one
-//! vector register's width (chosen at run time: 8 with AVX-512, 4 with AVX
+//! vector register's width (chosen at run time: 8 with AVX-512 in a build
+//! with the `avx512` feature, 4 with AVX
 //! and FMA, 2 elsewhere), all groups of a block advanced step by step
 //! together (by Dormand-Prince each lane with its own step size). It is the
 //! scalar code applied to several numbers at once (on x86-64, 4 lanes as
@@ -132,19 +133,79 @@ impl Keep {
     }
 }
 
-/// A batch of trajectories to run.
-#[derive(Debug, Clone, Copy)]
-pub struct Batch<'a> {
-    /// The vessels.
-    pub vessels: PerTrajectory<'a, Vessel>,
+/// What a batch runs: a [`Vessel`] (state [`State`]) or a
+/// [`Ship`](crate::marine::ship::Ship) (state
+/// [`ShipState`](crate::marine::command::ShipState)). A new kind of craft that
+/// batches implements it and an `impl Batch<'_, ItsType>` with its runner.
+pub trait Craft: Sync {
+    /// The state a run of it starts from.
+    type State: Copy + Send + Sync + std::fmt::Debug;
+    /// What errors call a batch's craft (the name users give them).
+    const PLURAL: &'static str;
+}
+
+impl Craft for Vessel {
+    type State = State;
+    const PLURAL: &'static str = "vessels";
+}
+
+impl Craft for crate::marine::ship::Ship {
+    type State = crate::marine::command::ShipState;
+    const PLURAL: &'static str = "ships";
+}
+
+/// A batch of runs of the craft `C` (vessels by default; [`ShipBatch`] for
+/// ships): what each run sails, its initial state, its span and options,
+/// and what to keep.
+#[derive(Debug)]
+pub struct Batch<'a, C: Craft = Vessel> {
+    /// The craft run: one shared by all runs, or one per run.
+    pub craft: PerTrajectory<'a, C>,
     /// The initial states, one per trajectory; their number is the batch's size.
-    pub states0: &'a [State],
+    pub states0: &'a [C::State],
     /// The time spans (s).
     pub t_span: PerTrajectory<'a, (f64, f64)>,
     /// The integrator options.
     pub options: PerTrajectory<'a, Options>,
-    /// What to keep.
+    /// What to keep: each run's final state, or its whole trajectory.
     pub keep: Keep,
+}
+
+impl<C: Craft> Clone for Batch<'_, C> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<C: Craft> Copy for Batch<'_, C> {}
+
+impl<'a, C: Craft> Batch<'a, C> {
+    /// One craft per initial state, with a shared span and shared options:
+    /// the common sweep.
+    #[must_use]
+    pub fn each(
+        craft: &'a [C],
+        states0: &'a [C::State],
+        t_span: &'a (f64, f64),
+        options: &'a Options,
+        keep: Keep,
+    ) -> Self {
+        Self {
+            craft: PerTrajectory::Each(craft),
+            states0,
+            t_span: PerTrajectory::Shared(t_span),
+            options: PerTrajectory::Shared(options),
+            keep,
+        }
+    }
+
+    /// Checks the lengths of what is given per run against the number of
+    /// initial states.
+    fn check_lengths(&self) -> Result<()> {
+        let n = self.states0.len();
+        self.craft.check_len(C::PLURAL, n)?;
+        self.t_span.check_len("t_span", n)?;
+        self.options.check_len("options", n)
+    }
 }
 
 /// The outcome of a batch.
@@ -179,26 +240,7 @@ pub struct Control {
     pub cancel: AtomicBool,
 }
 
-impl<'a> Batch<'a> {
-    /// One vessel per initial state, with a shared span and shared options:
-    /// the common sweep.
-    #[must_use]
-    pub fn each(
-        vessels: &'a [Vessel],
-        states0: &'a [State],
-        t_span: &'a (f64, f64),
-        options: &'a Options,
-        keep: Keep,
-    ) -> Self {
-        Self {
-            vessels: PerTrajectory::Each(vessels),
-            states0,
-            t_span: PerTrajectory::Shared(t_span),
-            options: PerTrajectory::Shared(options),
-            keep,
-        }
-    }
-
+impl Batch<'_> {
     /// Checks every input before any work: lengths, finite initial states,
     /// options against their spans, and a shared grid for [`Keep::Full`].
     ///
@@ -206,9 +248,7 @@ impl<'a> Batch<'a> {
     /// The first problem found, naming the input and the trajectory.
     pub fn validate(&self) -> Result<Option<Vec<f64>>> {
         let n = self.states0.len();
-        self.vessels.check_len("vessels", n)?;
-        self.t_span.check_len("t_span", n)?;
-        self.options.check_len("options", n)?;
+        self.check_lengths()?;
         // The field's name is formed only for a state that fails.
         if let Some(i) = self
             .states0
@@ -373,7 +413,7 @@ fn run_in_lanes(
 ) -> Option<Vec<Option<Part>>> {
     let coefs: Vec<&Coefficients<f64>> = ids
         .clone()
-        .map(|i| batch.vessels.get(i).coefficients())
+        .map(|i| batch.craft.get(i).coefficients())
         .collect::<Option<_>>()?;
     // Lanes carry an MMG model in all of them or in none.
     if coefs.iter().any(|c| c.has_mmg() != coefs[0].has_mmg()) {
@@ -446,9 +486,9 @@ pub fn simulate_batch(batch: &Batch<'_>, control: &Control) -> Result<BatchResul
                 // was a mutant cargo-mutants 27.1 cannot be told to skip).
                 let mut last_only = opts.clone();
                 last_only.keep_steps = false;
-                simulate(batch.vessels.get(i), y0, span, &last_only, &[])
+                simulate(batch.craft.get(i), y0, span, &last_only, &[])
             } else {
-                simulate(batch.vessels.get(i), y0, span, opts, &[])
+                simulate(batch.craft.get(i), y0, span, opts, &[])
             }
         }));
         control.finished.fetch_add(1, Ordering::Relaxed);
@@ -539,7 +579,7 @@ mod tests {
         keep: Keep,
     ) -> Batch<'a> {
         Batch {
-            vessels: PerTrajectory::Shared(vessel),
+            craft: PerTrajectory::Shared(vessel),
             states0,
             t_span,
             options: PerTrajectory::Shared(options),
@@ -646,7 +686,7 @@ mod tests {
         assert_eq!(field(e.unwrap_err()), "t_span");
         let vessels = [v1.clone(), v1.clone()];
         let batch = Batch {
-            vessels: PerTrajectory::Each(&vessels[..]),
+            craft: PerTrajectory::Each(&vessels[..]),
             ..of(&v1, &states, shared, &rk4, Keep::Final)
         };
         assert_eq!(field(batch.validate().unwrap_err()), "vessels");

@@ -9,28 +9,15 @@ use rayon::prelude::*;
 
 use super::simd::ships::{ship_block, Member};
 use super::simd::vessels::BLOCK;
-use super::{in_pool, panic_message, Control, Keep, PerTrajectory, MAX_BATCH_STATES};
+use super::{in_pool, panic_message, Control, Keep, MAX_BATCH_STATES};
 use crate::error::{Error, Result};
-use crate::marine::command::ShipState;
 use crate::marine::ship::{simulate_ship, Ship, ShipTrajectory};
 use crate::ode::Options;
 
-/// A batch of ships to run.
-#[derive(Debug, Clone, Copy)]
-pub struct ShipBatch<'a> {
-    /// The ships.
-    pub ships: PerTrajectory<'a, Ship>,
-    /// The initial states, one per run; their number is the batch's size.
-    pub states0: &'a [ShipState],
-    /// The time spans (s).
-    pub t_span: PerTrajectory<'a, (f64, f64)>,
-    /// The integrator options.
-    pub options: PerTrajectory<'a, Options>,
-    /// What to keep of each run: its final state, or its whole trajectory
-    /// at the times of its options' `t_eval` (required then, at most
-    /// [`MAX_BATCH_STATES`] states in all).
-    pub keep: Keep,
-}
+/// A batch of ships to run: what to keep of each run is its final state,
+/// or its whole trajectory at the times of its options' `t_eval` (required
+/// then, at most [`MAX_BATCH_STATES`] states in all).
+pub type ShipBatch<'a> = super::Batch<'a, Ship>;
 
 impl ShipBatch<'_> {
     /// Checks the batch's shape before any work: lengths, the state count,
@@ -41,9 +28,7 @@ impl ShipBatch<'_> {
     /// The first problem found.
     pub fn validate(&self) -> Result<()> {
         let n = self.states0.len();
-        self.ships.check_len("ships", n)?;
-        self.t_span.check_len("t_span", n)?;
-        self.options.check_len("options", n)?;
+        self.check_lengths()?;
         let mut states = 0usize;
         for i in 0..n {
             states = states.saturating_add(match self.keep {
@@ -127,7 +112,7 @@ pub fn simulate_ship_batch(
         }
         let opts = options_of(i);
         let outcome = catch_unwind(AssertUnwindSafe(|| {
-            simulate_ship(batch.ships.get(i), batch.states0[i], span, &opts, &[])
+            simulate_ship(batch.craft.get(i), batch.states0[i], span, &opts, &[])
         }));
         control.finished.fetch_add(1, Ordering::Relaxed);
         let run = outcome.map_err(|panic| Error::InvalidArgument {
@@ -145,14 +130,14 @@ pub fn simulate_ship_batch(
         let opts: Vec<Cow<'_, Options>> = ids.clone().map(options_of).collect();
         let lane_ids: Vec<usize> = ids
             .clone()
-            .filter(|&i| batch.ships.get(i).lane_terms().is_some())
+            .filter(|&i| batch.craft.get(i).lane_terms().is_some())
             .collect();
         let mut sailed: Vec<Option<ShipTrajectory>> = Vec::new();
         if !lane_ids.is_empty() && !control.cancel.load(Ordering::Relaxed) {
             let members: Vec<Member<'_>> = lane_ids
                 .iter()
                 .map(|&i| Member {
-                    ship: batch.ships.get(i),
+                    ship: batch.craft.get(i),
                     state0: batch.states0[i],
                     span: *batch.t_span.get(i),
                     options: &opts[i - ids.start],
@@ -192,6 +177,8 @@ fn ships_per_block(n: usize, threads: usize) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::batch::PerTrajectory;
+    use crate::marine::command::ShipState;
 
     /// Two blocks a thread, each of 32 ships at least and 128 at most.
     #[test]
@@ -223,7 +210,7 @@ mod tests {
         assert_eq!(5 * MAX_OUTPUT_POINTS, MAX_BATCH_STATES);
         let states: Vec<ShipState> = vec![ship.state(&State::zeros()); 6];
         let batch = |n: usize, keep| ShipBatch {
-            ships: PerTrajectory::Shared(&ship),
+            craft: PerTrajectory::Shared(&ship),
             states0: &states[..n],
             t_span: PerTrajectory::Shared(&span),
             options: PerTrajectory::Shared(&options),

@@ -810,7 +810,7 @@ mod tests {
     use super::*;
     use crate::marine::command::{Autopilot, Interpolation, Schedule, ZigZag};
     use crate::marine::presets::kvlcc2;
-    use crate::ode::{Counts, EventRecord};
+    use crate::ode::EventRecord;
 
     /// A voyage whose stretches keep ending where they began, each at its
     /// gear's switch, stops after [`MAX_STALLED`] of them, saying so. (No
@@ -839,15 +839,8 @@ mod tests {
                 y: vec![y],
             };
             let run = Solution {
-                t: vec![t],
-                y: vec![y],
-                status: Status::Event,
-                message: String::new(),
-                counts: Counts::default(),
                 events,
-                dense: None,
-                stiffness_detected_at: None,
-                warnings: Vec::new(),
+                ..Solution::of_points(vec![t], vec![y], Status::Event)
             };
             match voyage.end(leg, run) {
                 None => assert!(k < MAX_STALLED, "still going after {k} stalls"),

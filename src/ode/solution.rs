@@ -356,6 +356,24 @@ pub struct Solution<const N: usize> {
 }
 
 impl<const N: usize> Solution<N> {
+    /// The states `y` at the times `t`, ended with `status`, and nothing
+    /// else (no message, counts, events, dense output or warnings): a run's
+    /// start before it is stepped, or a record of points to read figures off.
+    #[must_use]
+    pub fn of_points(t: Vec<f64>, y: Vec<SVector<f64, N>>, status: Status) -> Self {
+        Self {
+            t,
+            y,
+            status,
+            message: String::new(),
+            counts: Counts::default(),
+            events: Vec::new(),
+            dense: None,
+            stiffness_detected_at: None,
+            warnings: Vec::new(),
+        }
+    }
+
     /// Whether the run reached its end (the span or a terminal event).
     #[must_use]
     pub fn success(&self) -> bool {

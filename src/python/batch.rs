@@ -12,7 +12,10 @@ use super::convert::array;
 use super::errors::invalid;
 use super::trajectory::options_from_keywords;
 use super::vessel::PyVessel;
-use crate::batch::{simulate_batch as run_batch, Batch, BatchResult, Control, Keep, PerTrajectory};
+use crate::batch::{
+    simulate_batch as run_batch, Batch, BatchResult, Control, Craft, Keep, PerTrajectory,
+};
+use crate::ode::Options;
 use crate::vessel::Vessel;
 
 /// The result of ``simulate_batch``.
@@ -315,6 +318,30 @@ pub fn one_or_many<'py, T: pyo3::PyClass>(
         .collect()
 }
 
+/// The batch of Python's `simulate_batch` and `simulate_ship_batch`: the
+/// craft one for all (`shared`: one object was given) or one per run, the
+/// span and the options shared.
+pub fn batch_of<'a, C: Craft>(
+    shared: bool,
+    models: &'a [&'a C],
+    states0: &'a [C::State],
+    t_span: &'a (f64, f64),
+    options: &'a Options,
+    keep: Keep,
+) -> Batch<'a, C> {
+    Batch {
+        craft: if shared {
+            PerTrajectory::Shared(models[0])
+        } else {
+            PerTrajectory::EachRef(models)
+        },
+        states0,
+        t_span: PerTrajectory::Shared(t_span),
+        options: PerTrajectory::Shared(options),
+        keep,
+    }
+}
+
 /// `keep="final"` or `"full"`.
 pub fn keep_from(keep: &str) -> PyResult<Keep> {
     match keep {
@@ -391,17 +418,7 @@ pub fn simulate_batch(
     for v in &py_vessels {
         v.get().clear_errors();
     }
-    let batch = Batch {
-        vessels: if shared {
-            PerTrajectory::Shared(models[0])
-        } else {
-            PerTrajectory::EachRef(&models)
-        },
-        states0: &states,
-        t_span: PerTrajectory::Shared(&span),
-        options: PerTrajectory::Shared(&options),
-        keep,
-    };
+    let batch = batch_of(shared, &models, &states, &span, &options, keep);
     batch.validate()?;
     let bar = if progress {
         match py.import("tqdm.auto") {

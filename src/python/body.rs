@@ -2,7 +2,9 @@
 
 use pyo3::prelude::*;
 
-use super::convert::{matrix3, matrix3_to_py, new_args, NewArgs};
+use pyo3::types::PyDict;
+
+use super::convert::{matrix3, matrix3_to_py, new_args, record_from_keywords, NewArgs};
 use crate::body::added_mass::AddedMass;
 use crate::body::added_mass::HydroDerivatives;
 use crate::body::RigidBody;
@@ -112,25 +114,13 @@ impl PyAddedMass {
     /// [Y_udot, Y_vdot, Y_rdot], [N_udot, N_vdot, N_rdot]]. Derivatives of a
     /// physical body are negative on the diagonal. A set that is not
     /// symmetric (e.g. Y_rdot != N_vdot) is rejected, naming both values.
+    /// Keywords ``x_udot``, ``x_vdot``, ``x_rdot``, ``y_udot``, ..., ``n_rdot``
+    /// (kg, kg m, kg m^2); omitted ones are 0.
     #[staticmethod]
-    #[pyo3(signature = (*, x_udot = 0.0, x_vdot = 0.0, x_rdot = 0.0, y_udot = 0.0, y_vdot = 0.0,
-                        y_rdot = 0.0, n_udot = 0.0, n_vdot = 0.0, n_rdot = 0.0))]
-    #[allow(clippy::too_many_arguments)]
-    fn from_derivatives(
-        x_udot: f64,
-        x_vdot: f64,
-        x_rdot: f64,
-        y_udot: f64,
-        y_vdot: f64,
-        y_rdot: f64,
-        n_udot: f64,
-        n_vdot: f64,
-        n_rdot: f64,
-    ) -> PyResult<Self> {
-        let d = [
-            x_udot, x_vdot, x_rdot, y_udot, y_vdot, y_rdot, n_udot, n_vdot, n_rdot,
-        ];
-        Ok(Self(AddedMass::from_derivatives(&derivatives(d))?))
+    #[pyo3(signature = (**derivatives))]
+    fn from_derivatives(py: Python<'_>, derivatives: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let d = record_from_keywords(py, "AddedMass.from_derivatives", derivatives)?;
+        Ok(Self(AddedMass::from_derivatives(&d)?))
     }
 
     /// From the acceleration derivatives of a fitted model (Abkowitz /
@@ -139,26 +129,12 @@ impl PyAddedMass {
     /// N_vdot), never symmetrised. Only finiteness is checked. A Vessel
     /// takes a non-symmetric one only with ``added_mass_terms="taylor"``
     /// (no C(nu) nu at all, as Abkowitz models are fitted) or ``"none"``;
-    /// it then has no energy invariant.
+    /// it then has no energy invariant. Keywords as ``from_derivatives``.
     #[staticmethod]
-    #[pyo3(signature = (*, x_udot = 0.0, x_vdot = 0.0, x_rdot = 0.0, y_udot = 0.0, y_vdot = 0.0,
-                        y_rdot = 0.0, n_udot = 0.0, n_vdot = 0.0, n_rdot = 0.0))]
-    #[allow(clippy::too_many_arguments)]
-    fn fitted(
-        x_udot: f64,
-        x_vdot: f64,
-        x_rdot: f64,
-        y_udot: f64,
-        y_vdot: f64,
-        y_rdot: f64,
-        n_udot: f64,
-        n_vdot: f64,
-        n_rdot: f64,
-    ) -> PyResult<Self> {
-        let d = [
-            x_udot, x_vdot, x_rdot, y_udot, y_vdot, y_rdot, n_udot, n_vdot, n_rdot,
-        ];
-        Ok(Self(AddedMass::fitted(&derivatives(d))?))
+    #[pyo3(signature = (**derivatives))]
+    fn fitted(py: Python<'_>, derivatives: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let d = record_from_keywords(py, "AddedMass.fitted", derivatives)?;
+        Ok(Self(AddedMass::fitted(&d)?))
     }
 
     /// Whether M_A is symmetric (always, but for a ``fitted`` one).
@@ -289,11 +265,6 @@ impl PyAddedMass {
             (std::array::from_fn(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]),),
         ))
     }
-}
-
-/// The derivatives `[X_udot, X_vdot, X_rdot, Y_udot, ..., N_rdot]` as a record.
-fn derivatives(d: [f64; 9]) -> HydroDerivatives {
-    HydroDerivatives::of_matrix(&-nalgebra::Matrix3::from_row_slice(&d))
 }
 
 /// What `AddedMass.__reduce__` returns: the unpickling function and the rows.

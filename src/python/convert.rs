@@ -6,13 +6,13 @@ use numpy::ndarray::Dimension;
 use numpy::npyffi::{_PyArray_GET_ITEM_DATA, NPY_ARRAY_WRITEABLE};
 use numpy::{
     AllowTypeChange, Element, PyArray, PyArray1, PyArray2, PyArrayLikeDyn, PyArrayMethods,
-    PyUntypedArrayMethods,
+    PyUntypedArray, PyUntypedArrayMethods,
 };
 use pyo3::exceptions::{PyOverflowError, PyTypeError};
 
 use super::errors::invalid;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyFloat, PyInt, PyList, PyTuple};
+use pyo3::types::{PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 
 use crate::error::Error;
 
@@ -283,4 +283,57 @@ pub fn record<'py>(
     py.import("hydrobody.results")?
         .getattr(class)?
         .call((), Some(fields))
+}
+
+/// The serde record `T` read from the keywords `given` of `class`'s
+/// constructor (the parameter records of the force models, the added mass's
+/// derivatives): an unknown key, a missing one or a wrong type is a
+/// `TypeError` naming `class` and the key.
+pub fn record_from_dict<T: serde::de::DeserializeOwned>(
+    class: &str,
+    given: &Bound<'_, PyDict>,
+) -> PyResult<T> {
+    let mut de = pythonize::Depythonizer::from_object(given.as_any());
+    serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        let inner = e.into_inner();
+        if path == "." {
+            PyTypeError::new_err(format!("{class}: {inner}"))
+        } else {
+            PyTypeError::new_err(format!("{class}: {path}: {inner}"))
+        }
+    })
+}
+
+/// [`record_from_dict`] over optional `**kwargs`, each value made [`plain`].
+pub fn record_from_keywords<T: serde::de::DeserializeOwned>(
+    py: Python<'_>,
+    class: &str,
+    kwargs: Option<&Bound<'_, PyDict>>,
+) -> PyResult<T> {
+    let given = PyDict::new(py);
+    for (k, v) in kwargs.into_iter().flat_map(|kw| kw.iter()) {
+        given.set_item(&k, plain(class, &k, &v)?)?;
+    }
+    record_from_dict(class, &given)
+}
+
+/// A keyword's value as serde reads it: numpy arrays as nested lists (serde
+/// reads sequences, not buffers). No parameter is text, and a string would
+/// pass for a sequence of characters: it is refused by name.
+pub fn plain<'py>(
+    class: &str,
+    key: &Bound<'py, PyAny>,
+    v: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyAny>> {
+    if v.cast::<PyUntypedArray>().is_ok() {
+        v.call_method0("tolist")
+    } else if v.cast::<PyString>().is_ok() {
+        Err(PyTypeError::new_err(format!(
+            "{class}: {key}: expected an array or a number, got str {}",
+            v.repr()?
+        )))
+    } else {
+        Ok(v.clone())
+    }
 }

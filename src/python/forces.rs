@@ -10,12 +10,12 @@
 use std::sync::Arc;
 
 use nalgebra::Vector3;
-use numpy::{PyArray1, PyUntypedArray};
+use numpy::PyArray1;
 use pyo3::exceptions::{PyAttributeError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 
-use super::convert::{vector, vector3_to_py, NewArgs};
+use super::convert::{plain, record_from_dict, vector, vector3_to_py, NewArgs};
 use crate::body::state::State;
 use crate::forces::{Described, Force, ForceModel};
 
@@ -55,37 +55,8 @@ fn from_arguments<M: Described>(
             )))
         }
     }
-    let mut de = pythonize::Depythonizer::from_object(given.as_any());
-    let params: M::Parameters = serde_path_to_error::deserialize(&mut de).map_err(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner();
-        if path == "." {
-            PyTypeError::new_err(format!("{class}: {inner}"))
-        } else {
-            PyTypeError::new_err(format!("{class}: {path}: {inner}"))
-        }
-    })?;
+    let params: M::Parameters = record_from_dict(class, &given)?;
     Ok(M::try_from(params)?)
-}
-
-/// A keyword's value as serde reads it: numpy arrays as nested lists (serde
-/// reads sequences, not buffers). No parameter is text, and a string would
-/// pass for a sequence of characters: it is refused by name.
-fn plain<'py>(
-    class: &str,
-    key: &Bound<'py, PyAny>,
-    v: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyAny>> {
-    if v.cast::<PyUntypedArray>().is_ok() {
-        v.call_method0("tolist")
-    } else if v.cast::<PyString>().is_ok() {
-        Err(PyTypeError::new_err(format!(
-            "{class}: {key}: expected an array or a number, got str {}",
-            v.repr()?
-        )))
-    } else {
-        Ok(v.clone())
-    }
 }
 
 /// A model's parameter record as a Python dict.

@@ -101,7 +101,6 @@ impl PyScenario {
         self.inner.hull
     }
 
-    /// Runs the scenario (with dense output) and returns its Trajectory.
     /// The standard trial the file's ``[manoeuvre]`` asks for, as a dict
     /// (``trial``: ``"turning"``, ``"zigzag"`` or ``"verdict"``;
     /// ``approach_speed`` m/s; ``rudder_rate_deg``, None for a rudder put
@@ -159,6 +158,7 @@ impl PyScenario {
         }
     }
 
+    /// Runs the scenario (with dense output) and returns its Trajectory.
     fn run(&self, py: Python<'_>) -> PyResult<PyTrajectory> {
         let sc = &self.inner;
         let sol = py.detach(|| sc.run())?;

@@ -732,7 +732,7 @@ pub fn simulate_ship_batch<'py>(
     threads: Option<super::convert::Count>,
     options: Option<&Bound<'py, pyo3::types::PyDict>>,
 ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
-    use crate::batch::{simulate_ship_batch, Control, Keep, PerTrajectory, ShipBatch};
+    use crate::batch::{simulate_ship_batch, Control, Keep};
     let states = super::batch::parse_states::<9>(states0)?;
     // A batch keeps no dense output.
     let (options, span) =
@@ -746,17 +746,8 @@ pub fn simulate_ship_batch<'py>(
         let s = s.get();
         !s.callables.is_empty() || s.vessel.bind(py).get().has_callables()
     });
-    let batch = ShipBatch {
-        ships: if ships.cast::<PyShip>().is_ok() {
-            PerTrajectory::Shared(models[0])
-        } else {
-            PerTrajectory::EachRef(&models)
-        },
-        states0: &states,
-        t_span: PerTrajectory::Shared(&span),
-        options: PerTrajectory::Shared(&options),
-        keep,
-    };
+    let shared = ships.cast::<PyShip>().is_ok();
+    let batch = super::batch::batch_of(shared, &models, &states, &span, &options, keep);
     let runs = if callables {
         let control = Control {
             threads: Some(1),

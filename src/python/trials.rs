@@ -12,15 +12,11 @@ use crate::marine::trials::turning_circle as kernel_turning_circle;
 /// motion at ``approach_speed`` (m/s), the rudder put to ``rudder_deg``
 /// (degrees, positive to starboard; the trial is 35) by a steering gear of
 /// ``rudder_rate_deg`` degrees a second (None: at once), run to a 540 degree
-/// heading change or ``t_max`` s. Returns a dict: ``advance``,
-/// ``transfer``, ``tactical_diameter``, ``steady_diameter`` (m) and the same
-/// over L (``advance_over_l``, ...), ``time_to_90``, ``time_to_180`` (s),
-/// ``steady_speed`` (m/s), ``drift_angle_deg``, ``steady`` (whether the turn
-/// reached its steady state), ``imo`` (a list of dicts: ``criterion``,
-/// ``value``, ``limit``, ``unit``, ``pass``; IMO MSC.137(76), judged over L,
-/// the same at every Froude scale), ``trajectory`` (a ShipTrajectory: the
-/// rudder angle is its ``delta`` column) and ``rudder_angle_deg`` (that
-/// column in degrees).
+/// heading change or ``t_max`` s. Returns a ``TurningCircle``: advance,
+/// transfer, tactical and steady diameters (m, and over L), the times to 90
+/// and 180 degrees (s), the steady turn's speed and drift angle, the IMO
+/// MSC.137(76) turning criteria (``Criterion``s, judged over L, the same at
+/// every Froude scale) and the run (its ``delta`` column the rudder angle).
 #[pyfunction]
 #[pyo3(signature = (ship, approach_speed, *, rudder_deg = 35.0, rudder_rate_deg = None,
                     t_max = 1.0e5))]
@@ -83,13 +79,12 @@ pub fn turning_to_py<'py>(
 /// to starboard (or port first, ``starboard_first=False``), reversed each
 /// time the heading has changed by ``b_deg`` degrees, for ``reversals``
 /// reversals; the rudder moves at ``rudder_rate_deg`` degrees a second
-/// (None: at once). Returns a
-/// dict: ``overshoots_deg``, ``reversal_times`` (s), ``extremes`` (time,
-/// heading in degrees), ``initial_turning_time``, ``time_to_check_yaw``,
-/// ``period`` (s, or None), ``imo`` (the 10/10 or 20/20 criteria, judged at
-/// full scale: ``scale`` is the factor from this ship to its full-scale one,
-/// by which L/V grows as its square root; 1 for a full-scale ship),
-/// ``trajectory`` and ``rudder_angle_deg``.
+/// (None: at once). Returns a ``ZigZagResult``: the overshoots (degrees),
+/// the reversal times, the heading's extremes, the initial turning time,
+/// the time to check yaw and the period (s), the 10/10 or 20/20 criteria
+/// (judged at full scale: ``scale`` is the factor from this ship to its
+/// full-scale one, by which L/V grows as its square root; 1 for a
+/// full-scale ship) and the run.
 #[pyfunction]
 #[pyo3(signature = (ship, approach_speed, *, a_deg = 10.0, b_deg = 10.0,
                     starboard_first = true, reversals = 3, scale = 1.0,
@@ -191,10 +186,9 @@ fn criteria_to_py<'py>(
 /// rudder moved at ``rudder_rate_deg`` degrees a second (None: at once).
 /// The criteria are written for full-scale ships: ``scale`` is the factor
 /// from this ship to the one judged (45.714 for the KVLCC2 model; 1 at full
-/// scale). Returns a dict: ``scale``, ``full_scale_length`` (m),
-/// ``full_scale_speed`` (m/s), ``full_scale_l_over_v`` (s), ``passes`` and
-/// ``criteria`` (a list of dicts: ``criterion``, ``value``, ``limit``,
-/// ``unit``, ``pass``; the worse side where both are judged).
+/// scale). Returns a ``Verdict``: the scale, the full-scale length (m),
+/// speed (m/s) and L/V (s), whether every criterion passes, and the
+/// ``Criterion``s (the worse side where both are judged).
 #[pyfunction]
 #[pyo3(signature = (ship, approach_speed, *, scale = 1.0, rudder_rate_deg = None))]
 pub fn imo_verdict<'py>(
@@ -230,10 +224,10 @@ pub fn verdict_to_py<'py>(
 /// Mmg or Abkowitz force, or one per case), ``approach_speed`` (m/s) and ``rudder_deg``
 /// (degrees), each a number or one per case, broadcast to the number of
 /// cases. Each case is computed exactly as ``turning_circle`` computes it
-/// alone, whatever the thread count. Returns a dict of arrays, one entry per
-/// case: ``advance``, ``transfer``, ``tactical_diameter``,
-/// ``steady_diameter`` (m), ``time_to_90``, ``time_to_180`` (s) (NaN for a
-/// case that failed), and ``error`` (None, or the failed case's message).
+/// alone, whatever the thread count. Returns a ``TurningCircleSweep`` of
+/// arrays, one entry per case: advance, transfer, tactical and steady
+/// diameters (m), times to 90 and 180 degrees (s) (NaN for a case that
+/// failed), and ``error`` (None, or the failed case's message).
 #[pyfunction]
 #[pyo3(signature = (ships, approach_speed, rudder_deg, *, rudder_rate_deg = None,
                     t_max = 1.0e5, threads = None))]
@@ -329,10 +323,9 @@ pub fn turning_circle_sweep<'py>(
 
 /// The pull-out of ``ship``: a steady turn with the rudder at
 /// ``rudder_deg``, then the rudder back to zero (at ``rudder_rate_deg``
-/// degrees a second, or at once), run for 100 L/U s. Returns a dict:
-/// ``steady_yaw_rate_deg``, ``residual_yaw_rate_deg`` (deg/s: a
-/// course-stable ship's decays to zero) and ``trajectory`` (from the
-/// rudder's return).
+/// degrees a second, or at once), run for 100 L/U s. Returns a ``PullOut``:
+/// the steady and the residual yaw rates (deg/s: a course-stable ship's
+/// decays to zero) and the run from the rudder's return.
 #[pyfunction]
 #[pyo3(signature = (ship, approach_speed, *, rudder_deg = 20.0, rudder_rate_deg = None))]
 pub fn pull_out<'py>(
@@ -380,9 +373,9 @@ pub fn spiral<'py>(
 
 /// The reverse spiral (Bech's) of ``ship``: for each yaw rate of
 /// ``yaw_rates_deg`` in turn (deg/s), an autopilot holds the ship in a turn
-/// at that rate until it is steady; returns a dict of arrays, shape (n,):
-/// ``rudder_deg`` (the rudder that holds each turn), ``u``, ``v`` (m/s) and
-/// ``yaw_rate_deg``, NaN where no steady turn was reached. It reaches the
+/// at that rate until it is steady. Returns a ``ReverseSpiral`` of arrays,
+/// shape (n,): the rudder that holds each turn (degrees), ``u``, ``v``
+/// (m/s) and the yaw rate (deg/s), NaN where no steady turn was reached. It reaches the
 /// unstable branch of a course-unstable ship, which the direct spiral
 /// cannot.
 #[pyfunction]

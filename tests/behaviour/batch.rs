@@ -67,13 +67,7 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
             Keep::Full,
         ),
     ] {
-        let batch = Batch {
-            vessels: PerTrajectory::Each(&vessels),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&SPAN),
-            options: PerTrajectory::Shared(&opts),
-            keep,
-        };
+        let batch = Batch::each(&vessels, &states, &SPAN, &opts, keep);
         let one = run(&batch, 1);
         let two = run(&batch, 2);
         let three = run(&batch, 3);
@@ -103,7 +97,7 @@ fn parallel_equals_serial_and_solo_runs_bit_for_bit() {
 /// final time.
 fn each_ends_as_its_solo_run(batch: &Batch<'_>, res: &hydrobody::batch::BatchResult) {
     let (PerTrajectory::Each(vessels), PerTrajectory::Shared(span), PerTrajectory::Shared(opts)) =
-        (batch.vessels, batch.t_span, batch.options)
+        (batch.craft, batch.t_span, batch.options)
     else {
         panic!("a vessel per trajectory, one span and one set of options")
     };
@@ -293,13 +287,7 @@ fn bad_input_is_refused_before_any_work() {
     let (vessels, mut states) = w2_like(4);
     let control = Control::default();
     let refuse = |vessels: &[Vessel], states: &[State], opts: &Options, keep: Keep| {
-        let batch = Batch {
-            vessels: PerTrajectory::Each(vessels),
-            states0: states,
-            t_span: PerTrajectory::Shared(&(0.0, 1.0)),
-            options: PerTrajectory::Shared(opts),
-            keep,
-        };
+        let batch = Batch::each(vessels, states, &(0.0, 1.0), opts, keep);
         simulate_batch(&batch, &control).unwrap_err().to_string()
     };
     let rk4 = Options::rk4(0.05);
@@ -327,7 +315,7 @@ fn per_trajectory_spans_and_options() {
     ];
     let res = run(
         &Batch {
-            vessels: PerTrajectory::Each(&vessels),
+            craft: PerTrajectory::Each(&vessels),
             states0: &states,
             t_span: PerTrajectory::Each(&spans),
             options: PerTrajectory::Each(&opts),
@@ -394,7 +382,7 @@ fn validation_reads_every_trajectorys_options_and_the_limits_at_their_edge() {
     let opts = [Options::rk4(0.1), Options::rk4(-1.0)];
     let states = [s, s];
     let batch = Batch {
-        vessels: PerTrajectory::Shared(&v),
+        craft: PerTrajectory::Shared(&v),
         states0: &states,
         t_span: PerTrajectory::Shared(&(0.0, 1.0)),
         options: PerTrajectory::Each(&opts),
@@ -417,7 +405,7 @@ fn validation_reads_every_trajectorys_options_and_the_limits_at_their_edge() {
     let per = MAX_BATCH_STATES / n;
     let full = |opts: &Options, span: &(f64, f64)| {
         Batch {
-            vessels: PerTrajectory::Shared(&v),
+            craft: PerTrajectory::Shared(&v),
             states0: &states,
             t_span: PerTrajectory::Shared(span),
             options: PerTrajectory::Shared(opts),
@@ -481,13 +469,7 @@ mod ships {
         // Both methods sail in SIMD lanes (on processors with them).
         for method in [Options::rk45(1e-8, 1e-8), Options::rk4(0.05)] {
             let opts = method.clone().with_t_eval(vec![0.0, 10.0, 60.0]);
-            let batch = ShipBatch {
-                ships: PerTrajectory::Each(&ships),
-                states0: &states,
-                t_span: PerTrajectory::Shared(&(0.0, 60.0)),
-                options: PerTrajectory::Shared(&opts),
-                keep: Keep::Full,
-            };
+            let batch = ShipBatch::each(&ships, &states, &(0.0, 60.0), &opts, Keep::Full);
             let with = |k| {
                 let c = Control {
                     threads: Some(k),
@@ -584,7 +566,7 @@ mod ships {
         states[10][6] = 1.0; // beyond the gear's range
         let spans: Vec<(f64, f64)> = (0..n).map(|i| (0.0, 30.0 + i as f64)).collect();
         let batch = ShipBatch {
-            ships: PerTrajectory::Each(&ships),
+            craft: PerTrajectory::Each(&ships),
             states0: &states,
             t_span: PerTrajectory::Each(&spans),
             options: PerTrajectory::Each(&options),
@@ -629,14 +611,7 @@ mod ships {
         let at =
             |k: usize| Options::rk45(1e-6, 1e-6).with_t_eval((0..k).map(|i| i as f64).collect());
         let check = |opts: &Options| {
-            ShipBatch {
-                ships: PerTrajectory::Each(&ships),
-                states0: &states,
-                t_span: PerTrajectory::Shared(&(0.0, 1.0e9)),
-                options: PerTrajectory::Shared(opts),
-                keep: Keep::Full,
-            }
-            .validate()
+            ShipBatch::each(&ships, &states, &(0.0, 1.0e9), opts, Keep::Full).validate()
         };
         assert!(check(&at(per)).is_ok());
         assert_eq!(check(&at(per + 1)).unwrap_err().field(), Some("keep"));
@@ -657,13 +632,7 @@ mod ships {
         // (the block is then run again ship by ship); by Dormand-Prince one
         // by one.
         for opts in [Options::rk4(0.05), Options::rk45(1e-8, 1e-8)] {
-            let batch = ShipBatch {
-                ships: PerTrajectory::Each(&ships),
-                states0: &states,
-                t_span: PerTrajectory::Shared(&(0.0, 20.0)),
-                options: PerTrajectory::Shared(&opts),
-                keep: Keep::Final,
-            };
+            let batch = ShipBatch::each(&ships, &states, &(0.0, 20.0), &opts, Keep::Final);
             let runs = simulate_ship_batch(&batch, &Control::default()).unwrap();
             assert_eq!(runs[2].as_ref().unwrap_err().field(), Some("state0[6]"));
             let e = runs[4].as_ref().unwrap_err().to_string();
@@ -676,13 +645,7 @@ mod ships {
             }
         }
         let opts = Options::rk45(1e-8, 1e-8);
-        let batch = ShipBatch {
-            ships: PerTrajectory::Each(&ships),
-            states0: &states,
-            t_span: PerTrajectory::Shared(&(0.0, 20.0)),
-            options: PerTrajectory::Shared(&opts),
-            keep: Keep::Final,
-        };
+        let batch = ShipBatch::each(&ships, &states, &(0.0, 20.0), &opts, Keep::Final);
         let field = |b: ShipBatch<'_>| {
             simulate_ship_batch(&b, &Control::default())
                 .unwrap_err()
@@ -699,7 +662,7 @@ mod ships {
         );
         assert_eq!(
             field(ShipBatch {
-                ships: PerTrajectory::Each(&ships[..3]),
+                craft: PerTrajectory::Each(&ships[..3]),
                 ..batch
             })
             .as_deref(),
@@ -721,13 +684,7 @@ fn the_thread_count_is_allowed_up_to_its_limit_and_not_beyond() {
     use hydrobody::batch::MAX_THREADS;
     let (vessels, states) = w2_like(3);
     let opts = Options::rk4(0.5);
-    let batch = Batch {
-        vessels: PerTrajectory::Each(&vessels),
-        states0: &states,
-        t_span: PerTrajectory::Shared(&(0.0, 2.0)),
-        options: PerTrajectory::Shared(&opts),
-        keep: Keep::Final,
-    };
+    let batch = Batch::each(&vessels, &states, &(0.0, 2.0), &opts, Keep::Final);
     let with = |k| {
         simulate_batch(
             &batch,
@@ -755,7 +712,7 @@ fn vessels_by_reference_run_as_vessels_by_value_and_their_count_is_checked() {
         opts: &'a Options,
     ) -> Batch<'a> {
         Batch {
-            vessels: v,
+            craft: v,
             states0: states,
             t_span: PerTrajectory::Shared(span),
             options: PerTrajectory::Shared(opts),

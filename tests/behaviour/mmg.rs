@@ -621,17 +621,7 @@ fn a_turn_is_steady_only_when_its_yaw_rate_has_settled_over_the_last_90_deg() {
 /// A ship's trajectory of the states `y` at the times `t`, ended with
 /// `status`, and nothing else: what a trial's figures are read off.
 fn ship_trajectory(t: Vec<f64>, y: Vec<ShipState>, status: Status) -> ShipTrajectory {
-    ShipTrajectory {
-        t,
-        y,
-        status,
-        message: String::new(),
-        counts: Default::default(),
-        events: Vec::new(),
-        dense: None,
-        stiffness_detected_at: None,
-        warnings: Vec::new(),
-    }
+    ShipTrajectory::of_points(t, y, status)
 }
 
 /// A zig-zag to port first puts the rudder to port first: the first swing

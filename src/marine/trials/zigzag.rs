@@ -171,17 +171,7 @@ pub fn zigzag(
         reversals: Vec::new(),
         extremes: Vec::new(),
         overshoots: Vec::new(),
-        trajectory: ShipTrajectory {
-            t: vec![0.0],
-            y: vec![s],
-            status: Status::Success,
-            message: String::new(),
-            counts: Default::default(),
-            events: Vec::new(),
-            dense: None,
-            stiffness_detected_at: None,
-            warnings: Vec::new(),
-        },
+        trajectory: ShipTrajectory::of_points(vec![0.0], vec![s], Status::Success),
     };
     // Legs: the first to the first reversal, then one per reversal (each
     // ends at the next reversal, the last at its heading extreme).

@@ -194,25 +194,12 @@ fn sail<'a, 'm, A: MulAdd, S: Loop<'a, 'm, L, K>, const L: usize, const K: usize
         for g in &mut fleet {
             // Each lane's next step, or its ship handed to a solo run and
             // the lane refilled.
-            let mut plans: [Option<S::Plan>; L] = [None; L];
-            let mut refilled = false;
-            for (l, plan) in plans.iter_mut().enumerate() {
-                loop {
-                    let Some(sailing) = &mut g.lanes[l] else {
-                        if !g.refill::<A>(l, &mut sea) {
-                            break;
-                        }
-                        refilled = true;
-                        continue;
-                    };
-                    *plan = sailing.plan();
-                    if plan.is_none() {
-                        g.lanes[l] = None;
-                        continue;
-                    }
-                    break;
-                }
-            }
+            let (plans, refilled) = super::plan_lanes(
+                g,
+                |g, l| &mut g.lanes[l],
+                |g, l| g.refill::<A>(l, &mut sea),
+                |sailing| sailing.plan(),
+            );
             if refilled {
                 (g.coef, g.mmg) = sea.gather(&g.members);
             }

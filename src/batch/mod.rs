@@ -15,8 +15,7 @@
 //! forces), or those and one MMG model ([`Mmg`](crate::forces::Mmg): a hull
 //! at a fixed rudder angle and propeller speed), in SIMD lanes: blocks of 32
 //! trajectories, cut into groups of one
-//! vector register's width (chosen at run time: 8 with AVX-512 in a build
-//! with the `avx512` feature, 4 with AVX
+//! vector register's width (chosen at run time: 8 with AVX-512, 4 with AVX
 //! and FMA, 2 elsewhere), all groups of a block advanced step by step
 //! together (by Dormand-Prince each lane with its own step size). It is the
 //! scalar code applied to several numbers at once (on x86-64, 4 lanes as

@@ -6,8 +6,8 @@
 //! on `f64`; code written once over [`Arith`] therefore gives in each lane
 //! exactly, bit for bit, what it gives for that lane's numbers alone.
 //!
-//! On `x86_64`, 2 and 4 lanes are written as vector instructions ([`x86`]:
-//! SSE2 and AVX), on `aarch64` 2 lanes ([`neon`]), so that each operation
+//! On `x86_64`, 2, 4 and 8 lanes are written as vector instructions ([`x86`]:
+//! SSE2 and AVX, 8 lanes as two AVX halves), on `aarch64` 2 lanes ([`neon`]), so that each operation
 //! is one instruction however large the function it is inlined into; other
 //! widths are loops the compiler vectorizes. An operation meant for
 //! vectors therefore belongs here, as a method of [`Arith`], not in a loop
@@ -379,17 +379,22 @@ impl<const L: usize> Arith for Lanes<L> {
         {
             use x86::*;
             let (a, b) = (self.0, bound.0);
-            if L == 4 {
+            if L == 4 || L == 8 {
                 check_avx(false);
-                // SAFETY: `[f64; L]` is `[f64; 4]` here; the processor has
-                // AVX (see `x86`'s docs).
+                // SAFETY: `[f64; L]` is 4 or 8 numbers here, read 4 at a
+                // time; the processor has AVX (see `x86`'s docs).
                 let failed = unsafe {
-                    let (a, b) = (_mm256_loadu_pd(a.as_ptr()), _mm256_loadu_pd(b.as_ptr()));
-                    _mm256_movemask_pd(match cmp {
-                        Compare::Less => _mm256_cmp_pd::<_CMP_NLT_UQ>(a, b),
-                        Compare::AtMost => _mm256_cmp_pd::<_CMP_NLE_UQ>(a, b),
-                        Compare::AtLeast => _mm256_cmp_pd::<_CMP_NGE_UQ>(a, b),
-                    })
+                    let mut mask = 0;
+                    for o in (0..L).step_by(4) {
+                        let a = _mm256_loadu_pd(a.as_ptr().add(o));
+                        let b = _mm256_loadu_pd(b.as_ptr().add(o));
+                        mask |= _mm256_movemask_pd(match cmp {
+                            Compare::Less => _mm256_cmp_pd::<_CMP_NLT_UQ>(a, b),
+                            Compare::AtMost => _mm256_cmp_pd::<_CMP_NLE_UQ>(a, b),
+                            Compare::AtLeast => _mm256_cmp_pd::<_CMP_NGE_UQ>(a, b),
+                        });
+                    }
+                    mask
                 };
                 return failed != 0;
             }
@@ -472,28 +477,30 @@ impl<const L: usize> Arith for Lanes<L> {
         // Each bound compared once, each constant a selection: no branch
         // a lane (the scalar's chosen row, lane by lane).
         #[cfg(target_arch = "x86_64")]
-        if L == 4 {
+        if L == 4 || L == 8 {
             use x86::*;
             check_avx(false);
-            // SAFETY: `[f64; L]` is `[f64; 4]` here, read and written
-            // unaligned; the processor has AVX (see `x86`'s docs).
+            // SAFETY: `[f64; L]` is 4 or 8 numbers here, read and written 4
+            // at a time, unaligned; the processor has AVX (see `x86`'s docs).
             // (Plain loops, not `array::map`, which is not always inlined.)
             unsafe {
-                let x = _mm256_loadu_pd(self.0.as_ptr());
-                let mut chosen = [_mm256_setzero_pd(); R];
-                for (c, &v) in chosen.iter_mut().zip(&below) {
-                    *c = _mm256_set1_pd(v);
-                }
-                for (bound, row) in rows {
-                    // `x >= bound`, ordered: false for NaN.
-                    let above = _mm256_cmp_pd::<_CMP_GE_OQ>(x, _mm256_set1_pd(*bound));
-                    for (c, &v) in chosen.iter_mut().zip(row) {
-                        *c = _mm256_blendv_pd(*c, _mm256_set1_pd(v), above);
-                    }
-                }
                 let mut out = [Self::splat(0.0); R];
-                for (o, c) in out.iter_mut().zip(chosen) {
-                    _mm256_storeu_pd(o.0.as_mut_ptr(), c);
+                for o in (0..L).step_by(4) {
+                    let x = _mm256_loadu_pd(self.0.as_ptr().add(o));
+                    let mut chosen = [_mm256_setzero_pd(); R];
+                    for (c, &v) in chosen.iter_mut().zip(&below) {
+                        *c = _mm256_set1_pd(v);
+                    }
+                    for (bound, row) in rows {
+                        // `x >= bound`, ordered: false for NaN.
+                        let above = _mm256_cmp_pd::<_CMP_GE_OQ>(x, _mm256_set1_pd(*bound));
+                        for (c, &v) in chosen.iter_mut().zip(row) {
+                            *c = _mm256_blendv_pd(*c, _mm256_set1_pd(v), above);
+                        }
+                    }
+                    for (out, c) in out.iter_mut().zip(chosen) {
+                        _mm256_storeu_pd(out.0.as_mut_ptr().add(o), c);
+                    }
                 }
                 return out;
             }

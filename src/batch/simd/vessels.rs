@@ -22,8 +22,7 @@
 //! trajectories of different step counts never leave a group waiting for
 //! its slowest member while others remain.
 //!
-//! The lane width `L` is chosen at run time ([`widest`]): 8 with AVX-512
-//! (in a build with the `avx512` feature),
+//! The lane width `L` is chosen at run time ([`widest`]): 8 with AVX-512,
 //! 4 with AVX and FMA, 2 on aarch64 (NEON) and on baseline x86-64 (SSE2).
 //! No build needs `target-cpu=native`.
 //!
@@ -127,17 +126,13 @@ impl LaneJob for Dopri<'_> {
 
 /// Runs `job` with the widest lanes and the arithmetic of this processor:
 /// `L = 8` [`Fused`] in a copy compiled for AVX-512 where the processor has
-/// it and the crate is built with the `avx512` feature (off by default: that
-/// copy is four fifths of a release build's time, and no machine of the
-/// project's has AVX-512 to measure or test it), `L = 4` [`Fused`] in the AVX
-/// and FMA copy, `L = 2` [`Fused`] on
+/// it, `L = 4` [`Fused`] in the AVX and FMA copy, `L = 2` [`Fused`] on
 /// aarch64, `L = 2` [`Separate`] elsewhere. The arithmetic is the one
 /// [`fastest`](crate::numeric::mul_add::fastest) gives the scalar integrator, so the
 /// lanes reproduce its runs.
 pub(super) fn widest<J: LaneJob>(job: &J) -> J::Output {
     #[cfg(target_arch = "x86_64")]
     {
-        #[cfg(feature = "avx512")]
         if avx512_available() {
             // SAFETY: the processor has AVX-512F, AVX and FMA.
             return unsafe { lanes_avx512(job) };
@@ -172,13 +167,13 @@ pub(super) fn one_width<J: LaneJob>(job: &J) -> Option<J::Output> {
 
 /// Whether the 8-lane AVX-512 copy runs here (with FMA, as the scalar
 /// integrator then runs [`Fused`] too).
-#[cfg(all(target_arch = "x86_64", feature = "avx512"))]
+#[cfg(target_arch = "x86_64")]
 fn avx512_available() -> bool {
     std::arch::is_x86_feature_detected!("avx512f") && crate::numeric::mul_add::fused_available()
 }
 
 /// The job in 8 lanes, compiled for AVX-512 (one `zmm` register a lane group).
-#[cfg(all(target_arch = "x86_64", feature = "avx512"))]
+#[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx2,avx,fma")]
 fn lanes_avx512<J: LaneJob>(job: &J) -> J::Output {
     job.run::<Fused, 8>()

@@ -1,6 +1,7 @@
-//! [`Lanes`](super::Lanes) of 2 and 4 as `x86_64` vector registers: their
-//! lane-wise operations written as SSE2 (`xmm`, 2 lanes) and AVX (`ymm`,
-//! 4 lanes) instructions, not left to the compiler's vectorizer.
+//! [`Lanes`](super::Lanes) of 2, 4 and 8 as `x86_64` vector registers:
+//! their lane-wise operations written as SSE2 (`xmm`, 2 lanes) and AVX
+//! (`ymm`, 4 lanes; 8 lanes as two of them) instructions, not left to the
+//! compiler's vectorizer.
 //!
 //! Lane-wise code written as loops over `[f64; L]` depends on LLVM's SLP
 //! vectorizer turning each unrolled loop back into one vector instruction,
@@ -15,8 +16,14 @@
 //! `f64`'s do; comparisons are the ordered ones, false for NaN), so the
 //! lanes keep their bit-for-bit agreement with the scalar code.
 //!
-//! SSE2 is part of `x86_64`, so the 2-lane forms run anywhere. The 4-lane
-//! forms need AVX (and FMA for [`Fused`](crate::numeric::mul_add::Fused)): the crate
+//! Eight lanes were once loops for the vectorizer: in the AVX-512 copy of
+//! the vessels' lane loops, LLVM's unrolling of them took 282 s of the 367 s
+//! a release build of the crate spent optimising (`-Z llvm-time-trace`,
+//! 2026-12-25), most of the first `pip install`. As two `ymm` halves they
+//! are the 4-lane instructions twice, in two independent chains.
+//!
+//! SSE2 is part of `x86_64`, so the 2-lane forms run anywhere. The 4- and
+//! 8-lane forms need AVX (and FMA for [`Fused`](crate::numeric::mul_add::Fused)): the crate
 //! runs `Lanes<4>` only in code compiled for AVX and FMA after the
 //! processor was found to have them (`batch::lanes`), and in its tests,
 //! which therefore need an AVX and FMA processor (every `x86_64` one since
@@ -31,7 +38,7 @@ pub(super) fn check_avx(fused: bool) {
     debug_assert!(
         std::arch::is_x86_feature_detected!("avx")
             && (!fused || std::arch::is_x86_feature_detected!("fma")),
-        "Lanes<4> run on a processor without AVX and FMA"
+        "Lanes<4> or Lanes<8> run on a processor without AVX and FMA"
     );
 }
 
@@ -52,6 +59,26 @@ macro_rules! vector {
         }
     }};
     ($l:expr, fused = $fused:expr, |$($a:ident),+| avx: $avx:expr) => {{
+        if $l == 8 {
+            use $crate::numeric::lanes::x86::*;
+            check_avx($fused);
+            // SAFETY: `[f64; L]` is `[f64; 8]` here, its halves read and
+            // written at offsets 0 and 4; the processor has AVX (and FMA
+            // where `$fused`), as the module docs say.
+            #[allow(unused_unsafe)]
+            return Self(unsafe {
+                let mut out = [0.0; $l];
+                {
+                    $(let $a = _mm256_loadu_pd($a.as_ptr());)+
+                    _mm256_storeu_pd(out.as_mut_ptr(), $avx);
+                }
+                {
+                    $(let $a = _mm256_loadu_pd($a.as_ptr().add(4));)+
+                    _mm256_storeu_pd(out.as_mut_ptr().add(4), $avx);
+                }
+                out
+            });
+        }
         if $l == 4 {
             use $crate::numeric::lanes::x86::*;
             check_avx($fused);

@@ -841,7 +841,9 @@ mod tests {
     fn lanes_of_models_give_each_its_scalar_force() {
         lanes_give_each_model_its_force::<2>(1);
         lanes_give_each_model_its_force::<4>(2);
-        lanes_give_each_model_its_force::<8>(3);
+        if crate::numeric::lanes::testing::eight_lanes_run() {
+            lanes_give_each_model_its_force::<8>(3);
+        }
     }
 
     #[test]

@@ -7,7 +7,7 @@
 //! exactly, bit for bit, what it gives for that lane's numbers alone.
 //!
 //! On `x86_64`, 2, 4 and 8 lanes are written as vector instructions ([`x86`]:
-//! SSE2 and AVX, 8 lanes as two AVX halves), on `aarch64` 2 lanes ([`neon`]), so that each operation
+//! SSE2, AVX and AVX-512F), on `aarch64` 2 lanes ([`neon`]), so that each operation
 //! is one instruction however large the function it is inlined into; other
 //! widths are loops the compiler vectorizes. An operation meant for
 //! vectors therefore belongs here, as a method of [`Arith`], not in a loop
@@ -25,16 +25,16 @@ mod neon;
 mod x86;
 
 /// `return`s the lane-wise operation written in vector instructions where
-/// the target has them at this width ([`x86`]'s `avx` for 4 lanes and
-/// `sse` for 2, [`neon`]'s for 2); nothing elsewhere, where the generic
-/// loop after it runs.
+/// the target has them at this width ([`x86`]'s `avx512` for 8 lanes,
+/// `avx` for 4 and `sse` for 2, [`neon`]'s for 2); nothing elsewhere, where
+/// the generic loop after it runs.
 macro_rules! vector {
     (
         $l:expr, fused = $fused:expr, |$($a:ident),+|
-        avx: $avx:expr $(, sse: $sse:expr)? $(, neon: $neon:expr)?
+        avx: $avx:expr, avx512: $avx512:expr $(, sse: $sse:expr)? $(, neon: $neon:expr)?
     ) => {
         #[cfg(target_arch = "x86_64")]
-        x86::vector!($l, fused = $fused, |$($a),+| avx: $avx $(, sse: $sse)?);
+        x86::vector!($l, fused = $fused, |$($a),+| avx: $avx, avx512: $avx512 $(, sse: $sse)?);
         #[cfg(target_arch = "aarch64")]
         neon::vector!($l, |$($a),+| $($neon)?);
     };
@@ -287,20 +287,24 @@ impl<const L: usize> Lanes<L> {
         let a = self.0;
         // (SSE2 has no rounding instruction: 2 lanes on x86_64 take the
         // loop.)
-        vector!(L, fused = false, |a| avx: _mm256_floor_pd(a), neon: vrndmq_f64(a));
+        vector!(L, fused = false, |a|
+            avx: _mm256_floor_pd(a),
+            // Round toward -inf (1), exceptions suppressed (8): floor.
+            avx512: _mm512_roundscale_pd::<0x09>(a),
+            neon: vrndmq_f64(a));
         Self::from_fn(|i| a[i].floor())
     }
 }
 
 macro_rules! lanewise {
-    ($trait:ident, $method:ident, $op:tt, $avx:ident, $sse:ident, $neon:ident) => {
+    ($trait:ident, $method:ident, $op:tt, $avx:ident, $avx512:ident, $sse:ident, $neon:ident) => {
         impl<const L: usize> $trait for Lanes<L> {
             type Output = Self;
             #[inline(always)]
             fn $method(self, rhs: Self) -> Self {
                 let (a, b) = (self.0, rhs.0);
                 vector!(L, fused = false, |a, b|
-                    avx: $avx(a, b), sse: $sse(a, b), neon: $neon(a, b));
+                    avx: $avx(a, b), avx512: $avx512(a, b), sse: $sse(a, b), neon: $neon(a, b));
                 let mut out = a;
                 for (o, b) in out.iter_mut().zip(b) {
                     *o $op b;
@@ -310,10 +314,10 @@ macro_rules! lanewise {
         }
     };
 }
-lanewise!(Add, add, +=, _mm256_add_pd, _mm_add_pd, vaddq_f64);
-lanewise!(Sub, sub, -=, _mm256_sub_pd, _mm_sub_pd, vsubq_f64);
-lanewise!(Mul, mul, *=, _mm256_mul_pd, _mm_mul_pd, vmulq_f64);
-lanewise!(Div, div, /=, _mm256_div_pd, _mm_div_pd, vdivq_f64);
+lanewise!(Add, add, +=, _mm256_add_pd, _mm512_add_pd, _mm_add_pd, vaddq_f64);
+lanewise!(Sub, sub, -=, _mm256_sub_pd, _mm512_sub_pd, _mm_sub_pd, vsubq_f64);
+lanewise!(Mul, mul, *=, _mm256_mul_pd, _mm512_mul_pd, _mm_mul_pd, vmulq_f64);
+lanewise!(Div, div, /=, _mm256_div_pd, _mm512_div_pd, _mm_div_pd, vdivq_f64);
 
 impl<const L: usize> Neg for Lanes<L> {
     type Output = Self;
@@ -322,6 +326,11 @@ impl<const L: usize> Neg for Lanes<L> {
         let a = self.0;
         vector!(L, fused = false, |a|
             avx: _mm256_xor_pd(a, _mm256_set1_pd(-0.0)),
+            // (AVX-512F has no floating-point xor: the bits', the same.)
+            avx512: _mm512_castsi512_pd(_mm512_xor_si512(
+                _mm512_castpd_si512(a),
+                _mm512_set1_epi64(i64::MIN)
+            )),
             sse: _mm_xor_pd(a, _mm_set1_pd(-0.0)),
             neon: vnegq_f64(a));
         let mut out = a;
@@ -342,6 +351,7 @@ impl<const L: usize> Arith for Lanes<L> {
         let a = self.0;
         vector!(L, fused = false, |a|
             avx: _mm256_andnot_pd(_mm256_set1_pd(-0.0), a),
+            avx512: _mm512_abs_pd(a),
             sse: _mm_andnot_pd(_mm_set1_pd(-0.0), a),
             neon: vabsq_f64(a));
         let mut out = a;
@@ -355,10 +365,13 @@ impl<const L: usize> Arith for Lanes<L> {
         let (x, y, z) = (self.0, b.0, c.0);
         if A::FUSED {
             vector!(L, fused = true, |x, y, z|
-                avx: _mm256_fmadd_pd(x, y, z), neon: vfmaq_f64(z, x, y));
+                avx: _mm256_fmadd_pd(x, y, z),
+                avx512: _mm512_fmadd_pd(x, y, z),
+                neon: vfmaq_f64(z, x, y));
         } else {
             vector!(L, fused = false, |x, y, z|
                 avx: _mm256_add_pd(_mm256_mul_pd(x, y), z),
+                avx512: _mm512_add_pd(_mm512_mul_pd(x, y), z),
                 sse: _mm_add_pd(_mm_mul_pd(x, y), z),
                 neon: vaddq_f64(vmulq_f64(x, y), z));
         }
@@ -379,22 +392,31 @@ impl<const L: usize> Arith for Lanes<L> {
         {
             use x86::*;
             let (a, b) = (self.0, bound.0);
-            if L == 4 || L == 8 {
-                check_avx(false);
-                // SAFETY: `[f64; L]` is 4 or 8 numbers here, read 4 at a
-                // time; the processor has AVX (see `x86`'s docs).
+            if L == 8 {
+                check_avx512();
+                // SAFETY: `[f64; L]` is `[f64; 8]` here; the processor has
+                // AVX-512F (see `x86`'s docs).
                 let failed = unsafe {
-                    let mut mask = 0;
-                    for o in (0..L).step_by(4) {
-                        let a = _mm256_loadu_pd(a.as_ptr().add(o));
-                        let b = _mm256_loadu_pd(b.as_ptr().add(o));
-                        mask |= _mm256_movemask_pd(match cmp {
-                            Compare::Less => _mm256_cmp_pd::<_CMP_NLT_UQ>(a, b),
-                            Compare::AtMost => _mm256_cmp_pd::<_CMP_NLE_UQ>(a, b),
-                            Compare::AtLeast => _mm256_cmp_pd::<_CMP_NGE_UQ>(a, b),
-                        });
+                    let (a, b) = (_mm512_loadu_pd(a.as_ptr()), _mm512_loadu_pd(b.as_ptr()));
+                    match cmp {
+                        Compare::Less => _mm512_cmp_pd_mask::<_CMP_NLT_UQ>(a, b),
+                        Compare::AtMost => _mm512_cmp_pd_mask::<_CMP_NLE_UQ>(a, b),
+                        Compare::AtLeast => _mm512_cmp_pd_mask::<_CMP_NGE_UQ>(a, b),
                     }
-                    mask
+                };
+                return failed != 0;
+            }
+            if L == 4 {
+                check_avx(false);
+                // SAFETY: `[f64; L]` is `[f64; 4]` here; the processor has
+                // AVX (see `x86`'s docs).
+                let failed = unsafe {
+                    let (a, b) = (_mm256_loadu_pd(a.as_ptr()), _mm256_loadu_pd(b.as_ptr()));
+                    _mm256_movemask_pd(match cmp {
+                        Compare::Less => _mm256_cmp_pd::<_CMP_NLT_UQ>(a, b),
+                        Compare::AtMost => _mm256_cmp_pd::<_CMP_NLE_UQ>(a, b),
+                        Compare::AtLeast => _mm256_cmp_pd::<_CMP_NGE_UQ>(a, b),
+                    })
                 };
                 return failed != 0;
             }
@@ -426,6 +448,7 @@ impl<const L: usize> Arith for Lanes<L> {
         // `bound` only where `bound < a`: the scalar's choice, lane by lane.
         vector!(L, fused = false, |a|
             avx: _mm256_min_pd(_mm256_set1_pd(bound), a),
+            avx512: _mm512_min_pd(_mm512_set1_pd(bound), a),
             sse: _mm_min_pd(_mm_set1_pd(bound), a),
             // (NEON's `fmin` is NaN where either is: `a > bound`, ordered,
             // selects instead.)
@@ -440,6 +463,13 @@ impl<const L: usize> Arith for Lanes<L> {
             _mm256_andnot_pd(_mm256_set1_pd(-0.0), a),
             _mm256_and_pd(_mm256_set1_pd(-0.0), s)
         ),
+        avx512: {
+            let sign = _mm512_set1_epi64(i64::MIN);
+            _mm512_castsi512_pd(_mm512_or_si512(
+                _mm512_andnot_si512(sign, _mm512_castpd_si512(a)),
+                _mm512_and_si512(sign, _mm512_castpd_si512(s))
+            ))
+        },
         sse: _mm_or_pd(
             _mm_andnot_pd(_mm_set1_pd(-0.0), a),
             _mm_and_pd(_mm_set1_pd(-0.0), s)
@@ -452,7 +482,10 @@ impl<const L: usize> Arith for Lanes<L> {
     fn sqrt(self) -> Self {
         let a = self.0;
         vector!(L, fused = false, |a|
-            avx: _mm256_sqrt_pd(a), sse: _mm_sqrt_pd(a), neon: vsqrtq_f64(a));
+            avx: _mm256_sqrt_pd(a),
+            avx512: _mm512_sqrt_pd(a),
+            sse: _mm_sqrt_pd(a),
+            neon: vsqrtq_f64(a));
         Self::from_fn(|i| a[i].sqrt())
     }
     #[inline(always)]
@@ -461,6 +494,7 @@ impl<const L: usize> Arith for Lanes<L> {
         // `x > 0`, ordered: false for NaN, as the scalar's comparison.
         vector!(L, fused = false, |x, a, b|
         avx: _mm256_blendv_pd(b, a, _mm256_cmp_pd::<_CMP_GT_OQ>(x, _mm256_setzero_pd())),
+        avx512: _mm512_mask_blend_pd(_mm512_cmp_pd_mask::<_CMP_GT_OQ>(x, _mm512_setzero_pd()), b, a),
         sse: {
             let positive = _mm_cmpgt_pd(x, _mm_setzero_pd());
             _mm_or_pd(_mm_and_pd(positive, a), _mm_andnot_pd(positive, b))
@@ -477,30 +511,54 @@ impl<const L: usize> Arith for Lanes<L> {
         // Each bound compared once, each constant a selection: no branch
         // a lane (the scalar's chosen row, lane by lane).
         #[cfg(target_arch = "x86_64")]
-        if L == 4 || L == 8 {
+        if L == 8 {
+            use x86::*;
+            check_avx512();
+            // SAFETY: `[f64; L]` is `[f64; 8]` here, read and written
+            // unaligned; the processor has AVX-512F (see `x86`'s docs).
+            unsafe {
+                let x = _mm512_loadu_pd(self.0.as_ptr());
+                let mut chosen = [_mm512_setzero_pd(); R];
+                for (c, &v) in chosen.iter_mut().zip(&below) {
+                    *c = _mm512_set1_pd(v);
+                }
+                for (bound, row) in rows {
+                    // `x >= bound`, ordered: false for NaN.
+                    let above = _mm512_cmp_pd_mask::<_CMP_GE_OQ>(x, _mm512_set1_pd(*bound));
+                    for (c, &v) in chosen.iter_mut().zip(row) {
+                        *c = _mm512_mask_blend_pd(above, *c, _mm512_set1_pd(v));
+                    }
+                }
+                let mut out = [Self::splat(0.0); R];
+                for (o, c) in out.iter_mut().zip(chosen) {
+                    _mm512_storeu_pd(o.0.as_mut_ptr(), c);
+                }
+                return out;
+            }
+        }
+        #[cfg(target_arch = "x86_64")]
+        if L == 4 {
             use x86::*;
             check_avx(false);
-            // SAFETY: `[f64; L]` is 4 or 8 numbers here, read and written 4
-            // at a time, unaligned; the processor has AVX (see `x86`'s docs).
+            // SAFETY: `[f64; L]` is `[f64; 4]` here, read and written
+            // unaligned; the processor has AVX (see `x86`'s docs).
             // (Plain loops, not `array::map`, which is not always inlined.)
             unsafe {
+                let x = _mm256_loadu_pd(self.0.as_ptr());
+                let mut chosen = [_mm256_setzero_pd(); R];
+                for (c, &v) in chosen.iter_mut().zip(&below) {
+                    *c = _mm256_set1_pd(v);
+                }
+                for (bound, row) in rows {
+                    // `x >= bound`, ordered: false for NaN.
+                    let above = _mm256_cmp_pd::<_CMP_GE_OQ>(x, _mm256_set1_pd(*bound));
+                    for (c, &v) in chosen.iter_mut().zip(row) {
+                        *c = _mm256_blendv_pd(*c, _mm256_set1_pd(v), above);
+                    }
+                }
                 let mut out = [Self::splat(0.0); R];
-                for o in (0..L).step_by(4) {
-                    let x = _mm256_loadu_pd(self.0.as_ptr().add(o));
-                    let mut chosen = [_mm256_setzero_pd(); R];
-                    for (c, &v) in chosen.iter_mut().zip(&below) {
-                        *c = _mm256_set1_pd(v);
-                    }
-                    for (bound, row) in rows {
-                        // `x >= bound`, ordered: false for NaN.
-                        let above = _mm256_cmp_pd::<_CMP_GE_OQ>(x, _mm256_set1_pd(*bound));
-                        for (c, &v) in chosen.iter_mut().zip(row) {
-                            *c = _mm256_blendv_pd(*c, _mm256_set1_pd(v), above);
-                        }
-                    }
-                    for (out, c) in out.iter_mut().zip(chosen) {
-                        _mm256_storeu_pd(out.0.as_mut_ptr().add(o), c);
-                    }
+                for (o, c) in out.iter_mut().zip(chosen) {
+                    _mm256_storeu_pd(o.0.as_mut_ptr(), c);
                 }
                 return out;
             }
@@ -526,6 +584,18 @@ impl<const L: usize> Arith for Lanes<L> {
 #[cfg(test)]
 pub(crate) mod testing {
     use super::{Arith, Lanes};
+
+    /// Whether `Lanes<8>` runs on this processor: on `x86_64` its forms are
+    /// AVX-512F instructions, and a test of 8 lanes is skipped (saying so)
+    /// on a processor without them; elsewhere they are loops, run anywhere.
+    pub fn eight_lanes_run() -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if !std::arch::is_x86_feature_detected!("avx512f") {
+            eprintln!("8 lanes not tested: this processor has no AVX-512F");
+            return false;
+        }
+        true
+    }
 
     /// The distance of `a` from `b` in ulps (0 when equal, or both NaN).
     pub fn ulps(a: f64, b: f64) -> u64 {
@@ -568,7 +638,9 @@ pub(crate) mod testing {
         }
         check::<F, 2>(1, &draw);
         check::<F, 4>(2, &draw);
-        check::<F, 8>(3, &draw);
+        if eight_lanes_run() {
+            check::<F, 8>(3, &draw);
+        }
     }
 }
 
@@ -697,7 +769,9 @@ mod tests {
             let part = |v: [f64; 8], n: usize| -> [f64; 4] {
                 std::array::from_fn(|i| v[n + i])
             };
-            check_lanes::<8>(x, y, z);
+            if testing::eight_lanes_run() {
+                check_lanes::<8>(x, y, z);
+            }
             check_lanes::<4>(part(x, 0), part(y, 0), part(z, 0));
             check_lanes::<4>(part(x, 4), part(y, 4), part(z, 4));
             check_lanes::<2>([x[0], x[1]], [y[0], y[1]], [z[0], z[1]]);

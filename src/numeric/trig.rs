@@ -331,6 +331,9 @@ mod tests {
             -0.0,
             std::f64::consts::FRAC_PI_4,
         ];
+        if !crate::numeric::lanes::testing::eight_lanes_run() {
+            return;
+        }
         let (s, c) = sin_cos_lanes::<Fused, 8>(Lanes(xs));
         for (i, &x) in xs.iter().enumerate() {
             let (si, ci) = sin_cos_with::<Fused>(x);
@@ -375,7 +378,9 @@ mod tests {
         }
         check::<2>(1);
         check::<4>(2);
-        check::<8>(3);
+        if crate::numeric::lanes::testing::eight_lanes_run() {
+            check::<8>(3);
+        }
     }
 
     /// `atan` gives `libm::atan`'s bits over every interval of the

@@ -424,23 +424,37 @@ pub(crate) fn check<const N: usize>(
                 ),
             });
         }
-        for (i, &t) in te.iter().enumerate() {
-            if !t.is_finite() {
-                return Err(invalid(&format!("t_eval[{i}]"), t, "must be finite"));
-            }
-            if (t - t0) * direction < 0.0 || (t - t_end) * direction > 0.0 {
-                return Err(invalid(
-                    &format!("t_eval[{i}]"),
-                    t,
-                    "must lie within t_span",
-                ));
-            }
-            if i > 0 && (t - te[i - 1]) * direction <= 0.0 {
-                return Err(invalid(
-                    &format!("t_eval[{i}]"),
-                    t,
-                    "t_eval must be strictly sorted in the direction of integration",
-                ));
+        // A valid grid in one pass without branches (the common case): a
+        // grid strictly sorted in the direction of integration whose ends
+        // are finite and inside the span has every point so (a NaN or an
+        // infinity inside breaks the order). Only a grid that fails it is
+        // walked again, to name its first bad point.
+        let inside =
+            |t: f64| t.is_finite() && (t - t0) * direction >= 0.0 && (t - t_end) * direction <= 0.0;
+        let valid = te
+            .windows(2)
+            .fold(true, |sorted, w| sorted & ((w[1] - w[0]) * direction > 0.0))
+            && te.first().is_none_or(|&t| inside(t))
+            && te.last().is_none_or(|&t| inside(t));
+        if !valid {
+            for (i, &t) in te.iter().enumerate() {
+                if !t.is_finite() {
+                    return Err(invalid(&format!("t_eval[{i}]"), t, "must be finite"));
+                }
+                if (t - t0) * direction < 0.0 || (t - t_end) * direction > 0.0 {
+                    return Err(invalid(
+                        &format!("t_eval[{i}]"),
+                        t,
+                        "must lie within t_span",
+                    ));
+                }
+                if i > 0 && (t - te[i - 1]) * direction <= 0.0 {
+                    return Err(invalid(
+                        &format!("t_eval[{i}]"),
+                        t,
+                        "t_eval must be strictly sorted in the direction of integration",
+                    ));
+                }
             }
         }
     }
@@ -488,6 +502,34 @@ pub(crate) fn check<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    proptest::proptest! {
+        /// `t_eval` is accepted exactly when each point is finite, inside
+        /// the span and past the one before in the direction of
+        /// integration (the rule walked point by point here): the one-pass
+        /// test for a valid grid agrees with it on grids of points drawn
+        /// from inside, outside, the ends, repeats, NaN and infinities.
+        #[test]
+        fn t_eval_is_accepted_exactly_when_each_point_keeps_the_rule(
+            picks in proptest::collection::vec(0usize..9, 0..8),
+            backwards in proptest::bool::ANY,
+        ) {
+            const POINTS: [f64; 9] =
+                [0.0, 0.5, 1.0, 2.0, 3.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+            let te: Vec<f64> = picks.iter().map(|&i| POINTS[i]).collect();
+            let span = if backwards { (2.0, 0.0) } else { (0.0, 2.0) };
+            let d = if backwards { -1.0 } else { 1.0 };
+            let rule = te.iter().enumerate().all(|(i, &t)| {
+                t.is_finite()
+                    && (t - span.0) * d >= 0.0
+                    && (t - span.1) * d <= 0.0
+                    && (i == 0 || (t - te[i - 1]) * d > 0.0)
+            });
+            let opts = Options::rk45(1e-6, 1e-6).with_t_eval(te.clone());
+            let got = check::<1>(&opts, span, &[0.0]);
+            proptest::prop_assert_eq!(got.is_ok(), rule, "{:?}", te);
+        }
+    }
 
     /// An empty record is the default options; each field given lands in
     /// its option (the method by name, in any case), and the record lists

@@ -612,8 +612,10 @@ mod tests {
         block_equals_solo_runs::<Separate, 2>(13, None);
         block_equals_solo_runs::<Fused, 4>(13, None);
         block_equals_solo_runs::<Separate, 4>(1, None);
-        block_equals_solo_runs::<Fused, 8>(BLOCK, None);
-        block_equals_solo_runs::<Separate, 8>(13, None);
+        if crate::numeric::lanes::testing::eight_lanes_run() {
+            block_equals_solo_runs::<Fused, 8>(BLOCK, None);
+            block_equals_solo_runs::<Separate, 8>(13, None);
+        }
     }
 
     #[test]
@@ -723,18 +725,20 @@ mod tests {
             &tight,
             (0.0, 60.0),
         ));
-        steps(&dopri_block_equals_solo_runs::<Fused, 8>(
-            W2,
-            37,
-            &tight,
-            (0.0, 60.0),
-        ));
-        steps(&dopri_block_equals_solo_runs::<Separate, 8>(
-            W2,
-            3,
-            &tight,
-            (0.0, 60.0),
-        ));
+        if crate::numeric::lanes::testing::eight_lanes_run() {
+            steps(&dopri_block_equals_solo_runs::<Fused, 8>(
+                W2,
+                37,
+                &tight,
+                (0.0, 60.0),
+            ));
+            steps(&dopri_block_equals_solo_runs::<Separate, 8>(
+                W2,
+                3,
+                &tight,
+                (0.0, 60.0),
+            ));
+        }
         // Backward, from a start other than 0, with a step cap and a first
         // step given (one evaluation fewer).
         let capped = Options {
@@ -766,10 +770,15 @@ mod tests {
                 t_eval: Some(te.clone()),
                 ..Options::rk45(1e-9, 1e-9)
             };
-            for out in [
-                dopri_block_equals_solo_runs::<Fused, 4>(W2, BLOCK, &options, span),
-                dopri_block_equals_solo_runs::<Separate, 8>(W2, 11, &options, span),
-            ] {
+            let mut outs = vec![dopri_block_equals_solo_runs::<Fused, 4>(
+                W2, BLOCK, &options, span,
+            )];
+            if crate::numeric::lanes::testing::eight_lanes_run() {
+                outs.push(dopri_block_equals_solo_runs::<Separate, 8>(
+                    W2, 11, &options, span,
+                ));
+            }
+            for out in outs {
                 for run in &out {
                     let run = run.as_ref().expect("every member ends in its lane");
                     assert_eq!(run.t, te);
@@ -787,7 +796,9 @@ mod tests {
         block_over_span_equals_solo_runs::<Fused, 4>(spread, 13, None, (0.0, 30.0));
         block_over_span_equals_solo_runs::<Separate, 2>(spread, 5, None, (0.0, 30.0));
         let t_eval = Some(vec![0.0, 7.5, 30.0]);
-        block_over_span_equals_solo_runs::<Fused, 8>(spread, 11, t_eval, (0.0, 30.0));
+        if crate::numeric::lanes::testing::eight_lanes_run() {
+            block_over_span_equals_solo_runs::<Fused, 8>(spread, 11, t_eval, (0.0, 30.0));
+        }
         let t_eval = Some(vec![0.0, 2.5, 44.0, 60.0]);
         for options in [
             Options::rk45(1e-9, 1e-9),
@@ -796,10 +807,21 @@ mod tests {
                 ..Options::rk45(1e-8, 1e-8)
             },
         ] {
-            for out in [
-                dopri_block_equals_solo_runs::<Fused, 4>(spread, 13, &options, (0.0, 60.0)),
-                dopri_block_equals_solo_runs::<Separate, 8>(spread, 9, &options, (0.0, 60.0)),
-            ] {
+            let mut outs = vec![dopri_block_equals_solo_runs::<Fused, 4>(
+                spread,
+                13,
+                &options,
+                (0.0, 60.0),
+            )];
+            if crate::numeric::lanes::testing::eight_lanes_run() {
+                outs.push(dopri_block_equals_solo_runs::<Separate, 8>(
+                    spread,
+                    9,
+                    &options,
+                    (0.0, 60.0),
+                ));
+            }
+            for out in outs {
                 assert!(out.iter().all(Option::is_some));
             }
         }

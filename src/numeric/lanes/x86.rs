@@ -1,7 +1,7 @@
 //! [`Lanes`](super::Lanes) of 2, 4 and 8 as `x86_64` vector registers:
-//! their lane-wise operations written as SSE2 (`xmm`, 2 lanes) and AVX
-//! (`ymm`, 4 lanes; 8 lanes as two of them) instructions, not left to the
-//! compiler's vectorizer.
+//! their lane-wise operations written as SSE2 (`xmm`, 2 lanes), AVX
+//! (`ymm`, 4 lanes) and AVX-512F (`zmm`, 8 lanes) instructions, not left to
+//! the compiler's vectorizer.
 //!
 //! Lane-wise code written as loops over `[f64; L]` depends on LLVM's SLP
 //! vectorizer turning each unrolled loop back into one vector instruction,
@@ -19,11 +19,12 @@
 //! Eight lanes were once loops for the vectorizer: in the AVX-512 copy of
 //! the vessels' lane loops, LLVM's unrolling of them took 282 s of the 367 s
 //! a release build of the crate spent optimising (`-Z llvm-time-trace`,
-//! 2026-12-25), most of the first `pip install`. As two `ymm` halves they
-//! are the 4-lane instructions twice, in two independent chains.
+//! 2026-12-25), most of the first `pip install`.
 //!
-//! SSE2 is part of `x86_64`, so the 2-lane forms run anywhere. The 4- and
-//! 8-lane forms need AVX (and FMA for [`Fused`](crate::numeric::mul_add::Fused)): the crate
+//! SSE2 is part of `x86_64`, so the 2-lane forms run anywhere. The 8-lane
+//! forms need AVX-512F: the crate runs `Lanes<8>` only in the copy compiled
+//! for it, after the processor was found to have it, and its tests only
+//! there. The 4-lane forms need AVX (and FMA for [`Fused`](crate::numeric::mul_add::Fused)): the crate
 //! runs `Lanes<4>` only in code compiled for AVX and FMA after the
 //! processor was found to have them (`batch::lanes`), and in its tests,
 //! which therefore need an AVX and FMA processor (every `x86_64` one since
@@ -38,18 +39,28 @@ pub(super) fn check_avx(fused: bool) {
     debug_assert!(
         std::arch::is_x86_feature_detected!("avx")
             && (!fused || std::arch::is_x86_feature_detected!("fma")),
-        "Lanes<4> or Lanes<8> run on a processor without AVX and FMA"
+        "Lanes<4> run on a processor without AVX and FMA"
     );
 }
 
-/// The lane-wise operation `$avx` (4 lanes) or `$sse` (2 lanes, where
-/// given) of the `[f64; L]` operands `$a, ..`, returned as `Self` from the
-/// enclosing function where `L` is one of those widths; nothing at another
-/// width, whose generic loop follows. `$fused` says the 4-lane form uses
-/// FMA.
+/// Whether this processor runs the 8-lane forms (AVX-512F): checked in
+/// debug builds before each of them.
+#[inline(always)]
+pub(super) fn check_avx512() {
+    debug_assert!(
+        std::arch::is_x86_feature_detected!("avx512f"),
+        "Lanes<8> run on a processor without AVX-512F"
+    );
+}
+
+/// The lane-wise operation `$avx512` (8 lanes), `$avx` (4 lanes) or `$sse`
+/// (2 lanes, where given) of the `[f64; L]` operands `$a, ..`, returned as
+/// `Self` from the enclosing function where `L` is one of those widths;
+/// nothing at another width, whose generic loop follows. `$fused` says the
+/// 4-lane form uses FMA (the 8-lane one has it with AVX-512F).
 macro_rules! vector {
-    ($l:expr, fused = $fused:expr, |$($a:ident),+| avx: $avx:expr, sse: $sse:expr) => {{
-        $crate::numeric::lanes::x86::vector!($l, fused = $fused, |$($a),+| avx: $avx);
+    ($l:expr, fused = $fused:expr, |$($a:ident),+| avx: $avx:expr, avx512: $avx512:expr, sse: $sse:expr) => {{
+        $crate::numeric::lanes::x86::vector!($l, fused = $fused, |$($a),+| avx: $avx, avx512: $avx512);
         if $l == 2 {
             use $crate::numeric::lanes::x86::*;
             // SAFETY: `[f64; L]` is `[f64; 2]` here; SSE2 is part of x86_64.
@@ -58,26 +69,15 @@ macro_rules! vector {
             );
         }
     }};
-    ($l:expr, fused = $fused:expr, |$($a:ident),+| avx: $avx:expr) => {{
+    ($l:expr, fused = $fused:expr, |$($a:ident),+| avx: $avx:expr, avx512: $avx512:expr) => {{
         if $l == 8 {
             use $crate::numeric::lanes::x86::*;
-            check_avx($fused);
-            // SAFETY: `[f64; L]` is `[f64; 8]` here, its halves read and
-            // written at offsets 0 and 4; the processor has AVX (and FMA
-            // where `$fused`), as the module docs say.
-            #[allow(unused_unsafe)]
-            return Self(unsafe {
-                let mut out = [0.0; $l];
-                {
-                    $(let $a = _mm256_loadu_pd($a.as_ptr());)+
-                    _mm256_storeu_pd(out.as_mut_ptr(), $avx);
-                }
-                {
-                    $(let $a = _mm256_loadu_pd($a.as_ptr().add(4));)+
-                    _mm256_storeu_pd(out.as_mut_ptr().add(4), $avx);
-                }
-                out
-            });
+            check_avx512();
+            // SAFETY: `[f64; L]` is `[f64; 8]` here; the processor has
+            // AVX-512F, as the module docs say.
+            return $crate::numeric::lanes::in_registers!(
+                $l, _mm512_loadu_pd, _mm512_storeu_pd, |$($a),+| $avx512
+            );
         }
         if $l == 4 {
             use $crate::numeric::lanes::x86::*;

@@ -118,14 +118,18 @@ fn lanes_equal_solo_runs<const L: usize>(method: Method, m: usize) {
 fn every_ship_in_a_lane_sails_as_its_solo_run_at_every_width() {
     lanes_equal_solo_runs::<4>(Method::Rk4, 23);
     lanes_equal_solo_runs::<2>(Method::Rk4, 7);
-    lanes_equal_solo_runs::<8>(Method::Rk4, 37);
+    if crate::numeric::lanes::testing::eight_lanes_run() {
+        lanes_equal_solo_runs::<8>(Method::Rk4, 37);
+    }
 }
 
 #[test]
 fn every_ship_by_dormand_prince_in_a_lane_sails_as_its_solo_run_at_every_width() {
     lanes_equal_solo_runs::<4>(Method::Rk45, 23);
     lanes_equal_solo_runs::<2>(Method::Rk45, 7);
-    lanes_equal_solo_runs::<8>(Method::Rk45, 37);
+    if crate::numeric::lanes::testing::eight_lanes_run() {
+        lanes_equal_solo_runs::<8>(Method::Rk45, 37);
+    }
 }
 
 /// Through the block's entry point, RK4 and Dormand-Prince ships mixed:

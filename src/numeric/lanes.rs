@@ -510,58 +510,58 @@ impl<const L: usize> Arith for Lanes<L> {
     ) -> [Self; R] {
         // Each bound compared once, each constant a selection: no branch
         // a lane (the scalar's chosen row, lane by lane).
+        // The rows chosen in registers of `$l` lanes: `$ge` compares, `$pick`
+        // takes the row's constant where the comparison holds.
         #[cfg(target_arch = "x86_64")]
-        if L == 8 {
-            use x86::*;
-            check_avx512();
-            // SAFETY: `[f64; L]` is `[f64; 8]` here, read and written
-            // unaligned; the processor has AVX-512F (see `x86`'s docs).
-            unsafe {
-                let x = _mm512_loadu_pd(self.0.as_ptr());
-                let mut chosen = [_mm512_setzero_pd(); R];
-                for (c, &v) in chosen.iter_mut().zip(&below) {
-                    *c = _mm512_set1_pd(v);
-                }
-                for (bound, row) in rows {
-                    // `x >= bound`, ordered: false for NaN.
-                    let above = _mm512_cmp_pd_mask::<_CMP_GE_OQ>(x, _mm512_set1_pd(*bound));
-                    for (c, &v) in chosen.iter_mut().zip(row) {
-                        *c = _mm512_mask_blend_pd(above, *c, _mm512_set1_pd(v));
+        macro_rules! in_registers {
+            ($l:expr, $load:ident, $set1:ident, $store:ident,
+             |$x:ident, $bound:ident, $above:ident, $c:ident, $v:ident|
+             ge: $ge:expr, pick: $pick:expr) => {
+                if L == $l {
+                    use x86::*;
+                    // SAFETY: `[f64; L]` is `[f64; $l]` here, read and
+                    // written unaligned; the processor has the registers'
+                    // instructions (checked before, see `x86`'s docs).
+                    // (Plain loops, not `array::map`, which is not always
+                    // inlined.)
+                    unsafe {
+                        let $x = $load(self.0.as_ptr());
+                        let mut chosen = [$set1(0.0); R];
+                        for (c, &v) in chosen.iter_mut().zip(&below) {
+                            *c = $set1(v);
+                        }
+                        for ($bound, row) in rows {
+                            // `x >= bound`, ordered: false for NaN.
+                            let $above = $ge;
+                            for ($c, &$v) in chosen.iter_mut().zip(row) {
+                                *$c = $pick;
+                            }
+                        }
+                        let mut out = [Self::splat(0.0); R];
+                        for (o, c) in out.iter_mut().zip(chosen) {
+                            $store(o.0.as_mut_ptr(), c);
+                        }
+                        return out;
                     }
                 }
-                let mut out = [Self::splat(0.0); R];
-                for (o, c) in out.iter_mut().zip(chosen) {
-                    _mm512_storeu_pd(o.0.as_mut_ptr(), c);
-                }
-                return out;
-            }
+            };
         }
         #[cfg(target_arch = "x86_64")]
-        if L == 4 {
-            use x86::*;
-            check_avx(false);
-            // SAFETY: `[f64; L]` is `[f64; 4]` here, read and written
-            // unaligned; the processor has AVX (see `x86`'s docs).
-            // (Plain loops, not `array::map`, which is not always inlined.)
-            unsafe {
-                let x = _mm256_loadu_pd(self.0.as_ptr());
-                let mut chosen = [_mm256_setzero_pd(); R];
-                for (c, &v) in chosen.iter_mut().zip(&below) {
-                    *c = _mm256_set1_pd(v);
-                }
-                for (bound, row) in rows {
-                    // `x >= bound`, ordered: false for NaN.
-                    let above = _mm256_cmp_pd::<_CMP_GE_OQ>(x, _mm256_set1_pd(*bound));
-                    for (c, &v) in chosen.iter_mut().zip(row) {
-                        *c = _mm256_blendv_pd(*c, _mm256_set1_pd(v), above);
-                    }
-                }
-                let mut out = [Self::splat(0.0); R];
-                for (o, c) in out.iter_mut().zip(chosen) {
-                    _mm256_storeu_pd(o.0.as_mut_ptr(), c);
-                }
-                return out;
+        {
+            if L == 8 {
+                x86::check_avx512();
             }
+            in_registers!(8, _mm512_loadu_pd, _mm512_set1_pd, _mm512_storeu_pd,
+                |x, bound, above, c, v|
+                ge: _mm512_cmp_pd_mask::<_CMP_GE_OQ>(x, _mm512_set1_pd(*bound)),
+                pick: _mm512_mask_blend_pd(above, *c, _mm512_set1_pd(v)));
+            if L == 4 {
+                x86::check_avx(false);
+            }
+            in_registers!(4, _mm256_loadu_pd, _mm256_set1_pd, _mm256_storeu_pd,
+                |x, bound, above, c, v|
+                ge: _mm256_cmp_pd::<_CMP_GE_OQ>(x, _mm256_set1_pd(*bound)),
+                pick: _mm256_blendv_pd(*c, _mm256_set1_pd(v), above));
         }
         #[cfg(target_arch = "aarch64")]
         if let Some(out) = neon::by_interval(&self.0, &below, rows) {

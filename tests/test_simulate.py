@@ -301,7 +301,7 @@ BAD_INPUTS = [
     (
         lambda: hb.AddedMass.from_derivatives(y_rdotx=-1.0),
         TypeError,
-        "AddedMass.from_derivatives: unknown field `y_rdotx`",
+        "AddedMass.from_derivatives: y_rdotx: unknown field `y_rdotx`, expected one of `x_udot`",
     ),
     (lambda: hb.AddedMass.fitted(x_udot="big"), TypeError, "AddedMass.fitted: x_udot"),
     (lambda: hb.AddedMass.fitted(x_udot=math.nan), ValueError, "NaN"),

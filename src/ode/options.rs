@@ -503,22 +503,53 @@ pub(crate) fn check<const N: usize>(
 mod tests {
     use super::*;
 
+    /// Output times just outside spans that do not start at 0, each side:
+    /// refused, naming the point (the cases a span from 0 cannot tell
+    /// apart: `t - t_end` from `t + t_end`, say).
+    #[test]
+    fn an_output_time_outside_a_span_away_from_zero_is_refused() {
+        for (span, te) in [
+            ((-3.0, -1.0), vec![0.5]),
+            ((-3.0, -1.0), vec![-3.5, -2.0]),
+            ((1.0, 3.0), vec![0.5]),
+            ((1.0, 3.0), vec![2.0, 3.5]),
+            ((-1.0, -3.0), vec![-0.5]),
+            ((-1.0, -3.0), vec![-2.0, -3.5]),
+            ((3.0, 1.0), vec![3.5, 2.0]),
+            ((3.0, 1.0), vec![0.5]),
+        ] {
+            let opts = Options::rk45(1e-6, 1e-6).with_t_eval(te.clone());
+            let err = check::<1>(&opts, span, &[0.0]).unwrap_err().to_string();
+            assert!(
+                err.contains("must lie within t_span"),
+                "{span:?} {te:?}: {err}"
+            );
+        }
+    }
+
     proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(4096))]
         /// `t_eval` is accepted exactly when each point is finite, inside
         /// the span and past the one before in the direction of
         /// integration (the rule walked point by point here): the one-pass
         /// test for a valid grid agrees with it on grids of points drawn
-        /// from inside, outside, the ends, repeats, NaN and infinities.
+        /// from inside, outside, the ends, repeats, NaN and infinities, over
+        /// spans forward and backward, from and to negative, zero and
+        /// positive times (a span from 0 would not tell `t - t0` from
+        /// `t + t0`).
         #[test]
         fn t_eval_is_accepted_exactly_when_each_point_keeps_the_rule(
-            picks in proptest::collection::vec(0usize..9, 0..8),
-            backwards in proptest::bool::ANY,
+            picks in proptest::collection::vec(0usize..13, 0..8),
+            ends in (0usize..6, 0usize..6),
         ) {
-            const POINTS: [f64; 9] =
-                [0.0, 0.5, 1.0, 2.0, 3.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+            const POINTS: [f64; 13] = [
+                -5.0, -3.0, -2.5, -1.0, 0.0, 0.5, 1.0, 2.0, 3.0, 3.5,
+                f64::NAN, f64::INFINITY, f64::NEG_INFINITY,
+            ];
+            const ENDS: [f64; 6] = [-3.0, -1.0, 0.0, 1.0, 2.0, 3.0];
             let te: Vec<f64> = picks.iter().map(|&i| POINTS[i]).collect();
-            let span = if backwards { (2.0, 0.0) } else { (0.0, 2.0) };
-            let d = if backwards { -1.0 } else { 1.0 };
+            let span = (ENDS[ends.0], ENDS[ends.1]);
+            let d = if span.1 >= span.0 { 1.0 } else { -1.0 };
             let rule = te.iter().enumerate().all(|(i, &t)| {
                 t.is_finite()
                     && (t - span.0) * d >= 0.0

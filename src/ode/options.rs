@@ -424,37 +424,32 @@ pub(crate) fn check<const N: usize>(
                 ),
             });
         }
-        // A valid grid in one pass without branches (the common case): a
-        // grid strictly sorted in the direction of integration whose ends
-        // are finite and inside the span has every point so (a NaN or an
-        // infinity inside breaks the order). Only a grid that fails it is
-        // walked again, to name its first bad point.
+        // A valid grid in one pass over it without branches (the common
+        // case): a grid strictly sorted in the direction of integration
+        // whose ends are finite and inside the span has every point so (a
+        // NaN or an infinity inside breaks the order). Only a grid that
+        // fails it is walked again, by the same two rules, to name its
+        // first bad point.
         let inside =
             |t: f64| t.is_finite() && (t - t0) * direction >= 0.0 && (t - t_end) * direction <= 0.0;
+        let after = |prev: f64, t: f64| (t - prev) * direction > 0.0;
         let valid = te
             .windows(2)
-            .fold(true, |sorted, w| sorted & ((w[1] - w[0]) * direction > 0.0))
+            .fold(true, |sorted, w| sorted & after(w[0], w[1]))
             && te.first().is_none_or(|&t| inside(t))
             && te.last().is_none_or(|&t| inside(t));
         if !valid {
             for (i, &t) in te.iter().enumerate() {
-                if !t.is_finite() {
-                    return Err(invalid(&format!("t_eval[{i}]"), t, "must be finite"));
-                }
-                if (t - t0) * direction < 0.0 || (t - t_end) * direction > 0.0 {
-                    return Err(invalid(
-                        &format!("t_eval[{i}]"),
-                        t,
-                        "must lie within t_span",
-                    ));
-                }
-                if i > 0 && (t - te[i - 1]) * direction <= 0.0 {
-                    return Err(invalid(
-                        &format!("t_eval[{i}]"),
-                        t,
-                        "t_eval must be strictly sorted in the direction of integration",
-                    ));
-                }
+                let rule = if !t.is_finite() {
+                    "must be finite"
+                } else if !inside(t) {
+                    "must lie within t_span"
+                } else if i > 0 && !after(te[i - 1], t) {
+                    "t_eval must be strictly sorted in the direction of integration"
+                } else {
+                    continue;
+                };
+                return Err(invalid(&format!("t_eval[{i}]"), t, rule));
             }
         }
     }

@@ -305,17 +305,26 @@ pub fn record_from_dict<T: serde::de::DeserializeOwned>(
     })
 }
 
-/// [`record_from_dict`] over optional `**kwargs`, each value made [`plain`].
+/// [`record_from_dict`] over optional `**kwargs`.
 pub fn record_from_keywords<T: serde::de::DeserializeOwned>(
     py: Python<'_>,
     class: &str,
     kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<T> {
+    record_from_dict(class, &plain_keywords(py, class, kwargs)?)
+}
+
+/// Optional `**kwargs` of `class` as a new dict, each value made [`plain`].
+pub fn plain_keywords<'py>(
+    py: Python<'py>,
+    class: &str,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
     let given = PyDict::new(py);
     for (k, v) in kwargs.into_iter().flat_map(|kw| kw.iter()) {
         given.set_item(&k, plain(class, &k, &v)?)?;
     }
-    record_from_dict(class, &given)
+    Ok(given)
 }
 
 /// A keyword's value as serde reads it: numpy arrays as nested lists (serde

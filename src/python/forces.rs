@@ -15,7 +15,7 @@ use pyo3::exceptions::{PyAttributeError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 
-use super::convert::{plain, record_from_dict, vector, vector3_to_py, NewArgs};
+use super::convert::{plain, plain_keywords, record_from_dict, vector, vector3_to_py, NewArgs};
 use crate::body::state::State;
 use crate::forces::{Described, Force, ForceModel};
 
@@ -31,12 +31,7 @@ fn from_arguments<M: Described>(
 ) -> PyResult<M> {
     let py = args.py();
     let fields = crate::record::fields::<M::Parameters>();
-    let given = PyDict::new(py);
-    if let Some(kw) = kwargs {
-        for (k, v) in kw.iter() {
-            given.set_item(&k, plain(class, &k, &v)?)?;
-        }
-    }
+    let given = plain_keywords(py, class, kwargs)?;
     match (args.len(), fields) {
         (0, _) => {}
         (1, [only]) => {

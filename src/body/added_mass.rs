@@ -88,6 +88,18 @@ impl HydroDerivatives {
     }
 }
 
+/// The accessors of `M_A`'s upper triangle, one `name (row, column): doc`
+/// each.
+macro_rules! entries {
+    ($($name:ident ($i:literal, $j:literal): $doc:literal),* $(,)?) => {$(
+        #[doc = $doc]
+        #[must_use]
+        pub fn $name(&self) -> f64 {
+            self.m[($i, $j)]
+        }
+    )*};
+}
+
 impl AddedMass {
     /// No added mass (a body in a fluid of negligible density).
     #[must_use]
@@ -361,35 +373,13 @@ impl AddedMass {
         self.m
     }
 
-    /// `m11` (kg): surge.
-    #[must_use]
-    pub fn m11(&self) -> f64 {
-        self.m[(0, 0)]
-    }
-    /// `m12` (kg): surge-sway coupling.
-    #[must_use]
-    pub fn m12(&self) -> f64 {
-        self.m[(0, 1)]
-    }
-    /// `m13` (kg m): surge-yaw coupling.
-    #[must_use]
-    pub fn m13(&self) -> f64 {
-        self.m[(0, 2)]
-    }
-    /// `m22` (kg): sway.
-    #[must_use]
-    pub fn m22(&self) -> f64 {
-        self.m[(1, 1)]
-    }
-    /// `m23` (kg m): sway-yaw coupling.
-    #[must_use]
-    pub fn m23(&self) -> f64 {
-        self.m[(1, 2)]
-    }
-    /// `m33` (kg m^2): yaw.
-    #[must_use]
-    pub fn m33(&self) -> f64 {
-        self.m[(2, 2)]
+    entries! {
+        m11 (0, 0): "`m11` (kg): surge.",
+        m12 (0, 1): "`m12` (kg): surge-sway coupling.",
+        m13 (0, 2): "`m13` (kg m): surge-yaw coupling.",
+        m22 (1, 1): "`m22` (kg): sway.",
+        m23 (1, 2): "`m23` (kg m): sway-yaw coupling.",
+        m33 (2, 2): "`m33` (kg m^2): yaw.",
     }
 
     /// `m` made symmetric; errors name the entries as `names` gives them,

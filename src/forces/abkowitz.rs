@@ -120,13 +120,7 @@ impl TryFrom<AbkowitzParameters> for Abkowitz {
     }
 }
 
-impl From<Abkowitz> for AbkowitzParameters {
-    fn from(m: Abkowitz) -> Self {
-        m.p
-    }
-}
-
-described!(Abkowitz, AbkowitzParameters, doc_abkowitz!());
+described!(Abkowitz, AbkowitzParameters, doc_abkowitz!(), held in p);
 
 impl Abkowitz {
     /// The rudder angle, `delta` (rad, positive to starboard). A rudder

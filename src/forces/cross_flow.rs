@@ -84,16 +84,11 @@ impl TryFrom<CrossFlowDragParameters> for CrossFlowDrag {
     }
 }
 
-impl From<CrossFlowDrag> for CrossFlowDragParameters {
-    fn from(m: CrossFlowDrag) -> Self {
-        m.p
-    }
-}
-
 described!(
     CrossFlowDrag,
     CrossFlowDragParameters,
-    doc_cross_flow_drag!()
+    doc_cross_flow_drag!(),
+    held in p
 );
 
 /// `(int s|s| dx, int x s|s| dx)` over `[a, b]` for `s = v + x r`, with

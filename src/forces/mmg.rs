@@ -340,13 +340,7 @@ impl TryFrom<MmgParameters> for Mmg {
     }
 }
 
-impl From<Mmg> for MmgParameters {
-    fn from(m: Mmg) -> Self {
-        m.p
-    }
-}
-
-described!(Mmg, MmgParameters, doc_mmg!());
+described!(Mmg, MmgParameters, doc_mmg!(), held in p);
 
 impl Mmg {
     /// The rudder angle, `delta` (rad, positive to starboard). A rudder
@@ -583,21 +577,17 @@ mod tests {
                 + h.x_vr * vp * rp
                 + h.x_rr * rp.powi(2)
                 + h.x_vvvv * vp.powi(4));
-        let y_h = k
-            * (h.y_v * vp
-                + h.y_r * rp
-                + h.y_vvv * vp.powi(3)
-                + h.y_vvr * vp.powi(2) * rp
-                + h.y_vrr * vp * rp.powi(2)
-                + h.y_rrr * rp.powi(3));
-        let n_h = k
-            * p.l
-            * (h.n_v * vp
-                + h.n_r * rp
-                + h.n_vvv * vp.powi(3)
-                + h.n_vvr * vp.powi(2) * rp
-                + h.n_vrr * vp * rp.powi(2)
-                + h.n_rrr * rp.powi(3));
+        // Y'_H and N'_H have the same six terms.
+        let lateral = |c: [f64; 6]| {
+            c[0] * vp
+                + c[1] * rp
+                + c[2] * vp.powi(3)
+                + c[3] * vp.powi(2) * rp
+                + c[4] * vp * rp.powi(2)
+                + c[5] * rp.powi(3)
+        };
+        let y_h = k * lateral([h.y_v, h.y_r, h.y_vvv, h.y_vvr, h.y_vrr, h.y_rrr]);
+        let n_h = k * p.l * lateral([h.n_v, h.n_r, h.n_vvv, h.n_vvr, h.n_vrr, h.n_rrr]);
         let beta_p = beta - q.x_p * rp;
         let c_2 = if beta_p > 0.0 {
             q.c_2_plus

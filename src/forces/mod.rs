@@ -25,8 +25,9 @@
 //!    `deny_unknown_fields`, defaults, `_deg` twins for angles);
 //!    the conversions `parameter_record! { Model, ModelParameters, validate
 //!    |p| .., record |m| .. }` (validation naming the field at fault, and the
-//!    record back); `described!(Model, ModelParameters, doc_model!())`; the
-//!    unit tests.
+//!    record back); `described!(Model, ModelParameters, doc_model!())`
+//!    (ending `, held in p` where the model keeps its record in a field
+//!    `p`, as the MMG model does); the unit tests.
 //! 2. `src/forces/mod.rs`: `mod <model>;`, its `pub use`, and its name in
 //!    `for_each_model!`, the one registration line.
 //! 3. `python/hydrobody/_hydrobody.pyi`: the class's stub (and its name in
@@ -144,6 +145,16 @@ pub trait Described:
 /// Implements [`Described`] and the serde conversions of a model from its
 /// parameter record (`TryFrom<$params>` is written by hand: it validates).
 macro_rules! described {
+    // A model that keeps its parameter record as it was given, in field
+    // `$field`: the record back is that field.
+    ($model:ty, $params:ty, $doc:expr, held in $field:ident) => {
+        impl From<$model> for $params {
+            fn from(m: $model) -> Self {
+                m.$field
+            }
+        }
+        described!($model, $params, $doc);
+    };
     ($model:ty, $params:ty, $doc:expr) => {
         impl $crate::forces::Described for $model {
             type Parameters = $params;

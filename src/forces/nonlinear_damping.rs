@@ -73,16 +73,11 @@ impl TryFrom<NonlinearDampingParameters> for NonlinearDamping {
     }
 }
 
-impl From<NonlinearDamping> for NonlinearDampingParameters {
-    fn from(m: NonlinearDamping) -> Self {
-        m.p
-    }
-}
-
 described!(
     NonlinearDamping,
     NonlinearDampingParameters,
-    doc_nonlinear_damping!()
+    doc_nonlinear_damping!(),
+    held in p
 );
 
 impl ForceModel for NonlinearDamping {

@@ -406,13 +406,7 @@ fn table(angles_deg: &[f64], c_x: &[f64], c_y: &[f64], c_n: &[f64]) -> Result<Pe
     Ok(Periodic::new(x, y))
 }
 
-impl From<Wind> for WindParameters {
-    fn from(w: Wind) -> Self {
-        w.p
-    }
-}
-
-described!(Wind, WindParameters, doc_wind!());
+described!(Wind, WindParameters, doc_wind!(), held in p);
 
 impl Wind {
     /// The coefficients `(C_X, C_Y, C_N)` at the relative wind angle `gamma` (rad).

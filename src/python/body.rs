@@ -1,5 +1,6 @@
 //! Python classes for the rigid body and the added mass.
 
+use super::getters::getters;
 use pyo3::prelude::*;
 
 use pyo3::types::PyDict;
@@ -28,31 +29,6 @@ impl PyRigidBody {
         Ok(Self(RigidBody::new(mass, x_g, y_g, j_g)?))
     }
 
-    /// Mass m (kg).
-    #[getter]
-    fn mass(&self) -> f64 {
-        self.0.mass()
-    }
-    /// x_G (m): longitudinal position of the CG in body axes.
-    #[getter]
-    fn x_g(&self) -> f64 {
-        self.0.x_g()
-    }
-    /// y_G (m): transverse position of the CG in body axes.
-    #[getter]
-    fn y_g(&self) -> f64 {
-        self.0.y_g()
-    }
-    /// J_G (kg m^2): yaw inertia about the CG.
-    #[getter]
-    fn j_g(&self) -> f64 {
-        self.0.j_g()
-    }
-    /// J_A = J_G + m (x_G^2 + y_G^2) (kg m^2): yaw inertia about A.
-    #[getter]
-    fn j_a(&self) -> f64 {
-        self.0.j_a()
-    }
     /// The rigid-body mass matrix M_RB about A, shape (3, 3).
     #[getter]
     fn mass_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray2<f64>> {
@@ -82,6 +58,14 @@ impl PyRigidBody {
             ],
         )
     }
+}
+
+getters! { PyRigidBody: 0;
+    mass(): f64 = "Mass m (kg).",
+    x_g(): f64 = "x_G (m): longitudinal position of the CG in body axes.",
+    y_g(): f64 = "y_G (m): transverse position of the CG in body axes.",
+    j_g(): f64 = "J_G (kg m^2): yaw inertia about the CG.",
+    j_a(): f64 = "J_A = J_G + m (x_G^2 + y_G^2) (kg m^2): yaw inertia about A.",
 }
 
 /// The added-mass matrix M_A (kg, kg m, kg m^2): symmetric, positive
@@ -194,36 +178,6 @@ impl PyAddedMass {
     fn matrix<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray2<f64>> {
         matrix3_to_py(py, &self.0.matrix())
     }
-    /// m11 (kg).
-    #[getter]
-    fn m11(&self) -> f64 {
-        self.0.m11()
-    }
-    /// m12 (kg).
-    #[getter]
-    fn m12(&self) -> f64 {
-        self.0.m12()
-    }
-    /// m13 (kg m).
-    #[getter]
-    fn m13(&self) -> f64 {
-        self.0.m13()
-    }
-    /// m22 (kg).
-    #[getter]
-    fn m22(&self) -> f64 {
-        self.0.m22()
-    }
-    /// m23 (kg m).
-    #[getter]
-    fn m23(&self) -> f64 {
-        self.0.m23()
-    }
-    /// m33 (kg m^2).
-    #[getter]
-    fn m33(&self) -> f64 {
-        self.0.m33()
-    }
 
     fn __repr__(&self) -> String {
         let a = &self.0;
@@ -265,6 +219,15 @@ impl PyAddedMass {
             (std::array::from_fn(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]),),
         ))
     }
+}
+
+getters! { PyAddedMass: 0;
+    m11(): f64 = "m11 (kg).",
+    m12(): f64 = "m12 (kg).",
+    m13(): f64 = "m13 (kg m).",
+    m22(): f64 = "m22 (kg).",
+    m23(): f64 = "m23 (kg m).",
+    m33(): f64 = "m33 (kg m^2).",
 }
 
 /// What `AddedMass.__reduce__` returns: the unpickling function and the rows.

@@ -8,6 +8,7 @@ mod convert;
 mod errors;
 mod estimate;
 mod forces;
+mod getters;
 mod scenario;
 mod ship;
 mod trajectory;

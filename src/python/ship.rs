@@ -1,6 +1,7 @@
 //! `Actuator`, `Schedule`, `Autopilot`, `Ship`, `simulate_ship` and the
 //! `ShipTrajectory` it returns: conversions around `crate::ship`.
 
+use super::getters::getters;
 use std::sync::Arc;
 
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
@@ -72,27 +73,6 @@ impl PyActuator {
         })
     }
 
-    /// Lower end of the range.
-    #[getter]
-    fn min(&self) -> f64 {
-        self.inner.min()
-    }
-    /// Upper end of the range.
-    #[getter]
-    fn max(&self) -> f64 {
-        self.inner.max()
-    }
-    /// Speed limit (per second).
-    #[getter]
-    fn rate(&self) -> f64 {
-        self.inner.rate()
-    }
-    /// Time constant (s).
-    #[getter]
-    fn time_constant(&self) -> f64 {
-        self.inner.time_constant()
-    }
-
     fn __getnewargs__(&self) -> (f64, f64, f64, f64) {
         let a = &self.inner;
         (a.min(), a.max(), a.rate(), a.time_constant())
@@ -108,6 +88,13 @@ impl PyActuator {
             a.time_constant()
         )
     }
+}
+
+getters! { PyActuator: inner;
+    min(): f64 = "Lower end of the range.",
+    max(): f64 = "Upper end of the range.",
+    rate(): f64 = "Speed limit (per second).",
+    time_constant(): f64 = "Time constant (s).",
 }
 
 /// A kernel error on a field the user gave in degrees, renamed to the
@@ -268,31 +255,6 @@ impl PyAutopilot {
             inner: Autopilot::new(heading, kp, kd, ki)?.turning(yaw_rate)?,
         })
     }
-    /// The rate at which the heading reference turns (rad/s).
-    #[getter]
-    fn yaw_rate(&self) -> f64 {
-        self.inner.yaw_rate
-    }
-    /// The heading held (rad).
-    #[getter]
-    fn heading(&self) -> f64 {
-        self.inner.heading
-    }
-    /// Proportional gain.
-    #[getter]
-    fn kp(&self) -> f64 {
-        self.inner.kp
-    }
-    /// Yaw-rate gain (s).
-    #[getter]
-    fn kd(&self) -> f64 {
-        self.inner.kd
-    }
-    /// Integral gain (1/s).
-    #[getter]
-    fn ki(&self) -> f64 {
-        self.inner.ki
-    }
     fn __getnewargs_ex__<'py>(&self, py: Python<'py>) -> PyResult<super::convert::NewArgs<'py>> {
         let a = &self.inner;
         super::convert::new_args(
@@ -314,6 +276,14 @@ impl PyAutopilot {
             a.heading, a.yaw_rate, a.kp, a.kd, a.ki
         )
     }
+}
+
+getters! { PyAutopilot: inner;
+    yaw_rate: f64 = "The rate at which the heading reference turns (rad/s).",
+    heading: f64 = "The heading held (rad).",
+    kp: f64 = "Proportional gain.",
+    kd: f64 = "Yaw-rate gain (s).",
+    ki: f64 = "Integral gain (1/s).",
 }
 
 /// The zig-zag logic as a ship's rudder command: the rudder to ``a_deg``

@@ -1,6 +1,6 @@
 //! Vessels and a random-number source shared by the behaviour tests.
 
-use hydrobody::{AddedMass, RigidBody, Vessel};
+use hydrobody::{simulate, AddedMass, Options, RigidBody, State, Vessel};
 
 /// A vessel of `body = (mass, x_g, y_g, j_g)` and added mass
 /// `(m11, m12, m13, m22, m23, m33)`, with no forces.
@@ -22,4 +22,18 @@ pub fn sampler(mut seed: u64) -> impl FnMut() -> f64 {
         seed ^= seed << 17;
         (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
     }
+}
+
+/// The state `vessel` settles to from rest after `t_end` s, run by
+/// Dormand-Prince at tight tolerances (1e-10 relative, 1e-12 absolute).
+pub fn settled(vessel: &Vessel, t_end: f64) -> State {
+    let run = simulate(
+        vessel,
+        State::zeros(),
+        (0.0, t_end),
+        &Options::rk45(1e-10, 1e-12),
+        &[],
+    )
+    .unwrap();
+    *run.last().unwrap()
 }

@@ -5,8 +5,7 @@
 
 use hydrobody::environment::current::Current;
 use hydrobody::forces::{LinearDamping, Wind, WindCoefficients, WindParameters};
-use hydrobody::ode::Options;
-use hydrobody::{simulate, AddedMass, RigidBody, State, Vessel};
+use hydrobody::{AddedMass, RigidBody, State, Vessel};
 
 #[test]
 fn a_ship_in_a_beam_wind_drifts_to_where_the_wind_balances_the_damping() {
@@ -58,15 +57,7 @@ fn a_ship_in_a_beam_wind_drifts_to_where_the_wind_balances_the_damping() {
             in_current,
         ),
     ] {
-        let run = simulate(
-            &vessel,
-            State::zeros(),
-            (0.0, 3000.0),
-            &Options::rk45(1e-10, 1e-12),
-            &[],
-        )
-        .unwrap();
-        let last = run.last().unwrap();
+        let last = crate::common::settled(&vessel, 3000.0);
         assert!(
             (last[4] - v_ss).abs() < 1e-8 * v_ss,
             "{} vs {v_ss}",

@@ -573,15 +573,19 @@ fn a_users_system_names_its_components_by_index_unless_it_says() {
         }
     }
     use hydrobody::ode::OdeSystem;
+    fn over_two_seconds(sys: &impl OdeSystem<2>) -> hydrobody::ode::Solution<2> {
+        let y0 = nalgebra::SVector::<f64, 2>::new(0.0, 1.0);
+        hydrobody::integrate(
+            sys,
+            (0.0, 2.0),
+            y0,
+            &hydrobody::Options::rk45(1e-8, 1e-8),
+            &[],
+        )
+        .unwrap()
+    }
     assert_eq!(Blows.component_name(0), None);
-    let run = hydrobody::integrate(
-        &Blows,
-        (0.0, 2.0),
-        nalgebra::SVector::<f64, 2>::new(0.0, 1.0),
-        &hydrobody::Options::rk45(1e-8, 1e-8),
-        &[],
-    )
-    .unwrap();
+    let run = over_two_seconds(&Blows);
     assert!(!run.success());
     assert!(run.message.contains("component 1 "), "{}", run.message);
     // A system that names its components is named in the message.
@@ -594,14 +598,7 @@ fn a_users_system_names_its_components_by_index_unless_it_says() {
             ["depth", "pressure"].get(i).copied()
         }
     }
-    let run = hydrobody::integrate(
-        &Named,
-        (0.0, 2.0),
-        nalgebra::SVector::<f64, 2>::new(0.0, 1.0),
-        &hydrobody::Options::rk45(1e-8, 1e-8),
-        &[],
-    )
-    .unwrap();
+    let run = over_two_seconds(&Named);
     assert!(
         run.message.contains("component 1 (pressure)"),
         "{}",

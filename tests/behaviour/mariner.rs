@@ -40,7 +40,9 @@ fn mss_mariner(x: [f64; 6], delta: f64) -> [f64; 6] {
         93.0 * e,
         93.0 * e,
     );
-    let (yv, yr, yvvv, yvvr, yvu, yru, yd, yddd, yud, yuud, yvdd, yvvd, y0, y0u, y0uu) = (
+    // Y and N have the same fifteen terms (`terms` below), in this order:
+    // v, r, v^3, v^2 r, v u, r u, d, d^3, u d, u^2 d, v d^2, v^2 d, 1, u, u^2.
+    let y_coef = [
         -1160.0 * e,
         -499.0 * e,
         -8078.0 * e,
@@ -56,8 +58,8 @@ fn mss_mariner(x: [f64; 6], delta: f64) -> [f64; 6] {
         -4.0 * e,
         -8.0 * e,
         -4.0 * e,
-    );
-    let (nv, nr, nvvv, nvvr, nvu, nru, nd, nddd, nud, nuud, nvdd, nvvd, n0, n0u, n0uu) = (
+    ];
+    let n_coef = [
         -264.0 * e,
         -166.0 * e,
         1636.0 * e,
@@ -73,7 +75,7 @@ fn mss_mariner(x: [f64; 6], delta: f64) -> [f64; 6] {
         3.0 * e,
         6.0 * e,
         3.0 * e,
-    );
+    ];
     let m11 = m - xudot;
     let m22 = m - yvdot;
     let m23 = m * xg - yrdot;
@@ -90,32 +92,25 @@ fn mss_mariner(x: [f64; 6], delta: f64) -> [f64; 6] {
         + xudd * u * d * d
         + xvd * v * d
         + xuvd * u * v * d;
-    let fy = yv * v
-        + yr * r
-        + yvvv * v * v * v
-        + yvvr * v * v * r
-        + yvu * v * u
-        + yru * r * u
-        + yd * d
-        + yddd * d * d * d
-        + yud * u * d
-        + yuud * u * u * d
-        + yvdd * v * d * d
-        + yvvd * v * v * d
-        + (y0 + y0u * u + y0uu * u * u);
-    let fn_ = nv * v
-        + nr * r
-        + nvvv * v * v * v
-        + nvvr * v * v * r
-        + nvu * v * u
-        + nru * r * u
-        + nd * d
-        + nddd * d * d * d
-        + nud * u * d
-        + nuud * u * u * d
-        + nvdd * v * d * d
-        + nvvd * v * v * d
-        + (n0 + n0u * u + n0uu * u * u);
+    let terms = [
+        v,
+        r,
+        v * v * v,
+        v * v * r,
+        v * u,
+        r * u,
+        d,
+        d * d * d,
+        u * d,
+        u * u * d,
+        v * d * d,
+        v * v * d,
+        1.0,
+        u,
+        u * u,
+    ];
+    let sum = |c: [f64; 15]| c.iter().zip(terms).map(|(c, t)| c * t).sum::<f64>();
+    let (fy, fn_) = (sum(y_coef), sum(n_coef));
     let det = m22 * m33 - m23 * m32;
     [
         fx * (big_u * big_u / l) / m11,

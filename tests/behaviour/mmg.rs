@@ -737,31 +737,20 @@ fn a_turn_is_steady_over_its_last_90_degrees_only() {
     let steady = |h: f64| if h < end - deg(95.0) { 0.9 } else { 1000.0 };
     assert!(turn(&steady, Status::Event).is_steady());
     assert!(!turn(&steady, Status::Success).is_steady());
+    // The steady turn with the yaw rate `r` at `before` deg before the end.
+    let off = |before: f64, r: f64| {
+        move |h: f64| {
+            if (h - (end - deg(before))).abs() < 1e-9 {
+                r
+            } else {
+                steady(h)
+            }
+        }
+    };
     // 1 % off at 80 deg before the end: not steady (it would be over the
     // last 65 deg).
-    let late = |h: f64| {
-        if (h - (end - deg(80.0))).abs() < 1e-9 {
-            1010.0
-        } else {
-            steady(h)
-        }
-    };
-    assert!(!turn(&late, Status::Event).is_steady());
-    // 0.1 % off exactly at 30 deg before the end.
-    let edge = |h: f64| {
-        if (h - (end - deg(30.0))).abs() < 1e-9 {
-            1001.0
-        } else {
-            steady(h)
-        }
-    };
-    assert!(!turn(&edge, Status::Event).is_steady());
-    let inside = |h: f64| {
-        if (h - (end - deg(30.0))).abs() < 1e-9 {
-            1000.9
-        } else {
-            steady(h)
-        }
-    };
-    assert!(turn(&inside, Status::Event).is_steady());
+    assert!(!turn(&off(80.0, 1010.0), Status::Event).is_steady());
+    // 0.1 % off exactly at 30 deg before the end; just within it.
+    assert!(!turn(&off(30.0, 1001.0), Status::Event).is_steady());
+    assert!(turn(&off(30.0, 1000.9), Status::Event).is_steady());
 }

@@ -9,7 +9,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use hydrobody::forces::BodyForce;
 use hydrobody::marine::presets::cybership2;
-use hydrobody::{simulate, AddedMassTerms, Options, State};
+use hydrobody::{AddedMassTerms, State};
 
 /// Skjetne, Smogeli & Fossen (2004): CyberShip II's `nudot` for `nu` and a
 /// body-axis force `tau`, from the paper's tables and matrices.
@@ -87,15 +87,7 @@ fn cybership2_reaches_the_speed_where_its_surge_damping_equals_the_thrust() {
     let v = cybership2()
         .unwrap()
         .with_force(BodyForce::new(f, 0.0, 0.0).unwrap());
-    let run = simulate(
-        &v,
-        State::zeros(),
-        (0.0, 400.0),
-        &Options::rk45(1e-10, 1e-12),
-        &[],
-    )
-    .unwrap();
-    let last = run.last().unwrap();
+    let last = crate::common::settled(&v, 400.0);
     assert!((last[3] - lo).abs() < 1e-8, "u = {} vs {lo}", last[3]);
     assert_eq!((last[4], last[5]), (0.0, 0.0));
 }
@@ -255,15 +247,7 @@ fn the_otter_at_its_bollard_thrust_reaches_its_six_knots() {
     let thrust = otter_propellers(n_max, n_max).unwrap();
     assert!((thrust.tau().x - 24.4 * 9.81).abs() < 1e-9 && thrust.tau().z.abs() < 1e-12);
     let v = otter().unwrap().with_force(thrust);
-    let run = simulate(
-        &v,
-        State::zeros(),
-        (0.0, 300.0),
-        &Options::rk45(1e-10, 1e-12),
-        &[],
-    )
-    .unwrap();
-    let last = run.last().unwrap();
+    let last = crate::common::settled(&v, 300.0);
     assert!((last[3] - 6.0 * 0.5144).abs() < 1e-8, "u = {}", last[3]);
     assert_eq!(OTTER_MAX_SPEED, 6.0 * 0.5144);
     // The left propeller alone turns it to starboard; beyond its speed, no.

@@ -115,20 +115,13 @@ fn lanes_equal_solo_runs<const L: usize>(method: Method, m: usize) {
 }
 
 #[test]
-fn every_ship_in_a_lane_sails_as_its_solo_run_at_every_width() {
-    lanes_equal_solo_runs::<4>(Method::Rk4, 23);
-    lanes_equal_solo_runs::<2>(Method::Rk4, 7);
-    if crate::numeric::lanes::testing::eight_lanes_run() {
-        lanes_equal_solo_runs::<8>(Method::Rk4, 37);
-    }
-}
-
-#[test]
-fn every_ship_by_dormand_prince_in_a_lane_sails_as_its_solo_run_at_every_width() {
-    lanes_equal_solo_runs::<4>(Method::Rk45, 23);
-    lanes_equal_solo_runs::<2>(Method::Rk45, 7);
-    if crate::numeric::lanes::testing::eight_lanes_run() {
-        lanes_equal_solo_runs::<8>(Method::Rk45, 37);
+fn every_ship_in_a_lane_sails_as_its_solo_run_at_every_width_by_either_method() {
+    for method in [Method::Rk4, Method::Rk45] {
+        lanes_equal_solo_runs::<4>(method, 23);
+        lanes_equal_solo_runs::<2>(method, 7);
+        if crate::numeric::lanes::testing::eight_lanes_run() {
+            lanes_equal_solo_runs::<8>(method, 37);
+        }
     }
 }
 

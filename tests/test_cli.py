@@ -102,8 +102,9 @@ def test_run_of_the_v1_w1_scenario_reports_its_figures(tmp_path: Path):
     # The printed figures are the kernel's.
     sc = hb.Scenario.default()
     s = sc.summary(sc.run())
-    assert f"{s['turning_diameter']:.2f} m" in out.stdout
-    assert abs(s["energy_residual"]) < 1e-6 * abs(s["work"])
+    assert f"{s.turning_diameter:.2f} m" in out.stdout
+    assert abs(s.energy_residual) < 1e-6 * abs(s.work)
+    assert s.energy_change == s.energy_end - s.energy_start
 
 
 def test_run_with_a_scenario_file_matches_the_analytic_answer(tmp_path: Path):
@@ -242,8 +243,9 @@ def test_a_scenario_with_a_manoeuvre_runs_that_trial(tmp_path):
     assert "20/20 first overshoot" in out.stdout
     scenario = hb.Scenario.from_toml(ZIGZAG)
     m = scenario.manoeuvre
-    assert m["trial"] == "zigzag" and m["full_scale"] == pytest.approx(1.0)
-    assert m["rudder_rate_deg"] == pytest.approx(hb.kvlcc2_rudder_rate_deg(45.714))
+    assert m.trial == "zigzag" and m.full_scale == pytest.approx(1.0)
+    assert m.rudder_rate_deg == pytest.approx(hb.kvlcc2_rudder_rate_deg(45.714))
+    assert (m.a_deg, m.b_deg, m.rudder_deg) == (20.0, 20.0, None)
     # The trajectory written has the rudder as a column, within +-a.
     header = csv.read_text().splitlines()[0]
     assert header == "t,x,y,heading,u,v,r,delta,n,z"

@@ -385,17 +385,17 @@ def test_pull_out_and_spiral():
 
 def test_the_presets_come_by_name_with_what_a_trial_takes():
     assert hb.PRESETS == ["kvlcc2", "mariner", "cybership2", "otter"]
-    assert hb.preset("otter")["speed"] is None and hb.preset("otter")["vessel"] == hb.otter()
+    assert hb.preset("otter").speed is None and hb.preset("otter").vessel == hb.otter()
     k = hb.preset("kvlcc2")
-    assert k["full_scale"] == 1.0 and k["speed"] == hb.kvlcc2_service_speed(hb.KVLCC2_FULL_SCALE)
-    assert k["vessel"] == hb.kvlcc2(hb.KVLCC2_FULL_SCALE)
+    assert k.full_scale == 1.0 and k.speed == hb.kvlcc2_service_speed(hb.KVLCC2_FULL_SCALE)
+    assert k.vessel == hb.kvlcc2(hb.KVLCC2_FULL_SCALE)
     model = hb.preset("kvlcc2", 1.0)
-    assert model["full_scale"] == pytest.approx(hb.KVLCC2_FULL_SCALE)
-    assert model["rudder_rate_deg"] == pytest.approx(hb.kvlcc2_rudder_rate_deg(1.0))
+    assert model.full_scale == pytest.approx(hb.KVLCC2_FULL_SCALE)
+    assert model.rudder_rate_deg == pytest.approx(hb.kvlcc2_rudder_rate_deg(1.0))
     m = hb.preset("mariner")
-    assert m["vessel"] == hb.mariner() and m["rudder_rate_deg"] == pytest.approx(5.0)
-    assert m["vessel"].added_mass_terms == "taylor" and not m["vessel"].added_mass.symmetric
-    assert pickle.loads(pickle.dumps(m["vessel"])) == m["vessel"]
+    assert m.vessel == hb.mariner() and m.rudder_rate_deg == pytest.approx(5.0)
+    assert m.vessel.added_mass_terms == "taylor" and not m.vessel.added_mass.symmetric
+    assert pickle.loads(pickle.dumps(m)) == m and isinstance(m, hb.Preset)
     with pytest.raises(hb.InvalidInputError) as caught:
         hb.preset("titanic")
     assert caught.value.field == "preset"

@@ -262,21 +262,21 @@ def _load(path: Path | None) -> Scenario:
 def format_summary(scenario: Scenario, run: Trajectory) -> str:
     """The readable report of a run."""
     s = scenario.summary(run)
-    x, y, phi, u, v, r = s["final_state"]
+    x, y, phi, u, v, r = s.final_state
     lines = [f"hydrobody: {scenario.name or 'scenario'}"]
-    lines.append(f"  status            {s['status']}: {s['message']}")
+    lines.append(f"  status            {s.status}: {s.message}")
     lines.append(
-        f"  steps             {s['naccepted']} accepted, {s['nrejected']} rejected, "
-        f"{s['nfev']} right-hand-side evaluations"
+        f"  steps             {s.naccepted} accepted, {s.nrejected} rejected, "
+        f"{s.nfev} right-hand-side evaluations"
     )
     lines.append(
         f"  final pose        x = {x:.3f} m, y = {y:.3f} m, "
         f"heading = {math.degrees(phi):.3f} deg "
-        f"({math.degrees(phi) % 360.0:.2f} deg wrapped)   at t = {s['t_final']:g} s"
+        f"({math.degrees(phi) % 360.0:.2f} deg wrapped)   at t = {s.t_final:g} s"
     )
-    lines.append(f"  final speed       U = {s['speed']:.4f} m/s   (u = {u:.4f}, v = {v:.4f} m/s)")
+    lines.append(f"  final speed       U = {s.speed:.4f} m/s   (u = {u:.4f}, v = {v:.4f} m/s)")
     lines.append(f"  turning rate      r = {math.degrees(r):.5f} deg/s   ({r:.6e} rad/s)")
-    d = s["turning_diameter"]
+    d = s.turning_diameter
     if d is None:
         lines.append("  turning diameter  not steady over the last tenth of the run")
     else:
@@ -288,9 +288,9 @@ def format_summary(scenario: Scenario, run: Trajectory) -> str:
         )
         return "\n".join(lines)
     lines.append(
-        f"  energy balance    dE = {s['energy_change']:.6e} J, "
-        f"work of forces = {s['work']:.6e} J, residual = {s['energy_residual']:.3e} J "
-        f"({s['relative_energy_residual']:.1e} relative)"
+        f"  energy balance    dE = {s.energy_change:.6e} J, "
+        f"work of forces = {s.work:.6e} J, residual = {s.energy_residual:.3e} J "
+        f"({s.relative_energy_residual:.1e} relative)"
     )
     return "\n".join(lines)
 

@@ -1,4 +1,5 @@
-"""The trials' results as frozen, typed records.
+"""The trials' results, the presets and the scenarios' records, as frozen,
+typed records.
 
 The kernel computes every figure; the binding hands them over as the keyword
 arguments of one of these classes, which only hold them. Each is frozen
@@ -18,12 +19,15 @@ import numpy as np
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
-    from hydrobody._hydrobody import ShipTrajectory
+    from hydrobody._hydrobody import ShipTrajectory, Vessel
 
 __all__ = [
     "Criterion",
+    "Manoeuvre",
+    "Preset",
     "PullOut",
     "ReverseSpiral",
+    "RunSummary",
     "TurningCircle",
     "TurningCircleSweep",
     "Verdict",
@@ -261,3 +265,98 @@ class ReverseSpiral(_Record):
     u: NDArray[np.float64]
     v: NDArray[np.float64]
     yaw_rate_deg: NDArray[np.float64]
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class Preset(_Record):
+    """A preset ship with what a trial takes from it, as ``preset`` returns it.
+
+    Attributes:
+        vessel: the vessel at the scale asked.
+        speed: its service speed at that scale (m/s); None for a preset with
+            no manoeuvring model (CyberShip II, the Otter).
+        rudder_rate_deg: its steering gear's rate at that scale (deg/s);
+            None where ``speed`` is None.
+        full_scale: the factor from this scale to the full-scale ship that
+            the IMO criteria judge (1 for the full-scale ship).
+    """
+
+    vessel: Vessel
+    speed: float | None
+    rudder_rate_deg: float | None
+    full_scale: float
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class Manoeuvre(_Record):
+    """The standard trial a scenario's ``[manoeuvre]`` asks for, as
+    ``Scenario.manoeuvre`` gives it. The angles of the other trials are None.
+
+    Attributes:
+        trial: ``"turning"``, ``"zigzag"`` or ``"verdict"``.
+        approach_speed: the approach speed (m/s).
+        rudder_rate_deg: the steering gear's rate (deg/s); None for a rudder
+            put over at once.
+        full_scale: the factor to the full-scale ship judged.
+        t_max: the longest run allowed (s), or None for the trial's own.
+        rudder_deg: the turning circle's rudder (degrees, positive to
+            starboard).
+        a_deg, b_deg: the zig-zag's rudder and heading angles (degrees).
+        starboard_first: whether the zig-zag's rudder goes to starboard first.
+        reversals: the zig-zag's number of rudder reversals.
+    """
+
+    trial: str
+    approach_speed: float
+    rudder_rate_deg: float | None
+    full_scale: float
+    t_max: float | None
+    rudder_deg: float | None = None
+    a_deg: float | None = None
+    b_deg: float | None = None
+    starboard_first: bool | None = None
+    reversals: int | None = None
+
+
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class RunSummary(_Record):
+    """A summary of a scenario's run, as ``Scenario.summary`` returns it.
+
+    Attributes:
+        status: how the run ended (``"success"``, ``"event"``, ...).
+        message: the run's message.
+        t_final: the time reached (s).
+        final_state: the last state (x, y, heading, u, v, r), shape (6,).
+        speed: the final speed over ground U = sqrt(u^2 + v^2) (m/s).
+        turning_rate: the final yaw rate (rad/s).
+        turning_diameter: the steady turn's diameter 2 U / abs(r) (m), or
+            None when the last tenth of the run does not hold U and r within
+            0.1 %.
+        nsteps, naccepted, nrejected: steps attempted, accepted, rejected.
+        nfev: right-hand-side evaluations.
+        energy_start, energy_end: the energy E = nu^T M nu / 2 + V(q) at the
+            start and the end (J; ``Vessel.energy``).
+        work: the work of the non-conservative forces over the run (J).
+        energy_change: ``energy_end - energy_start`` (J).
+        energy_residual: ``energy_change - work`` (J).
+        relative_energy_residual: the residual over the larger of
+            ``abs(energy_change)`` and ``abs(work)``.
+    """
+
+    status: str
+    message: str
+    t_final: float
+    final_state: NDArray[np.float64]
+    speed: float
+    turning_rate: float
+    turning_diameter: float | None
+    nsteps: int
+    naccepted: int
+    nrejected: int
+    nfev: int
+    energy_start: float
+    energy_end: float
+    work: float
+    energy_change: float
+    energy_residual: float
+    relative_energy_residual: float

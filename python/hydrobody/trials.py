@@ -33,12 +33,12 @@ def ship_and_speed(
     if vessel not in PRESETS:
         raise ValueError(f"--vessel {vessel!r}: expected one of {', '.join(PRESETS)}")
     p = preset(vessel, scale)
-    if p["speed"] is None:
+    if p.speed is None:
         raise ValueError(
             f"--vessel {vessel!r} has no manoeuvring model (no rudder model): "
             "the trials take kvlcc2 or mariner"
         )
-    return p["vessel"], speed or p["speed"], p["rudder_rate_deg"], p["full_scale"]
+    return p.vessel, speed or p.speed, p.rudder_rate_deg, p.full_scale
 
 
 def _criteria_lines(criteria: list[Criterion]) -> list[str]:
@@ -174,7 +174,7 @@ def run_scenario_trial(
         raise ValueError("the scenario has no [manoeuvre] section")
     raw = scenario.run_manoeuvre()
     criteria, figures = _figures(raw)
-    scale = f"judged x{m['full_scale']:g} to full scale"
+    scale = f"judged x{m.full_scale:g} to full scale"
     name = repr(scenario.name) if scenario.name else "the scenario's ship"
-    report = _report(name, scale, raw, m.get("a_deg", 0.0), m.get("b_deg", 0.0))
-    return m["trial"], report, criteria, figures, raw
+    report = _report(name, scale, raw, m.a_deg or 0.0, m.b_deg or 0.0)
+    return m.trial, report, criteria, figures, raw

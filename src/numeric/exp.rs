@@ -66,7 +66,7 @@ fn exp_careful(x: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::numeric::lanes::testing::{lanes_equal_the_scalar, ulps, uniform, OverReal};
+    use crate::numeric::lanes::testing::{each_lane_is_the_scalar, ulps, uniform};
     use crate::numeric::lanes::Lanes;
 
     #[test]
@@ -127,13 +127,7 @@ mod tests {
     /// `FAST`) mixed into groups of fast ones.
     #[test]
     fn lanes_of_each_width_equal_the_scalar() {
-        struct Exp;
-        impl OverReal for Exp {
-            fn of<T: Arith>(x: T) -> T {
-                exp(x)
-            }
-        }
-        lanes_equal_the_scalar::<Exp>(|u| match (u * 16.0) as u32 {
+        each_lane_is_the_scalar!(exp, |u| match (u * 16.0) as u32 {
             0 => f64::NAN,
             1 => (u - 0.03) * 3e4,
             2 => f64::NEG_INFINITY,

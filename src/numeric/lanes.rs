@@ -621,6 +621,21 @@ pub(crate) mod testing {
         fn of<T: Arith>(x: T) -> T;
     }
 
+    /// [`lanes_equal_the_scalar`] for the function `f` (a path to one
+    /// generic over [`Arith`]), with lanes drawn by `draw`.
+    macro_rules! each_lane_is_the_scalar {
+        ($f:path, $draw:expr) => {{
+            struct F;
+            impl $crate::numeric::lanes::testing::OverReal for F {
+                fn of<T: $crate::numeric::lanes::Arith>(x: T) -> T {
+                    $f(x)
+                }
+            }
+            $crate::numeric::lanes::testing::lanes_equal_the_scalar::<F>($draw)
+        }};
+    }
+    pub(crate) use each_lane_is_the_scalar;
+
     /// Lanes of widths 2, 4 and 8 (those the batches use), 20,000 groups
     /// each with lanes drawn by `draw` from uniform numbers, give each lane
     /// under `F` bit for bit its scalar value (a NaN for a NaN).

@@ -269,7 +269,7 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::numeric::lanes::testing::{lanes_equal_the_scalar, ulps, uniform, OverReal};
+    use crate::numeric::lanes::testing::{each_lane_is_the_scalar, ulps, uniform};
 
     /// The worst distance to `libm::sincos`, in ulps, over a spread of
     /// magnitudes and signs and of points near multiples of `pi/2`, on both
@@ -437,13 +437,7 @@ mod tests {
     /// Lanes of each width give each lane its scalar `atan` bit for bit.
     #[test]
     fn atan_lanes_of_each_width_equal_the_scalar() {
-        struct Atan;
-        impl OverReal for Atan {
-            fn of<T: Arith>(x: T) -> T {
-                atan(x)
-            }
-        }
-        lanes_equal_the_scalar::<Atan>(|u| match (u * 16.0) as u32 {
+        each_lane_is_the_scalar!(atan, |u| match (u * 16.0) as u32 {
             0 => f64::NAN,
             1 => f64::INFINITY,
             2 => (u - 0.15) * 1e30,

@@ -327,6 +327,15 @@ pub fn plain_keywords<'py>(
     Ok(given)
 }
 
+/// A kernel record (any `serde` record of named fields) as a Python dict.
+pub fn record_to_dict<'py, T: serde::Serialize>(
+    py: Python<'py>,
+    record: &T,
+) -> PyResult<Bound<'py, PyDict>> {
+    let obj = pythonize::pythonize(py, record).map_err(|e| PyTypeError::new_err(e.to_string()))?;
+    Ok(obj.cast_into()?)
+}
+
 /// A keyword's value as serde reads it: numpy arrays as nested lists (serde
 /// reads sequences, not buffers). No parameter is text, and a string would
 /// pass for a sequence of characters: it is refused by name.

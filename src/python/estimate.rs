@@ -34,20 +34,7 @@ pub fn clarke_1983<'py>(
     c_b: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let c = estimate::clarke_1983(l, b, t, c_b)?;
-    let d = PyDict::new(py);
-    for (k, v) in [
-        ("y_vdot", c.y_vdot),
-        ("y_rdot", c.y_rdot),
-        ("n_vdot", c.n_vdot),
-        ("n_rdot", c.n_rdot),
-        ("y_v", c.y_v),
-        ("y_r", c.y_r),
-        ("n_v", c.n_v),
-        ("n_r", c.n_r),
-    ] {
-        d.set_item(k, v)?;
-    }
-    Ok(d)
+    super::convert::record_to_dict(py, &c)
 }
 
 /// The slender-body (strip) estimate of the sway and yaw added mass from

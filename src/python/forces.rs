@@ -56,9 +56,7 @@ fn from_arguments<M: Described>(
 
 /// A model's parameter record as a Python dict.
 fn parameters<'py, M: Described>(py: Python<'py>, m: &M) -> PyResult<Bound<'py, PyDict>> {
-    let obj = pythonize::pythonize(py, &m.parameters())
-        .map_err(|e| PyTypeError::new_err(e.to_string()))?;
-    Ok(obj.cast_into()?)
+    super::convert::record_to_dict(py, &m.parameters())
 }
 
 /// `Class(key=value, ...)` from the parameter record.

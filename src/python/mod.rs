@@ -243,25 +243,21 @@ mod _hydrobody {
 
     /// The preset ship ``name`` (one of ``PRESETS``) at ``scale`` (KVLCC2:
     /// times the 7 m model; the others: 1 only; default: the full-scale
-    /// ship), with what a trial takes from it: a dict with ``vessel``,
-    /// ``speed`` (its service speed, m/s), ``rudder_rate_deg`` (its
+    /// ship), with what a trial takes from it, as a ``Preset`` record: the
+    /// ``vessel``, its service ``speed`` (m/s) and ``rudder_rate_deg`` (its
     /// steering gear, deg/s; both None for CyberShip II and the Otter,
     /// which have no manoeuvring model) and ``full_scale`` (the factor from
     /// this scale to the full-scale ship the IMO criteria judge).
     #[pyfunction]
     #[pyo3(signature = (name, scale = None))]
-    fn preset<'py>(
-        py: Python<'py>,
-        name: &str,
-        scale: Option<f64>,
-    ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    fn preset<'py>(py: Python<'py>, name: &str, scale: Option<f64>) -> PyResult<Bound<'py, PyAny>> {
         let p = crate::marine::presets::preset(name, scale)?;
         let d = pyo3::types::PyDict::new(py);
         d.set_item("vessel", super::scenario::vessel_to_py(py, &p.vessel)?)?;
         d.set_item("speed", p.speed)?;
         d.set_item("rudder_rate_deg", p.rudder_rate.map(f64::to_degrees))?;
         d.set_item("full_scale", p.full_scale)?;
-        Ok(d)
+        super::convert::record(py, "Preset", &d)
     }
 
     /// The reference vessel V1 (a 76 m supply vessel, with its damping and

@@ -101,13 +101,13 @@ impl PyScenario {
         self.inner.hull
     }
 
-    /// The standard trial the file's ``[manoeuvre]`` asks for, as a dict
-    /// (``trial``: ``"turning"``, ``"zigzag"`` or ``"verdict"``;
-    /// ``approach_speed`` m/s; ``rudder_rate_deg``, None for a rudder put
-    /// over at once; ``full_scale``, the factor to the full-scale ship
-    /// judged; and the trial's angles in degrees), or None.
+    /// The standard trial the file's ``[manoeuvre]`` asks for, as a
+    /// ``Manoeuvre`` record (``trial``: ``"turning"``, ``"zigzag"`` or
+    /// ``"verdict"``; ``approach_speed`` m/s; ``rudder_rate_deg``, None for
+    /// a rudder put over at once; ``full_scale``, the factor to the
+    /// full-scale ship judged; and the trial's angles in degrees), or None.
     #[getter]
-    fn manoeuvre<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyDict>>> {
+    fn manoeuvre<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
         use crate::scenario::Trial;
         let Some(m) = self.inner.manoeuvre else {
             return Ok(None);
@@ -136,7 +136,7 @@ impl PyScenario {
             }
             Trial::Verdict => d.set_item("trial", "verdict")?,
         }
-        Ok(Some(d))
+        super::convert::record(py, "Manoeuvre", &d).map(Some)
     }
 
     /// Runs the file's ``[manoeuvre]`` on its vessel: the record that
@@ -165,8 +165,9 @@ impl PyScenario {
         PyTrajectory::from_solution(py, sol, self.vessel.clone_ref(py))
     }
 
-    /// A summary of a run of this scenario, as a dict: ``status``, ``message``,
-    /// ``t_final`` (s), ``final_state``, ``speed`` (m/s), ``turning_rate``
+    /// A summary of a run of this scenario, as a ``RunSummary`` record:
+    /// ``status``, ``message``, ``t_final`` (s), ``final_state``, ``speed``
+    /// (m/s), ``turning_rate``
     /// (rad/s), ``turning_diameter`` (m, or None when the turn is not steady
     /// over the last tenth of the run), ``nsteps``, ``naccepted``,
     /// ``nrejected``, ``nfev``, ``energy_start``, ``energy_end``, ``work``
@@ -177,7 +178,7 @@ impl PyScenario {
         &self,
         py: Python<'py>,
         trajectory: PyRef<'py, PyTrajectory>,
-    ) -> PyResult<Bound<'py, PyDict>> {
+    ) -> PyResult<Bound<'py, PyAny>> {
         let s = summarise(&self.inner.vessel, trajectory.solution())?;
         let d = PyDict::new(py);
         d.set_item("status", s.status.name())?;
@@ -197,7 +198,7 @@ impl PyScenario {
         d.set_item("energy_residual", s.energy_residual)?;
         d.set_item("energy_change", s.energy_change())?;
         d.set_item("relative_energy_residual", s.relative_energy_residual())?;
-        Ok(d)
+        super::convert::record(py, "RunSummary", &d)
     }
 
     fn __repr__(&self) -> String {

@@ -272,6 +272,10 @@ mod tests {
     use crate::error::Error;
     use crate::scenario::{Scenario, Trial};
 
+    fn scenario(text: &str) -> Scenario {
+        Scenario::from_toml(text).unwrap()
+    }
+
     fn path_of(text: &str) -> String {
         match Scenario::from_toml(text).unwrap_err() {
             Error::Scenario { path, .. } => path,
@@ -281,10 +285,7 @@ mod tests {
 
     #[test]
     fn a_preset_brings_its_speed_gear_and_full_scale() {
-        let s = Scenario::from_toml(
-            "[vessel]\npreset = \"kvlcc2\"\n[manoeuvre]\ntrial = \"zigzag\"\na_deg = 20\nb_deg = 20\n",
-        )
-        .unwrap();
+        let s = scenario("[vessel]\npreset = \"kvlcc2\"\n[manoeuvre]\ntrial = \"zigzag\"\na_deg = 20\nb_deg = 20\n");
         let m = s.manoeuvre.unwrap();
         assert_eq!(
             m.approach_speed,
@@ -310,10 +311,7 @@ mod tests {
 
     #[test]
     fn the_mariner_preset_is_the_full_scale_ship_and_refuses_another_scale() {
-        let s = Scenario::from_toml(
-            "[vessel]\npreset = \"mariner\"\n[manoeuvre]\ntrial = \"verdict\"\n",
-        )
-        .unwrap();
+        let s = scenario("[vessel]\npreset = \"mariner\"\n[manoeuvre]\ntrial = \"verdict\"\n");
         let m = s.manoeuvre.unwrap();
         assert_eq!(
             m.approach_speed,
@@ -325,10 +323,7 @@ mod tests {
         );
         // The craft of control research have no manoeuvring model: a plain
         // run of them, and a trial refused by name.
-        let otter = Scenario::from_toml(
-            "[vessel]\npreset = \"otter\"\n[[forces]]\ntype = \"body_force\"\nx = 100.0\n[time]\nend = 5.0\n",
-        )
-        .unwrap();
+        let otter = scenario("[vessel]\npreset = \"otter\"\n[[forces]]\ntype = \"body_force\"\nx = 100.0\n[time]\nend = 5.0\n");
         assert_eq!(otter.vessel.forces().len(), 4);
         assert_eq!(
             path_of("[vessel]\npreset = \"cybership2\"\n[manoeuvre]\ntrial = \"turning\"\n"),
@@ -384,16 +379,14 @@ mod tests {
 
     #[test]
     fn a_full_scale_preset_is_judged_as_it_is_and_turns_within_its_default_time() {
-        let s = Scenario::from_toml(
+        let s = scenario(
             "[vessel]\npreset = \"kvlcc2\"\nscale = 45.714\n[manoeuvre]\ntrial = \"turning\"\n",
-        )
-        .unwrap();
+        );
         let m = s.manoeuvre.unwrap();
         assert!((m.full_scale - 1.0).abs() < 1e-12);
-        let half = Scenario::from_toml(
+        let half = scenario(
             "[vessel]\npreset = \"kvlcc2\"\nscale = 2.0\n[manoeuvre]\ntrial = \"verdict\"\n",
-        )
-        .unwrap();
+        );
         assert!((half.manoeuvre.unwrap().full_scale - 45.714 / 2.0).abs() < 1e-12);
         // The default t_max, 1000 L / U, lets the 320 m ship finish its turn
         // (about 1400 s to 540 deg).
@@ -406,10 +399,9 @@ mod tests {
     #[test]
     fn a_scenarios_trial_is_the_trial_run_by_hand() {
         use super::TrialResult;
-        let s = Scenario::from_toml(
+        let s = scenario(
             "[vessel]\npreset = \"kvlcc2\"\n[manoeuvre]\ntrial = \"turning\"\nrudder_deg = -20\n",
-        )
-        .unwrap();
+        );
         let by_hand = crate::marine::trials::turning_circle(
             &crate::marine::presets::kvlcc2(1.0).unwrap(),
             crate::marine::presets::kvlcc2_service_speed(1.0),

@@ -10,6 +10,7 @@ use hydrobody::marine::presets::{
     kvlcc2, kvlcc2_mmg_model_scale, kvlcc2_service_speed, KVLCC2_FULL_SCALE,
 };
 use hydrobody::marine::ship::ShipTrajectory;
+use hydrobody::marine::trials::ZigZagResult;
 use hydrobody::ode::{Options, Status};
 use hydrobody::{simulate, State, Trajectory, Vessel};
 
@@ -272,13 +273,23 @@ fn a_manoeuvre_needs_an_mmg_ship_and_a_rudder() {
     assert!(e.to_string().contains("t_max"), "{e}");
 }
 
+/// The 7 m KVLCC2's 10/10 zig-zag at its service speed, the rudder put
+/// over at once, to `reversals` reversals.
+fn zigzag_10_10(starboard_first: bool, reversals: usize) -> ZigZagResult {
+    let (v, u, ten) = (
+        kvlcc2(1.0).unwrap(),
+        kvlcc2_service_speed(1.0),
+        10f64.to_radians(),
+    );
+    hydrobody::marine::trials::zigzag(&v, u, ten, ten, starboard_first, reversals, None).unwrap()
+}
+
 #[test]
 fn zigzag_reverses_exactly_at_b_and_finds_each_overshoot() {
-    use hydrobody::marine::trials::zigzag;
-    let v = kvlcc2(1.0).unwrap();
-    let u = kvlcc2_service_speed(1.0);
-    let (a, b) = (10f64.to_radians(), 10f64.to_radians());
-    let z = zigzag(&v, u, a, b, true, 3, None).unwrap();
+    let (z, (a, b)) = (
+        zigzag_10_10(true, 3),
+        (10f64.to_radians(), 10f64.to_radians()),
+    );
     assert_eq!(z.reversals.len(), 3);
     assert_eq!(z.overshoots.len(), 3);
     let run = &z.trajectory;
@@ -355,7 +366,7 @@ fn zigzag_reverses_exactly_at_b_and_finds_each_overshoot() {
     let at_model = z.imo_criteria(1.0);
     assert_eq!((at_model[0].limit, at_model[1].limit), (10.0, 25.0));
     // The model and the full-scale ship overshoot alike.
-    let full = zigzag(
+    let full = hydrobody::marine::trials::zigzag(
         &kvlcc2(KVLCC2_FULL_SCALE).unwrap(),
         kvlcc2_service_speed(KVLCC2_FULL_SCALE),
         a,
@@ -629,11 +640,10 @@ fn ship_trajectory(t: Vec<f64>, y: Vec<ShipState>, status: Status) -> ShipTrajec
 /// of a starboard-first run's.
 #[test]
 fn a_port_first_zigzag_swings_to_port_first() {
-    use hydrobody::marine::trials::zigzag;
-    let v = kvlcc2(1.0).unwrap();
-    let u = kvlcc2_service_speed(1.0);
-    let (a, b) = (10f64.to_radians(), 10f64.to_radians());
-    let z = zigzag(&v, u, a, b, false, 2, None).unwrap();
+    let (z, (a, b)) = (
+        zigzag_10_10(false, 2),
+        (10f64.to_radians(), 10f64.to_radians()),
+    );
     assert!(!z.starboard_first);
     let run = &z.trajectory;
     // The rudder at -a until the first reversal, the heading at -b there.

@@ -60,6 +60,26 @@ fn n0() -> f64 {
         .unwrap()
 }
 
+/// A rudder schedule through the angles `degs` (degrees) at `times` (s).
+fn rudder_schedule(times: &[f64], degs: &[f64], interpolation: Interpolation) -> Schedule {
+    let angles = degs.iter().map(|d| d * DEG).collect();
+    Schedule::new(times.to_vec(), angles, interpolation).unwrap()
+}
+
+/// The 7 m KVLCC2 with its steering gear (35 deg, 2.32 deg/s) and a shaft
+/// of 40 1/s changed at `rate` (1/s^2) with the lag `lag` (s), its
+/// propeller speed commanded by `command`.
+fn kvlcc2_with_shaft(rate: f64, lag: f64, command: Command) -> Ship {
+    Ship::new(
+        &kvlcc2(1.0).unwrap(),
+        Actuator::steering_gear(35.0 * DEG, 2.32 * DEG, 0.0).unwrap(),
+        Actuator::shaft(40.0, rate, lag).unwrap(),
+    )
+    .unwrap()
+    .with_propeller_command(command)
+    .unwrap()
+}
+
 #[test]
 fn a_ship_holding_its_controls_moves_as_the_vessel_with_its_mmg_model() {
     let v = hydrobody::marine::trials::with_rudder(&kvlcc2(1.0).unwrap(), 10.0 * DEG).unwrap();
@@ -212,18 +232,8 @@ fn a_lag_at_its_speed_limit_moves_at_the_rate_then_exponentially() {
 fn a_schedule_is_followed_where_the_gear_can_and_chased_where_it_cannot() {
     // A ramp at 1 deg/s to 10 deg (the gear does 2.32 deg/s: followed
     // exactly), then a step to -10 deg at 20 s (chased at 2.32 deg/s).
-    let sched = Schedule::new(
-        vec![0.0, 10.0, 20.0],
-        vec![0.0, 10.0 * DEG, -10.0 * DEG],
-        Interpolation::Step,
-    )
-    .unwrap();
-    let ramp = Schedule::new(
-        vec![0.0, 10.0],
-        vec![0.0, 10.0 * DEG],
-        Interpolation::Linear,
-    )
-    .unwrap();
+    let sched = rudder_schedule(&[0.0, 10.0, 20.0], &[0.0, 10.0, -10.0], Interpolation::Step);
+    let ramp = rudder_schedule(&[0.0, 10.0], &[0.0, 10.0], Interpolation::Linear);
     let s = ship(2.32, 0.0, 0.0)
         .with_rudder_command(Command::Schedule(ramp))
         .unwrap();
@@ -274,12 +284,7 @@ fn a_step_that_comes_while_the_gear_slews_turns_it_back_at_once() {
     // see its own command up to its end: seen from the next stretch, the
     // gear's last stage ran the wrong way, and Dormand-Prince found a
     // regime switch at the jump itself and stalled before it.)
-    let sched = Schedule::new(
-        vec![0.0, 5.0, 12.0],
-        vec![0.0, 20.0 * DEG, -10.0 * DEG],
-        Interpolation::Step,
-    )
-    .unwrap();
+    let sched = rudder_schedule(&[0.0, 5.0, 12.0], &[0.0, 20.0, -10.0], Interpolation::Step);
     let s = ship(2.32, 0.0, 0.0)
         .with_rudder_command(Command::Schedule(sched))
         .unwrap();
@@ -656,14 +661,7 @@ fn a_shaft_lag_at_its_limit_moves_at_the_rate_then_exponentially() {
     // until the error is rate T = 1 /s, then n = 0.8 n0 + exp(-(t - t1) / 2).
     let n0 = n0();
     let (c, rate, lag) = (0.8 * n0, 0.5, 2.0);
-    let s = Ship::new(
-        &kvlcc2(1.0).unwrap(),
-        Actuator::steering_gear(35.0 * DEG, 2.32 * DEG, 0.0).unwrap(),
-        Actuator::shaft(40.0, rate, lag).unwrap(),
-    )
-    .unwrap()
-    .with_propeller_command(Command::Constant(c))
-    .unwrap();
+    let s = kvlcc2_with_shaft(rate, lag, Command::Constant(c));
     let r = run(&s, 20.0);
     let t1 = (n0 - c - rate * lag) / rate;
     assert!(
@@ -766,14 +764,7 @@ fn a_shaft_lag_falls_behind_a_fast_ramp_and_then_moves_at_its_rate() {
         Interpolation::Linear,
     )
     .unwrap();
-    let s = Ship::new(
-        &kvlcc2(1.0).unwrap(),
-        Actuator::steering_gear(35.0 * DEG, 2.32 * DEG, 0.0).unwrap(),
-        Actuator::shaft(40.0, rate, lag).unwrap(),
-    )
-    .unwrap()
-    .with_propeller_command(Command::Schedule(ramp))
-    .unwrap();
+    let s = kvlcc2_with_shaft(rate, lag, Command::Schedule(ramp));
     let r = run(&s, 2.5);
     let t_s = -lag * (1.0 - 1.0 / (slope * lag)).ln();
     let x_s = n0 - slope * t_s + slope * lag * (1.0 - (-t_s / lag).exp());

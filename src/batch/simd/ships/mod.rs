@@ -74,10 +74,7 @@ pub(crate) fn ship_block(members: &[Member<'_>]) -> Vec<Option<ShipTrajectory>> 
             continue;
         }
         let these: Vec<Member<'_>> = ids.iter().map(|&i| members[i]).collect();
-        let sailed = match method {
-            Method::Rk4 => one_width(&Rk4Ships(&these)),
-            Method::Rk45 => one_width(&DopriShips(&these)),
-        };
+        let sailed = one_width(&Ships(&these, method));
         for (i, run) in ids.into_iter().zip(sailed.into_iter().flatten()) {
             out[i] = run;
         }
@@ -85,23 +82,29 @@ pub(crate) fn ship_block(members: &[Member<'_>]) -> Vec<Option<ShipTrajectory>> 
     out
 }
 
-/// A block of ships by RK4 ([`rk4::ship_lanes`]).
-struct Rk4Ships<'a>(&'a [Member<'a>]);
-impl LaneJob for Rk4Ships<'_> {
-    type Output = Vec<Option<ShipTrajectory>>;
-    #[inline(always)]
-    fn run<A: MulAdd, const L: usize>(&self) -> Self::Output {
-        rk4::ship_lanes::<A, L>(self.0)
+/// The voyages of a block's ships, all by `method`, over groups of `L`
+/// lanes (see the module docs): the scalar loop of each stretch (RK4 on
+/// its grid, or Dormand-Prince with each lane's own step size), its stages
+/// in lanes.
+#[inline(always)]
+fn ship_lanes<A: MulAdd, const L: usize>(
+    members: &[Member<'_>],
+    method: Method,
+) -> Vec<Option<ShipTrajectory>> {
+    let (voyages, recording) = voyages(members);
+    match method {
+        Method::Rk4 => sail::<A, rk4::Rk4Run<'_, '_>, L, 1>(members, voyages, &recording),
+        Method::Rk45 => sail::<A, dopri::DopriRun<'_, '_>, L, 7>(members, voyages, &recording),
     }
 }
 
-/// A block of ships by Dormand-Prince ([`dopri::ship_lanes`]).
-struct DopriShips<'a>(&'a [Member<'a>]);
-impl LaneJob for DopriShips<'_> {
+/// A block of ships, all by one method ([`ship_lanes`]).
+struct Ships<'a>(&'a [Member<'a>], Method);
+impl LaneJob for Ships<'_> {
     type Output = Vec<Option<ShipTrajectory>>;
     #[inline(always)]
     fn run<A: MulAdd, const L: usize>(&self) -> Self::Output {
-        dopri::ship_lanes::<A, L>(self.0)
+        ship_lanes::<A, L>(self.0, self.1)
     }
 }
 

@@ -92,13 +92,11 @@ fn members(runs: &[(Ship, ShipState, (f64, f64), Options)]) -> Vec<Member<'_>> {
 fn lanes_equal_solo_runs<const L: usize>(method: Method, m: usize) {
     let runs: Vec<_> = (0..m).map(|i| ship(method, i)).collect();
     let members = members(&runs);
-    let lanes = match (method, crate::numeric::mul_add::fused_available()) {
-        (Method::Rk4, true) => rk4::ship_lanes::<Fused, L>,
-        (Method::Rk4, false) => rk4::ship_lanes::<Separate, L>,
-        (Method::Rk45, true) => dopri::ship_lanes::<Fused, L>,
-        (Method::Rk45, false) => dopri::ship_lanes::<Separate, L>,
+    let out = if crate::numeric::mul_add::fused_available() {
+        ship_lanes::<Fused, L>(&members, method)
+    } else {
+        ship_lanes::<Separate, L>(&members, method)
     };
-    let out = lanes(&members);
     assert_eq!(out.len(), m);
     for (j, (got, (ship, s0, span, options))) in out.iter().zip(&runs).enumerate() {
         let solo = simulate_ship(ship, *s0, *span, options, &[]).unwrap();

@@ -8,7 +8,7 @@ use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 
-use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
+use super::convert::{floats, vec_to_py, vector};
 use super::errors::invalid;
 use super::trajectory::{
     counters, events_from, kernel_events, options_from_keywords, raise_or_warn, run_accessors,
@@ -589,18 +589,6 @@ pub struct PyShipTrajectory {
     state: Py<PyArray2<f64>>,
 }
 
-impl PyShipTrajectory {
-    /// Wraps a kernel solution of a ship on `vessel`.
-    pub fn from_solution(py: Python<'_>, sol: Solution<9>, vessel: Py<PyVessel>) -> PyResult<Self> {
-        Ok(Self {
-            t: read_only(vec_to_py(py, &sol.t)).unbind(),
-            state: read_only(rows_to_py(py, &sol.y)).unbind(),
-            vessel,
-            sol,
-        })
-    }
-}
-
 /// Rebuilds a ShipTrajectory from the parts `__reduce__` gave (pickling only).
 #[pyfunction]
 pub fn _ship_trajectory_from_parts(
@@ -612,7 +600,7 @@ pub fn _ship_trajectory_from_parts(
 }
 
 counters!(PyShipTrajectory);
-run_accessors!(PyShipTrajectory);
+run_accessors!(PyShipTrajectory, Solution<9>, unpickled by "_ship_trajectory_from_parts");
 state_columns! { PyShipTrajectory;
     x = 0 ["m"]: "x (m), view of state[:, 0].",
     y = 1 ["m"]: "y (m), view of state[:, 1].",
@@ -627,33 +615,8 @@ state_columns! { PyShipTrajectory;
 
 #[pymethods]
 impl PyShipTrajectory {
-    /// The velocity through the water nu_r = nu - nu_c (u_r, v_r, r) at each
-    /// output time, shape (n, 3): the state's nu (over ground) with no current.
-    fn water_velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let vessel = &self.vessel.get().vessel;
-        let rows: Vec<nalgebra::Vector3<f64>> = self
-            .sol
-            .t
-            .iter()
-            .zip(&self.sol.y)
-            .map(|(&t, y)| vessel.water_velocity(t, &State::from(y.fixed_rows::<6>(0))))
-            .collect();
-        rows_to_py(py, &rows)
-    }
     fn __eq__(&self, py: Python<'_>, other: PyRef<'_, Self>) -> PyResult<bool> {
         Ok(self.sol == other.sol && self.vessel.bind(py).eq(other.vessel.bind(py))?)
-    }
-
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<super::trajectory::TrajectoryReduced<'py>> {
-        let py = slf.py();
-        let this = slf.get();
-        let ctor = py
-            .import("hydrobody._hydrobody")?
-            .getattr("_ship_trajectory_from_parts")?;
-        let parts = super::trajectory::solution_parts(&this.sol);
-        Ok((ctor, (this.vessel.clone_ref(py), parts)))
     }
 
     fn __repr__(&self) -> String {

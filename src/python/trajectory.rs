@@ -7,7 +7,7 @@ use pyo3::exceptions::{PyTypeError, PyUserWarning};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use super::convert::{floats, read_only, rows_to_py, vec_to_py, vector};
+use super::convert::{floats, rows_to_py, vec_to_py, vector};
 use super::errors::invalid;
 use super::vessel::PyVessel;
 use crate::body::state::State;
@@ -351,7 +351,7 @@ pub fn simulate(
         return Err(e);
     }
     raise_or_warn(py, &py_events, &sol.warnings)?;
-    PyTrajectory::new(py, sol, vessel.unbind())
+    PyTrajectory::from_solution(py, sol, vessel.unbind())
 }
 
 /// The result of ``simulate``.
@@ -375,25 +375,9 @@ pub struct PyTrajectory {
 }
 
 impl PyTrajectory {
-    /// Wraps a kernel solution of `vessel`.
-    pub fn from_solution(py: Python<'_>, sol: Solution<6>, vessel: Py<PyVessel>) -> PyResult<Self> {
-        Self::new(py, sol, vessel)
-    }
-
     /// The kernel solution.
     pub fn solution(&self) -> &Solution<6> {
         &self.sol
-    }
-
-    fn new(py: Python<'_>, sol: Solution<6>, vessel: Py<PyVessel>) -> PyResult<Self> {
-        let t = read_only(vec_to_py(py, &sol.t)).unbind();
-        let state = read_only(rows_to_py(py, &sol.y)).unbind();
-        Ok(Self {
-            sol,
-            vessel,
-            t,
-            state,
-        })
     }
 }
 
@@ -484,8 +468,24 @@ macro_rules! counters {
 /// `t` and `state` arrays: the arrays, status, success, message, events,
 /// the dense output and the length.
 macro_rules! run_accessors {
-    ($ty:ty) => {
+    ($ty:ty, Solution<$n:literal>, unpickled by $ctor:literal) => {
         impl $ty {
+            /// Wraps a kernel solution of a run on `vessel`: its times and
+            /// states as read-only arrays.
+            pub fn from_solution(
+                py: Python<'_>,
+                sol: $crate::ode::Solution<$n>,
+                vessel: Py<$crate::python::vessel::PyVessel>,
+            ) -> PyResult<Self> {
+                use $crate::python::convert::{read_only, rows_to_py, vec_to_py};
+                Ok(Self {
+                    t: read_only(vec_to_py(py, &sol.t)).unbind(),
+                    state: read_only(rows_to_py(py, &sol.y)).unbind(),
+                    vessel,
+                    sol,
+                })
+            }
+
             fn column<'py>(&self, py: Python<'py>, i: usize) -> PyResult<Bound<'py, PyAny>> {
                 self.state
                     .bind(py)
@@ -546,12 +546,38 @@ macro_rules! run_accessors {
             fn __len__(&self) -> usize {
                 self.sol.t.len()
             }
+            /// The velocity through the water nu_r = nu - nu_c (u_r, v_r, r)
+            /// at each output time, shape (n, 3): the state's nu (over
+            /// ground) with no current.
+            fn water_velocity<'py>(&self, py: Python<'py>) -> Bound<'py, numpy::PyArray2<f64>> {
+                let vessel = &self.vessel.get().vessel;
+                let rows: Vec<nalgebra::Vector3<f64>> = self
+                    .sol
+                    .t
+                    .iter()
+                    .zip(&self.sol.y)
+                    .map(|(&t, y)| {
+                        let y = $crate::body::state::State::from(y.fixed_rows::<6>(0));
+                        vessel.water_velocity(t, &y)
+                    })
+                    .collect();
+                $crate::python::convert::rows_to_py(py, &rows)
+            }
+            fn __reduce__<'py>(
+                slf: &Bound<'py, Self>,
+            ) -> PyResult<$crate::python::trajectory::TrajectoryReduced<'py>> {
+                let py = slf.py();
+                let this = slf.get();
+                let ctor = py.import("hydrobody._hydrobody")?.getattr($ctor)?;
+                let parts = $crate::python::trajectory::solution_parts(&this.sol);
+                Ok((ctor, (this.vessel.clone_ref(py), parts)))
+            }
         }
     };
 }
 pub(crate) use {counters, run_accessors, state_columns};
 counters!(PyTrajectory);
-run_accessors!(PyTrajectory);
+run_accessors!(PyTrajectory, Solution<6>, unpickled by "_trajectory_from_parts");
 state_columns! { PyTrajectory;
     x = 0 ["m"]: "x (m): inertial position of A, view of state[:, 0].",
     y = 1 ["m"]: "y (m), view of state[:, 1].",
@@ -584,20 +610,6 @@ impl PyTrajectory {
     fn inertial_velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         let rows: Vec<nalgebra::Vector3<f64>> =
             self.sol.y.iter().map(Vessel::inertial_velocity).collect();
-        rows_to_py(py, &rows)
-    }
-
-    /// The velocity through the water nu_r = nu - nu_c (u_r, v_r, r) at each
-    /// output time, shape (n, 3): the state's nu (over ground) with no current.
-    fn water_velocity<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let v = &self.vessel.get().vessel;
-        let rows: Vec<nalgebra::Vector3<f64>> = self
-            .sol
-            .t
-            .iter()
-            .zip(&self.sol.y)
-            .map(|(&t, y)| v.water_velocity(t, y))
-            .collect();
         rows_to_py(py, &rows)
     }
 
@@ -634,15 +646,6 @@ impl PyTrajectory {
             self.sol.t.len(),
             self.sol.counts.rhs_evaluations
         )
-    }
-
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<TrajectoryReduced<'py>> {
-        let py = slf.py();
-        let this = slf.get();
-        let ctor = py
-            .import("hydrobody._hydrobody")?
-            .getattr("_trajectory_from_parts")?;
-        Ok((ctor, (this.vessel.clone_ref(py), solution_parts(&this.sol))))
     }
 }
 
@@ -747,5 +750,5 @@ pub fn _trajectory_from_parts(
     vessel: Py<PyVessel>,
     parts: SolutionParts,
 ) -> PyResult<PyTrajectory> {
-    PyTrajectory::new(py, solution_from_parts(parts)?, vessel)
+    PyTrajectory::from_solution(py, solution_from_parts(parts)?, vessel)
 }

@@ -267,3 +267,23 @@ def test_ships_and_their_commands_pickle():
         hb.Autopilot(heading=0.1, yaw_rate=0.01, kp=1.0),
     ]:
         assert pickle.loads(pickle.dumps(obj)) == obj
+
+
+def test_every_trial_says_the_propeller_of_its_steady_approach():
+    # KVLCC2's model below its service speed: the trials solve the propeller
+    # of 0.6 m/s (the hull's own root, no other force), not the preset's.
+    ship = hb.kvlcc2(1.0)
+    n = ship.forces[0].approach_propeller_speed(0.6)
+    assert n < ship.forces[0].n
+    tc = hb.turning_circle(ship, 0.6, rudder_deg=35.0)
+    assert tc.approach_propeller_speed == n
+    assert tc.tactical_diameter == pytest.approx(21.80, abs=0.01)
+    assert np.all(tc.trajectory.n == n)
+    z = hb.zigzag(ship, 0.6, a_deg=10, b_deg=10)
+    p = hb.pull_out(ship, 0.6)
+    v = hb.imo_verdict(ship, 0.6, scale=hb.KVLCC2_FULL_SCALE)
+    assert z.approach_propeller_speed == p.approach_propeller_speed == n
+    assert (v.approach_speed, v.approach_propeller_speed) == (0.6, n)
+    # The Mariner's Abkowitz expansion holds its own speed only.
+    with pytest.raises(hb.InvalidInputError, match="approach_speed"):
+        hb.turning_circle(hb.mariner(), 0.8 * hb.MARINER_NOMINAL_SPEED, rudder_deg=35.0)

@@ -118,6 +118,9 @@ class TurningCircle(_Record):
         length: the ship's length L (m).
         rudder_deg: the rudder ordered (degrees, positive to starboard).
         approach_speed: the approach speed (m/s).
+        approach_propeller_speed: the propeller speed of the steady approach
+            (1/s), held through the trial: the self-propulsion point at the
+            approach speed (an Abkowitz model's: 1, nominal).
         time_to_90, time_to_180: times to 90 and 180 degrees of heading
             change (s).
         steady_speed: the speed in the steady turn (m/s).
@@ -140,6 +143,7 @@ class TurningCircle(_Record):
     length: float
     rudder_deg: float
     approach_speed: float
+    approach_propeller_speed: float
     time_to_90: float
     time_to_180: float
     steady_speed: float
@@ -165,6 +169,9 @@ class ZigZagResult(_Record):
             when the run has fewer.
         length: the ship's length L (m).
         approach_speed: the approach speed (m/s).
+        approach_propeller_speed: the propeller speed of the steady approach
+            (1/s), held through the trial: the self-propulsion point at the
+            approach speed (an Abkowitz model's: 1, nominal).
         full_scale_l_over_v: L/V of the ship judged (s): this ship's L/V
             times the square root of the scale to full scale.
         imo: the 10/10 or 20/20 overshoot criteria, judged at full scale
@@ -181,6 +188,7 @@ class ZigZagResult(_Record):
     period: float | None
     length: float
     approach_speed: float
+    approach_propeller_speed: float
     full_scale_l_over_v: float
     imo: list[Criterion]
     trajectory: ShipTrajectory
@@ -198,6 +206,10 @@ class Verdict(_Record):
         full_scale_speed: its approach speed (m/s).
         full_scale_l_over_v: its L/V (s), against which the time criteria
             are judged.
+        approach_speed: the approach speed of the ship run (m/s).
+        approach_propeller_speed: the propeller speed of its steady
+            approach (1/s), the self-propulsion point at that speed (an
+            Abkowitz model's: 1, nominal), held through every trial.
         passes: whether every criterion passes.
         criteria: turning (35 degrees), initial turning (10 degrees), and
             the 10/10 and 20/20 zig-zags, the worse side where both are run.
@@ -207,6 +219,8 @@ class Verdict(_Record):
     full_scale_length: float
     full_scale_speed: float
     full_scale_l_over_v: float
+    approach_speed: float
+    approach_propeller_speed: float
     passes: bool
     criteria: list[Criterion]
 
@@ -220,12 +234,16 @@ class PullOut(_Record):
             rudder returns to zero (deg/s).
         residual_yaw_rate_deg: the yaw rate at the end of the run (deg/s):
             zero for a course-stable ship.
+        approach_propeller_speed: the propeller speed of the steady approach
+            (1/s), held through the trial: the self-propulsion point at the
+            approach speed (an Abkowitz model's: 1, nominal).
         trajectory: the run from the rudder's return.
         rudder_angle_deg: the rudder angle at its output times (degrees).
     """
 
     steady_yaw_rate_deg: float
     residual_yaw_rate_deg: float
+    approach_propeller_speed: float
     trajectory: ShipTrajectory
     rudder_angle_deg: NDArray[np.float64]
 

@@ -52,12 +52,20 @@ def _criteria_lines(criteria: list[Criterion]) -> list[str]:
     return lines
 
 
+def _approach_line(n: float) -> str:
+    return (
+        f"  approach           steady: propeller n = {n:.4f} 1/s, its self-propulsion "
+        "point at the approach speed, held through the trial"
+    )
+
+
 def turning_report(vessel: str, scale: str, tc: TurningCircle) -> str:
     """The turning circle's figures and its IMO criteria, readable."""
     length = tc.length
     lines = [
         f"hydrobody: {vessel} turning circle, rudder {tc.rudder_deg:+.0f} deg "
         f"(L = {length:.1f} m, {scale}, approach {tc.approach_speed:.3f} m/s)",
+        _approach_line(tc.approach_propeller_speed),
         f"  advance            {tc.advance:10.2f} m  {tc.advance_over_l:6.3f} L"
         f"   (at 90 deg heading change, t = {tc.time_to_90:.1f} s)",
         f"  transfer           {tc.transfer:10.2f} m  {tc.transfer_over_l:6.3f} L",
@@ -79,6 +87,7 @@ def zigzag_report(vessel: str, scale: str, a: float, b: float, z: ZigZagResult) 
     lines = [
         f"hydrobody: {vessel} {a:g}/{b:g} zig-zag "
         f"(L = {z.length:.1f} m, {scale}, approach {z.approach_speed:.3f} m/s)",
+        _approach_line(z.approach_propeller_speed),
         f"  overshoots         {over} deg",
         f"  initial turning    {z.initial_turning_time:.1f} s;  time to check yaw "
         f"{z.time_to_check_yaw:.1f} s;  period {period}",
@@ -96,6 +105,9 @@ def verdict_report(vessel: str, scale: str, v: Verdict) -> str:
         f"L = {v.full_scale_length:.1f} m, V = {v.full_scale_speed:.3f} m/s "
         f"(this run at {scale}; lengths over L and angles are "
         "scale-free, L/V is the full-scale one)",
+        f"  this run's approach: {v.approach_speed:.3f} m/s, steady, the propeller at "
+        f"n = {v.approach_propeller_speed:.4f} 1/s (its self-propulsion point), held "
+        "through every trial",
     ]
     lines += _criteria_lines(v.criteria)
     lines.append(f"  overall            {'pass' if v.passes else 'FAIL'}")
@@ -123,7 +135,15 @@ def _figures(raw: Result) -> tuple[list[dict[str, Any]], dict[str, Any]]:
     """A trial's criteria and its scalar figures (for JSON and CSV reports)."""
     d = raw.to_dict()
     if isinstance(raw, Verdict):
-        keys = ("scale", "full_scale_length", "full_scale_speed", "full_scale_l_over_v", "passes")
+        keys = (
+            "scale",
+            "full_scale_length",
+            "full_scale_speed",
+            "full_scale_l_over_v",
+            "approach_speed",
+            "approach_propeller_speed",
+            "passes",
+        )
         return d["criteria"], {k: d[k] for k in keys}
     leave = ("imo", "extremes", "trajectory", "rudder_angle_deg")
     return d["imo"], {k: v for k, v in d.items() if k not in leave}

@@ -63,6 +63,7 @@ pub fn turning_to_py<'py>(
     d.set_item("length", tc.length)?;
     d.set_item("rudder_deg", tc.rudder.to_degrees())?;
     d.set_item("approach_speed", tc.approach_speed)?;
+    d.set_item("approach_propeller_speed", tc.approach_propeller_speed)?;
     d.set_item("time_to_90", tc.time_to_90)?;
     d.set_item("time_to_180", tc.time_to_180)?;
     d.set_item("steady_speed", tc.steady_speed)?;
@@ -140,6 +141,7 @@ pub fn zigzag_to_py<'py>(
     d.set_item("period", z.period())?;
     d.set_item("length", z.length)?;
     d.set_item("approach_speed", z.approach_speed)?;
+    d.set_item("approach_propeller_speed", z.approach_propeller_speed)?;
     d.set_item("full_scale_l_over_v", z.full_scale_l_over_v(scale))?;
     let imo = criteria_to_py(py, &z.imo_criteria(scale))?;
     d.set_item("imo", imo)?;
@@ -215,6 +217,8 @@ pub fn verdict_to_py<'py>(
     d.set_item("full_scale_length", v.full_scale_length)?;
     d.set_item("full_scale_speed", v.full_scale_speed)?;
     d.set_item("full_scale_l_over_v", v.full_scale_l_over_v())?;
+    d.set_item("approach_speed", v.approach_speed)?;
+    d.set_item("approach_propeller_speed", v.approach_propeller_speed)?;
     d.set_item("passes", v.passes())?;
     d.set_item("criteria", criteria_to_py(py, &v.criteria)?)?;
     record(py, "Verdict", &d)
@@ -343,6 +347,7 @@ pub fn pull_out<'py>(
     let d = PyDict::new(py);
     d.set_item("steady_yaw_rate_deg", p.steady_yaw_rate.to_degrees())?;
     d.set_item("residual_yaw_rate_deg", p.residual_yaw_rate.to_degrees())?;
+    d.set_item("approach_propeller_speed", p.approach_propeller_speed)?;
     put_run(py, &d, p.trajectory, ship.unbind())?;
     record(py, "PullOut", &d)
 }

@@ -690,6 +690,7 @@ fn the_zigzag_limits_grow_with_l_over_v_between_10_and_30_seconds() {
         rudder_rate: None,
         length: 50.0,
         approach_speed: 4.0,
+        approach_propeller_speed: 10.0,
         reversals: vec![1.0, 2.0],
         extremes: vec![(1.5, deg(21.0)), (2.5, deg(-40.0))],
         overshoots: vec![deg(11.0), deg(30.0)],
@@ -731,6 +732,7 @@ fn a_turn_is_steady_over_its_last_90_degrees_only() {
             rudder: deg(35.0),
             rudder_rate: None,
             approach_speed: 1.0,
+            approach_propeller_speed: 10.0,
             length: 7.0,
             advance: 0.0,
             transfer: 0.0,
@@ -763,4 +765,107 @@ fn a_turn_is_steady_over_its_last_90_degrees_only() {
     // 0.1 % off exactly at 30 deg before the end; just within it.
     assert!(!turn(&off(30.0, 1001.0), Status::Event).is_steady());
     assert!(turn(&off(30.0, 1000.9), Status::Event).is_steady());
+}
+
+/// Every trial starts from a steady approach: KVLCC2's 7 m model at
+/// 0.6 m/s (not its service speed) gets the propeller of that speed's
+/// self-propulsion point, and a straight run from it keeps 0.6 m/s for
+/// 1000 s to rounding (manoeuvring.md section 6).
+#[test]
+fn a_steady_approach_holds_its_speed_for_1000_s() {
+    use hydrobody::marine::trials::steady_approach;
+    let v = kvlcc2(1.0).unwrap();
+    let (steady, n) = steady_approach(&v, 0.6).unwrap();
+    // No force but the MMG model's: the root is the hull-and-propeller one.
+    assert_eq!(n, mmg_of(&v).approach_propeller_speed(0.6).unwrap());
+    assert!(
+        n < mmg_of(&v).parameters().n,
+        "slower than the service speed's"
+    );
+    let run = simulate(
+        &steady,
+        ahead(0.6),
+        (0.0, 1000.0),
+        &Options::rk45(1e-10, 1e-12),
+        &[],
+    );
+    let last = *run.unwrap().last().unwrap();
+    assert!((last[3] - 0.6).abs() < 1e-9, "u = {}", last[3]);
+    assert!(last[4].abs() < 1e-12 && last[5].abs() < 1e-12, "{last}");
+    assert!((last[0] - 600.0).abs() < 1e-6, "x = {}", last[0]);
+}
+
+/// A force the MMG model does not see (here a constant surge drag, as a
+/// head wind gives) moves the self-propulsion point: the propeller found
+/// over all the vessel's forces holds the speed where the model's own root
+/// would not.
+#[test]
+fn the_self_propulsion_point_counts_every_force_of_the_vessel() {
+    use hydrobody::forces::BodyForce;
+    use hydrobody::marine::trials::{steady_approach, APPROACH_TOLERANCE};
+    let v = kvlcc2(1.0)
+        .unwrap()
+        .with_force(BodyForce::new(-2.0, 0.0, 0.0).unwrap());
+    let u = kvlcc2_service_speed(1.0);
+    let (steady, n) = steady_approach(&v, u).unwrap();
+    let own = mmg_of(&v).approach_propeller_speed(u).unwrap();
+    assert!(n > own, "{n} against the hull's own {own}");
+    let udot = steady.derivative(0.0, &ahead(u))[3];
+    assert!(
+        udot.abs() * 7.0 / (u * u) <= APPROACH_TOLERANCE,
+        "udot = {udot}"
+    );
+    // At the model's own root the drag decelerates the ship.
+    let own_model = Force::from(mmg_of(&v).with_controls(0.0, own).unwrap());
+    let at_own = v.with_forces_replaced(v.forces().iter().map(|f| match f {
+        Force::Mmg(_) => own_model.clone(),
+        other => other.clone(),
+    }));
+    let udot = at_own.derivative(0.0, &ahead(u))[3];
+    assert!(
+        udot * 7.0 / (u * u) < -1e3 * APPROACH_TOLERANCE,
+        "udot = {udot}"
+    );
+}
+
+/// manoeuvring.md section 6's example: KVLCC2's model turning at 35 deg
+/// from 0.6 m/s has a tactical diameter of 21.80 m from the steady
+/// approach, against 18.26 m with the service-speed propeller. The trial
+/// says which propeller speed it used.
+#[test]
+fn a_turning_circle_from_another_speed_turns_from_its_own_steady_approach() {
+    use hydrobody::marine::trials::turning_circle;
+    let v = kvlcc2(1.0).unwrap();
+    let tc = turning_circle(&v, 0.6, 35f64.to_radians(), None, 2000.0).unwrap();
+    assert!(
+        (tc.tactical_diameter - 21.80).abs() < 0.01,
+        "{}",
+        tc.tactical_diameter
+    );
+    assert_eq!(
+        tc.approach_propeller_speed,
+        mmg_of(&v).approach_propeller_speed(0.6).unwrap()
+    );
+    // The trajectory's propeller column is that speed throughout.
+    assert!(tc
+        .trajectory
+        .y
+        .iter()
+        .all(|s| s[7] == tc.approach_propeller_speed));
+}
+
+/// An Abkowitz model has no propeller: it holds only its expansion speed,
+/// and a trial at another speed is refused, naming the approach speed.
+#[test]
+fn an_abkowitz_ship_is_refused_a_speed_its_expansion_does_not_hold() {
+    use hydrobody::marine::presets::{mariner, MARINER_NOMINAL_SPEED};
+    use hydrobody::marine::trials::{steady_approach, turning_circle};
+    let v = mariner().unwrap();
+    assert!(steady_approach(&v, MARINER_NOMINAL_SPEED).is_ok());
+    let e = turning_circle(&v, 0.8 * MARINER_NOMINAL_SPEED, 0.6, None, 5000.0).unwrap_err();
+    let text = e.to_string();
+    assert!(
+        text.contains("approach_speed") && text.contains("u0 = 7.7175"),
+        "{text}"
+    );
 }

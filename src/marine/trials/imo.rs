@@ -30,6 +30,11 @@ pub struct Verdict {
     pub full_scale_length: f64,
     /// The full-scale test speed `V` (m/s).
     pub full_scale_speed: f64,
+    /// The approach speed of the ship run (m/s).
+    pub approach_speed: f64,
+    /// The propeller speed of its steady approach (1/s), held through every
+    /// trial ([`steady_approach`](super::steady_approach)).
+    pub approach_propeller_speed: f64,
     /// Each criterion (both sides where the standard asks for both, the
     /// worse one judged).
     pub criteria: Vec<Criterion>,
@@ -108,6 +113,8 @@ pub fn imo_verdict(
         scale,
         full_scale_length: l * scale,
         full_scale_speed: approach_speed * scale.sqrt(),
+        approach_speed,
+        approach_propeller_speed: stbd.approach_propeller_speed,
         criteria,
     })
 }

@@ -1,6 +1,6 @@
 //! The initial turning test: the distance run before the heading changes by 10 degrees.
 
-use super::{approach, length, run_leg, ship_of, turning_circle::turning_rudder};
+use super::{approach, length, run_leg, ship_of, steady_approach, turning_circle::turning_rudder};
 use crate::error::{positive, Error, Result};
 use crate::marine::command::ShipState;
 use crate::ode::{Event, Options};
@@ -21,6 +21,9 @@ pub fn initial_turning(
     rudder_rate: Option<f64>,
 ) -> Result<f64> {
     let u = positive("approach_speed", approach_speed)?;
+    // From the steady approach: the propeller at its self-propulsion point.
+    let (steady, _) = steady_approach(vessel, u)?;
+    let vessel = &steady;
     turning_rudder(rudder)?;
     let l = length(vessel)?;
     let ship = ship_of(vessel, rudder_rate)?;

@@ -20,7 +20,7 @@ use std::f64::consts::FRAC_PI_2;
 use nalgebra::Vector3;
 
 use crate::body::state::State;
-use crate::error::{positive, Result};
+use crate::error::{positive, Error, Result};
 use crate::forces::Force;
 use crate::marine::actuator::Actuator;
 use crate::marine::command::{Command, ShipState};
@@ -48,16 +48,108 @@ pub use zigzag::{zigzag, ZigZagResult};
 /// # Errors
 /// A vessel with no manoeuvring model; `delta` not finite.
 pub fn with_rudder(vessel: &Vessel, delta: f64) -> Result<Vessel> {
+    let n = Steered::of(vessel)?.propeller_speed();
+    with_controls(vessel, delta, n)
+}
+
+/// `vessel` with its manoeuvring model's rudder at `delta` (rad) and its
+/// propeller at `n` (1/s; not read by an Abkowitz model).
+fn with_controls(vessel: &Vessel, delta: f64, n: f64) -> Result<Vessel> {
     Steered::of(vessel)?;
     let forces: Vec<Force> = vessel
         .forces()
         .iter()
         .map(|f| match Steered::from_force(f) {
-            Some(m) => Ok(m.with_controls(delta, m.propeller_speed())?.into_force()),
+            Some(m) => Ok(m.with_controls(delta, n)?.into_force()),
             None => Ok(f.clone()),
         })
         .collect::<Result<_>>()?;
     Ok(vessel.with_forces_replaced(forces))
+}
+
+/// The most surge acceleration a steady approach keeps, made
+/// non-dimensional as `udot L / U^2`: every trial starts from a straight
+/// run that holds its speed to this.
+pub const APPROACH_TOLERANCE: f64 = 1e-9;
+
+/// `vessel` in a steady straight approach at `u` (m/s through the water),
+/// rudder amidships, and the propeller speed `n_0` (1/s) that holds it: the
+/// self-propulsion point, where the surge acceleration of the straight run
+/// over all of the vessel's forces is zero (manoeuvring.md section 6).
+///
+/// For an MMG model `n_0` starts from the model's own root of
+/// `X_H(u, 0, 0) + X_P(n) = 0` ([`Mmg::approach_propeller_speed`]) and is
+/// refined by secant steps on the vessel's whole surge acceleration (wind,
+/// a current or other forces change it) until `|udot| L / U^2 <=`
+/// [`APPROACH_TOLERANCE`]. An Abkowitz model has no propeller: its
+/// expansion holds one speed, `u0`, and another approach speed is refused.
+///
+/// # Errors
+/// No manoeuvring model; `u` not finite and > 0; an MMG propeller that
+/// cannot hold `u` (no positive root, or no convergence in 50 steps); an
+/// Abkowitz model at a speed it does not hold.
+///
+/// [`Mmg::approach_propeller_speed`]: crate::forces::Mmg::approach_propeller_speed
+pub fn steady_approach(vessel: &Vessel, u: f64) -> Result<(Vessel, f64)> {
+    let u = positive("approach_speed", u)?;
+    let model = Steered::of(vessel)?;
+    let l = model.length();
+    let scale = l / (u * u);
+    // The surge acceleration of the straight approach with the propeller at
+    // `n`, non-dimensional.
+    let surge = |n: f64| -> Result<(Vessel, f64)> {
+        let v = with_controls(vessel, 0.0, n)?;
+        let s = approach_state(&v, u);
+        let a = v.derivative(0.0, &s)[3] * scale;
+        Ok((v, a))
+    };
+    match model {
+        Steered::Abkowitz(ref m) => {
+            let n = Steered::NOMINAL_PROPELLER;
+            let (v, a) = surge(n)?;
+            if a.abs() <= APPROACH_TOLERANCE {
+                return Ok((v, n));
+            }
+            Err(Error::InvalidArgument {
+                field: "approach_speed".into(),
+                reason: format!(
+                    "approach_speed = {u} m/s: the Abkowitz model has no propeller and holds \
+                     only its expansion speed u0 = {} m/s; at {u} m/s its straight run \
+                     accelerates at udot L / U^2 = {a:.3e} (at most {APPROACH_TOLERANCE:e} \
+                     is steady)",
+                    crate::forces::Described::parameters(m).u0
+                ),
+            })
+        }
+        Steered::Mmg(ref m) => {
+            let mut n0 = m.approach_propeller_speed(u)?;
+            let (v, mut a0) = surge(n0)?;
+            if a0.abs() <= APPROACH_TOLERANCE {
+                return Ok((v, n0));
+            }
+            // Secant steps from the hull-and-propeller root, 1 % apart.
+            let mut n1 = 1.01 * n0;
+            for _ in 0..50 {
+                let (v1, a1) = surge(n1)?;
+                if a1.abs() <= APPROACH_TOLERANCE {
+                    return Ok((v1, n1));
+                }
+                let next = n1 - a1 * (n1 - n0) / (a1 - a0);
+                (n0, a0, n1) = (n1, a1, next);
+                if !(n1.is_finite() && n1 > 0.0) {
+                    break;
+                }
+            }
+            Err(Error::InvalidArgument {
+                field: "approach_speed".into(),
+                reason: format!(
+                    "approach_speed = {u} m/s: no propeller speed holds a steady straight \
+                     approach with the vessel's forces (the search ended at n = {n0} 1/s, \
+                     udot L / U^2 = {a0:.3e})"
+                ),
+            })
+        }
+    }
 }
 
 /// The ship a manoeuvre runs: `vessel` with a steering gear of `rate`
@@ -84,11 +176,16 @@ fn ship_state(ship: &Ship, body: &State, delta: f64) -> ShipState {
 /// The straight approach at `u` (m/s) through the water (over ground as
 /// well, with no current), heading 0, rudder amidships.
 fn approach(ship: &Ship, u: f64) -> ShipState {
+    ship_state(ship, &approach_state(ship.vessel(), u), 0.0)
+}
+
+/// The body state of the straight approach of `vessel` at `u` (m/s)
+/// through the water, heading 0, at the origin.
+fn approach_state(vessel: &Vessel, u: f64) -> State {
     let through = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
     // nu = nu_r + nu_c: the current's body components, read off nu - nu_r.
-    let nu_c = Vector3::new(u, 0.0, 0.0) - ship.vessel().water_velocity(0.0, &through);
-    let over = State::from([0.0, 0.0, 0.0, u + nu_c.x, nu_c.y, 0.0]);
-    ship_state(ship, &over, 0.0)
+    let nu_c = Vector3::new(u, 0.0, 0.0) - vessel.water_velocity(0.0, &through);
+    State::from([0.0, 0.0, 0.0, u + nu_c.x, nu_c.y, 0.0])
 }
 
 /// One order of a manoeuvre: from `(t0, s)`, the rudder commanded to `to`

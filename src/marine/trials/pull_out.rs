@@ -1,6 +1,6 @@
 //! The pull-out: the yaw rate left after the rudder returns amidships.
 
-use super::{length, run_leg, ship_of, turning_circle};
+use super::{length, run_leg, ship_of, steady_approach, turning_circle};
 use crate::error::{Error, Result};
 use crate::marine::ship::ShipTrajectory;
 use crate::ode::Options;
@@ -14,6 +14,9 @@ pub struct PullOut {
     pub steady_yaw_rate: f64,
     /// The yaw rate left `100 L / U` after the rudder came back to zero.
     pub residual_yaw_rate: f64,
+    /// The propeller speed of the steady approach (1/s), held through the
+    /// trial ([`TurningCircle::approach_propeller_speed`](super::TurningCircle::approach_propeller_speed)).
+    pub approach_propeller_speed: f64,
     /// The run from the rudder's return (with the rudder angle as a state).
     pub trajectory: ShipTrajectory,
 }
@@ -50,7 +53,8 @@ pub fn pull_out(
         }
     };
     let t_end = t0 + 100.0 * l / tc.steady_speed.max(1e-3 * approach_speed);
-    let ship = ship_of(vessel, rudder_rate)?;
+    let (steady, _) = steady_approach(vessel, approach_speed)?;
+    let ship = ship_of(&steady, rudder_rate)?;
     let run = run_leg(
         &ship,
         rudder_rate.is_none(),
@@ -70,6 +74,7 @@ pub fn pull_out(
     Ok(PullOut {
         steady_yaw_rate: s0[5],
         residual_yaw_rate: residual,
+        approach_propeller_speed: tc.approach_propeller_speed,
         trajectory: run,
     })
 }

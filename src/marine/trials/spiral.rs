@@ -1,11 +1,11 @@
 //! Dieudonne's spiral and Bech's reverse spiral: the steady yaw rate against the rudder.
 
-use super::{approach, length, with_rudder};
+use super::{approach, length, steady_approach, with_rudder};
 use crate::body::state::State;
 use crate::error::{finite, positive, Result};
 use crate::marine::actuator::Actuator;
 use crate::marine::command::{Autopilot, Command};
-use crate::marine::ship::{simulate_ship, Ship, Steered};
+use crate::marine::ship::{simulate_ship, Ship};
 use crate::ode::Options;
 use crate::vessel::trajectory::simulate;
 use crate::vessel::Vessel;
@@ -23,6 +23,9 @@ use crate::vessel::Vessel;
 /// finite.
 pub fn spiral(vessel: &Vessel, approach_speed: f64, rudders: &[f64]) -> Result<Vec<f64>> {
     let u = positive("approach_speed", approach_speed)?;
+    // From the steady approach: the propeller at its self-propulsion point.
+    let (steady, _) = steady_approach(vessel, u)?;
+    let vessel = &steady;
     let l = length(vessel)?;
     let mut s = State::from([0.0, 0.0, 0.0, u, 0.0, 0.0]);
     let mut t = 0.0;
@@ -87,9 +90,12 @@ pub fn reverse_spiral(
     yaw_rates: &[f64],
 ) -> Result<Vec<Option<SteadyTurn>>> {
     let u = positive("approach_speed", approach_speed)?;
+    // From the steady approach: the propeller at its self-propulsion point.
+    let (steady, approach_n) = steady_approach(vessel, u)?;
+    let vessel = &steady;
     let l = length(vessel)?;
     let (time, window) = (l / u, 10.0 * l / u);
-    let n = Steered::of(vessel)?.propeller_speed();
+    let n = approach_n;
     // A gear with a lag of L/(20 U) and no rate limit: the steady rudder
     // does not depend on it, and a controller needs a lag to follow.
     let ship = Ship::new(

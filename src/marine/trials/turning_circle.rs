@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use super::{approach, length, run_leg, ship_of, Criterion};
+use super::{approach, length, run_leg, ship_of, steady_approach, Criterion};
 use crate::body::state::State;
 use crate::error::{finite, positive, Error, Result};
 use crate::marine::command::ShipState;
@@ -19,6 +19,11 @@ pub struct TurningCircle {
     pub rudder_rate: Option<f64>,
     /// The approach speed (m/s).
     pub approach_speed: f64,
+    /// The propeller speed of the steady approach (1/s): the
+    /// self-propulsion point at `approach_speed`
+    /// ([`steady_approach`](super::steady_approach); an Abkowitz model's:
+    /// 1, nominal). The propeller is held there through the trial.
+    pub approach_propeller_speed: f64,
     /// The ship's length `L` (m), from its manoeuvring model.
     pub length: f64,
     /// Distance along the original course when the heading has changed 90 deg.
@@ -74,6 +79,9 @@ pub fn turning_circle(
     t_max: f64,
 ) -> Result<TurningCircle> {
     let u = positive("approach_speed", approach_speed)?;
+    // From the steady approach: the propeller at its self-propulsion point.
+    let (steady, approach_n) = steady_approach(vessel, u)?;
+    let vessel = &steady;
     let t_max = positive("t_max", t_max)?;
     turning_rudder(rudder)?;
     let l = length(vessel)?;
@@ -137,6 +145,7 @@ pub fn turning_circle(
         rudder,
         rudder_rate: rate,
         approach_speed: u,
+        approach_propeller_speed: approach_n,
         length: l,
         advance: s90[0],
         transfer: s90[1].abs(),

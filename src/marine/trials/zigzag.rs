@@ -1,6 +1,6 @@
 //! The zig-zag: overshoots, initial turning time, time to check yaw.
 
-use super::{approach, length, run_leg, ship_of, Criterion};
+use super::{approach, length, run_leg, ship_of, steady_approach, Criterion};
 use crate::error::{positive, Error, Result};
 use crate::marine::command::ShipState;
 use crate::marine::ship::ShipTrajectory;
@@ -22,6 +22,11 @@ pub struct ZigZagResult {
     pub length: f64,
     /// The approach speed (m/s).
     pub approach_speed: f64,
+    /// The propeller speed of the steady approach (1/s): the
+    /// self-propulsion point at `approach_speed`
+    /// ([`steady_approach`](super::steady_approach); an Abkowitz model's:
+    /// 1, nominal). The propeller is held there through the trial.
+    pub approach_propeller_speed: f64,
     /// The times of the rudder reversals (the heading reached `+-b`).
     pub reversals: Vec<f64>,
     /// The heading extremes after each reversal: (time, heading).
@@ -143,6 +148,9 @@ pub fn zigzag(
     rudder_rate: Option<f64>,
 ) -> Result<ZigZagResult> {
     let u = positive("approach_speed", approach_speed)?;
+    // From the steady approach: the propeller at its self-propulsion point.
+    let (steady, approach_n) = steady_approach(vessel, u)?;
+    let vessel = &steady;
     let a = positive("a", a)?;
     let b = positive("b", b)?;
     if !(1..=50).contains(&reversals) {
@@ -168,6 +176,7 @@ pub fn zigzag(
         rudder_rate: rate,
         length: l,
         approach_speed: u,
+        approach_propeller_speed: approach_n,
         reversals: Vec::new(),
         extremes: Vec::new(),
         overshoots: Vec::new(),

@@ -94,6 +94,34 @@ impl Error {
         }
     }
 
+    /// The same error with the field it names renamed by `rename` (a
+    /// record's own field as the key of the table that holds it, say): the
+    /// kind of error is kept, so that an error of the Python API stays one.
+    #[must_use]
+    pub(crate) fn renamed(self, rename: impl Fn(&str) -> String) -> Self {
+        match self {
+            Self::InvalidParameter { field, value, rule } => Self::InvalidParameter {
+                field: rename(&field),
+                value,
+                rule,
+            },
+            Self::WrongLength {
+                field,
+                expected,
+                got,
+            } => Self::WrongLength {
+                field: rename(&field),
+                expected,
+                got,
+            },
+            Self::InvalidArgument { field, reason } => Self::InvalidArgument {
+                field: rename(&field),
+                reason,
+            },
+            other => other,
+        }
+    }
+
     /// A scenario error at `path` (`.`, serde's name for the top, is the
     /// empty path) described by `reason`.
     pub(crate) fn scenario(path: &str, reason: impl Into<String>) -> Self {

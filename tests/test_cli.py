@@ -55,8 +55,10 @@ def test_run_with_no_file_runs_kvlcc2s_turning_circle_and_verdict():
     assert f"{tc.advance:10.2f} m" in out.stdout
     assert f"{tc.tactical_diameter_over_l:6.3f} L" in out.stdout
     for c in hb.imo_verdict(ship, u, rudder_rate_deg=hb.kvlcc2_rudder_rate_deg(45.714)).criteria:
-        assert f"{c.name:<28} {c.value:>7.2f}" in out.stdout
+        assert f"{c.name:<28} {c.side:<9} {c.value:>7.2f}" in out.stdout
     assert "overall            pass" in out.stdout
+    # The verdict says what it did not judge.
+    assert "not judged: stopping ability (track reach <= 15 L)" in out.stdout
 
 
 def test_manoeuvre_writes_its_criteria_as_json_and_csv(tmp_path: Path):
@@ -195,7 +197,7 @@ def test_scenario_errors_name_the_key_at_fault():
         ),
         (base + '\n[[forces]]\ntype = "sail"\n', "forces[3].type"),
         (base + "\n[[forces]]\nx = 1.0\n", "forces[3]"),
-        (base.replace("start = 0.0", "start = nan"), "time"),
+        (base.replace("start = 0.0", "start = nan"), "time.start"),
         ("", ""),
     ]
     for text, path in cases:

@@ -174,6 +174,17 @@ def test_gusts_change_the_wind_in_time():
     np.testing.assert_allclose(
         gusty.force(0.0, np.zeros(6)), 0.25 * steady.force(0.0, np.zeros(6)), rtol=1e-12
     )
+    # Bad gusts are the Python API's errors, named by their keys in `gusts`.
+    for gusts, field in [
+        ({"times": [0.0, 1.0], "speeds": [1.0]}, "gusts.speeds"),
+        ({"times": [1.0, 0.0], "speeds": [1.0, 2.0]}, "gusts.times[1]"),
+        ({"times": [0.0, 1.0], "speeds": [1.0, float("nan")]}, "gusts.speeds[1]"),
+        ({"times": [0.0, 1.0], "speeds": [1.0, -1.0]}, "gusts.speeds[1]"),
+    ]:
+        with pytest.raises(hb.InvalidInputError) as caught:
+            wind(gusts=gusts)
+        assert not isinstance(caught.value, hb.ScenarioError)
+        assert caught.value.field == field, str(caught.value)
 
 
 def test_a_manoeuvre_in_a_current_reports_the_velocity_through_the_water():

@@ -332,7 +332,7 @@ def test_huge_output_counts_are_refused_before_allocating():
         assert caught.value.path == "output"
     with pytest.raises(hb.ScenarioError) as caught:
         hb.Scenario.from_toml(base.replace("end = 600.0", "end = inf"))
-    assert caught.value.path == "time"
+    assert caught.value.path == "time.end"
     with pytest.raises(hb.InvalidInputError, match="max_steps"):
         hb.simulate(small_vessel(), [0] * 6, (0, 1), max_steps=10**12)
 

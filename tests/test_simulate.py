@@ -147,6 +147,10 @@ def test_events_follow_the_solve_ivp_convention():
     omega = math.sqrt(m11 * (m11 - m22) * u * u / (m22 * m33))
     gap = run.t_events[0][1] - run.t_events[0][0]
     assert gap == pytest.approx(2 * math.pi / omega, rel=1e-3)
+    # A direction that is NaN says neither rising nor falling: refused by name.
+    sway_zero.direction = float("nan")
+    with pytest.raises(hb.InvalidInputError, match=r"events\[0\]\.direction: NaN"):
+        hb.simulate(v, [0, 0, 0, 2.0, 1e-3, 0], (0.0, 500.0), events=[sway_zero])
 
 
 def test_two_roots_in_one_step_are_found_where_event_samples_part_them():

@@ -95,6 +95,9 @@ class Criterion(_Record):
         limit: the most the criterion allows, in ``unit``.
         unit: ``"L"`` (ship lengths), ``"deg"`` or ``"s"``.
         passes: whether ``value <= limit``.
+        side: the side of the trial judged, ``"starboard"`` or ``"port"``:
+            where the rudder went (first, in a zig-zag). A verdict judges
+            both sides and keeps the worse.
     """
 
     name: str
@@ -102,6 +105,7 @@ class Criterion(_Record):
     limit: float
     unit: str
     passes: bool
+    side: str
 
 
 @dataclasses.dataclass(frozen=True, eq=False, repr=False)
@@ -210,9 +214,14 @@ class Verdict(_Record):
         approach_propeller_speed: the propeller speed of its steady
             approach (1/s), the self-propulsion point at that speed (an
             Abkowitz model's: 1, nominal), held through every trial.
-        passes: whether every criterion passes.
-        criteria: turning (35 degrees), initial turning (10 degrees), and
-            the 10/10 and 20/20 zig-zags, the worse side where both are run.
+        passes: whether every criterion judged passes (``not_judged`` lists
+            the others).
+        criteria: turning (35 degrees), initial turning (10 degrees: the
+            distance along the original course from execute to a 10 degree
+            heading change, not along the track), and the 10/10 and 20/20
+            zig-zags, the worse side where both are run.
+        not_judged: the criteria of MSC.137(76) not judged, each with the
+            reason (stopping ability, for want of an astern model).
     """
 
     scale: float
@@ -223,6 +232,7 @@ class Verdict(_Record):
     approach_propeller_speed: float
     passes: bool
     criteria: list[Criterion]
+    not_judged: list[str]
 
 
 @dataclasses.dataclass(frozen=True, eq=False, repr=False)

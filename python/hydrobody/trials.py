@@ -42,11 +42,11 @@ def ship_and_speed(
 
 
 def _criteria_lines(criteria: list[Criterion]) -> list[str]:
-    lines = [f"  {'criterion':<28} {'value':>9} {'limit':>9}  verdict"]
+    lines = [f"  {'criterion':<28} {'side':<9} {'value':>9} {'limit':>9}  verdict"]
     for c in criteria:
         unit = c.unit
         lines.append(
-            f"  {c.name:<28} {c.value:>7.2f} {unit:<2}{c.limit:>6.1f} {unit:<2}"
+            f"  {c.name:<28} {c.side:<9} {c.value:>7.2f} {unit:<2}{c.limit:>6.1f} {unit:<2}"
             f"  {'pass' if c.passes else 'FAIL'}"
         )
     return lines
@@ -110,7 +110,10 @@ def verdict_report(vessel: str, scale: str, v: Verdict) -> str:
         "through every trial",
     ]
     lines += _criteria_lines(v.criteria)
-    lines.append(f"  overall            {'pass' if v.passes else 'FAIL'}")
+    overall = "pass" if v.passes else "FAIL"
+    if v.not_judged:
+        overall += " on the criteria above; not judged: " + "; ".join(v.not_judged)
+    lines.append(f"  overall            {overall}")
     return "\n".join(lines)
 
 
@@ -143,6 +146,7 @@ def _figures(raw: Result) -> tuple[list[dict[str, Any]], dict[str, Any]]:
             "approach_speed",
             "approach_propeller_speed",
             "passes",
+            "not_judged",
         )
         return d["criteria"], {k: d[k] for k in keys}
     leave = ("imo", "extremes", "trajectory", "rudder_angle_deg")

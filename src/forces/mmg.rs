@@ -45,7 +45,11 @@ tau = (X_H + X_P + X_R, Y_H + Y_R, N_H + N_R)
 C_2 and gamma_R take their + value where beta_P, beta_R > 0 and their -
 value elsewhere. The model is valid ahead: with u <= 0, n <= 0, or a
 propeller load beyond its K_T curve (1 + 8 K_T / (pi J_P^2) < 0) a run
-stops as unstable with a message that says so.
+stops as unstable with a message that says so. The rudder does not stall:
+F_N grows as sin(alpha_R) up to 90 degrees, where a real rudder loses its
+lift at a much smaller effective angle. Its coefficients are fitted within
+the steering gear's range (35 degrees for KVLCC2): a rudder angle beyond
+the ship's gear is outside the model.
 
 Keys: l, d, rho, hull = {r_0, x_vv, x_vr, x_rr, x_vvvv, y_v, y_r, y_vvv,
 y_vvr, y_vrr, y_rrr, n_v, n_r, n_vvv, n_vvr, n_vrr, n_rrr}, propeller =

@@ -48,7 +48,11 @@ C_N  = (s_l / length - 0.18 (|gamma| - pi/2)) C_Y
 ```
 
 (Blendermann's C_N is written for gamma in [0, pi]; |gamma| extends it to
-the other side as the mirror image.) Ship types: car_carrier,
+the other side as the mirror image.) The -y side is port in the NED (and
+MMG) picture, y to starboard, in which Blendermann and Fossen write
+gamma (a wind from starboard has gamma < 0 there); in the kernel's own
+plane (y to port, counter-clockwise positive) it is starboard: the
+numbers are the same, the picture is mirrored. Ship types: car_carrier,
 cargo_loaded, cargo_container_on_deck, container_ship_loaded, destroyer,
 diving_support, drilling, ferry, fishing, lng_tanker, offshore_supply,
 passenger_liner, research, speed_boat, tanker_loaded, tanker_ballast,
@@ -60,7 +64,7 @@ full circle (at least 4, strictly increasing, spanning less than 360
 degrees), interpolated periodically by cubic Hermite segments with
 centred slopes (continuous, with continuous slope).
 
-rho_air (kg/m^3) is 1.224 (air at 20 C) when not given. The relative wind
+rho_air (kg/m^3) is 1.224 (air at 15 C, sea level) when not given. The relative wind
 sees the velocity over ground, current or not. gusts = { times = [...],
 speeds = [...] } makes the speed change in time (linear between the times,
 held outside them); from Rust, Wind::with_wind_fn takes any function of
@@ -223,7 +227,7 @@ impl std::fmt::Debug for InTime {
     }
 }
 
-/// Density of air at 20 C (kg/m^3), Fossen (2021).
+/// Density of air at 15 C and sea level (kg/m^3), as Fossen (2021) gives it.
 pub const RHO_AIR: f64 = 1.224;
 
 #[doc = doc_wind!()]
@@ -333,7 +337,11 @@ impl TryFrom<WindParameters> for Wind {
         let in_time = match &p.gusts {
             None => None,
             Some(g) => {
-                let at = |e| Error::at("gusts", e);
+                // The schedule's own names (times, values) as the keys of
+                // `gusts` (times, speeds).
+                let at = |e: Error| {
+                    e.renamed(|f| format!("gusts.{}", f.replacen("values", "speeds", 1)))
+                };
                 let series = crate::numeric::schedule::Schedule::new(
                     g.times.clone(),
                     g.speeds.clone(),

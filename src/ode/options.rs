@@ -352,6 +352,15 @@ pub(crate) fn check<const N: usize>(
     crate::error::finite_entries("state0", y0)?;
     let direction = if t_end >= t0 { 1.0 } else { -1.0 };
     let span = (t_end - t0).abs();
+    if !span.is_finite() {
+        return Err(Error::InvalidArgument {
+            field: "t_span".into(),
+            reason: format!(
+                "({t0:e}, {t_end:e}): its length t_span[1] - t_span[0] overflows (beyond {:e})",
+                f64::MAX
+            ),
+        });
+    }
     let mut warnings = Vec::new();
 
     let mut rtol = options.rtol;
@@ -410,6 +419,16 @@ pub(crate) fn check<const N: usize>(
         }
         (Method::Rk4, Some(dt)) if !(dt.is_finite() && dt > 0.0) => {
             return Err(invalid("dt", dt, "must be finite and > 0"))
+        }
+        // A step lost in the rounding of the time would never move it.
+        (Method::Rk4, Some(dt)) if t0 + dt * direction == t0 || t_end - dt * direction == t_end => {
+            return Err(Error::InvalidArgument {
+                field: "dt".into(),
+                reason: format!(
+                    "{dt} s is below the rounding of the times of t_span = ({t0:e}, {t_end:e}): \
+                     a step would not move the time"
+                ),
+            })
         }
         (_, dt) => dt.unwrap_or(f64::NAN),
     };
@@ -634,6 +653,23 @@ mod tests {
     /// The message of `check`'s refusal.
     fn refusal(options: &Options, span: (f64, f64)) -> String {
         checked(options, span).expect_err("refused").to_string()
+    }
+
+    /// A span whose length overflows, and an RK4 step the times' rounding
+    /// swallows, are refused by name: neither could be run.
+    #[test]
+    fn a_span_too_long_to_measure_and_a_step_too_small_to_move_are_refused() {
+        let e = refusal(&Options::rk4(0.05), (-1e308, 1e308));
+        assert!(e.starts_with("t_span: (-1e308, 1e308): its length"), "{e}");
+        let e = refusal(&Options::rk45(1e-6, 1e-6), (-f64::MAX, f64::MAX));
+        assert!(e.starts_with("t_span:"), "{e}");
+        // 1e17 + 1 == 1e17 in f64: a step of 1 s there does not move.
+        let e = refusal(&Options::rk4(1.0), (1e17, 2e17));
+        assert!(e.starts_with("dt: 1 s is below the rounding"), "{e}");
+        let e = refusal(&Options::rk4(1.0), (0.0, 1e17));
+        assert!(e.starts_with("dt: 1 s is below the rounding"), "{e}");
+        assert!(checked(&Options::rk4(64.0), (1e17, 2e17)).is_ok());
+        assert!(checked(&Options::rk4(1.0), (-1e15, 1e15)).is_ok());
     }
 
     #[test]

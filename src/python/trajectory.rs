@@ -57,6 +57,12 @@ impl PyEvent {
                 let d: f64 = d.extract().map_err(|_| {
                     PyTypeError::new_err(format!("events[{index}].direction: expected a number"))
                 })?;
+                if d.is_nan() {
+                    return Err(invalid(
+                        &format!("events[{index}].direction"),
+                        "NaN: expected > 0 (rising), < 0 (falling) or 0 (either)",
+                    ));
+                }
                 if d > 0.0 {
                     Direction::Rising
                 } else if d < 0.0 {

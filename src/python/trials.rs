@@ -177,6 +177,7 @@ fn criteria_to_py<'py>(
         row.set_item("limit", c.limit)?;
         row.set_item("unit", c.unit)?;
         row.set_item("passes", c.passes)?;
+        row.set_item("side", c.side)?;
         out.append(record(py, "Criterion", &row)?)?;
     }
     Ok(out)
@@ -184,7 +185,8 @@ fn criteria_to_py<'py>(
 
 /// The IMO MSC.137(76) verdict on ``ship`` (a Vessel with an Mmg or Abkowitz force) at
 /// ``approach_speed`` (m/s): turning (35 degrees, both sides), initial
-/// turning (10 degrees, both sides) and the 10/10 and 20/20 zig-zags, the
+/// turning (10 degrees, both sides) and the 10/10 and 20/20 zig-zags (starting
+/// to both sides), each judged on the worse side, the
 /// rudder moved at ``rudder_rate_deg`` degrees a second (None: at once).
 /// The criteria are written for full-scale ships: ``scale`` is the factor
 /// from this ship to the one judged (45.714 for the KVLCC2 model; 1 at full
@@ -221,6 +223,7 @@ pub fn verdict_to_py<'py>(
     d.set_item("approach_propeller_speed", v.approach_propeller_speed)?;
     d.set_item("passes", v.passes())?;
     d.set_item("criteria", criteria_to_py(py, &v.criteria)?)?;
+    d.set_item("not_judged", v.not_judged.clone())?;
     record(py, "Verdict", &d)
 }
 

@@ -352,8 +352,8 @@ impl Scenario {
             (None, None) => return Err(Error::scenario("", "missing field `time`")),
         };
         let t_span = (
-            finite("start", time.start).map_err(|e| at("time", e))?,
-            finite("end", time.end).map_err(|e| at("time", e))?,
+            finite("start", time.start).map_err(|e| at("time.start", e))?,
+            finite("end", time.end).map_err(|e| at("time.end", e))?,
         );
         let options = options(&f.integrator, &f.output, t_span)?;
         options

@@ -828,6 +828,23 @@ fn the_self_propulsion_point_counts_every_force_of_the_vessel() {
     );
 }
 
+/// A push no propeller can balance (more than the hull's resistance, where
+/// even a windmilling propeller's drag is too little) has no steady
+/// approach: refused, naming the approach speed, not run.
+#[test]
+fn an_approach_no_propeller_speed_holds_is_refused() {
+    use hydrobody::forces::BodyForce;
+    use hydrobody::marine::trials::{steady_approach, turning_circle};
+    let v = kvlcc2(1.0)
+        .unwrap()
+        .with_force(BodyForce::new(100.0, 0.0, 0.0).unwrap());
+    let u = kvlcc2_service_speed(1.0);
+    let e = steady_approach(&v, u).unwrap_err();
+    assert_eq!(e.field(), Some("approach_speed"), "{e}");
+    assert!(e.to_string().contains("no propeller speed holds"), "{e}");
+    assert!(turning_circle(&v, u, 0.6, None, 1000.0).is_err());
+}
+
 /// manoeuvring.md section 6's example: KVLCC2's model turning at 35 deg
 /// from 0.6 m/s has a tactical diameter of 21.80 m from the steady
 /// approach, against 18.26 m with the service-speed propeller. The trial
@@ -862,10 +879,84 @@ fn an_abkowitz_ship_is_refused_a_speed_its_expansion_does_not_hold() {
     use hydrobody::marine::trials::{steady_approach, turning_circle};
     let v = mariner().unwrap();
     assert!(steady_approach(&v, MARINER_NOMINAL_SPEED).is_ok());
-    let e = turning_circle(&v, 0.8 * MARINER_NOMINAL_SPEED, 0.6, None, 5000.0).unwrap_err();
+    let u = 0.8 * MARINER_NOMINAL_SPEED;
+    let e = turning_circle(&v, u, 0.6, None, 5000.0).unwrap_err();
     let text = e.to_string();
     assert!(
         text.contains("approach_speed") && text.contains("u0 = 7.7175"),
         "{text}"
     );
+    // It names the straight run's surge acceleration, made non-dimensional
+    // by L / U^2 (L = 160.93 m).
+    let straight = with_rudder(&v, 0.0);
+    let udot = straight.derivative(0.0, &ahead(u))[3];
+    let shown = format!("udot L / U^2 = {:.3e}", udot * 160.93 / (u * u));
+    assert!(text.contains(&shown), "{text} (expected {shown})");
+}
+
+/// The verdict runs its zig-zags starting to both sides and judges the
+/// worse: KVLCC2 (C_2 and gamma_R differ by side) overshoots more when its
+/// zig-zags start to port, 7.03 and 13.70 deg against 4.95 and 10.52 deg
+/// to starboard (the figures of issue 44's report, at full scale, with the
+/// gear's 2.32 deg/s); every row names its side.
+#[test]
+fn the_verdict_judges_the_zigzags_of_both_sides_on_the_worse() {
+    use hydrobody::marine::presets::kvlcc2_rudder_rate;
+    use hydrobody::marine::trials::{imo_verdict, zigzag};
+    let (v, u) = (kvlcc2(1.0).unwrap(), kvlcc2_service_speed(1.0));
+    let rate = Some(kvlcc2_rudder_rate(1.0));
+    let verdict = imo_verdict(&v, u, rate, KVLCC2_FULL_SCALE).unwrap();
+    let row = |name: &str| verdict.criteria.iter().find(|c| c.name == name).unwrap();
+    for (name, port, stbd) in [
+        ("10/10 first overshoot", 7.03, 4.95),
+        ("20/20 first overshoot", 13.70, 10.52),
+    ] {
+        let c = row(name);
+        assert_eq!(c.side, "port", "{name}");
+        assert!((c.value - port).abs() < 0.01, "{name}: {}", c.value);
+        let a = if name.starts_with("10") { 10f64 } else { 20f64 }.to_radians();
+        let z = zigzag(&v, u, a, a, true, 2, rate).unwrap();
+        assert!((z.overshoots[0].to_degrees() - stbd).abs() < 0.01, "{name}");
+    }
+    assert!(verdict
+        .criteria
+        .iter()
+        .all(|c| c.side == "port" || c.side == "starboard"));
+}
+
+/// A port-starboard symmetric MMG ship (C_2 and gamma_R the same on both
+/// sides) zig-zags starting to port as the mirror image of starting to
+/// starboard: the same overshoots, the heading and rudder of opposite sign.
+#[test]
+fn a_symmetric_ships_zigzags_to_either_side_are_mirror_images() {
+    use hydrobody::marine::trials::zigzag;
+    let mut p = mmg_of(&kvlcc2(1.0).unwrap()).parameters();
+    p.propeller.c_2_minus = p.propeller.c_2_plus;
+    p.rudder.gamma_minus = p.rudder.gamma_plus;
+    let k = kvlcc2(1.0).unwrap();
+    let v = k.with_forces_replaced(k.forces().iter().map(|f| match f {
+        Force::Mmg(_) => Force::from(Mmg::try_from(p).unwrap()),
+        other => other.clone(),
+    }));
+    let (u, a) = (kvlcc2_service_speed(1.0), 10f64.to_radians());
+    let stbd = zigzag(&v, u, a, a, true, 3, None).unwrap();
+    let port = zigzag(&v, u, a, a, false, 3, None).unwrap();
+    for (s, p) in stbd.overshoots.iter().zip(&port.overshoots) {
+        assert!((s - p).abs() < 1e-7, "{s} against {p}");
+    }
+    for (s, p) in stbd.reversals.iter().zip(&port.reversals) {
+        assert!((s - p).abs() < 1e-6 * s, "{s} against {p}");
+    }
+    assert_eq!(stbd.overshoots.len(), port.overshoots.len());
+}
+
+/// A verdict says what it could not judge: without an astern model the
+/// stopping ability is not judged, and `passes` speaks of the rest.
+#[test]
+fn a_verdict_names_the_criterion_it_could_not_judge() {
+    use hydrobody::marine::trials::{imo_verdict, NOT_JUDGED_STOPPING};
+    let v = imo_verdict(&kvlcc2(1.0).unwrap(), kvlcc2_service_speed(1.0), None, 1.0).unwrap();
+    assert_eq!(v.not_judged, [NOT_JUDGED_STOPPING]);
+    assert!(NOT_JUDGED_STOPPING.starts_with("stopping ability (track reach <= 15 L)"));
+    assert!(v.criteria.iter().all(|c| !c.name.contains("stopping")));
 }

@@ -82,8 +82,11 @@ pub fn otter() -> Result<Vessel> {
 /// The Otter's two propellers at `n_left` and `n_right` (rad/s) as a body
 /// force: each thrusts `k n |n|` (`k` = 0.01108 N s^2 ahead, 0.006445
 /// astern), 0.395 m either side of the centre line,
-/// `tau = (T_l + T_r, 0, 0.395 (T_l - T_r))` (the left, port, propeller
-/// turns the boat to starboard). Each is limited to the speeds of its
+/// `tau = (T_l + T_r, 0, 0.395 (T_l - T_r))`. "Left", "port" and
+/// "starboard" are those of the NED picture the Otter's source uses (y to
+/// starboard, `r > 0` clockwise seen from above): there the left (port)
+/// propeller alone turns the boat to starboard. In the kernel's own plane
+/// (counter-clockwise positive) the same numbers are drawn mirrored. Each is limited to the speeds of its
 /// bollard thrusts, 24.4 kgf ahead and 13.6 kgf astern for the pair.
 ///
 /// # Errors

@@ -17,6 +17,24 @@ pub struct Criterion {
     pub unit: &'static str,
     /// Whether `value <= limit`.
     pub passes: bool,
+    /// The side of the trial judged, `"starboard"` or `"port"`: where the
+    /// rudder went (first, in a zig-zag). A verdict judges both sides and
+    /// keeps the worse.
+    pub side: &'static str,
+}
+
+/// The stopping-ability criterion (track reach <= 15 L), which no verdict
+/// judges yet, and why.
+pub const NOT_JUDGED_STOPPING: &str =
+    "stopping ability (track reach <= 15 L): no astern model (the MMG model is valid ahead only)";
+
+/// The side a rudder angle `delta` (rad, positive to starboard) goes to.
+pub(super) fn side_of(delta: f64) -> &'static str {
+    if delta > 0.0 {
+        "starboard"
+    } else {
+        "port"
+    }
 }
 
 /// The IMO MSC.137(76) verdict on a ship's manoeuvrability, judged at full
@@ -38,10 +56,14 @@ pub struct Verdict {
     /// Each criterion (both sides where the standard asks for both, the
     /// worse one judged).
     pub criteria: Vec<Criterion>,
+    /// The criteria of MSC.137(76) not judged, each with the reason:
+    /// [`passes`](Self::passes) speaks of the others only.
+    pub not_judged: Vec<&'static str>,
 }
 
 impl Verdict {
-    /// Whether every criterion passes.
+    /// Whether every criterion judged passes (see
+    /// [`not_judged`](Self::not_judged) for those that were not).
     #[must_use]
     pub fn passes(&self) -> bool {
         self.criteria.iter().all(|c| c.passes)
@@ -57,14 +79,16 @@ impl Verdict {
 /// Judges `vessel` (with a manoeuvring model) at `approach_speed` by the IMO
 /// standards for ship manoeuvrability (MSC.137(76)): the turning ability
 /// (35 deg rudder, both sides: advance <= 4.5 L, tactical diameter <= 5 L),
-/// the initial turning ability (10 deg rudder, both sides: <= 2.5 L along
-/// the original course by a 10 deg heading change) and the yaw-checking
-/// ability (10/10 and 20/20 zig-zags to starboard). The criteria are written
+/// the initial turning ability (10 deg rudder, both sides: <= 2.5 L run by
+/// a 10 deg heading change, measured along the original course from the
+/// execute point, not along the curved track) and the yaw-checking
+/// ability (10/10 and 20/20 zig-zags starting to either side). Each
+/// criterion is judged on the worse side, and says which. The criteria are written
 /// for full-scale ships: `scale` is the factor from this ship to the one
 /// judged (45.714 for the KVLCC2 model; 1 at full scale). Lengths over `L`
 /// and angles are the same at every scale; the 10/10 limits depend on
 /// `L / V` at full scale. Stopping (crash astern) is not judged: the MMG
-/// model is not valid astern.
+/// model is not valid astern; the verdict's `not_judged` says so.
 ///
 /// # Errors
 /// As the manoeuvres; `scale` not finite and > 0.
@@ -98,6 +122,7 @@ pub fn imo_verdict(
             limit: 2.5,
             unit: "L",
             passes: value <= 2.5,
+            side: side_of(rudder),
         })
     };
     let mut criteria = vec![
@@ -106,8 +131,22 @@ pub fn imo_verdict(
         worst(initial(deg(10.0))?, initial(-deg(10.0))?),
     ];
     for a in [10.0, 20.0] {
-        let z = zigzag(vessel, approach_speed, deg(a), deg(a), true, 2, rudder_rate)?;
-        criteria.extend(z.imo_criteria(scale));
+        let zig = |starboard_first| {
+            zigzag(
+                vessel,
+                approach_speed,
+                deg(a),
+                deg(a),
+                starboard_first,
+                2,
+                rudder_rate,
+            )
+        };
+        let (stbd, port) = (
+            zig(true)?.imo_criteria(scale),
+            zig(false)?.imo_criteria(scale),
+        );
+        criteria.extend(stbd.into_iter().zip(port).map(|(s, p)| worst(s, p)));
     }
     Ok(Verdict {
         scale,
@@ -116,5 +155,6 @@ pub fn imo_verdict(
         approach_speed,
         approach_propeller_speed: stbd.approach_propeller_speed,
         criteria,
+        not_judged: vec![NOT_JUDGED_STOPPING],
     })
 }

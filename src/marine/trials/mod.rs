@@ -35,7 +35,7 @@ mod spiral;
 mod turning_circle;
 mod zigzag;
 
-pub use imo::{imo_verdict, Criterion, Verdict};
+pub use imo::{imo_verdict, Criterion, Verdict, NOT_JUDGED_STOPPING};
 pub use initial_turning::initial_turning;
 pub use pull_out::{pull_out, PullOut};
 pub use spiral::{reverse_spiral, spiral, SteadyTurn};

@@ -184,6 +184,7 @@ impl TurningCircle {
             limit,
             unit: "L",
             passes: value <= limit,
+            side: super::imo::side_of(self.rudder),
         };
         [
             judge("advance", self.advance / self.length, 4.5),

@@ -89,6 +89,11 @@ impl ZigZagResult {
                     limit,
                     unit: "deg",
                     passes: value <= limit,
+                    side: if self.starboard_first {
+                        "starboard"
+                    } else {
+                        "port"
+                    },
                 }
             })
         };

@@ -32,6 +32,7 @@ import time
 from importlib.metadata import version
 
 import numpy as np
+import workloads
 from scipy.integrate import solve_ivp
 
 import hydrobody as hb
@@ -653,15 +654,8 @@ def kvlcc2_turn() -> None:
     except ImportError:
         print("\nKVLCC2 turn: shipmmg is not installed (pip install shipmmg): skipped")
         return
-    ship = hb.kvlcc2(1.0)
-    u0 = hb.kvlcc2_service_speed(1.0)
-    mmg = ship.forces[0]
-    turn = hb.Vessel(
-        body=ship.body,
-        added_mass=ship.added_mass,
-        forces=[mmg.with_controls(math.radians(35.0), mmg.n)],
-        added_mass_terms="mmg",
-    )
+    turn, u0 = workloads.kvlcc2_turn()
+    ship, mmg = turn, turn.forces[0]
     h, q, r = mmg.hull, mmg.propeller, mmg.rudder
     length, n = mmg.l, mmg.n
     params = dict(

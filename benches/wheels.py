@@ -11,10 +11,10 @@ one thread, the minimum of 9 runs in milliseconds. Timings only: the
 answers are checked by `benches/compare.py` and the tests.
 """
 
-import math
 import time
 
 import numpy as np
+import workloads
 
 import hydrobody as hb
 
@@ -34,15 +34,7 @@ def main() -> None:
     v1 = hb.reference_v1()
     s0 = [0.0, 0.0, 0.0, 2.0, 0.0, 0.0]
     t_eval = np.arange(0.0, 601.0)
-    model = hb.kvlcc2(1.0)
-    u0 = hb.kvlcc2_service_speed(1.0)
-    mmg = model.forces[0]
-    turn = hb.Vessel(
-        body=model.body,
-        added_mass=model.added_mass,
-        forces=[mmg.with_controls(math.radians(35.0), mmg.n)],
-        added_mass_terms="mmg",
-    )
+    turn, u0 = workloads.kvlcc2_turn()
     times = np.linspace(0.0, 200.0, 2001)
     rng = np.random.default_rng(42)
     n = 4096

@@ -441,3 +441,15 @@ def test_the_benchmarks_kernel_timer_checks_its_input(workload, repeats, match):
     # A count from a user's numbers is bounded before anything runs.
     with pytest.raises(ValueError, match=match):
         hb._hydrobody._kernel_median_seconds(workload, repeats)
+
+
+def test_a_force_that_turns_infinite_is_named_with_its_component():
+    v = hb.reference_v1()
+    blows = hb.Vessel(
+        body=v.body,
+        added_mass=v.added_mass,
+        forces=[*v.forces, lambda t, s: (0.0, math.inf if t > 1 else 0.0, 0.0)],
+    )
+    run = hb.simulate(blows, [0, 0, 0, 1, 0, 0], (0, 10))
+    assert not run.success
+    assert "a user's force model gave a non-finite sway force Y = inf" in run.message

@@ -243,6 +243,16 @@ macro_rules! force_enum {
                 }
             }
 
+            /// What the model is, in words: "the force model Rudder" (its
+            /// type, in Rust and Python), or "a user's force model".
+            #[must_use]
+            pub fn kind(&self) -> &'static str {
+                match self {
+                    $(Self::$name(_) => concat!("the force model ", stringify!($name)),)*
+                    Self::Custom(_) => "a user's force model",
+                }
+            }
+
             /// The names (snake case, as in scenario files) of the built-in
             /// models and of their parameters.
             #[must_use]
@@ -319,10 +329,27 @@ fn snake_case(name: &str) -> String {
     out
 }
 
+/// Why a run's right-hand side turned non-finite, as a force model said
+/// it: plain values (no `Drop`), so that the thread-local that keeps it
+/// costs a run nothing to reach.
+#[derive(Debug, Clone, Copy)]
+enum Note {
+    /// A model outside its range of validity, and why.
+    Outside(&'static str),
+    /// A model whose force component `component` (X, Y, N) was `value`, not
+    /// finite, at `t`.
+    NonFinite {
+        model: &'static str,
+        component: usize,
+        value: f64,
+        t: f64,
+    },
+}
+
 thread_local! {
     /// Why a force model on this thread last answered outside its range of
-    /// validity, for the run's message.
-    static OUTSIDE_VALIDITY: std::cell::Cell<Option<&'static str>> =
+    /// validity, or gave a force that is not finite, for the run's message.
+    static OUTSIDE_VALIDITY: std::cell::Cell<Option<Note>> =
         const { std::cell::Cell::new(None) };
 }
 
@@ -332,16 +359,56 @@ thread_local! {
 #[cold]
 #[must_use]
 pub fn outside_validity(why: &'static str) -> Vector3<f64> {
-    OUTSIDE_VALIDITY.with(|c| c.set(Some(why)));
+    OUTSIDE_VALIDITY.with(|c| c.set(Some(Note::Outside(why))));
     Vector3::repeat(f64::NAN)
 }
 
-/// `"; " + why` for the last [`outside_validity`] on this thread, taken (or
-/// nothing): the end of an unstable run's message.
+/// The force `tau` that `model` gave at `t`, as it is; where a component
+/// is not finite, the run's message will say which model gave which
+/// component (unless a model already said why it is outside its validity):
+/// the integrator sees only the state component the force entered.
+#[inline]
+pub(crate) fn noted(model: &Force, t: f64, tau: Vector3<f64>) -> Vector3<f64> {
+    if !(tau.x.is_finite() && tau.y.is_finite() && tau.z.is_finite()) {
+        note_non_finite(model, t, &tau);
+    }
+    tau
+}
+
+#[cold]
+fn note_non_finite(model: &Force, t: f64, tau: &Vector3<f64>) {
+    let Some(component) = tau.iter().position(|x| !x.is_finite()) else {
+        return;
+    };
+    let note = Note::NonFinite {
+        model: model.kind(),
+        component,
+        value: tau[component],
+        t,
+    };
+    OUTSIDE_VALIDITY.with(|c| c.set(Some(c.get().unwrap_or(note))));
+}
+
+/// `"; " + why` for the last note of a force model on this thread (outside
+/// its validity, or not finite), taken (or nothing): the end of an unstable
+/// run's message.
 pub(crate) fn validity_note() -> String {
-    OUTSIDE_VALIDITY
-        .with(std::cell::Cell::take)
-        .map_or_else(String::new, |why| format!("; {why}"))
+    match OUTSIDE_VALIDITY.with(std::cell::Cell::take) {
+        None => String::new(),
+        Some(Note::Outside(why)) => format!("; {why}"),
+        Some(Note::NonFinite {
+            model,
+            component,
+            value,
+            t,
+        }) => {
+            let names = ["surge force X", "sway force Y", "yaw moment N"];
+            format!(
+                "; {model} gave a non-finite {} = {value} at t = {t}",
+                names[component]
+            )
+        }
+    }
 }
 
 /// A force `f_body = (F_x, F_y)` (N, body axes) acting at the body point

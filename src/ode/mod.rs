@@ -188,6 +188,9 @@ impl<S: Rhs<N>, const N: usize> crate::numeric::mul_add::Job for Run<'_, '_, S, 
     /// Runs the method of `options` with `a b + c` evaluated by `A`.
     #[inline(always)]
     fn run<A: MulAdd>(self) -> Finished<N> {
+        // A note left by an earlier run on this thread (a stage outside a
+        // model's validity, in a run that went on) is not this run's.
+        let _ = self.sys.validity_note();
         match self.options.method {
             Method::Rk4 => rk4::run::<A, S, N>(self),
             Method::Rk45 => dopri::run::<A, S, N>(self),

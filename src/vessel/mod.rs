@@ -486,9 +486,15 @@ impl Vessel {
     /// the state through the water `water`, the others at `state`.
     fn tau_in_current(&self, t: f64, state: &State, water: &State) -> Vector3<f64> {
         let tau = Vector3::from(self.coef.tau::<Separate>([water[3], water[4], water[5]]));
-        self.others.iter().fold(tau, |acc, f| {
-            acc + f.force(t, if f.sees_water() { water } else { state })
-        })
+        let at = |f: &Force| if f.sees_water() { water } else { state };
+        let sum = self
+            .others
+            .iter()
+            .fold(tau, |acc, f| acc + f.force(t, at(f)));
+        if !(sum.x + sum.y + sum.z).is_finite() {
+            self.note_non_finite(t, at);
+        }
+        sum
     }
 
     /// `tau`, with `a b + c` evaluated by `A` in the built-ins.
@@ -506,9 +512,27 @@ impl Vessel {
     /// The forces other than the built-ins, one by one.
     #[inline(never)]
     fn other_forces(&self, t: f64, state: State) -> Vector3<f64> {
-        self.others
+        let sum = self
+            .others
             .iter()
-            .fold(Vector3::zeros(), |acc, f| acc + f.force(t, &state))
+            .fold(Vector3::zeros(), |acc, f| acc + f.force(t, &state));
+        // One test of the sum (a NaN or an infinity in any term makes it
+        // non-finite); the walk that finds the model only on a failure.
+        if !(sum.x + sum.y + sum.z).is_finite() {
+            self.note_non_finite(t, |_| &state);
+        }
+        sum
+    }
+
+    /// Notes, for the run's message, the first of the other forces that is
+    /// not finite at `t` (each at the state `at` gives it): the integrator
+    /// sees only the state component the force entered.
+    #[cold]
+    #[inline(never)]
+    fn note_non_finite<'s>(&self, t: f64, at: impl Fn(&Force) -> &'s State) {
+        for f in &self.others {
+            crate::forces::noted(f, t, f.force(t, at(f)));
+        }
     }
 
     /// The inertial accelerations `qddot = (xddot, yddot, phiddot)` from

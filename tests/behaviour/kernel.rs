@@ -549,3 +549,31 @@ fn a_non_symmetric_added_mass_is_refused_with_c_a_terms_and_named() {
     .unwrap_err();
     assert!(e.to_string().starts_with("N_vdot = NaN"), "{e}");
 }
+
+/// A force that turns non-finite is named in the run's message with the
+/// component it gave, though the integrator sees only the state component
+/// it entered (an infinite sway force makes `u` non-finite too, through the
+/// mass matrix's coupling).
+#[test]
+fn a_non_finite_force_is_named_with_its_component() {
+    use hydrobody::forces::Force;
+    use hydrobody::{simulate, Options, State};
+    let v = hydrobody::vessel::reference::v1().with_force(Force::from_fn(|t: f64, _s: &State| {
+        nalgebra::Vector3::new(0.0, if t > 1.0 { f64::INFINITY } else { 0.0 }, 0.0)
+    }));
+    for options in [Options::rk45(1e-8, 1e-8), Options::rk4(0.05)] {
+        let run = simulate(&v, State::zeros(), (0.0, 10.0), &options, &[]).unwrap();
+        assert!(!run.success());
+        assert!(
+            run.message
+                .contains("a user's force model gave a non-finite sway force Y = inf"),
+            "{}",
+            run.message
+        );
+    }
+    // The next run on the thread does not inherit the note.
+    let plain = hydrobody::vessel::reference::v1();
+    let bad = State::from([0.0, 0.0, 0.0, f64::MAX, 0.0, 0.0]);
+    let run = simulate(&plain, bad, (0.0, 10.0), &Options::rk4(0.05), &[]).unwrap();
+    assert!(!run.message.contains("force model"), "{}", run.message);
+}

@@ -668,6 +668,11 @@ mod tests {
         assert!(e.starts_with("dt: 1 s is below the rounding"), "{e}");
         let e = refusal(&Options::rk4(1.0), (0.0, 1e17));
         assert!(e.starts_with("dt: 1 s is below the rounding"), "{e}");
+        // Only the start's rounding swallows the step (backward from 1e17
+        // to 0); a backward run of the same step from small times is fine.
+        let e = refusal(&Options::rk4(1.0), (1e17, 0.0));
+        assert!(e.starts_with("dt: 1 s is below the rounding"), "{e}");
+        assert!(checked(&Options::rk4(1.0), (10.0, 0.0)).is_ok());
         assert!(checked(&Options::rk4(64.0), (1e17, 2e17)).is_ok());
         assert!(checked(&Options::rk4(1.0), (-1e15, 1e15)).is_ok());
     }

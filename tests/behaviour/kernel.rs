@@ -571,6 +571,23 @@ fn a_non_finite_force_is_named_with_its_component() {
             run.message
         );
     }
+    // The same in a current, where the other forces see the water.
+    let in_current =
+        v.with_current(hydrobody::environment::current::Current::velocity(0.3, -0.2).unwrap());
+    let run = simulate(
+        &in_current,
+        State::zeros(),
+        (0.0, 10.0),
+        &Options::rk4(0.05),
+        &[],
+    )
+    .unwrap();
+    assert!(
+        run.message
+            .contains("a user's force model gave a non-finite sway force Y = inf"),
+        "{}",
+        run.message
+    );
     // The next run on the thread does not inherit the note.
     let plain = hydrobody::vessel::reference::v1();
     let bad = State::from([0.0, 0.0, 0.0, f64::MAX, 0.0, 0.0]);

@@ -363,20 +363,12 @@ pub fn outside_validity(why: &'static str) -> Vector3<f64> {
     Vector3::repeat(f64::NAN)
 }
 
-/// The force `tau` that `model` gave at `t`, as it is; where a component
-/// is not finite, the run's message will say which model gave which
-/// component (unless a model already said why it is outside its validity):
-/// the integrator sees only the state component the force entered.
-#[inline]
-pub(crate) fn noted(model: &Force, t: f64, tau: Vector3<f64>) -> Vector3<f64> {
-    if !(tau.x.is_finite() && tau.y.is_finite() && tau.z.is_finite()) {
-        note_non_finite(model, t, &tau);
-    }
-    tau
-}
-
+/// Notes, for the run's message, the first component of the force `tau`
+/// that `model` gave at `t` that is not finite (nothing if all are, or if
+/// a model already said why it is outside its validity): the integrator
+/// sees only the state component the force entered.
 #[cold]
-fn note_non_finite(model: &Force, t: f64, tau: &Vector3<f64>) {
+pub(crate) fn note_non_finite(model: &Force, t: f64, tau: &Vector3<f64>) {
     let Some(component) = tau.iter().position(|x| !x.is_finite()) else {
         return;
     };

@@ -420,7 +420,8 @@ pub(crate) fn check<const N: usize>(
         (Method::Rk4, Some(dt)) if !(dt.is_finite() && dt > 0.0) => {
             return Err(invalid("dt", dt, "must be finite and > 0"))
         }
-        // A step lost in the rounding of the time would never move it.
+        // A step lost in the rounding of the span's ends: the first (or the
+        // last) step would not move the time.
         (Method::Rk4, Some(dt)) if t0 + dt * direction == t0 || t_end - dt * direction == t_end => {
             return Err(Error::InvalidArgument {
                 field: "dt".into(),

@@ -531,7 +531,7 @@ impl Vessel {
     #[inline(never)]
     fn note_non_finite<'s>(&self, t: f64, at: impl Fn(&Force) -> &'s State) {
         for f in &self.others {
-            crate::forces::noted(f, t, f.force(t, at(f)));
+            crate::forces::note_non_finite(f, t, &f.force(t, at(f)));
         }
     }
 

@@ -26,7 +26,7 @@ pub struct Criterion {
 /// The stopping-ability criterion (track reach <= 15 L), which no verdict
 /// judges yet, and why.
 pub const NOT_JUDGED_STOPPING: &str =
-    "stopping ability (track reach <= 15 L): no astern model (the MMG model is valid ahead only)";
+    "stopping ability (track reach <= 15 L): no astern model (the manoeuvring model is valid ahead only)";
 
 /// The side a rudder angle `delta` (rad, positive to starboard) goes to.
 pub(super) fn side_of(delta: f64) -> &'static str {
@@ -87,8 +87,9 @@ impl Verdict {
 /// for full-scale ships: `scale` is the factor from this ship to the one
 /// judged (45.714 for the KVLCC2 model; 1 at full scale). Lengths over `L`
 /// and angles are the same at every scale; the 10/10 limits depend on
-/// `L / V` at full scale. Stopping (crash astern) is not judged: the MMG
-/// model is not valid astern; the verdict's `not_judged` says so.
+/// `L / V` at full scale. Stopping (crash astern) is not judged: neither
+/// the MMG nor the Abkowitz model is valid astern; the verdict's
+/// `not_judged` says so.
 ///
 /// # Errors
 /// As the manoeuvres; `scale` not finite and > 0.
